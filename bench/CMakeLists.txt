@@ -1,0 +1,12 @@
+find_package(benchmark REQUIRED)
+# Every bench/bench_*.cpp is one Google Benchmark executable.
+file(GLOB _benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(b ${_benches})
+  get_filename_component(n ${b} NAME_WE)
+  add_executable(${n} ${b})
+  target_link_libraries(${n} PRIVATE vleader::common vleader::scene vleader::planner vleader::scenarios
+    vleader::render vleader::importers benchmark::benchmark)
+  target_compile_definitions(${n} PRIVATE VLEADER_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios"
+    VLEADER_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+  vleader_warnings(${n})
+endforeach()

@@ -1,0 +1,53 @@
+// `vleader validate FILE...` and `vleader scenarios`.
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+
+#include "command.hpp"
+#include "vleader/scenarios/scenario_loader.hpp"
+
+namespace vleader::cli {
+namespace {
+
+VLEADER_COMMAND("validate", "Check scenario and map files without running them", 60,
+                [](CLI::App& sub, const GlobalOptions& g) -> std::function<int()> {
+                  auto files = std::make_shared<std::vector<std::string>>();
+                  sub.add_option("files", *files, "Scenario or map files")->required();
+                  return [files, &g]() {
+                    int bad = 0;
+                    for (const auto& f : *files) {
+                      const auto problems = validateFile(f);
+                      for (const auto& p : problems) std::cerr << p << "\n";
+                      if (!problems.empty()) {
+                        ++bad;
+                      } else if (g.verbosity > 0) {
+                        std::cout << f << ": ok\n";
+                      }
+                    }
+                    return bad == 0 ? kSuccess : kBadInput;
+                  };
+                });
+
+VLEADER_COMMAND("scenarios", "List the built-in scenarios (the files under scenarios/)", 70,
+                [](CLI::App& sub, const GlobalOptions&) -> std::function<int()> {
+                  return []() {
+                    namespace fs = std::filesystem;
+                    std::vector<fs::path> files;
+                    for (const auto& e : fs::directory_iterator(scenariosDir()))
+                      if (e.path().extension() == ".yaml") files.push_back(e.path());
+                    std::sort(files.begin(), files.end());
+                    for (const auto& f : files) {
+                      try {
+                        const Scenario s = loadScenario(f.string());
+                        std::cout << f.stem().string() << "\t" << s.description << "\n";
+                      } catch (const std::exception& e) {
+                        std::cout << f.stem().string() << "\t(invalid: " << e.what() << ")\n";
+                      }
+                    }
+                    return kSuccess;
+                  };
+                });
+
+}  // namespace
+}  // namespace vleader::cli

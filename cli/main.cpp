@@ -1,0 +1,71 @@
+// vleader: the command line (DESIGN §1). Parses, calls the libraries, writes outputs.
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <iostream>
+#include <vector>
+
+#include "command.hpp"
+#include "vleader/common/input_error.hpp"
+
+namespace vleader::cli {
+
+std::vector<CommandInfo>& commandRegistry() {
+  static std::vector<CommandInfo> registry;
+  return registry;
+}
+
+bool GlobalOptions::progress() const { return verbosity > 0 && ::isatty(STDERR_FILENO); }
+
+void info(const GlobalOptions& g, const std::string& message) {
+  if (g.verbosity > 0) std::cerr << message << "\n";
+}
+
+std::string scenariosDir() {
+  if (const char* env = std::getenv("VLEADER_SCENARIOS")) return env;
+  return std::string(VLEADER_SOURCE_DIR) + "/scenarios";
+}
+
+}  // namespace vleader::cli
+
+int main(int argc, char** argv) {
+  using namespace vleader::cli;
+  CLI::App app{"vleader: formations of quadrotors led by a dynamic virtual leader (plan, simulate, draw)"};
+  app.set_version_flag("--version", std::string("vleader ") + VLEADER_VERSION);
+  app.require_subcommand(1);
+  GlobalOptions g;
+  bool verbose = false, quiet = false;
+  app.add_flag("-v,--verbose", verbose, "More messages on stderr");
+  app.add_flag("-q,--quiet", quiet, "No messages on stderr");
+
+  auto registry = commandRegistry();
+  std::sort(registry.begin(), registry.end(), [](const auto& a, const auto& b) { return a.order < b.order; });
+  std::vector<std::pair<CLI::App*, std::function<int()>>> commands;
+  for (const auto& c : registry) {
+    CLI::App* sub = app.add_subcommand(c.name, c.description);
+    commands.emplace_back(sub, c.setup(*sub, g));
+  }
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kSuccess : kBadInput;
+  }
+  g.verbosity = quiet ? 0 : (verbose ? 2 : 1);
+  for (auto& [sub, run] : commands) {
+    if (!sub->parsed()) continue;
+    try {
+      return run();
+    } catch (const vleader::InputError& e) {
+      std::cerr << "vleader: error: " << e.what() << "\n";
+      return kBadInput;
+    } catch (const std::exception& e) {
+      std::cerr << "vleader: error: " << e.what() << "\n";
+      return kBadInput;
+    }
+  }
+  return kBadInput;
+}

@@ -1,0 +1,94 @@
+#pragma once
+// A scenario file as typed values (DESIGN §5). The YAML loader (scenario_loader.hpp) fills it and
+// checks every value; docs/scenario-format.md documents every key, its default and unit.
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vleader/planner/formation.hpp"
+#include "vleader/planner/planner_settings.hpp"
+#include "vleader/scene/obstacle.hpp"
+
+namespace vleader {
+
+/// A pose of the leader: position and yaw about +Z.
+struct StartPose {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  double yaw = 0.0;
+};
+
+/// One control element as written in a scenario (thesis 5.2, figure 8).
+struct ControlSpec {
+  double alpha = 0.0, vt = 0.0, vn = 0.0, omega = 0.0, dt = 1.0;
+};
+
+enum class InitialKind { Waypoints, Controls, Auto };
+enum class CornerMode { Maneuver, Arc };
+
+/// The leader's initial trajectory (thesis 4.4): waypoints joined by straight elements, explicit
+/// controls, or `auto` (OMPL path for the formation's bounding radius).
+struct InitialTrajectorySpec {
+  InitialKind kind = InitialKind::Waypoints;
+  std::vector<Eigen::Vector3d> waypoints;  ///< after the start; the goal is appended if not last
+  std::vector<ControlSpec> controls;
+  CornerMode corners = CornerMode::Maneuver;
+  double speed = 0.8;                      ///< cruise speed of the initial elements [m/s]
+  double arc_radius = 0.6;                 ///< for CornerMode::Arc [m]
+  double auto_time_limit = 5.0;            ///< OMPL time limit [s]
+  double auto_margin = 0.2;                ///< added to the formation's bounding radius [m]
+};
+
+struct SimulationSpec {
+  double max_time = 120.0;      ///< [s]
+  unsigned seed = 1;
+  double position_noise = 0.0;  ///< std dev of additive position noise per step [m]
+  double goal_settle_speed = 0.05;  ///< followers "settled" below this speed [m/s]
+};
+
+struct RenderSpec {
+  int width = 1600, height = 1000;
+  std::vector<std::string> views = {"perspective", "top"};
+  double azimuth_deg = -60.0, elevation_deg = 35.0;
+  double snapshot_interval = 0.0;  ///< robot glyphs every N s (0: automatic)
+};
+
+/// The random obstacles of the statistical analysis (thesis 6.6).
+struct StatisticsSpec {
+  int obstacles_per_run = 2;
+  Eigen::Vector3d region_min = Eigen::Vector3d::Zero();
+  Eigen::Vector3d region_max = Eigen::Vector3d::Zero();
+  Eigen::Vector3d size_min = Eigen::Vector3d::Constant(0.5);
+  Eigen::Vector3d size_max = Eigen::Vector3d::Constant(1.5);
+  double min_clearance = 0.3;  ///< the initial trajectory stays this far from them [m]
+  std::vector<double> weights = {0, 25, 50, 75, 150, 300, 1000};
+  int runs = 300;
+};
+
+struct Scenario {
+  std::string name;         ///< file stem unless given
+  std::string description;  ///< one line
+  std::string source_file;  ///< the path it was loaded from
+
+  std::vector<Obstacle> obstacles;  ///< inline and included maps, in file order
+
+  StartPose start;
+  Eigen::Vector3d goal = Eigen::Vector3d::Zero();
+  double goal_tolerance = 0.3;  ///< [m]
+
+  FormationSpec formation;
+  double robot_radius = 0.15;      ///< [m]
+  double safety_distance = 0.2;    ///< clearance robot surface <-> obstacle [m]
+  double min_separation = 0.3;     ///< centre distance between robots [m]
+
+  MotionLimits limits;
+  LeaderSettings planner;
+  FollowerSettings follower;
+  InitialTrajectorySpec initial;
+  SimulationSpec simulation;
+  RenderSpec render;
+  std::optional<StatisticsSpec> statistics;
+};
+
+}  // namespace vleader

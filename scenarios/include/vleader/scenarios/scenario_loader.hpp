@@ -1,0 +1,32 @@
+#pragma once
+// Loads and validates scenario and map files (yaml-cpp stays in the .cpp).
+
+#include <string>
+#include <vector>
+
+#include "vleader/scenarios/scenario.hpp"
+
+namespace vleader {
+
+/// Loads a scenario file; throws InputError naming file, key path and line for any problem
+/// (unknown key, wrong type, NaN/inf, negative duration/radius/limit, min > max, no follower,
+/// duplicate obstacle name, missing include, ...).
+Scenario loadScenario(const std::string& path);
+
+/// Same, from text (for tests); `name_for_errors` stands in for the file name, and relative
+/// includes are resolved against `base_dir`.
+Scenario loadScenarioFromString(const std::string& yaml, const std::string& name_for_errors,
+                                const std::string& base_dir = ".");
+
+/// Loads a map file: a list of obstacles (top-level key `obstacles`, optional `source`, `options`).
+std::vector<Obstacle> loadMap(const std::string& path);
+
+/// What kind of file a path holds: "scenario" (has `start`) or "map".
+enum class VleaderFileKind { Scenario, Map };
+VleaderFileKind detectFileKind(const std::string& path);
+
+/// Validates any file (scenario or map); returns all problems found as one-line messages
+/// (the loader stops at the first problem per file, so this is 0 or 1 entries per file).
+std::vector<std::string> validateFile(const std::string& path);
+
+}  // namespace vleader

@@ -1,0 +1,38 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+find_package(nlohmann_json 3 REQUIRED)
+
+# One test executable per folder: tests/unit/<module>/*.cpp -> test_<module>.
+# Adding a test file needs no CMake edit.
+function(vleader_test_folder dir name)
+  file(GLOB _t CONFIGURE_DEPENDS ${dir}/*.cpp)
+  if(NOT _t)
+    return()
+  endif()
+  add_executable(${name} ${_t})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_compile_definitions(${name} PRIVATE
+    VLEADER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    VLEADER_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios"
+    VLEADER_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+    VLEADER_BINARY="$<TARGET_FILE:vleader>"
+    VLEADER_SHARED_MESHES="${PROJECT_SOURCE_DIR}/tests/data/meshes")
+  vleader_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+set(_all vleader::common vleader::scene vleader::planner vleader::scenarios vleader::render vleader::importers)
+vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/unit/common test_common vleader::common)
+vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/unit/scene test_scene vleader::scene)
+vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/unit/planner test_planner vleader::planner)
+vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/unit/scenarios test_scenarios vleader::scenarios)
+vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/unit/render test_render vleader::render)
+vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/unit/importers test_importers vleader::importers)
+vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/integration test_integration ${_all})
+vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/golden test_golden ${_all})
+foreach(t test_integration test_golden)
+  if(TARGET ${t})
+    add_dependencies(${t} vleader)
+  endif()
+endforeach()
