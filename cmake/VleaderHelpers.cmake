@@ -8,6 +8,11 @@ endfunction()
 function(vleader_module)
   cmake_parse_arguments(M "" "NAME" "DEPS;PRIVATE_DEPS" ${ARGN})
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+  if(NOT _src)
+    # A module whose sources are not written yet still configures.
+    set(_src ${CMAKE_CURRENT_BINARY_DIR}/empty_module.cpp)
+    file(WRITE ${_src} "// no sources yet\n")
+  endif()
   add_library(vleader_${M_NAME} STATIC ${_src})
   add_library(vleader::${M_NAME} ALIAS vleader_${M_NAME})
   target_include_directories(vleader_${M_NAME}
