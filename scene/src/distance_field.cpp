@@ -1,0 +1,389 @@
+// Signed distance to the known obstacles (thesis 5.4.1: GJK; DESIGN 3).
+//
+// Broad phase: FCL's dynamic AABB tree over every obstacle. Narrow phase per obstacle:
+//  - box and sphere: closed form (exact, and cheaper than GJK);
+//  - convex hull, query point outside: FCL GJK (libccd) against a probe sphere of negligible radius;
+//  - convex hull, query point inside: the least-penetrated face plane, which is exact for a point
+//    in a convex polytope and avoids EPA (slow, ~1e-3 m error at FCL's default tolerance, and the
+//    Debian libfcl assert trap on overlap, DEPENDENCIES.md).
+// A sphere of radius r is the point's Minkowski sum with a ball, so its signed surface distance is
+// the centre's signed distance minus r, with the same witness and gradient.
+
+#include "vleader/scene/distance_field.hpp"
+
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/convex.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "obstacle_geometry.hpp"
+#include "vleader/scene/convex_hull.hpp"
+
+namespace vleader {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Radius of the probe sphere FCL's GJK sees for a point; added back to its distance. Small
+// against the 1e-6 m accuracy target, large enough for libccd's support function.
+constexpr double kProbeRadius = 1e-9;
+
+// GJK stopping tolerance: FCL's default 1e-6 gives sphere-convex errors up to ~1e-3 m with
+// libccd, 1e-9 gives ~1e-6 m for ~30 % more time (DEPENDENCIES.md).
+constexpr double kGjkTolerance = 1e-9;
+
+// Below this separation the direction (p - witness) is noise; the face normal is used instead.
+constexpr double kDirectionFloor = 1e-12;
+
+struct PointDistance {
+  double distance = kInf;
+  Eigen::Vector3d witness = Eigen::Vector3d::Zero();
+  Eigen::Vector3d gradient = Eigen::Vector3d::Zero();
+};
+
+/// One obstacle prepared for queries.
+struct Body {
+  ObstacleShape shape = ObstacleShape::Convex;
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();        // box, sphere
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // box: local -> world
+  Eigen::Vector3d half = Eigen::Vector3d::Zero();          // box: half edge lengths
+  double radius = 0.0;                                     // sphere
+  // Convex: outward unit normals and offsets of the hull's face planes (n . x <= d inside).
+  std::vector<Eigen::Vector3d> normals;
+  std::vector<double> offsets;
+  std::unique_ptr<fcl::CollisionObjectd> object;
+};
+
+PointDistance boxDistance(const Body& b, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d q = b.rotation.transpose() * (p - b.center);
+  const Eigen::Vector3d clamped = q.cwiseMax(-b.half).cwiseMin(b.half);
+  PointDistance r;
+  const Eigen::Vector3d out = q - clamped;
+  const double d = out.norm();
+  if (d > 0.0) {
+    r.distance = d;
+    r.witness = b.center + b.rotation * clamped;
+    r.gradient = b.rotation * (out / d);
+    return r;
+  }
+  // Inside or on the surface: the nearest face is the one with the largest (|q_i| - h_i).
+  int axis = 0;
+  double best = -kInf;
+  for (int i = 0; i < 3; ++i) {
+    const double s = std::abs(q[i]) - b.half[i];
+    if (s > best) {
+      best = s;
+      axis = i;
+    }
+  }
+  const double sign = q[axis] >= 0.0 ? 1.0 : -1.0;
+  Eigen::Vector3d w = q;
+  w[axis] = sign * b.half[axis];
+  r.distance = best;
+  r.witness = b.center + b.rotation * w;
+  r.gradient = b.rotation.col(axis) * sign;
+  return r;
+}
+
+PointDistance sphereDistance(const Body& b, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d v = p - b.center;
+  const double n = v.norm();
+  PointDistance r;
+  // At the centre every direction is a least-penetration direction; +Z is as good as any.
+  r.gradient = n > 0.0 ? Eigen::Vector3d(v / n) : Eigen::Vector3d::UnitZ();
+  r.distance = n - b.radius;
+  r.witness = b.center + b.radius * r.gradient;
+  return r;
+}
+
+// GJK's distance is accurate to ~1e-9 m but its witness can slide ~4e-6 m along the surface (libccd's
+// barycentric step), which would show in the gradient. The exact witness is the projection of p onto
+// the face or edge GJK landed on: take the planes through the GJK witness and, when they are one or two
+// distinct planes, project onto them. The projection is kept only if it is on the hull and not
+// farther than GJK's answer, so a wrong guess can never make the result worse.
+void polishWitness(const Body& b, const Eigen::Vector3d& p, PointDistance& r) {
+  constexpr double kOnPlane = 1e-7;   // the GJK witness is on its planes to ~1e-14 m
+  constexpr double kParallel = 1e-9;  // 1 - cos(angle) below which two face normals are one plane
+  constexpr double kOnHull = 1e-9;
+  const Eigen::Vector3d* n1 = nullptr;
+  const Eigen::Vector3d* n2 = nullptr;
+  double d1 = 0.0, d2 = 0.0;
+  for (std::size_t i = 0; i < b.normals.size(); ++i) {
+    const Eigen::Vector3d& n = b.normals[i];
+    if (std::abs(n.dot(r.witness) - b.offsets[i]) > kOnPlane) continue;
+    if (!n1 || 1.0 - n.dot(*n1) < kParallel) {
+      if (!n1) n1 = &n, d1 = b.offsets[i];
+      continue;
+    }
+    if (!n2 || 1.0 - n.dot(*n2) < kParallel) {
+      if (!n2) n2 = &n, d2 = b.offsets[i];
+      continue;
+    }
+    return;  // three or more planes: a vertex, where GJK's answer is already exact enough
+  }
+  if (!n1) return;
+  Eigen::Vector3d w;
+  if (!n2) {
+    w = p - (n1->dot(p) - d1) * *n1;
+  } else {
+    // Nearest point to p on the line {n1.x = d1, n2.x = d2}: p minus a combination of n1, n2.
+    const double c = n1->dot(*n2);
+    const double det = 1.0 - c * c;
+    if (det < 1e-12) return;
+    const double e1 = n1->dot(p) - d1, e2 = n2->dot(p) - d2;
+    const double a1 = (e1 - c * e2) / det, a2 = (e2 - c * e1) / det;
+    w = p - a1 * *n1 - a2 * *n2;
+  }
+  for (std::size_t i = 0; i < b.normals.size(); ++i) {
+    if (b.normals[i].dot(w) - b.offsets[i] > kOnHull) return;
+  }
+  const double d = (p - w).norm();
+  if (d > r.distance + kOnHull) return;
+  r.witness = w;
+  r.distance = d;
+}
+
+PointDistance convexDistance(const Body& b, const Eigen::Vector3d& p) {
+  std::size_t face = 0;
+  double s = -kInf;
+  for (std::size_t i = 0; i < b.normals.size(); ++i) {
+    const double si = b.normals[i].dot(p) - b.offsets[i];
+    if (si > s) {
+      s = si;
+      face = i;
+    }
+  }
+  PointDistance r;
+  if (s <= 0.0) {
+    r.distance = s;
+    r.witness = p - s * b.normals[face];
+    r.gradient = b.normals[face];
+    return r;
+  }
+
+  // Outside: GJK between the hull and a probe sphere. The probe is a local object, so concurrent
+  // queries share nothing mutable; the solver is created inside fcl::distance per call.
+  static const auto probe = std::make_shared<fcl::Sphered>(kProbeRadius);
+  const fcl::CollisionObjectd query(probe, fcl::Transform3d(Eigen::Translation3d(p)));
+  fcl::DistanceRequestd request;
+  request.enable_nearest_points = true;
+  request.enable_signed_distance = true;  // the probe may touch the surface: never GST_INDEP on overlap
+  request.gjk_solver_type = fcl::GST_LIBCCD;
+  request.distance_tolerance = kGjkTolerance;
+  fcl::DistanceResultd result;
+  fcl::distance(b.object.get(), &query, request, result);
+
+  r.witness = result.nearest_points[0];
+  r.distance = result.min_distance + kProbeRadius;
+  polishWitness(b, p, r);
+  const Eigen::Vector3d v = p - r.witness;
+  const double n = v.norm();
+  r.gradient = n > kDirectionFloor ? Eigen::Vector3d(v / n) : b.normals[face];
+  return r;
+}
+
+PointDistance pointDistance(const Body& b, const Eigen::Vector3d& p) {
+  switch (b.shape) {
+    case ObstacleShape::Box:
+      return boxDistance(b, p);
+    case ObstacleShape::Sphere:
+      return sphereDistance(b, p);
+    case ObstacleShape::Convex:
+      return convexDistance(b, p);
+  }
+  return {};
+}
+
+Body makeBody(const Obstacle& o, int index) {
+  Body b;
+  b.shape = o.shape;
+  std::shared_ptr<fcl::CollisionGeometryd> geometry;
+  fcl::Transform3d pose = fcl::Transform3d::Identity();
+  try {
+    scene_detail::validate(o);
+    switch (o.shape) {
+      case ObstacleShape::Box:
+        b.center = o.center;
+        b.rotation = scene_detail::yawRotation(o.yaw);
+        b.half = 0.5 * o.size;
+        geometry = std::make_shared<fcl::Boxd>(o.size);
+        pose.linear() = b.rotation;
+        pose.translation() = o.center;
+        break;
+      case ObstacleShape::Sphere:
+        b.center = o.center;
+        b.radius = o.radius;
+        geometry = std::make_shared<fcl::Sphered>(o.radius);
+        pose.translation() = o.center;
+        break;
+      case ObstacleShape::Convex: {
+        const ConvexHull hull = computeConvexHull(o.points);
+        auto vertices =
+            std::make_shared<std::vector<fcl::Vector3d>>(hull.vertices.begin(), hull.vertices.end());
+        auto faces = std::make_shared<std::vector<int>>();
+        faces->reserve(hull.triangles.size() * 4);
+        for (const auto& t : hull.triangles) {
+          const Eigen::Vector3d& a = hull.vertices[t[0]];
+          const Eigen::Vector3d n = (hull.vertices[t[1]] - a).cross(hull.vertices[t[2]] - a);
+          const double len = n.norm();
+          faces->insert(faces->end(), {3, t[0], t[1], t[2]});
+          if (len == 0.0) continue;  // a sliver carries no half-space
+          b.normals.push_back(n / len);
+          b.offsets.push_back(b.normals.back().dot(a));
+        }
+        geometry = std::make_shared<fcl::Convexd>(vertices, static_cast<int>(hull.triangles.size()), faces);
+        break;
+      }
+    }
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("obstacle " + std::to_string(index) + " '" + o.name + "': " + e.what());
+  }
+  geometry->computeLocalAABB();
+  b.object = std::make_unique<fcl::CollisionObjectd>(geometry, pose);
+  b.object->computeAABB();
+  // The index rides in the user-data pointer; nothing dereferences it.
+  b.object->setUserData(reinterpret_cast<void*>(static_cast<std::intptr_t>(index)));
+  return b;
+}
+
+DistanceResult toResult(const PointDistance& pd, double radius, int index) {
+  DistanceResult r;
+  r.distance = pd.distance - radius;
+  r.witness = pd.witness;
+  r.gradient = pd.gradient;
+  r.obstacle = index;
+  return r;
+}
+
+}  // namespace
+
+struct DistanceField::Impl {
+  std::vector<Obstacle> obstacles;
+  std::vector<Body> bodies;  // never resized after construction: the tree holds pointers into it
+  fcl::DynamicAABBTreeCollisionManagerd tree;
+};
+
+namespace {
+
+struct BroadPhaseData {
+  const std::vector<Body>* bodies = nullptr;
+  const fcl::CollisionObjectd* query = nullptr;
+  Eigen::Vector3d center;
+  double radius = 0.0;
+  DistanceResult best;
+};
+
+// Called by the tree for each leaf whose AABB is nearer than `bound`; returns false to go on.
+bool broadPhaseCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* cdata, double& bound) {
+  auto* data = static_cast<BroadPhaseData*>(cdata);
+  const fcl::CollisionObjectd* obj = (o1 == data->query) ? o2 : o1;
+  const int index = static_cast<int>(reinterpret_cast<std::intptr_t>(obj->getUserData()));
+  const PointDistance pd = pointDistance((*data->bodies)[index], data->center);
+  if (pd.distance - data->radius < data->best.distance) data->best = toResult(pd, data->radius, index);
+  // The tree prunes subtrees whose AABB distance is not below `bound`. AABB distances are >= 0 and
+  // exactly 0 for every obstacle the sphere may penetrate, so a negative best distance must not
+  // reach the tree: a tiny positive bound still visits the overlapping obstacles, where a deeper
+  // penetration may be.
+  bound = std::max(data->best.distance, std::numeric_limits<double>::min());
+  return false;
+}
+
+}  // namespace
+
+DistanceField::DistanceField(std::vector<Obstacle> obstacles) : impl_(std::make_unique<Impl>()) {
+  impl_->obstacles = std::move(obstacles);
+  impl_->bodies.reserve(impl_->obstacles.size());
+  std::vector<fcl::CollisionObjectd*> objects;
+  for (std::size_t i = 0; i < impl_->obstacles.size(); ++i) {
+    impl_->bodies.push_back(makeBody(impl_->obstacles[i], static_cast<int>(i)));
+    objects.push_back(impl_->bodies.back().object.get());
+  }
+  if (!objects.empty()) {
+    impl_->tree.registerObjects(objects);
+    impl_->tree.setup();
+  }
+}
+
+DistanceField::~DistanceField() = default;
+DistanceField::DistanceField(DistanceField&&) noexcept = default;
+DistanceField& DistanceField::operator=(DistanceField&&) noexcept = default;
+
+DistanceResult DistanceField::query(const Eigen::Vector3d& center, double radius) const {
+  if (!center.allFinite() || !std::isfinite(radius) || radius < 0.0) {
+    throw std::invalid_argument("distance query: centre must be finite and radius finite and >= 0");
+  }
+  DistanceResult none;
+  none.distance = kInf;
+  if (impl_->bodies.empty()) return none;
+
+  // The query object only gives the tree its AABB; it is local to this call (thread safety).
+  fcl::CollisionObjectd query(std::make_shared<fcl::Sphered>(radius),
+                              fcl::Transform3d(Eigen::Translation3d(center)));
+  BroadPhaseData data;
+  data.bodies = &impl_->bodies;
+  data.query = &query;
+  data.center = center;
+  data.radius = radius;
+  data.best = none;
+  impl_->tree.distance(&query, &data, &broadPhaseCallback);
+  return data.best;
+}
+
+DistanceResult DistanceField::queryOne(int obstacle, const Eigen::Vector3d& center, double radius) const {
+  if (obstacle < 0 || obstacle >= static_cast<int>(impl_->bodies.size())) {
+    throw std::out_of_range("distance query: obstacle index " + std::to_string(obstacle) +
+                            " out of range [0, " + std::to_string(impl_->bodies.size()) + ")");
+  }
+  if (!center.allFinite() || !std::isfinite(radius) || radius < 0.0) {
+    throw std::invalid_argument("distance query: centre must be finite and radius finite and >= 0");
+  }
+  return toResult(pointDistance(impl_->bodies[obstacle], center), radius, obstacle);
+}
+
+const std::vector<Obstacle>& DistanceField::obstacles() const { return impl_->obstacles; }
+
+bool DistanceField::empty() const { return impl_->bodies.empty(); }
+
+void updateDiscoveries(const std::vector<Obstacle>& all, double t, const std::vector<Eigen::Vector3d>& robots,
+                       std::vector<bool>& known) {
+  known.resize(all.size(), false);
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (known[i]) continue;  // once known, always known (thesis 6.2)
+    const Obstacle& o = all[i];
+    if (o.knownFromStart() || (o.discovered_at && t >= *o.discovered_at)) {
+      known[i] = true;
+      continue;
+    }
+    if (!o.discovered_within || robots.empty()) continue;
+    const double range = *o.discovered_within;
+    // Cheap rejection by the bounds (a lower bound of the distance) before the exact distance.
+    const Aabb box = bounds(o);
+    bool near = false;
+    for (const auto& r : robots) {
+      const Eigen::Vector3d gap = (box.min - r).cwiseMax(r - box.max).cwiseMax(0.0);
+      if (gap.norm() <= range) {
+        near = true;
+        break;
+      }
+    }
+    if (!near) continue;
+    // Sensing range is measured to the obstacle's surface (0 inside it).
+    const Body b = makeBody(o, static_cast<int>(i));
+    for (const auto& r : robots) {
+      if (pointDistance(b, r).distance <= range) {
+        known[i] = true;
+        break;
+      }
+    }
+  }
+}
+
+}  // namespace vleader

@@ -1,0 +1,133 @@
+// Obstacles of the map (thesis 4.6, 5.4): constructors, vertices and bounds.
+
+#include "vleader/scene/obstacle.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+#include "obstacle_geometry.hpp"
+#include "vleader/scene/convex_hull.hpp"
+
+namespace vleader {
+
+const char* toString(ObstacleShape shape) {
+  switch (shape) {
+    case ObstacleShape::Convex:
+      return "convex";
+    case ObstacleShape::Box:
+      return "box";
+    case ObstacleShape::Sphere:
+      return "sphere";
+  }
+  return "unknown";
+}
+
+namespace scene_detail {
+
+Eigen::Matrix3d yawRotation(double yaw) {
+  const double c = std::cos(yaw);
+  const double s = std::sin(yaw);
+  Eigen::Matrix3d r;
+  r << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
+  return r;
+}
+
+void validate(const Obstacle& o) {
+  const std::string who = std::string(toString(o.shape)) + " obstacle '" + o.name + "': ";
+  switch (o.shape) {
+    case ObstacleShape::Box:
+      if (!o.center.allFinite() || !std::isfinite(o.yaw)) {
+        throw std::invalid_argument(who + "centre and yaw must be finite");
+      }
+      if (!o.size.allFinite() || (o.size.array() <= 0.0).any()) {
+        throw std::invalid_argument(who + "edge lengths must be finite and > 0");
+      }
+      break;
+    case ObstacleShape::Sphere:
+      if (!o.center.allFinite()) throw std::invalid_argument(who + "centre must be finite");
+      if (!std::isfinite(o.radius) || o.radius <= 0.0) {
+        throw std::invalid_argument(who + "radius must be finite and > 0");
+      }
+      break;
+    case ObstacleShape::Convex:
+      // The hull computation reports too few, degenerate or non-finite points itself.
+      break;
+  }
+}
+
+}  // namespace scene_detail
+
+std::vector<Eigen::Vector3d> Obstacle::vertices() const {
+  switch (shape) {
+    case ObstacleShape::Box: {
+      const Eigen::Matrix3d r = scene_detail::yawRotation(yaw);
+      const Eigen::Vector3d h = 0.5 * size;
+      std::vector<Eigen::Vector3d> corners;
+      corners.reserve(8);
+      // Corner k has the sign pattern of the bits of k (bit 0: x, bit 1: y, bit 2: z).
+      for (int k = 0; k < 8; ++k) {
+        const Eigen::Vector3d local((k & 1) ? h.x() : -h.x(), (k & 2) ? h.y() : -h.y(),
+                                    (k & 4) ? h.z() : -h.z());
+        corners.push_back(center + r * local);
+      }
+      return corners;
+    }
+    case ObstacleShape::Convex:
+      return computeConvexHull(points).vertices;
+    case ObstacleShape::Sphere:
+      return {};
+  }
+  return {};
+}
+
+Obstacle makeBox(std::string name, const Eigen::Vector3d& center, const Eigen::Vector3d& size, double yaw) {
+  Obstacle o;
+  o.name = std::move(name);
+  o.shape = ObstacleShape::Box;
+  o.center = center;
+  o.size = size;
+  o.yaw = yaw;
+  scene_detail::validate(o);
+  return o;
+}
+
+Obstacle makeSphere(std::string name, const Eigen::Vector3d& center, double radius) {
+  Obstacle o;
+  o.name = std::move(name);
+  o.shape = ObstacleShape::Sphere;
+  o.center = center;
+  o.radius = radius;
+  scene_detail::validate(o);
+  return o;
+}
+
+Obstacle makeConvex(std::string name, std::vector<Eigen::Vector3d> points) {
+  Obstacle o;
+  o.name = std::move(name);
+  o.shape = ObstacleShape::Convex;
+  o.points = std::move(points);
+  return o;
+}
+
+Aabb bounds(const Obstacle& o) {
+  Aabb box;
+  switch (o.shape) {
+    case ObstacleShape::Sphere:
+      box.extend(o.center - Eigen::Vector3d::Constant(o.radius));
+      box.extend(o.center + Eigen::Vector3d::Constant(o.radius));
+      break;
+    case ObstacleShape::Box:
+      for (const auto& v : o.vertices()) box.extend(v);
+      break;
+    case ObstacleShape::Convex:
+      // The hull's vertices are a subset of the points, so the points give the same bounds
+      // without computing the hull (and without throwing on degenerate input).
+      for (const auto& p : o.points) box.extend(p);
+      break;
+  }
+  return box;
+}
+
+}  // namespace vleader
