@@ -1,0 +1,95 @@
+#pragma once
+// A smooth constrained problem  min f(x)  s.t.  g_l ≤ g(x) ≤ g_u,  x_l ≤ x ≤ x_u,
+// with exact first derivatives, and the solver summary (STYLE 1: problem, solver and result
+// apart). Ipopt stays behind nlp_solver.cpp.
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace vleader {
+
+/// Problems evaluate everything at once for one x (distance queries dominate the cost and are
+/// shared by objective, constraints and their derivatives).
+struct NlpEvaluation {
+  double f = 0.0;
+  Eigen::VectorXd grad;       ///< n
+  Eigen::VectorXd g;          ///< m
+  Eigen::VectorXd jac_values; ///< values in the order of jacobianStructure()
+};
+
+class NlpProblem {
+ public:
+  virtual ~NlpProblem() = default;
+  virtual int numVariables() const = 0;
+  virtual int numConstraints() const = 0;
+  virtual void bounds(Eigen::VectorXd& x_l, Eigen::VectorXd& x_u, Eigen::VectorXd& g_l,
+                      Eigen::VectorXd& g_u) const = 0;
+  /// (row, col) of every structurally non-zero Jacobian entry.
+  virtual const std::vector<std::pair<int, int>>& jacobianStructure() const = 0;
+  /// Fills `out` at x; `derivatives` false may skip grad and jac_values.
+  virtual void evaluate(const Eigen::VectorXd& x, bool derivatives, NlpEvaluation& out) const = 0;
+};
+
+enum class SolveStatus {
+  Success,           ///< converged to a local optimum within tolerance
+  AcceptableLevel,   ///< stopped at Ipopt's acceptable level
+  Infeasible,        ///< converged to a point of local infeasibility
+  MaxIterations,
+  MaxTime,
+  NumericalFailure,
+  InvalidProblem,
+  Other
+};
+
+const char* toString(SolveStatus s);
+/// A usable result: success or acceptable level.
+inline bool usable(SolveStatus s) { return s == SolveStatus::Success || s == SolveStatus::AcceptableLevel; }
+
+struct SolveSummary {
+  SolveStatus status = SolveStatus::Other;
+  int iterations = 0;
+  double cost = 0.0;
+  double max_violation = 0.0;  ///< largest constraint violation at x
+  double solve_ms = 0.0;
+  std::string message;
+  Eigen::VectorXd x;
+};
+
+struct NlpSolverOptions {
+  int max_iterations = 200;
+  double tolerance = 1e-6;
+  double acceptable_tolerance = 1e-4;
+  double constraint_tolerance = 1e-6;
+  double max_cpu_time = 10.0;
+  bool warm_start = false;  ///< initial point taken as is (warm start bound push is small)
+  bool check_derivatives = false;  ///< Ipopt's first-order derivative test (debugging)
+  /// Ipopt's bound_relax_factor (its default 1e-8 lets bounds be exceeded by that).
+  double bound_relax = 1e-10;
+  std::string validate() const;  ///< empty when valid
+};
+
+/// Ipopt with a limited-memory Hessian; the application is created once and reused across
+/// solves (DEPENDENCIES.md: ~5 ms fixed overhead otherwise). Not thread-safe: one solver per thread.
+class NlpSolver {
+ public:
+  explicit NlpSolver(NlpSolverOptions options = {});
+  ~NlpSolver();
+  NlpSolver(const NlpSolver&) = delete;
+  NlpSolver& operator=(const NlpSolver&) = delete;
+
+  SolveSummary solve(const NlpProblem& problem, const Eigen::VectorXd& x0);
+  const NlpSolverOptions& options() const { return options_; }
+  void setOptions(const NlpSolverOptions& options);
+
+ private:
+  struct Impl;
+  NlpSolverOptions options_;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Largest violation of bounds and constraints at x (0 when feasible).
+double maxViolation(const NlpProblem& problem, const Eigen::VectorXd& x);
+
+}  // namespace vleader

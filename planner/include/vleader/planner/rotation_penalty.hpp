@@ -1,0 +1,18 @@
+#pragma once
+// The rotation maneuver penalty of thesis 5.3 (figure 11).
+
+#include "vleader/planner/planner_settings.hpp"
+
+namespace vleader {
+
+/// Exactly the thesis' formula: ln(|bα|+1) for |α| < α_min, else |α|/c + ln(|b α_min|+1).
+/// Used for reporting; it has a kink at 0 and a jump of α_min/c at ±α_min.
+double rotationPenalty(double alpha, const RotationPenaltyParams& params);
+
+/// The optimiser's C¹ version: ½ ln(1 + (bα)²) inside (the thesis' ln(|bα|+1) without the kink at
+/// 0; they differ by < 0.0015 for |bα| > 20), and beyond α_min a slope that decays from the inner
+/// one to the thesis' 1/c within 0.05 rad, so α stays a smooth decision variable. Returns the
+/// value, `derivative` gets dpen/dα.
+double rotationPenaltySmooth(double alpha, const RotationPenaltyParams& params, double* derivative = nullptr);
+
+}  // namespace vleader

@@ -1,0 +1,296 @@
+#include "vleader/planner/leader_problem.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "vleader/planner/rotation_penalty.hpp"
+#include "vleader/scene/distance_field.hpp"
+
+namespace vleader {
+
+namespace {
+
+constexpr double kManeuverEps = 0.05;   // [rad] α below this is "no maneuver" (issue 3: 0.05 rad)
+constexpr double kSmoothMaxK = 8.0;     // sharpness of the smooth maximum of obstacle penalties
+constexpr double kPenaltyCap = 4.0;     // u = (D−c)/(D−s) capped: deep inside, the constraint rules
+constexpr double kAbsEps = 0.01;        // smoothing of |ω| [rad/s]
+constexpr double kSpeedEps = 1e-3;      // smoothing of the speed norm [m/s]
+
+double smoothAbs(double v, double eps, double* d) {
+  const double r = std::sqrt(v * v + eps * eps);
+  if (d) *d = v / r;
+  return r - eps;
+}
+
+Eigen::Matrix2d rot2(double a) {
+  Eigen::Matrix2d r;
+  r << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
+  return r;
+}
+Eigen::Matrix2d drot2(double a) {
+  Eigen::Matrix2d r;
+  r << -std::sin(a), -std::cos(a), std::cos(a), -std::sin(a);
+  return r;
+}
+
+}  // namespace
+
+double obstaclePenalty(double c, double D, double s, double* d) {
+  if (c >= D) {
+    if (d) *d = 0.0;
+    return 0.0;
+  }
+  double u = (D - c) / (D - s);
+  if (u > kPenaltyCap) {
+    if (d) *d = 0.0;
+    return kPenaltyCap * kPenaltyCap * kPenaltyCap;
+  }
+  if (d) *d = -3.0 * u * u / (D - s);
+  return u * u * u;
+}
+
+double LeaderProblem::maneuverIndicator(double a, double* d) {
+  const double e2 = kManeuverEps * kManeuverEps, den = a * a + e2;
+  if (d) *d = 2.0 * a * e2 / (den * den);
+  return a * a / den;
+}
+
+double LeaderProblem::hoverTime(double v_before, double v_after) const {
+  const double acc = setup_.limits.accel_max;
+  return std::abs(v_before) / acc + setup_.settings.migration_time + std::abs(v_after) / acc;
+}
+
+LeaderProblem::LeaderProblem(LeaderProblemSetup setup) : setup_(std::move(setup)) {
+  if (!setup_.field) throw std::invalid_argument("LeaderProblem: no distance field");
+  if (numElements() < 1) throw std::invalid_argument("LeaderProblem: no elements");
+  const int E = numElements(), K = setup_.settings.samples_per_element;
+  num_samples_ = E * K + 1;
+  // Obstacle row s (sample s) depends on the variables of elements 0..element(s).
+  for (int s = 0; s < num_samples_; ++s) {
+    const int j = s == 0 ? 0 : (s - 1) / K;
+    const int cols = kElementVars * (j + 1);
+    obstacle_row_cols_.push_back(cols);
+    for (int c = 0; c < cols; ++c) structure_.emplace_back(s, c);
+  }
+  const int goal_row = num_samples_;
+  for (int c = 0; c < kElementVars * E; ++c) structure_.emplace_back(goal_row, c);
+  // Acceleration rows: 6 per element (v_t, v_n, ω; each two-sided), over elements j−1 and j.
+  for (int j = 0; j < E; ++j) {
+    const int first = kElementVars * std::max(0, j - 1), last = kElementVars * (j + 1);
+    for (int r = 0; r < 6; ++r)
+      for (int c = first; c < last; ++c) structure_.emplace_back(goal_row + 1 + 6 * j + r, c);
+  }
+}
+
+int LeaderProblem::numConstraints() const { return num_samples_ + 1 + 6 * numElements(); }
+
+void LeaderProblem::bounds(Eigen::VectorXd& xl, Eigen::VectorXd& xu, Eigen::VectorXd& gl,
+                           Eigen::VectorXd& gu) const {
+  const int E = numElements();
+  const auto& L = setup_.limits;
+  const auto& S = setup_.settings;
+  xl.resize(kElementVars * E);
+  xu.resize(kElementVars * E);
+  for (int j = 0; j < E; ++j) {
+    const bool fixed = j < setup_.fixed_elements;
+    xl.segment<5>(5 * j) << -M_PI, L.vt_min, -L.vn_max, -L.omega_max, fixed ? S.dt : S.dt_min;
+    xu.segment<5>(5 * j) << M_PI, L.vt_max, L.vn_max, L.omega_max, fixed ? S.dt : S.dt_max;
+  }
+  const int m = numConstraints();
+  gl.setZero(m);
+  gu.setConstant(m, 2e19);  // Ipopt's +infinity
+  gl[num_samples_] = -2e19;
+  gu[num_samples_] = setup_.goal_tolerance * setup_.goal_tolerance;
+}
+
+LeaderTerms LeaderProblem::terms(const Eigen::VectorXd& x) const {
+  LeaderTerms t;
+  NlpEvaluation e;
+  evaluateImpl(x, false, e, &t);
+  return t;
+}
+
+void LeaderProblem::evaluate(const Eigen::VectorXd& x, bool derivatives, NlpEvaluation& out) const {
+  evaluateImpl(x, derivatives, out, nullptr);
+}
+
+void LeaderProblem::evaluateImpl(const Eigen::VectorXd& x, bool deriv, NlpEvaluation& out,
+                                 LeaderTerms* terms) const {
+  const int E = numElements(), n = kElementVars * E;
+  const auto elements = unpackElements(x);
+  const auto& S = setup_.settings;
+  const auto& W = S.weights;
+  const auto& Lim = setup_.limits;
+
+  SamplingOptions so;
+  so.samples_per_element = S.samples_per_element;
+  so.include_start = true;
+  so.jacobian = deriv;
+  const SampledTrajectory traj = sampleTrajectory(setup_.start, elements, setup_.formation.migration, so);
+  const int ns = static_cast<int>(traj.poses.size());
+
+  out.g.setZero(numConstraints());
+  if (deriv) {
+    out.grad.setZero(n);
+    out.jac_values.setZero(static_cast<Eigen::Index>(structure_.size()));
+  }
+  size_t jv = 0;  // running index into jac_values (rows in structure order)
+
+  // --- Obstacle constraints at the leader's samples and penalty terms (thesis 4.4) ---
+  const double D = S.detection_distance, safety = setup_.safety_distance;
+  // Smooth maximum M = (1/k) ln(1 + Σ (e^{k p_i} − 1)): 0 when every penalty is 0, → max p_i.
+  double lse_sum = 0.0;
+  std::vector<double> pen_exp;                  // e^{k p_i} per penalised point
+  std::vector<Eigen::RowVectorXd> pen_grad;     // dp_i/dx per penalised point (only if p_i > 0)
+  auto addPenaltyPoint = [&](double clearance, const Eigen::RowVectorXd* dclear_dx) {
+    double dp = 0.0;
+    const double p = obstaclePenalty(clearance, D, safety, &dp);
+    if (p <= 0.0) return;
+    const double ek = std::exp(kSmoothMaxK * p);
+    lse_sum += ek - 1.0;
+    if (deriv && dclear_dx) {
+      pen_exp.push_back(ek);
+      pen_grad.push_back(dp * *dclear_dx);
+    }
+  };
+
+  const auto& offsets = setup_.formation.offsets;
+  const Eigen::Vector2d c = setup_.formation.migration.center_offset;
+  Eigen::RowVectorXd drow(n);
+  for (int s = 0; s < ns; ++s) {
+    const Pose& P = traj.poses[s];
+    const DistanceResult dr = setup_.field->query(P.position, setup_.robot_radius);
+    const double clearance = std::min(dr.distance, 1e6);
+    out.g[s] = clearance - safety;
+    if (deriv) {
+      const int cols = obstacle_row_cols_[s];
+      drow.setZero();
+      if (dr.obstacle >= 0) drow.head(cols) = dr.gradient.transpose() * traj.jacobian.block(4 * s, 0, 3, cols);
+      for (int k = 0; k < cols; ++k) out.jac_values[jv++] = drow[k];
+    }
+    addPenaltyPoint(clearance, deriv && dr.obstacle >= 0 ? &drow : nullptr);
+
+    if (!S.include_followers) continue;
+    // Followers' desired positions, straight-formation approximation (thesis 5.2.3) with the
+    // offsets rotated by the maneuvers so far: D = P + R(θ−A)(d − c) + R(θ)c + r ẑ.
+    const double A = traj.alpha_sum[s];  // Σ α of elements 0..element(s)
+    const double th = P.yaw;
+    const int j = traj.element[s];
+    for (const auto& o : offsets) {
+      const Eigen::Vector2d e = Eigen::Vector2d(-o.p, o.q) - c;
+      Eigen::Vector3d Dp;
+      Dp.head<2>() = P.position.head<2>() + rot2(th - A) * e + rot2(th) * c;
+      Dp.z() = P.position.z() + o.r;
+      const DistanceResult fr = setup_.field->query(Dp, setup_.robot_radius);
+      if (fr.distance >= D) continue;
+      Eigen::RowVectorXd fd;
+      if (deriv && fr.obstacle >= 0) {
+        const int cols = kElementVars * (j + 1);
+        const Eigen::Vector2d dth = drot2(th - A) * e + drot2(th) * c;
+        const Eigen::Vector2d dA = -drot2(th - A) * e;
+        fd.setZero(n);
+        const auto Jb = traj.jacobian.block(4 * s, 0, 4, cols);
+        Eigen::RowVectorXd dpos = fr.gradient.transpose() * Jb.topRows(3);
+        dpos += (fr.gradient.head<2>().dot(dth)) * Jb.row(3);
+        fd.head(cols) = dpos;
+        const double gA = fr.gradient.head<2>().dot(dA);
+        for (int i = 0; i <= j; ++i) fd[5 * i + kAlpha] += gA;
+      }
+      addPenaltyPoint(fr.distance, deriv && fr.obstacle >= 0 ? &fd : nullptr);
+    }
+  }
+  const double obstacle_term = std::log1p(lse_sum) / kSmoothMaxK;
+  if (deriv) {
+    for (size_t i = 0; i < pen_exp.size(); ++i) out.grad += W.obstacle * (pen_exp[i] / (1.0 + lse_sum)) * pen_grad[i].transpose();
+  }
+
+  // --- Goal constraint and term ---
+  const Pose& Pend = traj.poses.back();
+  const Eigen::Vector3d eg = Pend.position - setup_.goal;
+  const double goal_term = eg.squaredNorm();
+  out.g[num_samples_] = goal_term;
+  if (deriv) {
+    const Eigen::RowVectorXd dgoal = 2.0 * eg.transpose() * traj.jacobian.block(4 * (ns - 1), 0, 3, n);
+    for (int k = 0; k < n; ++k) out.jac_values[jv++] = dgoal[k];
+    out.grad += W.goal * dgoal.transpose();
+  }
+
+  // --- Acceleration limits between consecutive elements (relaxed across a maneuver's hover) ---
+  const int base = num_samples_ + 1;
+  for (int j = 0; j < E; ++j) {
+    const ControlElement& cur = elements[j];
+    const ControlElement& prev = j == 0 ? setup_.current : elements[j - 1];
+    double ds = 0.0;
+    const double sa = maneuverIndicator(cur.alpha, &ds);
+    const double tau = j == 0 ? cur.dt : 0.5 * (prev.dt + cur.dt);
+    const double dtau_dprev = j == 0 ? 0.0 : 0.5, dtau_dcur = j == 0 ? 1.0 : 0.5;
+    struct Channel {
+      int var;
+      double accel, relax, delta;
+    };
+    const Channel ch[3] = {{kVt, Lim.accel_max, Lim.vt_max, cur.vt - prev.vt},
+                           {kVn, Lim.accel_max, 2 * Lim.vn_max, cur.vn - prev.vn},
+                           {kOmega, Lim.omega_accel_max, 2 * Lim.omega_max, cur.omega - prev.omega}};
+    const int first = kElementVars * std::max(0, j - 1), last = kElementVars * (j + 1);
+    for (int q = 0; q < 3; ++q) {
+      for (int side = 0; side < 2; ++side) {
+        const double sign = side == 0 ? -1.0 : 1.0;  // g = a τ + V s(α) ∓ Δ ≥ 0
+        out.g[base + 6 * j + 2 * q + side] = ch[q].accel * tau + ch[q].relax * sa + sign * ch[q].delta;
+        if (deriv) {
+          Eigen::VectorXd row = Eigen::VectorXd::Zero(n);
+          row[5 * j + ch[q].var] += sign;
+          if (j > 0) row[5 * (j - 1) + ch[q].var] -= sign;
+          row[5 * j + kDt] += ch[q].accel * dtau_dcur;
+          if (j > 0) row[5 * (j - 1) + kDt] += ch[q].accel * dtau_dprev;
+          row[5 * j + kAlpha] += ch[q].relax * ds;
+          for (int k = first; k < last; ++k) out.jac_values[jv++] = row[k];
+        }
+      }
+    }
+  }
+
+  // --- Curvature, length, time of flight, rotation penalty ---
+  double curvature = 0, length = 0, time = 0, rotation = 0;
+  for (int j = 0; j < E; ++j) {
+    const ControlElement& e = elements[j];
+    double dabs;
+    const double aw = smoothAbs(e.omega, kAbsEps, &dabs);
+    curvature += aw * e.dt;  // Σ|ω_j|Δt_j: the total heading change (thesis 6.6's curvature)
+    const double sp = std::sqrt(e.vt * e.vt + e.vn * e.vn + kSpeedEps * kSpeedEps);
+    length += sp * e.dt;
+    time += e.dt;
+    double dsa;
+    const double sa = maneuverIndicator(e.alpha, &dsa);
+    const double vprev = j == 0 ? setup_.current.vt : elements[j - 1].vt;
+    const double hover = hoverTime(vprev, e.vt);
+    time += sa * hover;
+    double drot;
+    rotation += rotationPenaltySmooth(e.alpha, S.rotation_penalty, &drot);
+    if (deriv) {
+      auto g = out.grad.segment<5>(5 * j);
+      g[kOmega] += W.curvature * dabs * e.dt;
+      g[kDt] += W.curvature * aw + W.length * sp + W.time;
+      g[kVt] += W.length * e.vt / sp * e.dt;
+      g[kVn] += W.length * e.vn / sp * e.dt;
+      g[kAlpha] += W.time * dsa * hover + W.rotation * drot;
+      const double acc = Lim.accel_max;
+      g[kVt] += W.time * sa * (e.vt >= 0 ? 1.0 : -1.0) / acc;
+      if (j > 0) out.grad[5 * (j - 1) + kVt] += W.time * sa * (vprev >= 0 ? 1.0 : -1.0) / acc;
+    }
+  }
+
+  out.f = W.obstacle * obstacle_term + W.curvature * curvature + W.length * length + W.time * time +
+          W.goal * goal_term + W.rotation * rotation;
+  if (terms) {
+    terms->obstacle = obstacle_term;
+    terms->curvature = curvature;
+    terms->length = length;
+    terms->time = time;
+    terms->goal = goal_term;
+    terms->rotation = rotation;
+    terms->total = out.f;
+  }
+}
+
+}  // namespace vleader
