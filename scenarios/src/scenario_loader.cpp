@@ -1,0 +1,922 @@
+// Scenario and map loader (DESIGN §5, §10). yaml-cpp stays in this file: it does not keep key
+// paths and reports no position for a missing key (DEPENDENCIES.md), so every value is read
+// through `Value`/`Mapping`, which carry the full key path and the nearest known position into
+// each error.
+
+#include "vleader/scenarios/scenario_loader.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+
+#include "vleader/common/input_error.hpp"
+
+namespace vleader {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kPi = 3.14159265358979323846;
+
+/// The file being read: its name for messages and the directory includes resolve against.
+struct Source {
+  std::string file;
+  fs::path base_dir;
+};
+
+int line1(const YAML::Mark& m) { return m.is_null() ? 0 : m.line + 1; }
+int column1(const YAML::Mark& m) { return m.is_null() ? 0 : m.column + 1; }
+
+[[noreturn]] void fail(const Source& src, const std::string& path, const YAML::Mark& mark,
+                       const std::string& what) {
+  throw InputError(InputLocation{src.file, path, line1(mark), column1(mark)}, what);
+}
+
+std::string joinKey(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+/// "(did you mean 'x'?)" for a near miss, else the list of allowed words.
+std::string suggestion(const std::string& word, const std::vector<std::string>& allowed) {
+  std::string best;
+  size_t best_d = std::numeric_limits<size_t>::max();
+  for (const auto& a : allowed) {
+    const size_t d = editDistance(lower(word), a);
+    if (d < best_d) best_d = d, best = a;
+  }
+  if (!best.empty() && best_d <= std::max<size_t>(2, best.size() / 3))
+    return "(did you mean '" + best + "'?)";
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  return "(expected one of: " + list + ")";
+}
+
+bool isBoolWord(const std::string& s) {
+  static const std::set<std::string> words = {"true", "false", "yes", "no", "on", "off", "y", "n"};
+  return words.count(lower(s)) > 0;
+}
+
+/// One YAML node with its key path and the position to blame.
+class Value {
+ public:
+  Value(const Source& src, YAML::Node node, std::string path, YAML::Mark fallback)
+      : src_(&src), node_(std::move(node)), path_(std::move(path)) {
+    const YAML::Mark m = node_.Mark();
+    mark_ = m.is_null() ? fallback : m;
+  }
+
+  const std::string& path() const { return path_; }
+  const YAML::Mark& mark() const { return mark_; }
+  const Source& source() const { return *src_; }
+  const YAML::Node& node() const { return node_; }
+  bool isMap() const { return node_.IsMap(); }
+  bool isList() const { return node_.IsSequence(); }
+
+  [[noreturn]] void fail(const std::string& what) const { vleader::fail(*src_, path_, mark_, what); }
+
+  std::string describe() const {
+    if (!node_.IsDefined() || node_.IsNull()) return "nothing (null)";
+    if (node_.IsSequence()) return "a list";
+    if (node_.IsMap()) return "a mapping";
+    return "'" + node_.Scalar() + "'";
+  }
+
+  const std::string& scalar(const char* expected) const {
+    if (!node_.IsScalar()) fail(std::string("expected ") + expected + ", got " + describe());
+    return node_.Scalar();
+  }
+
+  double number() const {
+    const std::string& s = scalar("a number");
+    if (node_.Tag() == "!") fail("expected a number, got the quoted string \"" + s + "\"");
+    if (isBoolWord(s)) fail("expected a number, got the boolean '" + s + "'");
+    const std::string l = lower(s);
+    if (l == ".nan" || l == ".inf" || l == "+.inf" || l == "-.inf" || l == "nan" || l == "inf" ||
+        l == "-inf" || l == "+inf")
+      fail("must be a finite number, got '" + s + "'");
+    const char* b = s.data();
+    const char* e = s.data() + s.size();
+    if (b != e && *b == '+') ++b;
+    double v = 0.0;
+    const auto r = std::from_chars(b, e, v);
+    if (r.ec == std::errc::result_out_of_range) fail("number '" + s + "' is out of range");
+    if (r.ec != std::errc() || r.ptr != e || b == e) fail("expected a number, got '" + s + "'");
+    if (!std::isfinite(v)) fail("must be a finite number, got '" + s + "'");
+    return v;
+  }
+
+  long long integer() const {
+    const double v = number();  // same diagnostics for strings, booleans, NaN
+    const std::string& s = node_.Scalar();
+    const char* b = s.data();
+    const char* e = s.data() + s.size();
+    if (b != e && *b == '+') ++b;
+    long long i = 0;
+    const auto r = std::from_chars(b, e, i);
+    if (r.ec != std::errc() || r.ptr != e) {
+      std::ostringstream os;
+      os << "expected an integer, got " << v;
+      fail(os.str());
+    }
+    return i;
+  }
+
+  bool boolean() const {
+    const std::string& s = scalar("true or false");
+    const std::string l = lower(s);
+    if (node_.Tag() != "!") {
+      if (l == "true" || l == "yes" || l == "on") return true;
+      if (l == "false" || l == "no" || l == "off") return false;
+    }
+    fail("expected true or false, got '" + s + "'");
+  }
+
+  std::string string() const { return scalar("a string"); }
+
+  /// A scalar that must be one of `allowed` (an enum).
+  std::string word(const std::vector<std::string>& allowed) const {
+    const std::string s = scalar("a word");
+    if (std::find(allowed.begin(), allowed.end(), s) == allowed.end())
+      fail("unknown value '" + s + "' " + suggestion(s, allowed));
+    return s;
+  }
+
+  std::vector<Value> list() const {
+    if (!node_.IsSequence()) fail("expected a list, got " + describe());
+    std::vector<Value> out;
+    for (size_t i = 0; i < node_.size(); ++i)
+      out.emplace_back(*src_, node_[i], path_ + "[" + std::to_string(i) + "]", mark_);
+    return out;
+  }
+
+  Eigen::Vector3d vec3() const {
+    if (!node_.IsSequence()) fail("expected a list of 3 numbers [x, y, z], got " + describe());
+    if (node_.size() != 3)
+      fail("expected a list of 3 numbers [x, y, z], got " + std::to_string(node_.size()) + " element(s)");
+    const auto items = list();
+    return Eigen::Vector3d(items[0].number(), items[1].number(), items[2].number());
+  }
+
+ private:
+  const Source* src_;
+  YAML::Node node_;
+  std::string path_;
+  YAML::Mark mark_;
+};
+
+/// A mapping whose keys are checked against the known set up front (unknown keys are errors at
+/// every level, DESIGN §5) and whose values are read by key.
+class Mapping {
+ public:
+  Mapping(const Value& v, std::vector<std::string> known) : value_(v), known_(std::move(known)) {
+    if (!v.isMap()) v.fail("expected a mapping (key: value), got " + v.describe());
+    for (auto it = v.node().begin(); it != v.node().end(); ++it) {
+      const Value key(v.source(), it->first, v.path(), v.mark());
+      if (!it->first.IsScalar()) key.fail("a key must be a plain word, got " + key.describe());
+      const std::string k = it->first.Scalar();
+      const std::string kp = joinKey(v.path(), k);
+      if (std::find(known_.begin(), known_.end(), k) == known_.end())
+        vleader::fail(v.source(), kp, key.mark(), "unknown key '" + k + "' " + suggestion(k, known_));
+      if (entries_.count(k)) vleader::fail(v.source(), kp, key.mark(), "key '" + k + "' appears twice");
+      entries_.emplace(k, Value(v.source(), it->second, kp, key.mark()));
+    }
+  }
+
+  const std::string& path() const { return value_.path(); }
+  const Value& self() const { return value_; }
+  bool has(const std::string& key) const { return entries_.count(key) > 0; }
+
+  std::optional<Value> get(const std::string& key) const {
+    const auto it = entries_.find(key);
+    if (it == entries_.end()) return std::nullopt;
+    return it->second;
+  }
+
+  Value require(const std::string& key) const {
+    const auto it = entries_.find(key);
+    if (it == entries_.end())
+      vleader::fail(value_.source(), joinKey(path(), key), value_.mark(),
+                    "missing required key '" + key + "'");
+    return it->second;
+  }
+
+  /// Reads an optional number into `out` (left at its default when absent).
+  const Mapping& number(const std::string& key, double& out) const {
+    if (auto v = get(key)) out = v->number();
+    return *this;
+  }
+  void boolean(const std::string& key, bool& out) const {
+    if (auto v = get(key)) out = v->boolean();
+  }
+  void string(const std::string& key, std::string& out) const {
+    if (auto v = get(key)) out = v->string();
+  }
+  void vec3(const std::string& key, Eigen::Vector3d& out) const {
+    if (auto v = get(key)) out = v->vec3();
+  }
+  template <typename Int>
+  void integer(const std::string& key, Int& out, long long min, long long max) const {
+    if (auto v = get(key)) {
+      const long long i = v->integer();
+      if (i < min || i > max)
+        v->fail("must be an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "], got " +
+                std::to_string(i));
+      out = static_cast<Int>(i);
+    }
+  }
+
+  /// Range checks on an already-read key: the message blames that key (or the mapping if absent).
+  [[noreturn]] void failAt(const std::string& key, const std::string& what) const {
+    if (auto v = get(key)) v->fail(what);
+    vleader::fail(value_.source(), joinKey(path(), key), value_.mark(), what);
+  }
+  void positive(const std::string& key, double v) const {
+    if (!(v > 0.0)) failAt(key, "must be > 0, got " + fmt(v));
+  }
+  void nonNegative(const std::string& key, double v) const {
+    if (!(v >= 0.0)) failAt(key, "must be >= 0, got " + fmt(v));
+  }
+  void range(const std::string& key, double v, double lo, double hi) const {
+    if (!(v >= lo && v <= hi)) failAt(key, "must be in [" + fmt(lo) + ", " + fmt(hi) + "], got " + fmt(v));
+  }
+
+  static std::string fmt(double v) {
+    std::ostringstream os;
+    os << v;
+    return os.str();
+  }
+
+ private:
+  Value value_;
+  std::vector<std::string> known_;
+  std::map<std::string, Value> entries_;
+};
+
+using Fmt = Mapping;
+
+// ---------------------------------------------------------------------------------------------
+// Files
+
+YAML::Node parseText(const std::string& text, const Source& src) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    fail(src, "", e.mark, "malformed YAML: " + e.msg);
+  }
+}
+
+std::string readFile(const std::string& path, const std::string& path_for_errors, const std::string& key_path,
+                     const YAML::Mark& mark, const Source* includer) {
+  std::error_code ec;
+  const bool exists = fs::exists(path, ec);
+  const bool dir = exists && fs::is_directory(path, ec);
+  std::ifstream in(path, std::ios::binary);
+  if (!exists || dir || !in) {
+    const std::string what = !exists ? "file not found: " + path
+                             : dir   ? "is a directory, not a file: " + path
+                                     : "cannot read file: " + path;
+    if (includer) fail(*includer, key_path, mark, what);
+    throw InputError(InputLocation{path_for_errors, "", 0, 0}, what);
+  }
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+Value topLevel(const YAML::Node& root, const Source& src) {
+  YAML::Mark start;  // line 1, column 1
+  if (!root.IsDefined() || root.IsNull()) fail(src, "", start, "the file is empty");
+  return Value(src, root, "", start);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Obstacles
+
+/// An obstacle as read, with where it came from (for duplicate names across files).
+struct ReadObstacle {
+  Obstacle obstacle;
+  bool named = false;
+  std::string file;
+  std::string key_path;
+  YAML::Mark mark;
+};
+
+/// The points span a volume: farthest point from p0, then from the line, then from the plane
+/// (a rank check with a tolerance relative to the extent; no hull needed).
+bool spansVolume(const std::vector<Eigen::Vector3d>& pts) {
+  const Eigen::Vector3d p0 = pts[0];
+  size_t ia = 0;
+  double extent = 0.0;
+  for (size_t i = 1; i < pts.size(); ++i)
+    if ((pts[i] - p0).norm() > extent) extent = (pts[i] - p0).norm(), ia = i;
+  if (extent <= 1e-9) return false;
+  const Eigen::Vector3d u = (pts[ia] - p0).normalized();
+  size_t ib = 0;
+  double dline = 0.0;
+  for (size_t i = 1; i < pts.size(); ++i) {
+    const Eigen::Vector3d d = pts[i] - p0;
+    const double dist = (d - d.dot(u) * u).norm();
+    if (dist > dline) dline = dist, ib = i;
+  }
+  if (dline <= 1e-6 * extent) return false;
+  const Eigen::Vector3d n = u.cross(pts[ib] - p0).normalized();
+  double dplane = 0.0;
+  for (const auto& p : pts) dplane = std::max(dplane, std::abs((p - p0).dot(n)));
+  return dplane > 1e-6 * extent;
+}
+
+ReadObstacle readObstacle(const Value& v) {
+  const Mapping head(v, {"name", "type", "center", "size", "yaw", "radius", "vertices", "discovered_at",
+                         "discovered_within"});
+  const std::string type = head.require("type").word({"box", "sphere", "convex"});
+  std::vector<std::string> keys = {"name", "type", "discovered_at", "discovered_within"};
+  if (type == "box") keys.insert(keys.end(), {"center", "size", "yaw"});
+  if (type == "sphere") keys.insert(keys.end(), {"center", "radius"});
+  if (type == "convex") keys.push_back("vertices");
+  for (const auto& k : {"center", "size", "yaw", "radius", "vertices"})
+    if (head.has(k) && std::find(keys.begin(), keys.end(), k) == keys.end())
+      head.failAt(k, std::string("key '") + k + "' does not apply to a " + type + " obstacle");
+  const Mapping m(v, keys);
+
+  ReadObstacle r;
+  r.file = v.source().file;
+  r.key_path = v.path();
+  r.mark = v.mark();
+  Obstacle& o = r.obstacle;
+  if (auto n = m.get("name")) {
+    o.name = n->string();
+    if (o.name.empty()) n->fail("an obstacle name must not be empty");
+    r.named = true;
+  }
+  if (type == "box") {
+    o.shape = ObstacleShape::Box;
+    o.center = m.require("center").vec3();
+    const Value size = m.require("size");
+    o.size = size.vec3();
+    for (int i = 0; i < 3; ++i)
+      if (!(o.size[i] > 0.0))
+        fail(v.source(), size.path() + "[" + std::to_string(i) + "]", size.mark(),
+             "box edge lengths must be > 0, got " + Fmt::fmt(o.size[i]));
+    m.number("yaw", o.yaw);
+  } else if (type == "sphere") {
+    o.shape = ObstacleShape::Sphere;
+    o.center = m.require("center").vec3();
+    o.radius = m.require("radius").number();
+    m.positive("radius", o.radius);
+  } else {
+    o.shape = ObstacleShape::Convex;
+    const Value verts = m.require("vertices");
+    for (const auto& p : verts.list()) o.points.push_back(p.vec3());
+    if (o.points.size() < 4)
+      verts.fail("a convex obstacle needs at least 4 points, got " + std::to_string(o.points.size()));
+    if (!spansVolume(o.points))
+      verts.fail("the points of a convex obstacle are degenerate (all on one plane)");
+  }
+  if (m.has("discovered_at") && m.has("discovered_within"))
+    m.failAt("discovered_within", "give either discovered_at or discovered_within, not both");
+  if (auto t = m.get("discovered_at")) {
+    o.discovered_at = t->number();
+    m.nonNegative("discovered_at", *o.discovered_at);
+  }
+  if (auto d = m.get("discovered_within")) {
+    o.discovered_within = d->number();
+    m.positive("discovered_within", *o.discovered_within);
+  }
+  return r;
+}
+
+std::vector<ReadObstacle> readObstacleList(const Value& v) {
+  std::vector<ReadObstacle> out;
+  for (const auto& item : v.list()) out.push_back(readObstacle(item));
+  return out;
+}
+
+/// Gives unnamed obstacles `obstacle_<index>` (index in the combined list) and rejects duplicate names.
+std::vector<Obstacle> finishObstacles(std::vector<ReadObstacle> all) {
+  std::map<std::string, const ReadObstacle*> seen;
+  for (const auto& r : all) {
+    if (!r.named) continue;
+    const auto [it, fresh] = seen.emplace(r.obstacle.name, &r);
+    if (!fresh) {
+      const ReadObstacle& first = *it->second;
+      std::string where = first.file;
+      if (line1(first.mark) > 0) where += ":" + std::to_string(line1(first.mark));
+      throw InputError(InputLocation{r.file, r.key_path + ".name", line1(r.mark), column1(r.mark)},
+                       "duplicate obstacle name '" + r.obstacle.name + "' (first used at " + where + ")");
+    }
+  }
+  std::vector<Obstacle> out;
+  out.reserve(all.size());
+  for (size_t i = 0; i < all.size(); ++i) {
+    Obstacle o = std::move(all[i].obstacle);
+    if (!all[i].named) {
+      o.name = "obstacle_" + std::to_string(i);
+      // An explicit name may already hold the generated one; stay unique without surprising anyone.
+      while (seen.count(o.name)) o.name += "_";
+      seen.emplace(o.name, nullptr);
+    }
+    out.push_back(std::move(o));
+  }
+  return out;
+}
+
+/// A map file (written by hand or by `vleader import`).
+std::vector<ReadObstacle> readMapFile(const std::string& path, const Source* includer,
+                                      const std::string& include_key, const YAML::Mark& include_mark) {
+  const std::string text = readFile(path, path, include_key, include_mark, includer);
+  Source src{path, fs::path(path).parent_path()};
+  const YAML::Node root = parseText(text, src);
+  const Mapping m(topLevel(root, src), {"name", "description", "obstacles", "source", "options"});
+  std::string ignored;
+  m.string("name", ignored);
+  m.string("description", ignored);
+  // source/options record how the importer made the map; any content is fine there.
+  for (const auto& k : {"source", "options"})
+    if (auto v = m.get(k); v && v->node().IsScalar())
+      v->fail(std::string("expected a mapping, got ") + v->describe());
+  return readObstacleList(m.require("obstacles"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Scenario sections
+
+void readStart(const Value& v, Scenario& s) {
+  const Mapping m(v, {"position", "yaw"});
+  s.start.position = m.require("position").vec3();
+  m.number("yaw", s.start.yaw);
+}
+
+void readGoal(const Value& v, Scenario& s) {
+  const Mapping m(v, {"position", "tolerance"});
+  s.goal = m.require("position").vec3();
+  m.number("tolerance", s.goal_tolerance);
+  m.positive("tolerance", s.goal_tolerance);
+}
+
+void readFormation(const Value& v, Scenario& s) {
+  const Mapping m(v, {"safety_radius", "followers"});
+  if (auto r = m.get("safety_radius")) {
+    s.formation.safety_radius = r->number();
+    m.nonNegative("safety_radius", s.formation.safety_radius);
+  }
+  const Value list = m.require("followers");
+  const auto items = list.list();
+  if (items.empty()) list.fail("the formation needs at least one follower");
+  s.formation.followers.clear();
+  for (const auto& item : items) {
+    const Mapping f(item, {"p", "q", "r"});
+    CurvilinearOffset o;
+    o.p = f.require("p").number();
+    o.q = f.require("q").number();
+    f.number("r", o.r);
+    s.formation.followers.push_back(o);
+  }
+  // Followers start at their offsets behind the leader (thesis 4.5): on a straight path two of
+  // them are as far apart as their offsets are.
+  const auto& fs_ = s.formation.followers;
+  for (size_t j = 1; j < fs_.size(); ++j)
+    for (size_t i = 0; i < j; ++i) {
+      const double d = std::sqrt(std::pow(fs_[i].p - fs_[j].p, 2) + std::pow(fs_[i].q - fs_[j].q, 2) +
+                                 std::pow(fs_[i].r - fs_[j].r, 2));
+      if (d == 0.0)
+        items[j].fail("follower " + std::to_string(j + 1) + " has the same offset as follower " +
+                      std::to_string(i + 1));
+      if (d < s.min_separation)
+        items[j].fail("follower " + std::to_string(j + 1) + " is " + Fmt::fmt(d) + " m from follower " +
+                      std::to_string(i + 1) + ", less than min_separation " + Fmt::fmt(s.min_separation));
+    }
+}
+
+void readLimits(const Value& v, MotionLimits& l) {
+  const Mapping m(v, {"vt_min", "vt_max", "vn_max", "omega_max", "accel_max", "omega_accel_max"});
+  m.number("vt_min", l.vt_min).number("vt_max", l.vt_max).number("vn_max", l.vn_max);
+  m.number("omega_max", l.omega_max)
+      .number("accel_max", l.accel_max)
+      .number("omega_accel_max", l.omega_accel_max);
+  m.nonNegative("vt_min", l.vt_min);
+  m.positive("vt_max", l.vt_max);
+  m.nonNegative("vn_max", l.vn_max);
+  m.positive("omega_max", l.omega_max);
+  m.positive("accel_max", l.accel_max);
+  m.positive("omega_accel_max", l.omega_accel_max);
+  if (l.vt_min > l.vt_max)
+    m.failAt("vt_min", "vt_min " + Fmt::fmt(l.vt_min) + " is greater than vt_max " + Fmt::fmt(l.vt_max));
+}
+
+void readLeader(const Value& v, LeaderSettings& p, double safety_distance) {
+  const Mapping m(v,
+                  {"horizon_fixed", "horizon_variable", "dt", "dt_min", "dt_max", "samples_per_element",
+                   "detection_distance", "weights", "rotation_penalty", "migration_time", "include_followers",
+                   "try_arc_for_maneuver", "max_iterations", "tolerance", "max_cpu_time"});
+  m.integer("horizon_fixed", p.horizon_fixed, 1, 1000);
+  m.integer("horizon_variable", p.horizon_variable, 1, 1000);
+  m.number("dt", p.dt).number("dt_min", p.dt_min).number("dt_max", p.dt_max);
+  // An MPC step outside [0.01, 2] s is a typo (ms for s) rather than a choice.
+  m.range("dt", p.dt, 0.01, 2.0);
+  m.range("dt_min", p.dt_min, 0.01, 60.0);
+  m.range("dt_max", p.dt_max, 0.01, 60.0);
+  if (p.dt_min > p.dt_max)
+    m.failAt("dt_min", "dt_min " + Fmt::fmt(p.dt_min) + " is greater than dt_max " + Fmt::fmt(p.dt_max));
+  m.integer("samples_per_element", p.samples_per_element, 1, 1000);
+  m.number("detection_distance", p.detection_distance);
+  if (!(p.detection_distance > safety_distance))
+    m.failAt("detection_distance", "must be greater than safety_distance " + Fmt::fmt(safety_distance) +
+                                       ", got " + Fmt::fmt(p.detection_distance));
+  if (auto w = m.get("weights")) {
+    const Mapping wm(*w, {"obstacle", "curvature", "length", "time", "goal", "rotation"});
+    LeaderWeights& lw = p.weights;
+    wm.number("obstacle", lw.obstacle).number("curvature", lw.curvature).number("length", lw.length);
+    wm.number("time", lw.time).number("goal", lw.goal).number("rotation", lw.rotation);
+    for (const auto& [k, x] : std::vector<std::pair<const char*, double>>{{"obstacle", lw.obstacle},
+                                                                          {"curvature", lw.curvature},
+                                                                          {"length", lw.length},
+                                                                          {"time", lw.time},
+                                                                          {"goal", lw.goal},
+                                                                          {"rotation", lw.rotation}})
+      wm.nonNegative(k, x);
+  }
+  if (auto r = m.get("rotation_penalty")) {
+    const Mapping rm(*r, {"b", "c", "alpha_min"});
+    RotationPenaltyParams& rp = p.rotation_penalty;
+    rm.number("b", rp.b).number("c", rp.c).number("alpha_min", rp.alpha_min);
+    rm.positive("b", rp.b);
+    rm.positive("c", rp.c);
+    if (!(rp.alpha_min > 0.0 && rp.alpha_min <= kPi))
+      rm.failAt("alpha_min", "must be in (0, pi], got " + Fmt::fmt(rp.alpha_min));
+  }
+  m.number("migration_time", p.migration_time);
+  m.nonNegative("migration_time", p.migration_time);
+  m.boolean("include_followers", p.include_followers);
+  m.boolean("try_arc_for_maneuver", p.try_arc_for_maneuver);
+  m.integer("max_iterations", p.max_iterations, 1, 1000000);
+  m.number("tolerance", p.tolerance).number("max_cpu_time", p.max_cpu_time);
+  m.positive("tolerance", p.tolerance);
+  m.positive("max_cpu_time", p.max_cpu_time);
+}
+
+void readFollower(const Value& v, FollowerSettings& f, double safety_distance) {
+  const Mapping m(v, {"horizon", "max_deviation", "detection_distance", "weights", "max_iterations"});
+  m.integer("horizon", f.horizon, 1, 1000);
+  m.number("max_deviation", f.max_deviation).number("detection_distance", f.detection_distance);
+  m.positive("max_deviation", f.max_deviation);
+  if (!(f.detection_distance > safety_distance))
+    m.failAt("detection_distance", "must be greater than safety_distance " + Fmt::fmt(safety_distance) +
+                                       ", got " + Fmt::fmt(f.detection_distance));
+  if (auto w = m.get("weights")) {
+    const Mapping wm(*w, {"obstacle", "formation", "curvature", "control"});
+    FollowerWeights& fw = f.weights;
+    wm.number("obstacle", fw.obstacle).number("formation", fw.formation).number("curvature", fw.curvature);
+    wm.number("control", fw.control);
+    wm.nonNegative("obstacle", fw.obstacle);
+    wm.nonNegative("formation", fw.formation);
+    wm.nonNegative("curvature", fw.curvature);
+    wm.nonNegative("control", fw.control);
+  }
+  m.integer("max_iterations", f.max_iterations, 1, 1000000);
+}
+
+void readInitial(const Value& v, Scenario& s) {
+  InitialTrajectorySpec& in = s.initial;
+  if (v.node().IsScalar()) {  // `initial: auto` shorthand (DESIGN §4)
+    const std::string w = v.word({"waypoints", "controls", "auto"});
+    if (w != "auto")
+      v.fail("only 'auto' may be given without settings; '" + w + "' needs a mapping with " + w);
+    in.kind = InitialKind::Auto;
+    return;
+  }
+  const Mapping m(
+      v, {"type", "waypoints", "controls", "corners", "speed", "arc_radius", "time_limit", "margin"});
+  const std::string type =
+      m.has("type") ? m.require("type").word({"waypoints", "controls", "auto"}) : "waypoints";
+  in.kind = type == "controls" ? InitialKind::Controls
+            : type == "auto"   ? InitialKind::Auto
+                               : InitialKind::Waypoints;
+  if (in.kind != InitialKind::Waypoints && m.has("waypoints"))
+    m.failAt("waypoints", "waypoints are only used with type: waypoints (type is " + type + ")");
+  if (in.kind != InitialKind::Controls && m.has("controls"))
+    m.failAt("controls", "controls are only used with type: controls (type is " + type + ")");
+
+  if (in.kind == InitialKind::Waypoints) {
+    const Value wl = m.require("waypoints");
+    const auto items = wl.list();
+    if (items.empty()) wl.fail("type waypoints needs at least one waypoint");
+    in.waypoints.clear();
+    Eigen::Vector3d prev = s.start.position;
+    for (const auto& item : items) {
+      const Eigen::Vector3d p = item.vec3();
+      if ((p - prev).norm() < 1e-6) item.fail("waypoint equals the previous point (the start or a waypoint)");
+      in.waypoints.push_back(p);
+      prev = p;
+    }
+  } else if (in.kind == InitialKind::Controls) {
+    const Value cl = m.require("controls");
+    const auto items = cl.list();
+    if (items.empty()) cl.fail("type controls needs at least one control element");
+    in.controls.clear();
+    for (const auto& item : items) {
+      const Mapping c(item, {"alpha", "vt", "vn", "omega", "dt"});
+      ControlSpec e;
+      c.number("alpha", e.alpha)
+          .number("vt", e.vt)
+          .number("vn", e.vn)
+          .number("omega", e.omega)
+          .number("dt", e.dt);
+      c.range("alpha", e.alpha, -kPi, kPi);
+      c.range("vt", e.vt, s.limits.vt_min, s.limits.vt_max);
+      c.range("vn", e.vn, -s.limits.vn_max, s.limits.vn_max);
+      c.range("omega", e.omega, -s.limits.omega_max, s.limits.omega_max);
+      c.positive("dt", e.dt);
+      in.controls.push_back(e);
+    }
+  }
+  if (auto c = m.get("corners"))
+    in.corners = c->word({"maneuver", "arc"}) == "arc" ? CornerMode::Arc : CornerMode::Maneuver;
+  m.number("speed", in.speed).number("arc_radius", in.arc_radius);
+  m.number("time_limit", in.auto_time_limit).number("margin", in.auto_margin);
+  m.range("speed", in.speed, std::max(s.limits.vt_min, 1e-9), s.limits.vt_max);
+  m.positive("arc_radius", in.arc_radius);
+  m.positive("time_limit", in.auto_time_limit);
+  m.nonNegative("margin", in.auto_margin);
+}
+
+void readSimulation(const Value& v, SimulationSpec& sim) {
+  const Mapping m(v, {"max_time", "seed", "position_noise", "goal_settle_speed"});
+  m.number("max_time", sim.max_time);
+  m.positive("max_time", sim.max_time);
+  m.integer("seed", sim.seed, 0, std::numeric_limits<unsigned>::max());
+  m.number("position_noise", sim.position_noise).number("goal_settle_speed", sim.goal_settle_speed);
+  m.nonNegative("position_noise", sim.position_noise);
+  m.positive("goal_settle_speed", sim.goal_settle_speed);
+}
+
+void readRender(const Value& v, RenderSpec& r) {
+  const Mapping m(v, {"width", "height", "views", "azimuth", "elevation", "snapshot_interval"});
+  m.integer("width", r.width, 16, 16384);
+  m.integer("height", r.height, 16, 16384);
+  if (auto views = m.get("views")) {
+    const auto items = views->list();
+    if (items.empty()) views->fail("give at least one view");
+    r.views.clear();
+    for (const auto& item : items) {
+      const std::string w = item.word({"perspective", "top"});
+      if (std::find(r.views.begin(), r.views.end(), w) != r.views.end())
+        item.fail("view '" + w + "' is listed twice");
+      r.views.push_back(w);
+    }
+  }
+  m.number("azimuth", r.azimuth_deg)
+      .number("elevation", r.elevation_deg)
+      .number("snapshot_interval", r.snapshot_interval);
+  m.range("azimuth", r.azimuth_deg, -360.0, 360.0);
+  m.range("elevation", r.elevation_deg, -90.0, 90.0);
+  m.nonNegative("snapshot_interval", r.snapshot_interval);
+}
+
+void readMinMax(const Value& v, Eigen::Vector3d& lo, Eigen::Vector3d& hi, bool positive) {
+  const Mapping m(v, {"min", "max"});
+  lo = m.require("min").vec3();
+  hi = m.require("max").vec3();
+  for (int i = 0; i < 3; ++i) {
+    if (positive && !(lo[i] > 0.0))
+      fail(v.source(), joinKey(v.path(), "min") + "[" + std::to_string(i) + "]", m.require("min").mark(),
+           "must be > 0, got " + Fmt::fmt(lo[i]));
+    if (lo[i] > hi[i])
+      fail(v.source(), joinKey(v.path(), "max") + "[" + std::to_string(i) + "]", m.require("max").mark(),
+           "must be >= min " + Fmt::fmt(lo[i]) + ", got " + Fmt::fmt(hi[i]));
+  }
+}
+
+void readStatistics(const Value& v, StatisticsSpec& st) {
+  const Mapping m(v, {"obstacles_per_run", "region", "size", "min_clearance", "weights", "runs"});
+  m.integer("obstacles_per_run", st.obstacles_per_run, 1, 1000);
+  readMinMax(m.require("region"), st.region_min, st.region_max, false);
+  if (auto sz = m.get("size")) readMinMax(*sz, st.size_min, st.size_max, true);
+  m.number("min_clearance", st.min_clearance);
+  m.nonNegative("min_clearance", st.min_clearance);
+  if (auto w = m.get("weights")) {
+    const auto items = w->list();
+    if (items.empty()) w->fail("give at least one weight");
+    st.weights.clear();
+    for (const auto& item : items) {
+      const double x = item.number();
+      if (x < 0.0) item.fail("a weight must be >= 0, got " + Fmt::fmt(x));
+      st.weights.push_back(x);
+    }
+  }
+  m.integer("runs", st.runs, 1, 10000000);
+}
+
+/// Clearance of a point from a box or sphere; for a convex point set only "inside" (< 0) is
+/// decided, by its supporting planes (brute force, so small sets only; the distance service
+/// checks the rest at run time).
+std::optional<double> clearance(const Obstacle& o, const Eigen::Vector3d& p) {
+  if (o.shape == ObstacleShape::Sphere) return (p - o.center).norm() - o.radius;
+  if (o.shape == ObstacleShape::Box) {
+    const double c = std::cos(o.yaw), s = std::sin(o.yaw);
+    const Eigen::Vector3d d = p - o.center;
+    const Eigen::Vector3d local(c * d.x() + s * d.y(), -s * d.x() + c * d.y(), d.z());
+    const Eigen::Vector3d excess = local.cwiseAbs() - o.size / 2;
+    if ((excess.array() <= 0.0).all()) return excess.maxCoeff();
+    return excess.cwiseMax(0.0).norm();
+  }
+  const auto& q = o.points;
+  if (q.size() > 40) return std::nullopt;
+  for (size_t i = 0; i < q.size(); ++i)
+    for (size_t j = i + 1; j < q.size(); ++j)
+      for (size_t k = j + 1; k < q.size(); ++k) {
+        Eigen::Vector3d n = (q[j] - q[i]).cross(q[k] - q[i]);
+        if (n.norm() < 1e-12) continue;
+        n.normalize();
+        double lo = 0.0, hi = 0.0;
+        for (const auto& x : q) {
+          const double d = (x - q[i]).dot(n);
+          lo = std::min(lo, d), hi = std::max(hi, d);
+        }
+        const double eps = 1e-9;
+        const double dp = (p - q[i]).dot(n);
+        if (lo > -eps && dp < -eps) return -dp;  // p beyond a supporting plane, opposite the points: outside
+        if (hi < eps && dp > eps) return dp;
+      }
+  return -1.0;  // inside every supporting plane
+}
+
+void checkNotInside(const Source& src, const std::string& key, const YAML::Mark& mark,
+                    const Eigen::Vector3d& p, const Scenario& s) {
+  for (const auto& o : s.obstacles) {
+    const auto c = clearance(o, p);
+    if (!c) continue;
+    const bool convex = o.shape == ObstacleShape::Convex;
+    if ((convex && *c < 0.0) || (!convex && *c < s.robot_radius))
+      fail(src, key, mark,
+           *c < 0.0 ? "lies inside obstacle '" + o.name + "'"
+                    : "is " + Fmt::fmt(*c) + " m from obstacle '" + o.name + "', less than robot_radius " +
+                          Fmt::fmt(s.robot_radius));
+  }
+}
+
+Scenario readScenario(const YAML::Node& root, const Source& src, const std::string& default_name) {
+  const Mapping top(
+      topLevel(root, src),
+      {"name", "description", "map", "start", "goal", "formation", "robot_radius", "safety_distance",
+       "min_separation", "limits", "planner", "follower", "initial", "simulation", "render", "statistics"});
+  Scenario s;
+  s.name = default_name;
+  s.source_file = src.file;
+  top.string("name", s.name);
+  if (s.name.empty()) top.failAt("name", "must not be empty");
+  top.string("description", s.description);
+  if (s.description.find('\n') != std::string::npos) top.failAt("description", "must be one line");
+
+  top.number("robot_radius", s.robot_radius).number("safety_distance", s.safety_distance);
+  top.number("min_separation", s.min_separation);
+  top.positive("robot_radius", s.robot_radius);
+  top.nonNegative("safety_distance", s.safety_distance);
+  top.positive("min_separation", s.min_separation);
+  if (s.min_separation < 2 * s.robot_radius)
+    top.failAt("min_separation", "must be at least twice robot_radius (" + Fmt::fmt(2 * s.robot_radius) +
+                                     "), or robots would overlap; got " + Fmt::fmt(s.min_separation));
+
+  std::vector<ReadObstacle> obstacles;
+  if (auto mv = top.get("map")) {
+    const Mapping map(*mv, {"include", "obstacles"});
+    if (auto inc = map.get("include")) {
+      std::vector<Value> files = inc->node().IsScalar() ? std::vector<Value>{*inc} : inc->list();
+      for (const auto& f : files) {
+        const std::string rel = f.string();
+        if (rel.empty()) f.fail("an include path must not be empty");
+        const fs::path p = fs::path(rel).is_absolute() ? fs::path(rel) : src.base_dir / rel;
+        auto more = readMapFile(p.lexically_normal().string(), &src, f.path(), f.mark());
+        obstacles.insert(obstacles.end(), std::make_move_iterator(more.begin()),
+                         std::make_move_iterator(more.end()));
+      }
+    }
+    if (auto ol = map.get("obstacles")) {
+      auto more = readObstacleList(*ol);
+      obstacles.insert(obstacles.end(), std::make_move_iterator(more.begin()),
+                       std::make_move_iterator(more.end()));
+    }
+  }
+  s.obstacles = finishObstacles(std::move(obstacles));
+
+  const Value start = top.require("start");
+  readStart(start, s);
+  const Value goal = top.require("goal");
+  readGoal(goal, s);
+  if ((s.goal - s.start.position).norm() <= s.goal_tolerance)
+    fail(src, "goal.position", Mapping(goal, {"position", "tolerance"}).require("position").mark(),
+         "the goal is within tolerance " + Fmt::fmt(s.goal_tolerance) + " m of the start");
+  checkNotInside(src, "start.position", Mapping(start, {"position", "yaw"}).require("position").mark(),
+                 s.start.position, s);
+  checkNotInside(src, "goal.position", Mapping(goal, {"position", "tolerance"}).require("position").mark(),
+                 s.goal, s);
+
+  readFormation(top.require("formation"), s);
+  if (auto v = top.get("limits")) readLimits(*v, s.limits);
+  if (auto v = top.get("planner"))
+    readLeader(*v, s.planner, s.safety_distance);
+  else if (!(s.planner.detection_distance > s.safety_distance))
+    top.failAt("safety_distance",
+               "must be less than planner.detection_distance " + Fmt::fmt(s.planner.detection_distance));
+  if (auto v = top.get("follower"))
+    readFollower(*v, s.follower, s.safety_distance);
+  else if (!(s.follower.detection_distance > s.safety_distance))
+    top.failAt("safety_distance",
+               "must be less than follower.detection_distance " + Fmt::fmt(s.follower.detection_distance));
+  if (auto v = top.get("initial")) {
+    readInitial(*v, s);
+  } else {
+    // No initial trajectory given: a straight line from the start to the goal.
+    s.initial.waypoints = {s.goal};
+    if (s.initial.speed > s.limits.vt_max) s.initial.speed = s.limits.vt_max;
+  }
+  if (auto v = top.get("simulation")) readSimulation(*v, s.simulation);
+  if (auto v = top.get("render")) readRender(*v, s.render);
+  if (auto v = top.get("statistics")) {
+    s.statistics.emplace();
+    readStatistics(*v, *s.statistics);
+  }
+  return s;
+}
+
+std::string stemOf(const std::string& path) {
+  const std::string stem = fs::path(path).stem().string();
+  return stem.empty() ? "scenario" : stem;
+}
+
+}  // namespace
+
+Scenario loadScenarioFromString(const std::string& yaml, const std::string& name_for_errors,
+                                const std::string& base_dir) {
+  const Source src{name_for_errors, fs::path(base_dir.empty() ? "." : base_dir)};
+  return readScenario(parseText(yaml, src), src, stemOf(name_for_errors));
+}
+
+Scenario loadScenario(const std::string& path) {
+  const std::string text = readFile(path, path, "", YAML::Mark::null_mark(), nullptr);
+  const Source src{path, fs::path(path).parent_path()};
+  return readScenario(parseText(text, src), src, stemOf(path));
+}
+
+std::vector<Obstacle> loadMap(const std::string& path) {
+  return finishObstacles(readMapFile(path, nullptr, "", YAML::Mark::null_mark()));
+}
+
+VleaderFileKind detectFileKind(const std::string& path) {
+  const std::string text = readFile(path, path, "", YAML::Mark::null_mark(), nullptr);
+  const Source src{path, fs::path(path).parent_path()};
+  const YAML::Node root = parseText(text, src);
+  const Value top = topLevel(root, src);
+  if (!top.isMap()) top.fail("expected a mapping (key: value), got " + top.describe());
+  if (root["start"]) return VleaderFileKind::Scenario;
+  if (root["obstacles"]) return VleaderFileKind::Map;
+  // Neither marker: a scenario missing its start is far likelier than a map without obstacles,
+  // so let the scenario loader name the missing key when any scenario key is present.
+  for (const auto& k : {"goal", "formation", "map", "planner", "initial", "limits"})
+    if (root[k]) return VleaderFileKind::Scenario;
+  fail(src, "", YAML::Mark(), "neither a scenario (no key 'start') nor a map (no key 'obstacles')");
+}
+
+std::vector<std::string> validateFile(const std::string& path) {
+  try {
+    if (detectFileKind(path) == VleaderFileKind::Scenario) {
+      loadScenario(path);
+    } else {
+      loadMap(path);
+    }
+  } catch (const InputError& e) {
+    return {e.what()};
+  } catch (const std::exception& e) {
+    return {path + ": " + e.what()};
+  } catch (...) {
+    return {path + ": unknown error"};
+  }
+  return {};
+}
+
+}  // namespace vleader
