@@ -1,0 +1,38 @@
+name: rotation_maneuver
+description: "Thesis 6.1 (table 1): a zig-zag between two blocks that needs two sharp 90° turns flown as rotation maneuvers"
+
+# Two tall blocks leave a Z-shaped channel, at least 1 m wide on every leg: east along y = 0,
+# north along x = 4, east along y = 4. The straight line start -> goal crosses both blocks.
+map:
+  obstacles:
+    - {name: block_a, type: box, center: [1.5, 3.25, 1.5], size: [3.0, 3.5, 3.0]}
+    - {name: block_b, type: box, center: [7.0, 0.75, 1.5], size: [4.0, 3.5, 3.0]}
+
+start: {position: [0, 0, 1.5], yaw: 0}
+goal: {position: [8, 4, 1.5], tolerance: 0.3}
+
+formation:
+  followers:  # table 1
+    - {p: 0.3, q: 0.3, r: 0}
+    - {p: 0.3, q: -0.3, r: 0}
+    - {p: 0.8, q: 0.3, r: 0}
+    - {p: 0.8, q: -0.3, r: 0}
+
+robot_radius: 0.15
+safety_distance: 0.2
+min_separation: 0.3
+
+limits: {vt_min: 0.0, vt_max: 1.0, vn_max: 0.5, omega_max: 1.0, accel_max: 1.0, omega_accel_max: 2.0}
+
+planner:
+  horizon_fixed: 6
+  horizon_variable: 10
+  dt: 0.25
+
+initial:
+  type: waypoints
+  waypoints: [[4, 0, 1.5], [4, 4, 1.5], [8, 4, 1.5]]
+  corners: maneuver
+  speed: 0.8
+
+simulation: {max_time: 60, seed: 1}

@@ -1,0 +1,41 @@
+name: slalom
+description: "Thesis 6.4 (table 4): weaving between three pillars, then one sharp 90° turn before a wall"
+
+# Pillars 0.5 m square alternate 0.5 m either side of y = 0, so flying straight leaves too little
+# room; the waypoints pass each pillar 1.2 m from its centre. After the last pillar the course
+# turns north 1.3 m before a wall.
+map:
+  obstacles:
+    - {name: pillar_1, type: box, center: [2.5, 0.5, 1.5], size: [0.5, 0.5, 3.0]}
+    - {name: pillar_2, type: box, center: [5.0, -0.5, 1.5], size: [0.5, 0.5, 3.0]}
+    - {name: pillar_3, type: box, center: [7.5, 0.5, 1.5], size: [0.5, 0.5, 3.0]}
+    - {name: end_wall, type: box, center: [11.5, 1.0, 1.5], size: [0.4, 6.0, 3.0]}
+
+start: {position: [0, 0, 1.5], yaw: 0}
+goal: {position: [10, 3.5, 1.5], tolerance: 0.3}
+
+formation:
+  followers:  # table 4
+    - {p: 0.5, q: 0.3, r: 0}
+    - {p: 0.5, q: -0.3, r: 0}
+    - {p: 1.1, q: 0.3, r: 0}
+    - {p: 1.1, q: -0.3, r: 0}
+
+robot_radius: 0.15
+safety_distance: 0.2
+min_separation: 0.3
+
+limits: {vt_min: 0.0, vt_max: 1.0, vn_max: 0.5, omega_max: 1.0, accel_max: 1.0, omega_accel_max: 2.0}
+
+planner:
+  horizon_fixed: 6
+  horizon_variable: 12
+  dt: 0.25
+
+initial:
+  type: waypoints
+  waypoints: [[2.5, -0.7, 1.5], [5, 0.7, 1.5], [7.5, -0.7, 1.5], [10, -0.7, 1.5], [10, 3.5, 1.5]]
+  corners: maneuver
+  speed: 0.8
+
+simulation: {max_time: 90, seed: 1}
