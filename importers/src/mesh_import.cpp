@@ -338,6 +338,39 @@ std::vector<Patch> planarPatches(const TriangleSoup& s, double tol) {
   return patches;
 }
 
+// Greedy pairwise merge of touching convex parts whose union is (nearly) convex: the hull of
+// the pair may add at most min(rel * their volume, cap) of volume. Nef decompositions split at
+// every reflex edge and region growing stops at T-junctions, so both leave many parts that
+// together are still convex; fewer obstacles make distance queries cheaper.
+void mergeConvex(std::vector<Polytope>& parts, double rel, double cap) {
+  std::vector<bool> alive(parts.size(), true);
+  bool changed = true;
+  while (changed) {
+    changed = false;
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      if (!alive[i]) continue;
+      for (std::size_t j = i + 1; j < parts.size(); ++j) {
+        if (!alive[j]) continue;
+        const Polytope &a = parts[i], &b = parts[j];
+        if ((a.min.array() > b.max.array() + 1e-6).any() || (b.min.array() > a.max.array() + 1e-6).any())
+          continue;
+        std::vector<Eigen::Vector3d> pts = a.vertices;
+        pts.insert(pts.end(), b.vertices.begin(), b.vertices.end());
+        auto h = importers_detail::convexHull(pts, 1e-9);
+        const double sum = a.volume + b.volume;
+        if (!h || h->volume - sum > std::min(rel * sum, cap) + 1e-12) continue;
+        parts[i] = std::move(*h);
+        alive[j] = false;
+        changed = true;
+      }
+    }
+  }
+  std::vector<Polytope> out;
+  for (std::size_t i = 0; i < parts.size(); ++i)
+    if (alive[i]) out.push_back(std::move(parts[i]));
+  parts = std::move(out);
+}
+
 struct MapFrame {
   Eigen::Vector3d min, max;
 };
@@ -372,6 +405,7 @@ struct Builder {
   /// Slabs for the planar patches of a piece; returns the number of slabs made.
   std::size_t slabs(const TriangleSoup& s, int piece_index, PieceReport& report) {
     std::size_t made = 0;
+    std::vector<Polytope> made_slabs;
     const auto patches = planarPatches(s, opt.convex_tolerance);
     for (const auto& patch : patches) {
       std::vector<int> verts;
@@ -398,10 +432,13 @@ struct Builder {
         result.warnings.push_back("piece_" + std::to_string(piece_index) + ": a planar patch gave no slab");
         continue;
       }
-      add("piece_" + std::to_string(piece_index) + "_" + std::to_string(report.obstacles + made),
-          std::move(*h));
-      ++made;
+      made_slabs.push_back(std::move(*h));
     }
+    // A merge may fill at most 0.1 m2 of slab area: less than any door or window.
+    mergeConvex(made_slabs, 0.02, 0.1 * opt.slab_thickness);
+    for (auto& h : made_slabs)
+      add("piece_" + std::to_string(piece_index) + "_" + std::to_string(report.obstacles + made++),
+          std::move(h));
     return made;
   }
 
@@ -455,6 +492,8 @@ struct Builder {
           std::vector<Polytope> parts;
           for (const auto& pts : dec.parts)
             if (auto h = importers_detail::convexHull(pts, flatTol(pts))) parts.push_back(std::move(*h));
+          // Parts of an exact decomposition are interior-disjoint: merge only exactly convex unions.
+          mergeConvex(parts, 1e-6, 1e-6);
           if (!parts.empty()) {
             r.kind = PieceKind::Decomposition;
             for (auto& h : parts)
@@ -536,8 +575,8 @@ ImportResult runPipeline(const TriangleSoup& raw, const ImportOptions& opt, cons
     for (int k : t) box.extend(raw.vertices[k]);
   const double extent = (box.max - box.min).maxCoeff();
   if (!std::isfinite(extent) || extent > kMaxExtent)
-    throw InputError(where, "mesh is " + fmt(extent, 4) + " m across after units and scale (limit " +
-                                fmt(kMaxExtent) + " m): wrong unit or --scale?");
+    throw InputError(where, "mesh is " + fmt(extent, 6) + " m across after units and scale (limit " +
+                                fmt(kMaxExtent, 6) + " m): wrong unit or --scale?");
 
   const TriangleSoup mesh = weld(raw, std::max(1e-9, 1e-7 * extent), result.degenerate_triangles);
   if (mesh.triangles.empty())
