@@ -10,24 +10,25 @@
 namespace vleader::cli {
 namespace {
 
-VLEADER_COMMAND("validate", "Check scenario and map files without running them", 60,
-                [](CLI::App& sub, const GlobalOptions& g) -> std::function<int()> {
-                  auto files = std::make_shared<std::vector<std::string>>();
-                  sub.add_option("files", *files, "Scenario or map files")->required();
-                  return [files, &g]() {
-                    int bad = 0;
-                    for (const auto& f : *files) {
-                      const auto problems = validateFile(f);
-                      for (const auto& p : problems) std::cerr << p << "\n";
-                      if (!problems.empty()) {
-                        ++bad;
-                      } else if (g.verbosity > 0) {
-                        std::cout << f << ": ok\n";
-                      }
-                    }
-                    return bad == 0 ? kSuccess : kBadInput;
-                  };
-                });
+// A named setup: the lambda's capture list has commas, which the macro would split.
+std::function<int()> setupValidate(CLI::App& sub, const GlobalOptions& g) {
+  auto files = std::make_shared<std::vector<std::string>>();
+  sub.add_option("files", *files, "Scenario or map files")->required();
+  return [files, &g]() {
+    int bad = 0;
+    for (const auto& f : *files) {
+      const auto problems = validateFile(f);
+      for (const auto& p : problems) std::cerr << p << "\n";
+      if (!problems.empty()) {
+        ++bad;
+      } else if (g.verbosity > 0) {
+        std::cout << f << ": ok\n";
+      }
+    }
+    return bad == 0 ? kSuccess : kBadInput;
+  };
+}
+VLEADER_COMMAND("validate", "Check scenario and map files without running them", 60, setupValidate);
 
 VLEADER_COMMAND("scenarios", "List the built-in scenarios (the files under scenarios/)", 70,
                 [](CLI::App& sub, const GlobalOptions&) -> std::function<int()> {
