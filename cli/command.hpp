@@ -40,8 +40,9 @@ struct CommandRegistrar {
 #define VLEADER_COMMAND_CAT2(a, b) a##b
 #define VLEADER_COMMAND_CAT(a, b) VLEADER_COMMAND_CAT2(a, b)
 /// VLEADER_COMMAND("name", "one line", order, [](CLI::App& sub, const GlobalOptions& g) {...})
-#define VLEADER_COMMAND(name, description, order, setup) \
-  static const ::vleader::cli::CommandRegistrar VLEADER_COMMAND_CAT(vleader_cmd_, __LINE__)(name, description, order, setup)
+#define VLEADER_COMMAND(name, description, order, ...)                                               \
+  static const ::vleader::cli::CommandRegistrar VLEADER_COMMAND_CAT(vleader_cmd_, __LINE__)(name, description, \
+                                                                                          order, __VA_ARGS__)
 
 /// Prints a message to stderr unless quiet.
 void info(const GlobalOptions& g, const std::string& message);
