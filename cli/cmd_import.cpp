@@ -1,0 +1,108 @@
+// `vleader import MESH -o MAP.yaml`: CAD mesh -> convex obstacles (map file) + preview figure
+// (DESIGN §4). The importers library does the work; this file only parses, reports and writes.
+
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "command.hpp"
+#include "vleader/common/atomic_file.hpp"
+#include "vleader/common/input_error.hpp"
+#include "vleader/importers/mesh_import.hpp"
+#include "vleader/render/figures.hpp"
+
+namespace vleader::cli {
+namespace {
+
+struct ImportArgs {
+  std::string mesh;
+  std::string output;
+  std::string preview;
+  std::string up = "auto";
+  std::string name;
+  bool allow_uncovered = false;
+  ImportOptions options;
+};
+
+std::string summary(const ImportResult& r, const std::string& out) {
+  std::ostringstream s;
+  s << std::setprecision(3);
+  const Eigen::Vector3d e = r.map_bounds.max - r.map_bounds.min;
+  s << "imported " << r.source_file << " (" << r.source_format << ", unit " << r.unit_scale << " m, "
+    << r.up_axis_used << " up): " << r.input_triangles << " triangles, " << r.pieces.size() << " pieces\n";
+  s << "  hulls:          " << r.hulls << " pieces\n";
+  s << "  decompositions: " << r.decompositions << " pieces -> " << r.decomposition_parts
+    << " convex parts\n";
+  s << "  slabs:          " << r.slab_pieces << " pieces -> " << r.slabs << " slabs";
+  if (r.dropped_floor_patches > 0) s << " (" << r.dropped_floor_patches << " floor/ceiling patches dropped)";
+  s << "\n";
+  s << "  skipped:        " << r.skipped << " pieces";
+  if (r.skipped_triangles > 0) s << ", " << r.skipped_triangles << " triangles";
+  s << "\n";
+  for (const auto& p : r.pieces)
+    if (p.kind == PieceKind::Skipped)
+      s << "    piece_" << p.index << " (" << p.triangles << " triangles): " << p.note << "\n";
+  if (r.degenerate_triangles > 0) s << "  degenerate triangles dropped: " << r.degenerate_triangles << "\n";
+  s << "  coverage: worst uncovered distance " << r.worst_uncovered_distance << " m over "
+    << r.coverage_samples << " samples (" << (r.coverage_ok ? "ok" : "FAILED") << ")\n";
+  s << "  map: " << r.obstacles.size() << " convex obstacles, extent " << e.x() << " x " << e.y() << " x "
+    << e.z() << " m -> " << out << " (" << r.seconds << " s)\n";
+  return s.str();
+}
+
+VLEADER_COMMAND(
+    "import", "Turn a CAD mesh (any assimp format) into a map of convex obstacles", 40,
+    [](CLI::App& sub, const GlobalOptions& g) -> std::function<int()> {
+      auto a = std::make_shared<ImportArgs>();
+      sub.add_option("mesh", a->mesh, "Mesh file (OBJ, STL, PLY, COLLADA, glTF, FBX, ...)")->required();
+      sub.add_option("-o,--output", a->output, "Map file to write (YAML)")->required();
+      sub.add_option("--up", a->up,
+                     "Up axis of the file: y, z or auto (the file's metadata / format convention)")
+          ->check(CLI::IsMember({"y", "z", "auto"}))
+          ->capture_default_str();
+      sub.add_option("--scale", a->options.scale, "Extra scale after the file's units")
+          ->capture_default_str();
+      sub.add_option("--preview", a->preview, "Write a preview figure (PNG)");
+      sub.add_option("--tolerance", a->options.convex_tolerance, "[m] nearly-convex and coverage tolerance")
+          ->capture_default_str();
+      sub.add_option("--slab-thickness", a->options.slab_thickness,
+                     "[m] thickness of slabs around open surfaces")
+          ->capture_default_str();
+      sub.add_option("--min-size", a->options.min_piece_size,
+                     "[m] skip pieces smaller than this (bounding-box diagonal)")
+          ->capture_default_str();
+      sub.add_flag("--drop-floor", a->options.drop_floor_ceiling,
+                   "Drop floors and ceilings spanning the map");
+      sub.add_option("--nef-max-faces", a->options.nef_max_faces,
+                     "Closed non-convex pieces with more triangles fall back to slabs")
+          ->capture_default_str();
+      sub.add_option("--nef-time-limit", a->options.nef_time_limit,
+                     "[s] total time budget for Nef decompositions")
+          ->capture_default_str();
+      sub.add_flag("--allow-uncovered", a->allow_uncovered,
+                   "Write the map even when the coverage check fails (warns loudly)");
+      sub.add_option("--name", a->name, "Map name (default: the mesh file's stem)");
+      return [a, &g]() {
+        a->options.up_axis = a->up == "auto" ? 'a' : a->up[0];
+        a->options.fail_on_uncovered = !a->allow_uncovered;
+        const ImportResult r = importMesh(a->mesh, a->options);
+        for (const auto& w : r.warnings) std::cerr << "vleader: warning: " << w << "\n";
+        if (!r.coverage_ok)
+          std::cerr << "vleader: WARNING: the map does not cover the mesh (worst gap "
+                    << r.worst_uncovered_distance << " m): robots may fly through walls\n";
+        const std::string name = a->name.empty() ? std::filesystem::path(a->mesh).stem().string() : a->name;
+        writeFileAtomically(a->output, mapYaml(r, a->options, name));
+        if (g.verbosity > 0) std::cout << summary(r, a->output);
+        if (!a->preview.empty()) {
+          render::PreviewOptions po;
+          po.title = name;
+          render::renderMapPreview(r.obstacles, a->preview, po);
+          info(g, "preview: " + a->preview);
+        }
+        return kSuccess;
+      };
+    });
+
+}  // namespace
+}  // namespace vleader::cli
