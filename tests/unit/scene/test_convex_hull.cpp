@@ -30,10 +30,10 @@ void expectOutwardTriangles(const ConvexHull& h) {
   }
 }
 
-TEST(ConvexHull, CubeWithInteriorAndFacePoints) {
+TEST(ConvexHull, CubeWithInteriorPoints) {
   auto pts = unitCube();
-  pts.emplace_back(0.5, 0.5, 0.5);   // interior
-  pts.emplace_back(0.2, 0.7, 0.4);   // interior
+  pts.emplace_back(0.5, 0.5, 0.5);  // interior
+  pts.emplace_back(0.2, 0.7, 0.4);  // interior
   const ConvexHull h = computeConvexHull(pts);
   EXPECT_EQ(h.vertices.size(), 8u);
   EXPECT_EQ(h.triangles.size(), 12u);

@@ -390,7 +390,7 @@ TEST(Discoveries, TimeRangeAndPermanence) {
   EXPECT_EQ(known, (std::vector<bool>{true, true, false, false}));
   updateDiscoveries(all, 6.0, {{15.5, 0, 0}}, known);  // > 3 m from the box
   EXPECT_FALSE(known[2]);
-  updateDiscoveries(all, 6.0, {{17.5, 0, 0}, {100, 0, 0}}, known);  // ~2.6 m from the box's surface
+  updateDiscoveries(all, 6.0, {{17.5, 0, 0}, {100, 0, 0}}, known);  // ~1.4 m from the box's surface
   EXPECT_TRUE(known[2]);
   // 2.02 m from the hull's slanted face, though only 0.87 m from its bounding box: the range is
   // measured to the surface, not to the bounds.
