@@ -179,7 +179,6 @@ NlpSolver::NlpSolver(NlpSolverOptions options) : impl_(std::make_unique<Impl>())
   auto o = impl_->app->Options();
   o->SetIntegerValue("print_level", 0);
   o->SetStringValue("sb", "yes");  // no banner
-  o->SetStringValue("timing_statistics", "no");
   o->SetStringValue("hessian_approximation", "limited-memory");
   o->SetStringValue("mu_strategy", "adaptive");
   impl_->app->Initialize();

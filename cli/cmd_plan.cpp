@@ -1,0 +1,90 @@
+// `vleader plan SCENARIO -o DIR`: one global leader optimisation from the initial trajectory.
+
+#include <filesystem>
+#include <iostream>
+
+#include "command.hpp"
+#include "result_files.hpp"
+#include "vleader/planner/leader_planner.hpp"
+#include "vleader/scenarios/scenario_loader.hpp"
+#include "vleader/scenarios/scenario_setup.hpp"
+
+namespace vleader::cli {
+namespace {
+
+std::vector<TrajectoryRow> rowsOf(const std::string& robot, const std::vector<TimedSample>& samples) {
+  std::vector<TrajectoryRow> rows;
+  for (const auto& s : samples) rows.push_back({s.t, robot, s.pose, s.vt, s.vn, s.omega});
+  return rows;
+}
+
+nlohmann::json planMetrics(const Scenario& s, const LeaderPlan& p) {
+  nlohmann::json m;
+  m["reached_goal"] = p.reached_goal;
+  m["time_of_flight"] = timeOfFlight(p.elements, 0.0, s.limits.accel_max, s.planner.migration_time);
+  m["min_obstacle_distance"] = p.clearance.obstacle >= 0 ? nlohmann::json(p.clearance.min_clearance) : nlohmann::json(nullptr);
+  m["rotation_maneuvers"] = countManeuvers(p.elements);
+  m["curvature"] = trajectoryCurvature(p.elements);
+  m["feasible"] = p.feasible;
+  m["elements"] = p.elements.size();
+  m["objective"] = {{"total", p.terms.total},       {"obstacle", p.terms.obstacle}, {"curvature", p.terms.curvature},
+                    {"length", p.terms.length},     {"time", p.terms.time},         {"goal", p.terms.goal},
+                    {"rotation", p.terms.rotation}};
+  return m;
+}
+
+int runPlan(const std::string& scenario_path, const std::string& out_dir, const GlobalOptions& g) {
+  const Scenario s = loadScenario(scenario_path);
+  // A global plan knows the whole map, including obstacles that a flight discovers later.
+  const DistanceField field(s.obstacles);
+  checkStartAndGoal(s, field);
+  const FormationGeometry formation = scenarioFormation(s);
+  int M = 0;
+  const auto initial = scenarioInitialTrajectory(s, formation, field, &M);
+  checkInitialTrajectory(s, formation, field, initial);
+
+  const LeaderProblemSetup setup = scenarioLeaderSetup(s, formation, field, M);
+  LeaderPlanner planner;
+  const LeaderPlan before = LeaderPlanner::judge(setup, initial);
+  const LeaderPlan plan = planner.solve(setup, initial, false);
+
+  const Pose start{s.start.position, s.start.yaw};
+  auto rows = rowsOf("initial", timedSamples(start, initial, formation.migration, 0.1, 0.0, s.limits.accel_max,
+                                             s.planner.migration_time));
+  const auto lead = rowsOf("leader", timedSamples(start, plan.elements, formation.migration, 0.1, 0.0,
+                                                  s.limits.accel_max, s.planner.migration_time));
+  rows.insert(rows.end(), lead.begin(), lead.end());
+
+  namespace fs = std::filesystem;
+  fs::create_directories(out_dir);
+  writeTrajectoryCsv(out_dir + "/trajectory.csv", rows);
+  writeSceneJson(out_dir + "/scene.json", s, {});
+  nlohmann::json m = planMetrics(s, plan);
+  m["status"] = plan.feasible ? "success" : "failed";
+  m["solver_status"] = toString(plan.summary.status);
+  m["iterations"] = plan.summary.iterations;
+  m["leader_solve_ms"] = timeStats({plan.summary.solve_ms});
+  m["follower_solve_ms"] = nullptr;
+  m["min_inter_robot_distance"] = nullptr;
+  m["steps"] = 1;
+  m["initial"] = planMetrics(s, before);
+  m["message"] = plan.summary.message;
+  writeJson(out_dir + "/metrics.json", m);
+  writeMrsTrajectory(out_dir + "/mrs/leader.txt", rows, "leader");
+
+  info(g, "plan: " + std::string(plan.feasible ? "success" : "FAILED") + " (" + plan.summary.message + "), " +
+              std::to_string(countManeuvers(plan.elements)) + " maneuvers, results in " + out_dir);
+  return plan.feasible ? kSuccess : kFlightFailed;
+}
+
+VLEADER_COMMAND("plan", "One global leader optimisation from the initial trajectory (initial vs optimised)", 20,
+                [](CLI::App& sub, const GlobalOptions& g) -> std::function<int()> {
+                  auto scenario = std::make_shared<std::string>();
+                  auto out = std::make_shared<std::string>();
+                  sub.add_option("scenario", *scenario, "Scenario file")->required();
+                  sub.add_option("-o,--output", *out, "Output directory")->required();
+                  return [=, &g]() { return runPlan(*scenario, *out, g); };
+                });
+
+}  // namespace
+}  // namespace vleader::cli

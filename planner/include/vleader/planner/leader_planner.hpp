@@ -1,0 +1,39 @@
+#pragma once
+// Runs the leader problem through the solver and judges the result (STYLE 1: a summary, never
+// an exception, for a solve that did not converge).
+
+#include <memory>
+#include <vector>
+
+#include "vleader/planner/initial_trajectory.hpp"
+#include "vleader/planner/leader_problem.hpp"
+#include "vleader/planner/nlp.hpp"
+
+namespace vleader {
+
+struct LeaderPlan {
+  std::vector<ControlElement> elements;
+  int variable_elements = 0;
+  SolveSummary summary;
+  LeaderTerms terms;
+  /// Solver usable, constraints met, and clearance ≥ safety distance on a resampling 10× finer
+  /// than the planner's own samples.
+  bool feasible = false;
+  ClearanceReport clearance;
+  bool reached_goal = false;  ///< end point within the goal tolerance
+};
+
+class LeaderPlanner {
+ public:
+  LeaderPlanner();
+  ~LeaderPlanner();
+  /// `warm`: the guess is a shifted previous solution (MPC step).
+  LeaderPlan solve(const LeaderProblemSetup& setup, const std::vector<ControlElement>& guess, bool warm);
+  /// Judges a given trajectory as `solve` judges its result (used for initial trajectories and fallbacks).
+  static LeaderPlan judge(const LeaderProblemSetup& setup, const std::vector<ControlElement>& elements);
+
+ private:
+  std::unique_ptr<NlpSolver> solver_;
+};
+
+}  // namespace vleader

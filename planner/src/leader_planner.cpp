@@ -1,0 +1,54 @@
+#include "vleader/planner/leader_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "vleader/scene/distance_field.hpp"
+
+namespace vleader {
+
+LeaderPlanner::LeaderPlanner() : solver_(std::make_unique<NlpSolver>()) {}
+LeaderPlanner::~LeaderPlanner() = default;
+
+LeaderPlan LeaderPlanner::judge(const LeaderProblemSetup& setup, const std::vector<ControlElement>& elements) {
+  LeaderPlan plan;
+  plan.elements = elements;
+  plan.variable_elements = setup.variable_elements;
+  LeaderProblem problem(setup);
+  const Eigen::VectorXd x = packElements(elements);
+  plan.terms = problem.terms(x);
+  // Finer than the planner's samples by 10: element length / (10 K), at least every 2 cm.
+  double spacing = 1e9;
+  for (const auto& e : elements)
+    spacing = std::min(spacing, std::hypot(e.vt, e.vn) * e.dt / (10.0 * setup.settings.samples_per_element));
+  spacing = std::clamp(spacing, 0.02, 0.1);
+  plan.clearance = checkClearance(setup.start, elements, setup.formation.migration, *setup.field,
+                                  setup.robot_radius, spacing);
+  const Pose end = endPose(setup.start, elements, setup.formation.migration);
+  plan.reached_goal = (end.position - setup.goal).norm() <= setup.goal_tolerance + 1e-6;
+  const double violation = maxViolation(problem, x);
+  // 1 mm of slack: Ipopt's constraint tolerance and the sampled constraints.
+  plan.feasible = violation < 1e-3 && plan.clearance.min_clearance >= setup.safety_distance - 1e-3 &&
+                  plan.reached_goal;
+  plan.summary.max_violation = violation;
+  plan.summary.cost = plan.terms.total;
+  return plan;
+}
+
+LeaderPlan LeaderPlanner::solve(const LeaderProblemSetup& setup, const std::vector<ControlElement>& guess,
+                                bool warm) {
+  LeaderProblem problem(setup);
+  NlpSolverOptions o;
+  o.max_iterations = setup.settings.max_iterations;
+  o.tolerance = setup.settings.tolerance;
+  o.max_cpu_time = setup.settings.max_cpu_time;
+  o.warm_start = warm;
+  solver_->setOptions(o);
+  const SolveSummary summary = solver_->solve(problem, packElements(guess));
+  LeaderPlan plan = judge(setup, unpackElements(summary.x));
+  plan.summary = summary;
+  plan.feasible = plan.feasible && summary.max_violation < 1e-3;
+  return plan;
+}
+
+}  // namespace vleader

@@ -1,0 +1,35 @@
+#pragma once
+// From a loaded scenario to the planner's inputs: formation geometry, initial trajectory, the
+// leader problem. Errors that depend on the geometry (start inside an obstacle, an initial
+// trajectory that collides) are InputErrors naming the scenario file and key.
+
+#include <vector>
+
+#include "vleader/planner/formation_geometry.hpp"
+#include "vleader/planner/leader_problem.hpp"
+#include "vleader/scenarios/scenario.hpp"
+#include "vleader/scene/distance_field.hpp"
+
+namespace vleader {
+
+/// The formation with the leader on its migration circle; InputError at `formation` otherwise.
+FormationGeometry scenarioFormation(const Scenario& s);
+
+/// The initial trajectory's elements laid out as the extended vector (N fixed + M variable).
+/// `field` holds the obstacles the initial trajectory must avoid (used by `initial: auto`).
+/// `variable_elements` receives M (it may exceed planner.horizon_variable for long paths).
+std::vector<ControlElement> scenarioInitialTrajectory(const Scenario& s, const FormationGeometry& formation,
+                                                      const DistanceField& field, int* variable_elements);
+
+/// The leader problem from the scenario's start (or a given state) against `field`.
+LeaderProblemSetup scenarioLeaderSetup(const Scenario& s, const FormationGeometry& formation,
+                                       const DistanceField& field, int variable_elements);
+
+/// Checks start and goal against the obstacles (InputError naming `start`/`goal` and the obstacle).
+void checkStartAndGoal(const Scenario& s, const DistanceField& all_obstacles);
+
+/// Checks the initial trajectory (InputError at `initial` saying where and when it collides).
+void checkInitialTrajectory(const Scenario& s, const FormationGeometry& formation, const DistanceField& field,
+                            const std::vector<ControlElement>& elements);
+
+}  // namespace vleader
