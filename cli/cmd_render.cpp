@@ -1,0 +1,66 @@
+// `vleader render DIR [--width W --height H]`: redraws every figure of a result directory from
+// its logs (no planning) into DIR/figures/.
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "command.hpp"
+#include "vleader/common/input_error.hpp"
+#include "vleader/render/figures.hpp"
+#include "vleader/render/result_data.hpp"
+
+namespace vleader::cli {
+namespace {
+
+struct RenderArgs {
+  std::string dir;
+  int width = 1280;
+  int height = 800;
+  double azimuth = -60.0;
+  double elevation = 28.0;
+  int snapshots = 5;
+};
+
+VLEADER_COMMAND("render", "Redraw every figure of a result directory (no planning)", 30,
+                [](CLI::App& sub, const GlobalOptions& g) -> std::function<int()> {
+                  auto a = std::make_shared<RenderArgs>();
+                  sub.add_option("dir", a->dir, "Result directory written by run or plan")->required();
+                  sub.add_option("--width", a->width, "Figure width in pixels")
+                      ->check(CLI::Range(64, 8192))
+                      ->capture_default_str();
+                  sub.add_option("--height", a->height, "Figure height in pixels")
+                      ->check(CLI::Range(64, 8192))
+                      ->capture_default_str();
+                  sub.add_option("--azimuth", a->azimuth, "3D camera azimuth [deg]")->capture_default_str();
+                  sub.add_option("--elevation", a->elevation, "3D camera elevation [deg]")
+                      ->check(CLI::Range(-89.0, 89.0))
+                      ->capture_default_str();
+                  sub.add_option("--snapshots", a->snapshots, "Robot glyphs at this many times")
+                      ->check(CLI::Range(0, 100))
+                      ->capture_default_str();
+                  return [a, &g]() {
+                    try {
+                      const render::ResultData data = render::readResultDirectory(a->dir);
+                      render::FigureOptions opt;
+                      opt.width = a->width;
+                      opt.height = a->height;
+                      opt.azimuth_deg = a->azimuth;
+                      opt.elevation_deg = a->elevation;
+                      opt.snapshots = a->snapshots;
+                      const auto out = (std::filesystem::path(a->dir) / "figures").string();
+                      const auto files = render::renderResultFigures(data, opt, out);
+                      for (const auto& f : files) info(g, "wrote " + f);
+                      return int(kSuccess);
+                    } catch (const InputError& e) {
+                      std::cerr << "vleader render: " << e.what() << "\n";
+                      return int(kBadInput);
+                    } catch (const std::exception& e) {
+                      std::cerr << "vleader render: " << e.what() << "\n";
+                      return int(kFlightFailed);
+                    }
+                  };
+                });
+
+}  // namespace
+}  // namespace vleader::cli

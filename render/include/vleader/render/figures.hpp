@@ -1,0 +1,43 @@
+#pragma once
+// The figures of a flight or plan result (DESIGN §7, thesis figures 12-23) and the import
+// preview. `vleader render`, `run` and `plan` call renderResultFigures.
+
+#include <string>
+#include <vector>
+
+#include "vleader/render/result_data.hpp"
+#include "vleader/scene/obstacle.hpp"
+
+namespace vleader::render {
+
+struct FigureOptions {
+  int width = 1280;
+  int height = 800;
+  double azimuth_deg = -60.0;   ///< perspective camera around +Z, 0 = looking along +Y... see figures.cpp
+  double elevation_deg = 28.0;  ///< above the horizon
+  int snapshots = 5;            ///< robot glyphs at this many evenly spaced times (plus maneuvers)
+  bool flight_3d = true;
+  bool flight_top = true;
+};
+
+/// Writes into `out_dir` (created when missing) every figure the data allows:
+/// flight_3d.png, flight_top.png (always), plan.png (when an "initial" track exists),
+/// objectives.png (objectives.csv present), leader_state.png (a leader track exists).
+/// Returns the written paths in that order. Throws std::runtime_error on rendering or I/O
+/// failure.
+std::vector<std::string> renderResultFigures(const ResultData& data, const FigureOptions& options,
+                                             const std::string& out_dir);
+
+struct PreviewOptions {
+  int width = 1280;
+  int height = 640;
+  std::string title = "Imported map";
+  double azimuth_deg = -60.0;
+  double elevation_deg = 30.0;
+};
+
+/// The import preview: top view and perspective of the hulls side by side, written to `png_path`.
+void renderMapPreview(const std::vector<Obstacle>& obstacles, const std::string& png_path,
+                      const PreviewOptions& options = {});
+
+}  // namespace vleader::render

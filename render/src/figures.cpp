@@ -1,0 +1,425 @@
+#include "vleader/render/figures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "canvas.hpp"
+#include "layout.hpp"
+#include "plot_internal.hpp"
+#include "views.hpp"
+#include "vleader/render/image.hpp"
+#include "vleader/render/plot.hpp"
+
+namespace vleader::render {
+namespace {
+
+using namespace detail;
+constexpr double kPi = 3.14159265358979323846;
+constexpr Color kCircle{0.30f, 0.30f, 0.62f, 1.f};
+constexpr Color kLink{0.55f, 0.55f, 0.55f, 0.8f};
+constexpr Color kDiscoveryLine{0.55f, 0.05f, 0.05f, 1.f};
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+std::vector<Eigen::Vector3d> positions(const RobotTrack& t) {
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(t.samples.size());
+  for (const auto& s : t.samples) out.push_back(s.position);
+  return out;
+}
+
+// The last sample at or before `t` (the first one when t precedes the track).
+const TrajectorySample& sampleAt(const RobotTrack& track, double t) {
+  const auto it = std::upper_bound(track.samples.begin(), track.samples.end(), t,
+                                   [](double v, const TrajectorySample& s) { return v < s.t; });
+  return it == track.samples.begin() ? track.samples.front() : *(it - 1);
+}
+
+std::vector<Event> maneuvers(const ResultData& d) {
+  std::vector<Event> out;
+  if (d.events)
+    for (const auto& e : *d.events)
+      if (e.type == EventType::RotationManeuver) out.push_back(e);
+  return out;
+}
+
+double sceneExtent(const ResultData& d) {
+  Aabb b;
+  for (const auto& t : d.tracks)
+    for (const auto& s : t.samples) b.extend(s.position);
+  for (const auto& o : d.scene.obstacles) {
+    if (o.shape == ObstacleShape::Sphere) {
+      b.extend(o.center + Eigen::Vector3d::Constant(o.radius));
+      b.extend(o.center - Eigen::Vector3d::Constant(o.radius));
+    }
+    for (const auto& p : o.points) b.extend(p);
+  }
+  if (b.empty()) return 1.0;
+  return std::max((b.max - b.min).head<2>().maxCoeff(), 1.0);
+}
+
+LegendItem lineItem(const std::string& label, Color c, double w, LineStyle s = LineStyle::Solid) {
+  LegendItem it;
+  it.label = label;
+  it.color = c;
+  it.width = w;
+  it.style = s;
+  return it;
+}
+
+LegendItem markerItem(const std::string& label, Color c, MarkerShape m) {
+  LegendItem it;
+  it.kind = LegendItem::Marker;
+  it.label = label;
+  it.color = c;
+  it.marker = m;
+  return it;
+}
+
+void addObstacles(SceneContent& s, const ResultData& d) {
+  bool any = false, discovered = false;
+  for (const auto& o : d.scene.obstacles) {
+    SceneObstacle so = sceneObstacle(o);
+    if (o.discovered_at) {
+      so.edge_style = LineStyle::Dashed;
+      so.label = "t = " + fmt("%.1f", *o.discovered_at) + " s";
+      const Aabb b = bounds(o);
+      const Aabb hb = [&] {
+        Aabb h;
+        for (const auto& v : so.hull.vertices) h.extend(v);
+        return h;
+      }();
+      const Aabb& use = o.shape == ObstacleShape::Sphere || hb.empty() ? b : hb;
+      if (!use.empty()) {
+        const double cx = (use.min.x() + use.max.x()) / 2, cy = (use.min.y() + use.max.y()) / 2;
+        SceneLabel l;
+        l.position = Eigen::Vector3d(cx, cy, use.max.z());
+        l.text = so.label;
+        l.color = kDiscoveryLine;
+        l.top_view_position = Eigen::Vector3d(cx, use.max.y(), use.max.z());
+        s.labels.push_back(l);
+      }
+      discovered = true;
+    } else {
+      any = true;
+    }
+    s.obstacles.push_back(std::move(so));
+  }
+  if (any) {
+    LegendItem it;
+    it.kind = LegendItem::Patch;
+    it.label = "obstacle";
+    it.color = colors::kObstacle;
+    it.edge = colors::kObstacleEdge;
+    s.legend.push_back(it);
+  }
+  if (discovered) {
+    LegendItem it;
+    it.kind = LegendItem::Patch;
+    it.label = "discovered (time)";
+    it.color = colors::kObstacle;
+    it.edge = colors::kObstacleEdge;
+    it.style = LineStyle::Dashed;
+    s.legend.push_back(it);
+  }
+}
+
+void addStartGoal(SceneContent& s, const ResultData& d, const RobotTrack* leader) {
+  std::optional<Eigen::Vector3d> start = d.scene.start, goal = d.scene.goal;
+  if (!start && leader) start = leader->samples.front().position;
+  if (start) {
+    s.markers.push_back({*start, MarkerShape::Square, colors::kBlack, 10});
+    s.legend.push_back(markerItem("start", colors::kBlack, MarkerShape::Square));
+  }
+  if (goal) {
+    if (d.scene.goal_tolerance && *d.scene.goal_tolerance > 0)
+      s.circles.push_back({*goal, *d.scene.goal_tolerance, colors::kBlack, 1.0, LineStyle::Dotted});
+    s.markers.push_back({*goal, MarkerShape::Star, colors::kBlack, 13});
+    s.legend.push_back(markerItem("goal", colors::kBlack, MarkerShape::Star));
+  }
+}
+
+SceneContent flightContent(const ResultData& d, const FigureOptions& opt) {
+  SceneContent s;
+  const RobotTrack* leader = d.track("leader");
+  const auto followers = d.followers();
+  const double ext = sceneExtent(d);
+  addObstacles(s, d);
+  for (const auto* f : followers) s.paths.push_back({positions(*f), colors::kFollower, 1.4, LineStyle::Solid});
+  if (leader) s.paths.push_back({positions(*leader), colors::kLeader, 2.2, LineStyle::Solid});
+  if (leader) s.legend.insert(s.legend.begin(), lineItem("leader", colors::kLeader, 2.2));
+  if (!followers.empty())
+    s.legend.insert(s.legend.begin() + (leader ? 1 : 0), lineItem("followers", colors::kFollower, 1.4));
+
+  // Robot glyphs at evenly spaced snapshot times and at every maneuver, linked to the leader.
+  const auto mans = maneuvers(d);
+  const RobotTrack* ref = leader ? leader : (followers.empty() ? nullptr : followers.front());
+  if (ref && opt.snapshots > 0) {
+    std::vector<double> times;
+    const double t0 = ref->samples.front().t, t1 = ref->samples.back().t;
+    const int n = std::max(opt.snapshots, 1);
+    for (int i = 0; i < n; ++i) times.push_back(n == 1 ? t0 : t0 + (t1 - t0) * i / (n - 1));
+    for (const auto& m : mans) times.push_back(m.t);
+    std::sort(times.begin(), times.end());
+    times.erase(std::unique(times.begin(), times.end(), [&](double a, double b) { return b - a < 1e-3 * (t1 - t0 + 1); }),
+                times.end());
+    const double size = std::max(0.75 * d.scene.robot_radius, 0.011 * ext);
+    for (double t : times) {
+      const TrajectorySample* ls = leader ? &sampleAt(*leader, t) : nullptr;
+      for (const auto* f : followers) {
+        const auto& fs = sampleAt(*f, t);
+        if (ls) s.segments.push_back({ls->position, fs.position, kLink, 0.8, LineStyle::Solid});
+        s.glyphs.push_back({fs.position, fs.yaw, size, colors::kFollower});
+      }
+      if (ls) s.glyphs.push_back({ls->position, ls->yaw, size, colors::kLeader});
+    }
+  }
+
+  // Migration circles (thesis 5.2.2, figure 9): centre, radius, the leader before and after.
+  for (const auto& m : mans) {
+    s.circles.push_back({m.center, m.radius, kCircle, 1.4, LineStyle::Dashed});
+    s.segments.push_back({m.center, m.leader_before, kCircle, 0.9, LineStyle::Dotted});
+    s.segments.push_back({m.center, m.leader_after, kCircle, 0.9, LineStyle::Dotted});
+    s.markers.push_back({m.center, MarkerShape::Plus, kCircle, 9});
+    s.markers.push_back({m.leader_before, MarkerShape::Circle, colors::kLeader, 10});
+    s.markers.push_back({m.leader_after, MarkerShape::FilledCircle, colors::kLeader, 10});
+    SceneLabel l;
+    l.position = m.center - Eigen::Vector3d(0, m.radius, 0);
+    l.text = "\u03b1 = " + fmt("%.0f", m.alpha * 180 / kPi) + "\u00b0";
+    l.color = kCircle;
+    l.below = true;
+    s.labels.push_back(l);
+  }
+  if (!mans.empty()) {
+    s.legend.push_back(lineItem("migration circle", kCircle, 1.4, LineStyle::Dashed));
+    s.legend.push_back(markerItem("leader before", colors::kLeader, MarkerShape::Circle));
+    s.legend.push_back(markerItem("leader after", colors::kLeader, MarkerShape::FilledCircle));
+  }
+  addStartGoal(s, d, leader);
+  return s;
+}
+
+std::string flightTitle(const ResultData& d, const std::string& view) {
+  std::string t = "Formation flight, " + view;
+  const auto tof = d.metrics.find("time_of_flight");
+  const auto dmin = d.metrics.find("min_obstacle_distance");
+  if (tof != d.metrics.end()) t += "  (time of flight " + fmt("%.1f", tof->second) + " s";
+  if (tof != d.metrics.end() && dmin != d.metrics.end()) t += ", min. obstacle distance " + fmt("%.2f", dmin->second) + " m";
+  if (tof != d.metrics.end()) t += ")";
+  return t;
+}
+
+std::string writeCanvas(const Canvas& c, const std::string& path) {
+  writePng(rasterize(c), path);
+  return path;
+}
+
+std::vector<VerticalLine> eventLines(const ResultData& d) {
+  std::vector<VerticalLine> out;
+  if (!d.events) return out;
+  for (const auto& e : *d.events) {
+    if (e.type == EventType::RotationManeuver) {
+      out.push_back({e.t, "\u03b1 = " + fmt("%.0f", e.alpha * 180 / kPi) + "\u00b0", kCircle, LineStyle::Dashed});
+    } else if (e.type == EventType::Discovery) {
+      out.push_back({e.t, "discovery", kDiscoveryLine, LineStyle::Dotted});
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> renderResultFigures(const ResultData& d, const FigureOptions& opt, const std::string& out_dir) {
+  namespace fs = std::filesystem;
+  fs::create_directories(out_dir);
+  std::vector<std::string> written;
+  const auto path = [&](const char* name) { return (fs::path(out_dir) / name).string(); };
+  const SceneContent flight = flightContent(d, opt);
+  if (opt.flight_3d) {
+    Canvas c(opt.width, opt.height);
+    const Style st(c.scale());
+    ViewOptions vo;
+    vo.title = flightTitle(d, "3D view");
+    vo.azimuth_deg = opt.azimuth_deg;
+    vo.elevation_deg = opt.elevation_deg;
+    drawPerspectiveView(c, st, flight, {0, 0, double(opt.width), double(opt.height)}, vo);
+    written.push_back(writeCanvas(c, path("flight_3d.png")));
+  }
+  if (opt.flight_top) {
+    Canvas c(opt.width, opt.height);
+    const Style st(c.scale());
+    ViewOptions vo;
+    vo.title = flightTitle(d, "top view");
+    drawTopView(c, st, flight, {0, 0, double(opt.width), double(opt.height)}, vo);
+    written.push_back(writeCanvas(c, path("flight_top.png")));
+  }
+  const RobotTrack* initial = d.track("initial");
+  const RobotTrack* leader = d.track("leader");
+  if (initial) {
+    SceneContent s;
+    addObstacles(s, d);
+    s.paths.push_back({positions(*initial), colors::kInitial, 2.0, LineStyle::Solid});
+    s.legend.insert(s.legend.begin(), lineItem("initial", colors::kInitial, 2.0));
+    if (leader) {
+      s.paths.push_back({positions(*leader), colors::kOptimised, 2.4, LineStyle::Solid});
+      s.legend.insert(s.legend.begin() + 1, lineItem("optimised", colors::kOptimised, 2.4));
+    }
+    addStartGoal(s, d, leader ? leader : initial);
+    Canvas c(opt.width, opt.height);
+    const Style st(c.scale());
+    const auto cells = gridCells(c, st, "Initial and optimised leader trajectory", 2, 2, &c);
+    ViewOptions top;
+    top.title = "top view";
+    drawTopView(c, st, s, cells[0], top);
+    ViewOptions persp;
+    persp.title = "3D view";
+    persp.legend = false;
+    persp.azimuth_deg = opt.azimuth_deg;
+    persp.elevation_deg = opt.elevation_deg;
+    // The 3D panel repeats the legend's height so both panels' plots start at the same place.
+    const double lh = legendStrip(c, st, s.legend, 0, 0, cells[0].w - 2 * st.pad, false);
+    Rect r = cells[1];
+    r.y += lh;
+    r.h -= lh;
+    drawPerspectiveView(c, st, s, r, persp);
+    written.push_back(writeCanvas(c, path("plan.png")));
+  }
+  if (d.objectives) {
+    std::vector<Panel> panels;
+    const auto lines = eventLines(d);
+    std::vector<const ObjectiveTrack*> fol;
+    const ObjectiveTrack* lead = nullptr;
+    for (const auto& t : *d.objectives) {
+      if (t.robot == "leader") {
+        lead = &t;
+      } else if (t.robot.size() > 1 && t.robot[0] == 'f') {
+        fol.push_back(&t);
+      }
+    }
+    auto series = [](const ObjectiveTrack& t, const std::string& label, Color c) {
+      Series s;
+      s.label = label;
+      s.color = c;
+      s.width_px = 1.8;
+      for (const auto& o : t.samples) {
+        s.x.push_back(o.t);
+        s.y.push_back(o.total);
+      }
+      return s;
+    };
+    // Up to four followers get a panel each (thesis figure 12); more share one plot.
+    if (fol.size() <= 4) {
+      for (const auto* t : fol) {
+        LinePlot p;
+        p.title = "follower " + t->robot.substr(1);
+        p.x_label = "t [s]";
+        p.y_label = "objective [-]";
+        p.series.push_back(series(*t, "", colors::kFollower));
+        p.vertical_lines = lines;
+        p.legend = false;
+        panels.push_back(p);
+      }
+    } else {
+      LinePlot p;
+      p.title = "followers";
+      p.x_label = "t [s]";
+      p.y_label = "objective [-]";
+      for (std::size_t i = 0; i < fol.size(); ++i) p.series.push_back(series(*fol[i], fol[i]->robot, colors::series(int(i))));
+      p.vertical_lines = lines;
+      panels.push_back(p);
+    }
+    if (lead) {
+      LinePlot p;
+      p.title = "leader";
+      p.x_label = "t [s]";
+      p.y_label = "objective [-]";
+      p.series.push_back(series(*lead, "", colors::kLeader));
+      p.vertical_lines = lines;
+      p.legend = false;
+      panels.push_back(p);
+    }
+    if (!panels.empty()) {
+      FigureSpec f;
+      f.width = opt.width;
+      f.height = opt.height;
+      f.title = "Objective function in time";
+      f.columns = panels.size() == 1 ? 1 : 2;
+      f.panels = std::move(panels);
+      writeFigure(f, path("objectives.png"));
+      written.push_back(path("objectives.png"));
+    }
+  }
+  if (leader) {
+    LinePlot yaw, speed;
+    yaw.title = "leader's yaw angle";
+    yaw.x_label = "t [s]";
+    yaw.y_label = "yaw [rad]";
+    speed.title = "leader's velocity";
+    speed.x_label = "t [s]";
+    speed.y_label = "speed [m/s]";
+    Series sy, svt, svn;
+    sy.color = colors::kLeader;
+    svt.color = colors::kLeader;
+    svt.label = "tangential v_t";
+    svn.color = colors::kOptimised;
+    svn.label = "vertical v_n";
+    svn.style = LineStyle::Dashed;
+    double prev = 0, offset = 0;
+    for (std::size_t i = 0; i < leader->samples.size(); ++i) {
+      const auto& s = leader->samples[i];
+      // Unwrap 2*pi jumps so a turn reads as a turn; maneuver jumps (|alpha| < pi) stay visible.
+      if (i > 0) {
+        const double dy = s.yaw - prev;
+        if (dy > kPi) offset -= 2 * kPi;
+        if (dy < -kPi) offset += 2 * kPi;
+      }
+      prev = s.yaw;
+      sy.x.push_back(s.t);
+      sy.y.push_back(s.yaw + offset);
+      svt.x.push_back(s.t);
+      svt.y.push_back(s.vt);
+      svn.x.push_back(s.t);
+      svn.y.push_back(s.vn);
+    }
+    yaw.series.push_back(sy);
+    yaw.legend = false;
+    speed.series = {svt, svn};
+    yaw.vertical_lines = speed.vertical_lines = eventLines(d);
+    FigureSpec f;
+    f.width = opt.width;
+    f.height = opt.height;
+    f.title = "Leader's yaw angle and velocity";
+    f.columns = 1;
+    f.panels = {yaw, speed};
+    writeFigure(f, path("leader_state.png"));
+    written.push_back(path("leader_state.png"));
+  }
+  return written;
+}
+
+void renderMapPreview(const std::vector<Obstacle>& obstacles, const std::string& png_path, const PreviewOptions& o) {
+  FigureSpec f;
+  f.width = o.width;
+  f.height = o.height;
+  f.title = o.title + " (" + std::to_string(obstacles.size()) + " obstacles)";
+  f.columns = 2;
+  MapView top;
+  top.title = "top view";
+  top.obstacles = obstacles;
+  top.legend = false;
+  MapView persp = top;
+  persp.title = "3D view";
+  persp.perspective = true;
+  persp.azimuth_deg = o.azimuth_deg;
+  persp.elevation_deg = o.elevation_deg;
+  f.panels = {top, persp};
+  writeFigure(f, png_path);
+}
+
+}  // namespace vleader::render

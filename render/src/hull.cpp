@@ -1,0 +1,171 @@
+#include "hull.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace vleader::render::detail {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct Face {
+  std::array<int, 3> v;
+  Eigen::Vector3d n;
+  double d;
+  bool alive = true;
+};
+
+Face makeFace(const std::vector<Eigen::Vector3d>& p, int a, int b, int c) {
+  Face f{{a, b, c}, (p[b] - p[a]).cross(p[c] - p[a]), 0.0};
+  const double len = f.n.norm();
+  if (len > 0) f.n /= len;
+  f.d = f.n.dot(p[a]);
+  return f;
+}
+
+}  // namespace
+
+DrawHull convexHull(const std::vector<Eigen::Vector3d>& input) {
+  DrawHull out;
+  if (input.size() < 4) return out;
+  Eigen::Vector3d lo = input[0], hi = input[0];
+  for (const auto& q : input) {
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  const double eps = std::max(1e-9, 1e-9 * (hi - lo).norm());
+  // Deduplicate (exact order kept so the result is deterministic).
+  std::vector<Eigen::Vector3d> p;
+  for (const auto& q : input) {
+    bool dup = false;
+    for (const auto& r : p)
+      if ((q - r).norm() <= eps) dup = true;
+    if (!dup) p.push_back(q);
+  }
+  if (p.size() < 4) return out;
+  // Initial tetrahedron: two far points, the farthest from their line, the farthest from that plane.
+  int i0 = 0, i1 = 0;
+  for (int i = 0; i < int(p.size()); ++i)
+    if ((p[i] - p[0]).norm() > (p[i1] - p[0]).norm()) i1 = i;
+  for (int i = 0; i < int(p.size()); ++i)
+    if ((p[i] - p[i1]).norm() > (p[i0] - p[i1]).norm()) i0 = i;
+  const Eigen::Vector3d dir = (p[i1] - p[i0]).normalized();
+  int i2 = -1;
+  double best = eps * 10;
+  for (int i = 0; i < int(p.size()); ++i) {
+    const double dist = ((p[i] - p[i0]) - dir * dir.dot(p[i] - p[i0])).norm();
+    if (dist > best) best = dist, i2 = i;
+  }
+  if (i2 < 0) return out;
+  const Eigen::Vector3d n = (p[i1] - p[i0]).cross(p[i2] - p[i0]).normalized();
+  int i3 = -1;
+  best = eps * 10;
+  for (int i = 0; i < int(p.size()); ++i) {
+    const double dist = std::abs(n.dot(p[i] - p[i0]));
+    if (dist > best) best = dist, i3 = i;
+  }
+  if (i3 < 0) return out;
+  std::vector<Face> faces;
+  auto add = [&](int a, int b, int c, const Eigen::Vector3d& inside) {
+    Face f = makeFace(p, a, b, c);
+    if (f.n.dot(inside) - f.d > 0) f = makeFace(p, a, c, b);
+    faces.push_back(f);
+  };
+  const Eigen::Vector3d centroid = (p[i0] + p[i1] + p[i2] + p[i3]) / 4.0;
+  add(i0, i1, i2, centroid);
+  add(i0, i1, i3, centroid);
+  add(i0, i2, i3, centroid);
+  add(i1, i2, i3, centroid);
+  const double tol = std::max(eps, 1e-7 * (hi - lo).norm());
+  for (int i = 0; i < int(p.size()); ++i) {
+    if (i == i0 || i == i1 || i == i2 || i == i3) continue;
+    std::vector<int> visible;
+    for (int f = 0; f < int(faces.size()); ++f)
+      if (faces[f].alive && faces[f].n.dot(p[i]) - faces[f].d > tol) visible.push_back(f);
+    if (visible.empty()) continue;
+    // Directed edges of visible faces; an edge whose reverse is not among them is on the horizon.
+    std::map<std::pair<int, int>, int> vis_edges;
+    for (int f : visible)
+      for (int k = 0; k < 3; ++k) vis_edges[{faces[f].v[k], faces[f].v[(k + 1) % 3]}] = f;
+    for (int f : visible) faces[f].alive = false;
+    for (const auto& [e, f] : vis_edges) {
+      if (vis_edges.count({e.second, e.first})) continue;
+      faces.push_back(makeFace(p, e.first, e.second, i));
+    }
+  }
+  // Compact: keep only used vertices.
+  std::vector<int> remap(p.size(), -1);
+  for (const auto& f : faces) {
+    if (!f.alive) continue;
+    std::array<int, 3> t{};
+    for (int k = 0; k < 3; ++k) {
+      if (remap[f.v[k]] < 0) {
+        remap[f.v[k]] = int(out.vertices.size());
+        out.vertices.push_back(p[f.v[k]]);
+      }
+      t[k] = remap[f.v[k]];
+    }
+    out.triangles.push_back(t);
+    out.normals.push_back(f.n);
+  }
+  std::map<std::pair<int, int>, int> owner;
+  for (int f = 0; f < int(out.triangles.size()); ++f)
+    for (int k = 0; k < 3; ++k) owner[{out.triangles[f][k], out.triangles[f][(k + 1) % 3]}] = f;
+  for (const auto& [e, f] : owner) {
+    if (e.first > e.second) continue;
+    const auto it = owner.find({e.second, e.first});
+    if (it == owner.end()) continue;
+    if (out.normals[f].dot(out.normals[it->second]) < 1.0 - 1e-6) out.edges.push_back({e.first, e.second, f, it->second});
+  }
+  return out;
+}
+
+DrawHull obstacleHull(const Obstacle& o, int segments) {
+  switch (o.shape) {
+    case ObstacleShape::Convex:
+      return convexHull(o.points);
+    case ObstacleShape::Box: {
+      std::vector<Eigen::Vector3d> corners;
+      const Eigen::Matrix3d rot = Eigen::AngleAxisd(o.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      for (int k = 0; k < 8; ++k) {
+        const Eigen::Vector3d s((k & 1) ? 0.5 : -0.5, (k & 2) ? 0.5 : -0.5, (k & 4) ? 0.5 : -0.5);
+        corners.push_back(o.center + rot * s.cwiseProduct(o.size));
+      }
+      return convexHull(corners);
+    }
+    case ObstacleShape::Sphere: {
+      // A UV sphere with no feature edges: its outline comes from shading, not lines.
+      DrawHull h;
+      const int rings = std::max(4, segments / 2);
+      h.vertices.push_back(o.center + Eigen::Vector3d(0, 0, -o.radius));
+      for (int r = 1; r < rings; ++r) {
+        const double phi = -kPi / 2 + kPi * r / rings;
+        for (int s = 0; s < segments; ++s) {
+          const double th = 2 * kPi * s / segments;
+          h.vertices.push_back(o.center + o.radius * Eigen::Vector3d(std::cos(phi) * std::cos(th),
+                                                                     std::cos(phi) * std::sin(th), std::sin(phi)));
+        }
+      }
+      h.vertices.push_back(o.center + Eigen::Vector3d(0, 0, o.radius));
+      const int top = int(h.vertices.size()) - 1;
+      auto ring = [&](int r, int s) { return 1 + (r - 1) * segments + (s % segments); };
+      for (int s = 0; s < segments; ++s) h.triangles.push_back({0, ring(1, s + 1), ring(1, s)});
+      for (int r = 1; r + 1 < rings; ++r)
+        for (int s = 0; s < segments; ++s) {
+          h.triangles.push_back({ring(r, s), ring(r, s + 1), ring(r + 1, s + 1)});
+          h.triangles.push_back({ring(r, s), ring(r + 1, s + 1), ring(r + 1, s)});
+        }
+      for (int s = 0; s < segments; ++s) h.triangles.push_back({top, ring(rings - 1, s), ring(rings - 1, s + 1)});
+      for (const auto& t : h.triangles) {
+        const Eigen::Vector3d c = (h.vertices[t[0]] + h.vertices[t[1]] + h.vertices[t[2]]) / 3.0;
+        h.normals.push_back((c - o.center).normalized());
+      }
+      return h;
+    }
+  }
+  return {};
+}
+
+}  // namespace vleader::render::detail

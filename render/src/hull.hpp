@@ -1,0 +1,32 @@
+#pragma once
+// A small incremental 3D convex hull for drawing obstacles (render must not wait for, or depend
+// on, the scene module's CGAL hull): triangles plus the "feature" edges between non-coplanar
+// faces, so a box shows its 12 edges and no triangulation diagonals.
+
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+#include "vleader/scene/obstacle.hpp"
+
+namespace vleader::render::detail {
+
+struct DrawHull {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<std::array<int, 3>> triangles;  ///< outward (counter-clockwise seen from outside)
+  std::vector<Eigen::Vector3d> normals;       ///< per triangle, unit
+  struct Edge {
+    int a, b;        ///< vertex indices
+    int face0, face1;  ///< adjacent triangles
+  };
+  std::vector<Edge> edges;  ///< feature edges only
+};
+
+/// Hull of a point set; empty when the points span no volume.
+DrawHull convexHull(const std::vector<Eigen::Vector3d>& points);
+
+/// The drawable hull of an obstacle: box corners from centre/size/yaw, convex point sets, spheres
+/// as a tessellated ball (`sphere_segments` around).
+DrawHull obstacleHull(const Obstacle& o, int sphere_segments = 24);
+
+}  // namespace vleader::render::detail

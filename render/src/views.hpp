@@ -1,0 +1,94 @@
+#pragma once
+// Map views of a scene: an orthographic top view (2D, equal scale) and a perspective 3D view in
+// the style of the thesis' figures (translucent shaded obstacles with dark edges, back panes with
+// a metric grid, ticks in metres).
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hull.hpp"
+#include "layout.hpp"
+
+namespace vleader::render::detail {
+
+struct SceneObstacle {
+  Obstacle source;  ///< spheres are drawn as circles in the top view
+  DrawHull hull;
+  Color fill = colors::kObstacle;
+  Color edge = colors::kObstacleEdge;
+  LineStyle edge_style = LineStyle::Solid;
+  std::string label;  ///< shown next to its top, e.g. "t = 12.0 s"
+};
+
+struct ScenePath {
+  std::vector<Eigen::Vector3d> points;
+  Color color;
+  double width = 2;  ///< reference-scale px
+  LineStyle style = LineStyle::Solid;
+};
+
+/// A quadrotor seen from above: four arms, rotor rings and a heading tick, in the robot's plane.
+struct SceneGlyph {
+  Eigen::Vector3d position;
+  double yaw = 0;
+  double size = 0.2;  ///< arm length [m]
+  Color color;
+};
+
+struct SceneMarker {
+  Eigen::Vector3d position;
+  MarkerShape shape = MarkerShape::FilledCircle;
+  Color color;
+  double size = 9;  ///< reference-scale px
+};
+
+struct SceneCircle {
+  Eigen::Vector3d center;
+  double radius = 1;
+  Color color;
+  double width = 1.5;
+  LineStyle style = LineStyle::Dashed;
+};
+
+struct SceneSegment {
+  Eigen::Vector3d a, b;
+  Color color;
+  double width = 1;
+  LineStyle style = LineStyle::Solid;
+};
+
+struct SceneLabel {
+  Eigen::Vector3d position;
+  std::string text;
+  Color color = colors::kBlack;
+  std::optional<Eigen::Vector3d> top_view_position;  ///< where the top view puts it, if elsewhere
+  bool below = false;                                ///< text under the point instead of above
+};
+
+struct SceneContent {
+  std::vector<SceneObstacle> obstacles;
+  std::vector<ScenePath> paths;
+  std::vector<SceneGlyph> glyphs;
+  std::vector<SceneMarker> markers;
+  std::vector<SceneCircle> circles;
+  std::vector<SceneSegment> segments;
+  std::vector<SceneLabel> labels;
+  std::vector<LegendItem> legend;
+};
+
+struct ViewOptions {
+  std::string title;
+  bool legend = true;
+  double azimuth_deg = -60;
+  double elevation_deg = 28;
+};
+
+void drawTopView(Canvas& c, const Style& st, const SceneContent& scene, const Rect& area, const ViewOptions& opt);
+void drawPerspectiveView(Canvas& c, const Style& st, const SceneContent& scene, const Rect& area,
+                         const ViewOptions& opt);
+
+SceneObstacle sceneObstacle(const Obstacle& o);
+
+}  // namespace vleader::render::detail
