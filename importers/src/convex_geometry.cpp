@@ -95,7 +95,9 @@ std::optional<Polytope> convexHull(const std::vector<Eigen::Vector3d>& points, d
     h.triangles.push_back(tri);
     h.planes.emplace_back(n.x(), n.y(), n.z(), -n.dot(a));
   }
-  if (h.triangles.size() < 4 || h.volume <= 0.0) return std::nullopt;
+  // Slivers of a decomposition: the scene (and the map loader) reject hulls this thin.
+  const double diag = (h.max - h.min).norm();
+  if (h.triangles.size() < 4 || !(h.volume > 1e-8 * diag * diag * diag)) return std::nullopt;
   return h;
 }
 

@@ -493,9 +493,13 @@ struct Builder {
           for (const auto& pts : dec.parts)
             if (auto h = importers_detail::convexHull(pts, flatTol(pts))) parts.push_back(std::move(*h));
           // Parts of an exact decomposition are interior-disjoint: merge only exactly convex unions.
+          const std::size_t slivers = dec.parts.size() - parts.size();
           mergeConvex(parts, 1e-6, 1e-6);
           if (!parts.empty()) {
             r.kind = PieceKind::Decomposition;
+            // Slivers (volume < 1e-8 diag^3) lie along the other parts' faces; the coverage check
+            // below confirms nothing of the surface was lost with them.
+            if (slivers > 0) r.note = std::to_string(slivers) + " sliver parts dropped";
             for (auto& h : parts)
               add("piece_" + std::to_string(index) + "_" + std::to_string(r.obstacles++), std::move(h));
             for (const auto& t : s.triangles) keep(s, t);
