@@ -8,9 +8,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-Vertex vtx(const P& p, const Color& c) {
-  return {float(p.x), float(p.y), float(p.z), c.r, c.g, c.b, c.a};
-}
+Vertex vtx(const P& p, const Color& c) { return {float(p.x), float(p.y), float(p.z), c.r, c.g, c.b, c.a}; }
 
 // Circle fans need more segments when they are large on screen.
 int circleSegments(double radius) { return std::clamp(int(std::ceil(radius * 1.5)), 8, 96); }
@@ -51,7 +49,9 @@ Batch& Canvas::current() {
   return batches_.back();
 }
 
-void Canvas::triangle(const P& a, const P& b, const P& c, const Color& color) { triangle(a, b, c, color, color, color); }
+void Canvas::triangle(const P& a, const P& b, const P& c, const Color& color) {
+  triangle(a, b, c, color, color, color);
+}
 
 void Canvas::triangle(const P& a, const P& b, const P& c, const Color& ca, const Color& cb, const Color& cc) {
   auto& v = current().vertices;
@@ -71,7 +71,8 @@ void Canvas::rect(const Rect& r, const Color& color) {
 }
 
 void Canvas::rectOutline(const Rect& r, double width, const Color& color) {
-  polyline({{r.x, r.y}, {r.right(), r.y}, {r.right(), r.bottom()}, {r.x, r.bottom()}}, width, color, {}, true);
+  polyline({{r.x, r.y}, {r.right(), r.y}, {r.right(), r.bottom()}, {r.x, r.bottom()}}, width, color, {},
+           true);
 }
 
 void Canvas::segmentQuad(const P& a, const P& b, double half, const Color& color) {
@@ -85,7 +86,8 @@ void Canvas::segmentQuad(const P& a, const P& b, double half, const Color& color
   triangle(a0, b1, a1, color);
 }
 
-void Canvas::polyline(const std::vector<P>& points, double width, const Color& color, Dash dash, bool closed) {
+void Canvas::polyline(const std::vector<P>& points, double width, const Color& color, Dash dash,
+                      bool closed) {
   if (points.size() < 2) return;
   std::vector<P> pts = points;
   if (closed) pts.push_back(points.front());
@@ -179,7 +181,8 @@ void Canvas::marker(MarkerShape shape, const P& c, double size, const Color& col
       line({c.x, c.y - r, c.z}, {c.x, c.y + r, c.z}, w, color);
       return;
     case MarkerShape::Triangle:
-      triangle({c.x, c.y - r, c.z}, {c.x + 0.9 * r, c.y + 0.65 * r, c.z}, {c.x - 0.9 * r, c.y + 0.65 * r, c.z}, color);
+      triangle({c.x, c.y - r, c.z}, {c.x + 0.9 * r, c.y + 0.65 * r, c.z},
+               {c.x - 0.9 * r, c.y + 0.65 * r, c.z}, color);
       return;
     case MarkerShape::Star: {
       std::vector<P> pts;

@@ -151,7 +151,8 @@ SceneContent flightContent(const ResultData& d, const FigureOptions& opt) {
   const auto followers = d.followers();
   const double ext = sceneExtent(d);
   addObstacles(s, d);
-  for (const auto* f : followers) s.paths.push_back({positions(*f), colors::kFollower, 1.4, LineStyle::Solid});
+  for (const auto* f : followers)
+    s.paths.push_back({positions(*f), colors::kFollower, 1.4, LineStyle::Solid});
   if (leader) s.paths.push_back({positions(*leader), colors::kLeader, 2.2, LineStyle::Solid});
   if (leader) s.legend.insert(s.legend.begin(), lineItem("leader", colors::kLeader, 2.2));
   if (!followers.empty())
@@ -167,7 +168,8 @@ SceneContent flightContent(const ResultData& d, const FigureOptions& opt) {
     for (int i = 0; i < n; ++i) times.push_back(n == 1 ? t0 : t0 + (t1 - t0) * i / (n - 1));
     for (const auto& m : mans) times.push_back(m.t);
     std::sort(times.begin(), times.end());
-    times.erase(std::unique(times.begin(), times.end(), [&](double a, double b) { return b - a < 1e-3 * (t1 - t0 + 1); }),
+    times.erase(std::unique(times.begin(), times.end(),
+                            [&](double a, double b) { return b - a < 1e-3 * (t1 - t0 + 1); }),
                 times.end());
     const double size = std::max(0.75 * d.scene.robot_radius, 0.011 * ext);
     for (double t : times) {
@@ -210,7 +212,8 @@ std::string flightTitle(const ResultData& d, const std::string& view) {
   const auto tof = d.metrics.find("time_of_flight");
   const auto dmin = d.metrics.find("min_obstacle_distance");
   if (tof != d.metrics.end()) t += "  (time of flight " + fmt("%.1f", tof->second) + " s";
-  if (tof != d.metrics.end() && dmin != d.metrics.end()) t += ", min. obstacle distance " + fmt("%.2f", dmin->second) + " m";
+  if (tof != d.metrics.end() && dmin != d.metrics.end())
+    t += ", min. obstacle distance " + fmt("%.2f", dmin->second) + " m";
   if (tof != d.metrics.end()) t += ")";
   return t;
 }
@@ -225,7 +228,8 @@ std::vector<VerticalLine> eventLines(const ResultData& d) {
   if (!d.events) return out;
   for (const auto& e : *d.events) {
     if (e.type == EventType::RotationManeuver) {
-      out.push_back({e.t, "\u03b1 = " + fmt("%.0f", e.alpha * 180 / kPi) + "\u00b0", kCircle, LineStyle::Dashed});
+      out.push_back(
+          {e.t, "\u03b1 = " + fmt("%.0f", e.alpha * 180 / kPi) + "\u00b0", kCircle, LineStyle::Dashed});
     } else if (e.type == EventType::Discovery) {
       out.push_back({e.t, "discovery", kDiscoveryLine, LineStyle::Dotted});
     }
@@ -235,7 +239,8 @@ std::vector<VerticalLine> eventLines(const ResultData& d) {
 
 }  // namespace
 
-std::vector<std::string> renderResultFigures(const ResultData& d, const FigureOptions& opt, const std::string& out_dir) {
+std::vector<std::string> renderResultFigures(const ResultData& d, const FigureOptions& opt,
+                                             const std::string& out_dir) {
   namespace fs = std::filesystem;
   fs::create_directories(out_dir);
   std::vector<std::string> written;
@@ -261,7 +266,7 @@ std::vector<std::string> renderResultFigures(const ResultData& d, const FigureOp
   }
   const RobotTrack* initial = d.track("initial");
   const RobotTrack* leader = d.track("leader");
-  if (initial) {
+  if (initial && opt.plan) {
     SceneContent s;
     addObstacles(s, d);
     s.paths.push_back({positions(*initial), colors::kInitial, 2.0, LineStyle::Solid});
@@ -290,7 +295,7 @@ std::vector<std::string> renderResultFigures(const ResultData& d, const FigureOp
     drawPerspectiveView(c, st, s, r, persp);
     written.push_back(writeCanvas(c, path("plan.png")));
   }
-  if (d.objectives) {
+  if (d.objectives && opt.objectives) {
     std::vector<Panel> panels;
     const auto lines = eventLines(d);
     std::vector<const ObjectiveTrack*> fol;
@@ -330,7 +335,8 @@ std::vector<std::string> renderResultFigures(const ResultData& d, const FigureOp
       p.title = "followers";
       p.x_label = "t [s]";
       p.y_label = "objective [-]";
-      for (std::size_t i = 0; i < fol.size(); ++i) p.series.push_back(series(*fol[i], fol[i]->robot, colors::series(int(i))));
+      for (std::size_t i = 0; i < fol.size(); ++i)
+        p.series.push_back(series(*fol[i], fol[i]->robot, colors::series(int(i))));
       p.vertical_lines = lines;
       panels.push_back(p);
     }
@@ -355,7 +361,7 @@ std::vector<std::string> renderResultFigures(const ResultData& d, const FigureOp
       written.push_back(path("objectives.png"));
     }
   }
-  if (leader) {
+  if (leader && opt.leader_state) {
     LinePlot yaw, speed;
     yaw.title = "leader's yaw angle";
     yaw.x_label = "t [s]";
@@ -403,7 +409,8 @@ std::vector<std::string> renderResultFigures(const ResultData& d, const FigureOp
   return written;
 }
 
-void renderMapPreview(const std::vector<Obstacle>& obstacles, const std::string& png_path, const PreviewOptions& o) {
+void renderMapPreview(const std::vector<Obstacle>& obstacles, const std::string& png_path,
+                      const PreviewOptions& o) {
   FigureSpec f;
   f.width = o.width;
   f.height = o.height;

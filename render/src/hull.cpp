@@ -117,7 +117,8 @@ DrawHull convexHull(const std::vector<Eigen::Vector3d>& input) {
     if (e.first > e.second) continue;
     const auto it = owner.find({e.second, e.first});
     if (it == owner.end()) continue;
-    if (out.normals[f].dot(out.normals[it->second]) < 1.0 - 1e-6) out.edges.push_back({e.first, e.second, f, it->second});
+    if (out.normals[f].dot(out.normals[it->second]) < 1.0 - 1e-6)
+      out.edges.push_back({e.first, e.second, f, it->second});
   }
   return out;
 }
@@ -145,7 +146,8 @@ DrawHull obstacleHull(const Obstacle& o, int segments) {
         for (int s = 0; s < segments; ++s) {
           const double th = 2 * kPi * s / segments;
           h.vertices.push_back(o.center + o.radius * Eigen::Vector3d(std::cos(phi) * std::cos(th),
-                                                                     std::cos(phi) * std::sin(th), std::sin(phi)));
+                                                                     std::cos(phi) * std::sin(th),
+                                                                     std::sin(phi)));
         }
       }
       h.vertices.push_back(o.center + Eigen::Vector3d(0, 0, o.radius));
@@ -157,7 +159,8 @@ DrawHull obstacleHull(const Obstacle& o, int segments) {
           h.triangles.push_back({ring(r, s), ring(r, s + 1), ring(r + 1, s + 1)});
           h.triangles.push_back({ring(r, s), ring(r + 1, s + 1), ring(r + 1, s)});
         }
-      for (int s = 0; s < segments; ++s) h.triangles.push_back({top, ring(rings - 1, s), ring(rings - 1, s + 1)});
+      for (int s = 0; s < segments; ++s)
+        h.triangles.push_back({top, ring(rings - 1, s), ring(rings - 1, s + 1)});
       for (const auto& t : h.triangles) {
         const Eigen::Vector3d c = (h.vertices[t[0]] + h.vertices[t[1]] + h.vertices[t[2]]) / 3.0;
         h.normals.push_back((c - o.center).normalized());

@@ -16,7 +16,7 @@ struct DrawHull {
   std::vector<std::array<int, 3>> triangles;  ///< outward (counter-clockwise seen from outside)
   std::vector<Eigen::Vector3d> normals;       ///< per triangle, unit
   struct Edge {
-    int a, b;        ///< vertex indices
+    int a, b;          ///< vertex indices
     int face0, face1;  ///< adjacent triangles
   };
   std::vector<Edge> edges;  ///< feature edges only

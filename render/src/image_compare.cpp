@@ -26,8 +26,8 @@ CompareResult compareImages(const Image& actual, const Image& expected, const Co
   std::ostringstream msg;
   if (actual.width != expected.width || actual.height != expected.height) {
     r.size_mismatch = true;
-    msg << "size " << actual.width << "x" << actual.height << " differs from expected " << expected.width << "x"
-        << expected.height;
+    msg << "size " << actual.width << "x" << actual.height << " differs from expected " << expected.width
+        << "x" << expected.height;
     r.message = msg.str();
     return r;
   }
@@ -43,8 +43,8 @@ CompareResult compareImages(const Image& actual, const Image& expected, const Co
   r.max_delta = maxd;
   r.mean_delta = n ? sum / double(n) : 0.0;
   r.passed = r.max_delta <= thresholds.max_pixel && r.mean_delta <= thresholds.mean;
-  msg << "max delta " << r.max_delta << " (threshold " << thresholds.max_pixel << "), mean delta " << r.mean_delta
-      << " (threshold " << thresholds.mean << "), " << r.differing_pixels << " pixels differ";
+  msg << "max delta " << r.max_delta << " (threshold " << thresholds.max_pixel << "), mean delta "
+      << r.mean_delta << " (threshold " << thresholds.mean << "), " << r.differing_pixels << " pixels differ";
   r.message = msg.str();
   return r;
 }
@@ -69,8 +69,8 @@ Image diffImage(const Image& actual, const Image& expected) {
   return out;
 }
 
-CompareResult compareWithGolden(const Image& actual, const std::string& golden_path, const std::string& failure_dir,
-                                const CompareThresholds& thresholds) {
+CompareResult compareWithGolden(const Image& actual, const std::string& golden_path,
+                                const std::string& failure_dir, const CompareThresholds& thresholds) {
   namespace fs = std::filesystem;
   if (updateRequested()) {
     writePng(actual, golden_path);

@@ -27,7 +27,8 @@ void drawSwatch(Canvas& c, const Style& st, const LegendItem& it, double x, doub
     case LegendItem::Line: {
       const double lw = it.width * st.line;
       c.line({x, ymid}, {x + w, ymid}, lw, it.color, dashFor(it.style, lw));
-      if (it.marker != MarkerShape::None) c.marker(it.marker, {x + w / 2, ymid}, 0.8 * st.legend_font, it.color);
+      if (it.marker != MarkerShape::None)
+        c.marker(it.marker, {x + w / 2, ymid}, 0.8 * st.legend_font, it.color);
       break;
     }
     case LegendItem::Patch: {
@@ -48,11 +49,11 @@ void drawSwatch(Canvas& c, const Style& st, const LegendItem& it, double x, doub
 
 }  // namespace
 
-double legendStrip(Canvas& c, const Style& st, const std::vector<LegendItem>& items, double x, double y, double width,
-                   bool draw) {
+double legendStrip(Canvas& c, const Style& st, const std::vector<LegendItem>& items, double x, double y,
+                   double width, bool draw) {
   if (items.empty()) return 0;
   const double row_h = st.legend_font * 1.5;
-  const double gap = st.legend_font * 1.2;
+  const double gap = st.legend_font * 1.6;
   // Greedy rows, each centred.
   std::vector<std::vector<std::pair<const LegendItem*, double>>> rows(1);
   double row_w = 0;
@@ -109,7 +110,8 @@ static std::string tickText(const AxisSpec& a, std::size_t i) {
 
 double leftMargin(const Style& st, const AxisSpec& y) {
   double w = 0;
-  for (std::size_t i = 0; i < y.ticks.size(); ++i) w = std::max(w, measureText(tickText(y, i), st.tick_font).width);
+  for (std::size_t i = 0; i < y.ticks.size(); ++i)
+    w = std::max(w, measureText(tickText(y, i), st.tick_font).width);
   return w + st.pad * 1.5 + (y.label.empty() ? 0 : st.label_font * 1.2 + st.pad);
 }
 

@@ -24,14 +24,14 @@ struct LegendItem {
   Color color = colors::kBlack;
   LineStyle style = LineStyle::Solid;
   MarkerShape marker = MarkerShape::None;
-  double width = 2;           ///< line width at reference scale
+  double width = 2;             ///< line width at reference scale
   Color edge = colors::kBlack;  ///< patch outline
 };
 
 /// Lays the legend out in rows across `width`; returns its height. Draws it when `draw` is set,
 /// with its top-left corner at (x, y).
-double legendStrip(Canvas& c, const Style& st, const std::vector<LegendItem>& items, double x, double y, double width,
-                   bool draw);
+double legendStrip(Canvas& c, const Style& st, const std::vector<LegendItem>& items, double x, double y,
+                   double width, bool draw);
 
 /// Title centred at the top of `area`; returns the height used.
 double title(Canvas& c, const Style& st, const std::string& text, const Rect& area);
@@ -56,6 +56,7 @@ double leftMargin(const Style& st, const AxisSpec& y);
 double bottomMargin(const Style& st, const AxisSpec& x);
 
 /// Grid lines, frame, ticks, tick labels and axis labels.
-void drawFrame(Canvas& c, const Style& st, const Frame& f, const AxisSpec& x, const AxisSpec& y, bool grid = true);
+void drawFrame(Canvas& c, const Style& st, const Frame& f, const AxisSpec& x, const AxisSpec& y,
+               bool grid = true);
 
 }  // namespace vleader::render::detail

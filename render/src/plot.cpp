@@ -13,10 +13,11 @@
 namespace vleader::render {
 
 Color colors::series(int i) {
-  static const Color palette[] = {
-      {0.12f, 0.47f, 0.71f, 1.f}, {1.00f, 0.50f, 0.05f, 1.f}, {0.17f, 0.63f, 0.17f, 1.f}, {0.84f, 0.15f, 0.16f, 1.f},
-      {0.58f, 0.40f, 0.74f, 1.f}, {0.55f, 0.34f, 0.29f, 1.f}, {0.89f, 0.47f, 0.76f, 1.f}, {0.50f, 0.50f, 0.50f, 1.f},
-      {0.74f, 0.74f, 0.13f, 1.f}, {0.09f, 0.75f, 0.81f, 1.f}};
+  static const Color palette[] = {{0.12f, 0.47f, 0.71f, 1.f}, {1.00f, 0.50f, 0.05f, 1.f},
+                                  {0.17f, 0.63f, 0.17f, 1.f}, {0.84f, 0.15f, 0.16f, 1.f},
+                                  {0.58f, 0.40f, 0.74f, 1.f}, {0.55f, 0.34f, 0.29f, 1.f},
+                                  {0.89f, 0.47f, 0.76f, 1.f}, {0.50f, 0.50f, 0.50f, 1.f},
+                                  {0.74f, 0.74f, 0.13f, 1.f}, {0.09f, 0.75f, 0.81f, 1.f}};
   return palette[((i % 10) + 10) % 10];
 }
 
@@ -272,12 +273,15 @@ void drawBoxPlot(Canvas& c, const Style& st, const BoxPlot& p, const Rect& area)
     const Dash dash = dashFor(LineStyle::Dashed, lw);
     c.line({f.px(x), f.py(b.q3)}, {f.px(x), f.py(b.whisker_high)}, lw, colors::kBlack, dash);
     c.line({f.px(x), f.py(b.q1)}, {f.px(x), f.py(b.whisker_low)}, lw, colors::kBlack, dash);
-    c.line({f.px(x - hw / 2), f.py(b.whisker_high)}, {f.px(x + hw / 2), f.py(b.whisker_high)}, lw, colors::kBlack);
-    c.line({f.px(x - hw / 2), f.py(b.whisker_low)}, {f.px(x + hw / 2), f.py(b.whisker_low)}, lw, colors::kBlack);
+    c.line({f.px(x - hw / 2), f.py(b.whisker_high)}, {f.px(x + hw / 2), f.py(b.whisker_high)}, lw,
+           colors::kBlack);
+    c.line({f.px(x - hw / 2), f.py(b.whisker_low)}, {f.px(x + hw / 2), f.py(b.whisker_low)}, lw,
+           colors::kBlack);
     const Rect box{f.px(x - hw), f.py(b.q3), f.px(x + hw) - f.px(x - hw), f.py(b.q1) - f.py(b.q3)};
     c.rectOutline(box, lw, colors::kBox);
     c.line({f.px(x - hw), f.py(b.median)}, {f.px(x + hw), f.py(b.median)}, 1.6 * lw, colors::kMedian);
-    for (double o : b.outliers) c.marker(MarkerShape::Cross, {f.px(x), f.py(o)}, 0.8 * st.tick_font, colors::kMedian);
+    for (double o : b.outliers)
+      c.marker(MarkerShape::Cross, {f.px(x), f.py(o)}, 0.8 * st.tick_font, colors::kMedian);
   }
   c.setClip(std::nullopt);
 }
@@ -340,8 +344,8 @@ void drawPanel(Canvas& c, const Style& st, const Panel& panel, const Rect& area)
   }
 }
 
-std::vector<Rect> gridCells(const Canvas& c, const Style& st, const std::string& figure_title, int count, int columns,
-                            Canvas* draw_title) {
+std::vector<Rect> gridCells(const Canvas& c, const Style& st, const std::string& figure_title, int count,
+                            int columns, Canvas* draw_title) {
   double top = 0;
   if (!figure_title.empty()) {
     Style big = st;
@@ -367,6 +371,8 @@ Image renderFigure(const FigureSpec& figure) {
   return detail::rasterize(c);
 }
 
-void writeFigure(const FigureSpec& figure, const std::string& png_path) { writePng(renderFigure(figure), png_path); }
+void writeFigure(const FigureSpec& figure, const std::string& png_path) {
+  writePng(renderFigure(figure), png_path);
+}
 
 }  // namespace vleader::render

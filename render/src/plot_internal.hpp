@@ -6,8 +6,8 @@
 
 #include "canvas.hpp"
 #include "layout.hpp"
-#include "vleader/render/plot.hpp"
 #include "views.hpp"
+#include "vleader/render/plot.hpp"
 
 namespace vleader::render::detail {
 
@@ -17,7 +17,7 @@ void drawPanel(Canvas& c, const Style& st, const Panel& panel, const Rect& area)
 SceneContent mapViewContent(const MapView& m);
 
 /// Cells of a `columns`-wide grid below the figure title (drawn when `draw_title` is given).
-std::vector<Rect> gridCells(const Canvas& c, const Style& st, const std::string& figure_title, int count, int columns,
-                            Canvas* draw_title);
+std::vector<Rect> gridCells(const Canvas& c, const Style& st, const std::string& figure_title, int count,
+                            int columns, Canvas* draw_title);
 
 }  // namespace vleader::render::detail

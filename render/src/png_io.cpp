@@ -1,11 +1,11 @@
 #include <png.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
 #include <string>
-#include <unistd.h>
 
 #include "vleader/common/input_error.hpp"
 #include "vleader/render/image.hpp"

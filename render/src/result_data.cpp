@@ -1,12 +1,11 @@
 #include "vleader/render/result_data.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "vleader/common/input_error.hpp"
@@ -17,7 +16,8 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-[[noreturn]] void fail(const std::string& file, int line, const std::string& what, const std::string& key = "") {
+[[noreturn]] void fail(const std::string& file, int line, const std::string& what,
+                       const std::string& key = "") {
   throw InputError({file, key, line, 0}, what);
 }
 
@@ -92,7 +92,8 @@ Csv readCsv(const std::string& path) {
     }
     if (fields.size() != csv.header.size())
       fail(path, n,
-           "expected " + std::to_string(csv.header.size()) + " fields, found " + std::to_string(fields.size()));
+           "expected " + std::to_string(csv.header.size()) + " fields, found " +
+               std::to_string(fields.size()));
     csv.rows.emplace_back(n, std::move(fields));
   }
   if (csv.header.empty()) fail(path, 0, "empty file (no header)");
@@ -103,7 +104,8 @@ Csv readCsv(const std::string& path) {
 bool robotLess(const std::string& a, const std::string& b) {
   auto rank = [](const std::string& s) -> std::pair<int, long> {
     if (s == "leader") return {0, 0};
-    if (s.size() > 1 && s[0] == 'f' && std::all_of(s.begin() + 1, s.end(), ::isdigit)) return {1, std::stol(s.substr(1))};
+    if (s.size() > 1 && s[0] == 'f' && std::all_of(s.begin() + 1, s.end(), ::isdigit))
+      return {1, std::stol(s.substr(1))};
     return {2, 0};
   };
   const auto ra = rank(a), rb = rank(b);
@@ -145,7 +147,8 @@ const json& member(const json& obj, const char* name, const std::string& file, c
 
 void flatten(const json& j, const std::string& prefix, ResultData& out) {
   if (j.is_object()) {
-    for (auto it = j.begin(); it != j.end(); ++it) flatten(it.value(), prefix.empty() ? it.key() : prefix + "." + it.key(), out);
+    for (auto it = j.begin(); it != j.end(); ++it)
+      flatten(it.value(), prefix.empty() ? it.key() : prefix + "." + it.key(), out);
   } else if (j.is_number()) {
     out.metrics[prefix] = j.get<double>();
   } else if (j.is_boolean()) {
@@ -182,13 +185,15 @@ std::vector<RobotTrack> readTrajectoryCsv(const std::string& path) {
     if (robot.empty()) fail(path, line, "empty robot name");
     TrajectorySample s;
     s.t = parseNumber(f[std::size_t(ct)], path, line, "t");
-    s.position = {parseNumber(f[std::size_t(cx)], path, line, "x"), parseNumber(f[std::size_t(cy)], path, line, "y"),
+    s.position = {parseNumber(f[std::size_t(cx)], path, line, "x"),
+                  parseNumber(f[std::size_t(cy)], path, line, "y"),
                   parseNumber(f[std::size_t(cz)], path, line, "z")};
     s.yaw = parseNumber(f[std::size_t(cyaw)], path, line, "yaw");
     s.vt = parseNumber(f[std::size_t(cvt)], path, line, "vt");
     s.vn = parseNumber(f[std::size_t(cvn)], path, line, "vn");
     s.omega = parseNumber(f[std::size_t(com)], path, line, "omega");
-    auto it = std::find_if(tracks.begin(), tracks.end(), [&](const RobotTrack& t) { return t.robot == robot; });
+    auto it =
+        std::find_if(tracks.begin(), tracks.end(), [&](const RobotTrack& t) { return t.robot == robot; });
     if (it == tracks.end()) {
       tracks.push_back({robot, {}});
       it = tracks.end() - 1;
@@ -301,7 +306,8 @@ std::vector<ObjectiveTrack> readObjectivesCsv(const std::string& path) {
     double* dst[] = {&s.obstacle, &s.formation, &s.curvature, &s.control};
     for (int k = 0; k < 4; ++k) *dst[k] = parseNumber(f[std::size_t(cols[k])], path, line, named[k]);
     for (std::size_t c = 0; c < csv.header.size(); ++c) {
-      if (int(c) == ct || int(c) == cr || int(c) == ctot || std::find(cols, cols + 4, int(c)) != cols + 4) continue;
+      if (int(c) == ct || int(c) == cr || int(c) == ctot || std::find(cols, cols + 4, int(c)) != cols + 4)
+        continue;
       if (f[c].empty()) continue;  // further columns may be left empty for some robots
       s.extra[csv.header[c]] = parseNumber(f[c], path, line, csv.header[c]);
     }
@@ -313,8 +319,9 @@ std::vector<ObjectiveTrack> readObjectivesCsv(const std::string& path) {
     }
     it->samples.push_back(std::move(s));
   }
-  std::stable_sort(out.begin(), out.end(),
-                   [](const ObjectiveTrack& a, const ObjectiveTrack& b) { return robotLess(a.robot, b.robot); });
+  std::stable_sort(out.begin(), out.end(), [](const ObjectiveTrack& a, const ObjectiveTrack& b) {
+    return robotLess(a.robot, b.robot);
+  });
   return out;
 }
 

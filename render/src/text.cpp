@@ -41,7 +41,8 @@ std::vector<char32_t> decodeUtf8(const std::string& s) {
       cp = U'?';
     }
     ++i;
-    for (int k = 0; k < extra && i < s.size(); ++k, ++i) cp = (cp << 6) | (static_cast<unsigned char>(s[i]) & 0x3f);
+    for (int k = 0; k < extra && i < s.size(); ++k, ++i)
+      cp = (cp << 6) | (static_cast<unsigned char>(s[i]) & 0x3f);
     out.push_back(cp);
   }
   return out;

@@ -53,8 +53,9 @@ Bounds3 contentBounds(const SceneContent& s) {
 
 // Andrew's monotone chain; counter-clockwise.
 std::vector<Eigen::Vector2d> hull2d(std::vector<Eigen::Vector2d> pts) {
-  std::sort(pts.begin(), pts.end(),
-            [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  std::sort(pts.begin(), pts.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
   if (pts.size() < 3) return pts;
   std::vector<Eigen::Vector2d> h(2 * pts.size());
   std::size_t k = 0;
@@ -107,7 +108,8 @@ void drawGlyph(Canvas& c, const Style& st, const SceneGlyph& g, const Project& p
 void drawContentLines(Canvas& c, const Style& st, const SceneContent& s, const Project& proj) {
   for (const auto& ci : s.circles) {
     const double w = ci.width * st.line;
-    c.polyline(projectAll(circlePoints(ci.center, ci.radius, 96), proj), w, ci.color, dashFor(ci.style, w), true);
+    c.polyline(projectAll(circlePoints(ci.center, ci.radius, 96), proj), w, ci.color, dashFor(ci.style, w),
+               true);
   }
   for (const auto& g : s.segments) {
     const double w = g.width * st.line;
@@ -136,7 +138,8 @@ void drawLabels(Canvas& c, const Style& st, const SceneContent& s, const Project
   }
 }
 
-double headerHeight(Canvas& c, const Style& st, const SceneContent& s, const Rect& area, const ViewOptions& opt) {
+double headerHeight(Canvas& c, const Style& st, const SceneContent& s, const Rect& area,
+                    const ViewOptions& opt) {
   double y = area.y;
   y += title(c, st, opt.title, area);
   if (opt.legend) y += legendStrip(c, st, s.legend, area.x + st.pad, y, area.w - 2 * st.pad, true);
@@ -152,7 +155,8 @@ SceneObstacle sceneObstacle(const Obstacle& o) {
   return so;
 }
 
-void drawTopView(Canvas& c, const Style& st, const SceneContent& s, const Rect& area, const ViewOptions& opt) {
+void drawTopView(Canvas& c, const Style& st, const SceneContent& s, const Rect& area,
+                 const ViewOptions& opt) {
   const double top = area.y + headerHeight(c, st, s, area, opt);
   Bounds3 b = contentBounds(s);
   const double ext = std::max({b.hi.x() - b.lo.x(), b.hi.y() - b.lo.y(), 1.0});
@@ -182,7 +186,8 @@ void drawTopView(Canvas& c, const Style& st, const SceneContent& s, const Rect& 
   const int nx = std::clamp(int(plot.w / (st.tick_font * 5)), 3, 10);
   const int ny = std::clamp(int(plot.h / (st.tick_font * 3)), 3, 10);
   // The same step on both axes keeps the grid square, as the scale is.
-  const double step = std::max(niceStep(f.x0, f.x1, nx), niceStep(f.y0, f.y1, ny));
+  double step = std::min(niceStep(f.x0, f.x1, nx), niceStep(f.y0, f.y1, ny));
+  if ((f.x1 - f.x0) / step > plot.w / (st.tick_font * 3.2)) step = niceStep(f.x0, f.x1, nx);
   for (double v = std::ceil(f.x0 / step) * step; v <= f.x1 + 1e-9; v += step) ax.ticks.push_back(v);
   ay.ticks.clear();
   for (double v = std::ceil(f.y0 / step) * step; v <= f.y1 + 1e-9; v += step) ay.ticks.push_back(v);
@@ -232,7 +237,9 @@ void drawPerspectiveView(Canvas& c, const Style& st, const SceneContent& s, cons
   // Flights are flat compared with their length: exaggerate height (ticks stay true metres).
   const double zs = std::clamp(0.3 * hext / zr, 1.0, 3.0);
   const double zc = (b.lo.z() + b.hi.z()) / 2;
-  auto scaled = [&](const Eigen::Vector3d& p) { return Eigen::Vector3d(p.x(), p.y(), zc + (p.z() - zc) * zs); };
+  auto scaled = [&](const Eigen::Vector3d& p) {
+    return Eigen::Vector3d(p.x(), p.y(), zc + (p.z() - zc) * zs);
+  };
   const Eigen::Vector3d ctr = scaled((b.lo + b.hi) / 2);
   const double R = (scaled(b.hi) - scaled(b.lo)).norm() / 2;
   const double az = opt.azimuth_deg * kPi / 180, el = opt.elevation_deg * kPi / 180;
@@ -266,7 +273,8 @@ void drawPerspectiveView(Canvas& c, const Style& st, const SceneContent& s, cons
   // Fit the projected box into the panel, leaving room for tick and axis labels.
   std::vector<Eigen::Vector3d> corners;
   for (int k = 0; k < 8; ++k)
-    corners.emplace_back((k & 1) ? b.hi.x() : b.lo.x(), (k & 2) ? b.hi.y() : b.lo.y(), (k & 4) ? b.hi.z() : b.lo.z());
+    corners.emplace_back((k & 1) ? b.hi.x() : b.lo.x(), (k & 2) ? b.hi.y() : b.lo.y(),
+                         (k & 4) ? b.hi.z() : b.lo.z());
   double nx0 = 1e300, nx1 = -1e300, ny0 = 1e300, ny1 = -1e300;
   for (const auto& q : corners) {
     const auto p = ndc(q);
@@ -277,7 +285,8 @@ void drawPerspectiveView(Canvas& c, const Style& st, const SceneContent& s, cons
   }
   const double mx = st.tick_font * 5.0, my = st.tick_font * 3.2;
   const Rect avail{area.x + mx, top + st.pad, area.w - 2 * mx, area.bottom() - top - st.pad - my};
-  const double k = std::min(avail.w / std::max(nx1 - nx0, 1e-9), std::max(avail.h, 10.0) / std::max(ny1 - ny0, 1e-9));
+  const double k =
+      std::min(avail.w / std::max(nx1 - nx0, 1e-9), std::max(avail.h, 10.0) / std::max(ny1 - ny0, 1e-9));
   const double ox = avail.x + avail.w / 2 - k * (nx0 + nx1) / 2;
   const double oy = avail.y + avail.h / 2 + k * (ny0 + ny1) / 2;
   const Project prj = [&](const Eigen::Vector3d& w) {
@@ -288,14 +297,17 @@ void drawPerspectiveView(Canvas& c, const Style& st, const SceneContent& s, cons
   // Back panes with the metric grid (matplotlib's 3D axes), drawn first without depth.
   const Eigen::Vector3d wc = (b.lo + b.hi) / 2;
   const Eigen::Vector3d weye = Eigen::Vector3d(eye.x(), eye.y(), zc + (eye.z() - zc) / zs);
-  const double x_back = weye.x() > wc.x() ? b.lo.x() : b.hi.x(), x_front = x_back == b.lo.x() ? b.hi.x() : b.lo.x();
-  const double y_back = weye.y() > wc.y() ? b.lo.y() : b.hi.y(), y_front = y_back == b.lo.y() ? b.hi.y() : b.lo.y();
+  const double x_back = weye.x() > wc.x() ? b.lo.x() : b.hi.x(),
+               x_front = x_back == b.lo.x() ? b.hi.x() : b.lo.x();
+  const double y_back = weye.y() > wc.y() ? b.lo.y() : b.hi.y(),
+               y_front = y_back == b.lo.y() ? b.hi.y() : b.lo.y();
   const double z_floor = b.lo.z();
   const int nt = std::clamp(int(avail.w / (st.tick_font * 7)), 3, 8);
   const double hstep = std::max(niceStep(b.lo.x(), b.hi.x(), nt), niceStep(b.lo.y(), b.hi.y(), nt));
   auto ticksIn = [](double lo, double hi, double step) {
     std::vector<double> v;
-    for (double x = std::ceil(lo / step - 1e-9) * step; x <= hi + 1e-9 * std::abs(step); x += step) v.push_back(x);
+    for (double x = std::ceil(lo / step - 1e-9) * step; x <= hi + 1e-9 * std::abs(step); x += step)
+      v.push_back(x);
     return v;
   };
   const std::vector<double> xt = ticksIn(b.lo.x(), b.hi.x(), hstep), yt = ticksIn(b.lo.y(), b.hi.y(), hstep);
@@ -328,8 +340,8 @@ void drawPerspectiveView(Canvas& c, const Style& st, const SceneContent& s, cons
   }
   // Axes with ticks along the front floor edges and one vertical edge.
   const P screen_ctr = prj(wc);
-  auto axis = [&](const V& a, const V& b2, const V& outward, const std::vector<double>& ticks, int dim, double step,
-                  const std::string& label) {
+  auto axis = [&](const V& a, const V& b2, const V& outward, const std::vector<double>& ticks, int dim,
+                  double step, const std::string& label) {
     c.line(prj(a), prj(b2), st.line, colors::kBlack);
     double far = 0;
     P mid_out{0, 0, 0};
@@ -361,7 +373,8 @@ void drawPerspectiveView(Canvas& c, const Style& st, const SceneContent& s, cons
     TextItem tl;
     tl.text = label;
     const TextExtent e = measureText(label, st.label_font);
-    const double off = far + st.pad * 0.8 + 0.5 * (std::abs(mid_out.x) * e.width + std::abs(mid_out.y) * e.height());
+    const double off =
+        far + st.pad * 0.8 + 0.5 * (std::abs(mid_out.x) * e.width + std::abs(mid_out.y) * e.height());
     tl.x = sm.x + mid_out.x * off;
     tl.y = sm.y + mid_out.y * off;
     tl.size_px = st.label_font;
@@ -370,17 +383,17 @@ void drawPerspectiveView(Canvas& c, const Style& st, const SceneContent& s, cons
     c.text(tl);
   };
   const double oy_sign = y_front > wc.y() ? 1 : -1, ox_sign = x_front > wc.x() ? 1 : -1;
-  axis(V(b.lo.x(), y_front, z_floor), V(b.hi.x(), y_front, z_floor), V(0, oy_sign * 0.05 * hext, 0), xt, 0, hstep,
-       "x [m]");
-  axis(V(x_front, b.lo.y(), z_floor), V(x_front, b.hi.y(), z_floor), V(ox_sign * 0.05 * hext, 0, 0), yt, 1, hstep,
-       "y [m]");
+  axis(V(b.lo.x(), y_front, z_floor), V(b.hi.x(), y_front, z_floor), V(0, oy_sign * 0.05 * hext, 0), xt, 0,
+       hstep, "x [m]");
+  axis(V(x_front, b.lo.y(), z_floor), V(x_front, b.hi.y(), z_floor), V(ox_sign * 0.05 * hext, 0, 0), yt, 1,
+       hstep, "y [m]");
   // z on the side corner that is further left on screen.
   const V side1(x_front, y_back, 0), side2(x_back, y_front, 0);
   const V zc_corner =
       prj(V(side1.x(), side1.y(), z_floor)).x < prj(V(side2.x(), side2.y(), z_floor)).x ? side1 : side2;
   const V zout = (V(zc_corner.x() - wc.x(), zc_corner.y() - wc.y(), 0)).normalized() * 0.05 * hext;
-  axis(V(zc_corner.x(), zc_corner.y(), b.lo.z()), V(zc_corner.x(), zc_corner.y(), b.hi.z()), zout, zt, 2, zstep,
-       "z [m]");
+  axis(V(zc_corner.x(), zc_corner.y(), b.lo.z()), V(zc_corner.x(), zc_corner.y(), b.hi.z()), zout, zt, 2,
+       zstep, "z [m]");
   (void)screen_ctr;
 
   // Opaque content with depth.
@@ -400,7 +413,8 @@ void drawPerspectiveView(Canvas& c, const Style& st, const SceneContent& s, cons
       const auto& tr = o.hull.triangles[i];
       const double shade = 0.6 + 0.4 * std::max(0.0, o.hull.normals[i].dot(light));
       const Color col{float(o.fill.r * shade), float(o.fill.g * shade), float(o.fill.b * shade), o.fill.a};
-      const P a = prj(o.hull.vertices[tr[0]]), b2 = prj(o.hull.vertices[tr[1]]), c2 = prj(o.hull.vertices[tr[2]]);
+      const P a = prj(o.hull.vertices[tr[0]]), b2 = prj(o.hull.vertices[tr[1]]),
+              c2 = prj(o.hull.vertices[tr[2]]);
       tris.push_back({a, b2, c2, col, (a.z + b2.z + c2.z) / 3});
     }
   }

@@ -85,7 +85,8 @@ struct ViewOptions {
   double elevation_deg = 28;
 };
 
-void drawTopView(Canvas& c, const Style& st, const SceneContent& scene, const Rect& area, const ViewOptions& opt);
+void drawTopView(Canvas& c, const Style& st, const SceneContent& scene, const Rect& area,
+                 const ViewOptions& opt);
 void drawPerspectiveView(Canvas& c, const Style& st, const SceneContent& scene, const Rect& area,
                          const ViewOptions& opt);
 

@@ -55,9 +55,10 @@ void compareAll(const std::string& fixture, const std::vector<std::string>& expe
   for (const auto& f : files) names.push_back(fs::path(f).filename().string());
   EXPECT_EQ(names, expected_names);
   for (const auto& f : files) {
-    const std::string golden = (kGolden / "expected" / (fixture + "_" + fs::path(f).filename().string())).string();
-    const auto r = vr::compareWithGolden(vr::readPng(f), golden, (fs::current_path() / "golden_failures").string(),
-                                         kThresholds);
+    const std::string golden =
+        (kGolden / "expected" / (fixture + "_" + fs::path(f).filename().string())).string();
+    const auto r = vr::compareWithGolden(vr::readPng(f), golden,
+                                         (fs::current_path() / "golden_failures").string(), kThresholds);
     EXPECT_TRUE(r.passed) << r.message;
   }
   fs::remove_all(out);
@@ -69,7 +70,9 @@ TEST(GoldenFigures, Flight) {
   compareAll("flight", {"flight_3d.png", "flight_top.png", "objectives.png", "leader_state.png"});
 }
 
-TEST(GoldenFigures, Plan) { compareAll("plan", {"flight_3d.png", "flight_top.png", "plan.png", "leader_state.png"}); }
+TEST(GoldenFigures, Plan) {
+  compareAll("plan", {"flight_3d.png", "flight_top.png", "plan.png", "leader_state.png"});
+}
 
 TEST(GoldenFigures, MapPreview) {
   const auto data = vr::readResultDirectory((kGolden / "fixtures" / "flight").string());
@@ -101,11 +104,32 @@ TEST(GoldenFigures, RenderCommandOnMissingOrCorruptDirectoryExits2) {
   fs::create_directories(bad);
   fs::copy(kGolden / "fixtures" / "plan", bad, fs::copy_options::recursive);
   std::ofstream(bad / "scene.json") << "{\"obstacles\": [ {\"type\": \"convex\", ";
-  const std::string cmd = std::string(VLEADER_BINARY) + " render " + bad.string() + " 2>" + (bad / "err.txt").string();
+  const std::string cmd =
+      std::string(VLEADER_BINARY) + " render " + bad.string() + " 2>" + (bad / "err.txt").string();
   const int rc = std::system(cmd.c_str());
   EXPECT_EQ(WEXITSTATUS(rc), 2);
   EXPECT_NE(readBytes(bad / "err.txt").find("scene.json"), std::string::npos) << readBytes(bad / "err.txt");
-  const std::string cmd2 = std::string(VLEADER_BINARY) + " render " + (bad / "nope").string() + " 2>/dev/null";
+  const std::string cmd2 =
+      std::string(VLEADER_BINARY) + " render " + (bad / "nope").string() + " 2>/dev/null";
   EXPECT_EQ(WEXITSTATUS(std::system(cmd2.c_str())), 2);
   fs::remove_all(bad);
+}
+
+TEST(GoldenFigures, ByteIdenticalAcrossLlvmpipeThreadCounts) {
+  const fs::path a = outDir("threads_1"), b = outDir("threads_4");
+  fs::copy(kGolden / "fixtures" / "flight", a, fs::copy_options::recursive);
+  fs::copy(kGolden / "fixtures" / "flight", b, fs::copy_options::recursive);
+  const std::string bin = VLEADER_BINARY;
+  ASSERT_EQ(std::system(
+                ("LP_NUM_THREADS=1 " + bin + " render " + a.string() + " --width 640 --height 400 >/dev/null 2>&1")
+                    .c_str()),
+            0);
+  ASSERT_EQ(std::system(
+                ("LP_NUM_THREADS=4 " + bin + " render " + b.string() + " --width 640 --height 400 >/dev/null 2>&1")
+                    .c_str()),
+            0);
+  for (const char* f : {"flight_3d.png", "flight_top.png", "objectives.png", "leader_state.png"})
+    EXPECT_EQ(readBytes(a / "figures" / f), readBytes(b / "figures" / f)) << f;
+  fs::remove_all(a);
+  fs::remove_all(b);
 }

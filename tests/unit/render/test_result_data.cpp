@@ -15,7 +15,8 @@ class ResultDir : public ::testing::Test {
  protected:
   void SetUp() override {
     dir = fs::temp_directory_path() /
-          ("vleader_result_data_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+          ("vleader_result_data_" +
+           std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir);
     fs::create_directories(dir);
     write("trajectory.csv",
@@ -25,8 +26,9 @@ class ResultDir : public ::testing::Test {
           "0,f2,0,-1,1,0,1,0,0\n"
           "0.5,leader,0.5,0,1,0,1,0,0\n"
           "0,initial,0,0,1,0,1,0,0\n");
-    write("scene.json",
-          R"({"obstacles":[{"name":"a","type":"convex","vertices":[[0,0,0],[1,0,0],[0,1,0],[0,0,1]],"discovered_at":null},
+    write(
+        "scene.json",
+        R"({"obstacles":[{"name":"a","type":"convex","vertices":[[0,0,0],[1,0,0],[0,1,0],[0,0,1]],"discovered_at":null},
               {"name":"b","type":"sphere","center":[3,3,1],"radius":0.5,"discovered_at":4.5}],
               "robot_radius":0.2,"safety_distance":0.5,"min_separation":0.6,"goal":[5,5,1]})");
   }
@@ -58,7 +60,8 @@ TEST_F(ResultDir, ReadsTracksInRobotOrder) {
 }
 
 TEST_F(ResultDir, CsvErrorNamesFileAndLine) {
-  write("trajectory.csv", "t,robot,x,y,z,yaw,vt,vn,omega\n0,leader,0,0,1,0,1,0,0\n0.5,leader,abc,0,1,0,1,0,0\n");
+  write("trajectory.csv",
+        "t,robot,x,y,z,yaw,vt,vn,omega\n0,leader,0,0,1,0,1,0,0\n0.5,leader,abc,0,1,0,1,0,0\n");
   try {
     vr::readResultDirectory(dir.string());
     FAIL() << "no error";
@@ -109,7 +112,8 @@ TEST_F(ResultDir, EventsAndObjectives) {
         R"({"events":[{"type":"rotation_maneuver","t":3,"alpha":1.57,"center":[1,1,1],"radius":0.6,
             "leader_before":[1.6,1,1],"leader_after":[1,1.6,1]},{"type":"discovery","t":4.5,"obstacle":"b"},
             {"type":"fallback","t":5,"robot":"f2","message":"hover"}]})");
-  write("objectives.csv", "t,robot,total,obstacle,formation,curvature,control,extra\n0,f2,1,0.5,0.2,0.1,0.2,7\n");
+  write("objectives.csv",
+        "t,robot,total,obstacle,formation,curvature,control,extra\n0,f2,1,0.5,0.2,0.1,0.2,7\n");
   const auto d = vr::readResultDirectory(dir.string());
   ASSERT_TRUE(d.events);
   ASSERT_EQ(d.events->size(), 3u);

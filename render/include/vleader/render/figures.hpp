@@ -13,11 +13,15 @@ namespace vleader::render {
 struct FigureOptions {
   int width = 1280;
   int height = 800;
-  double azimuth_deg = -60.0;   ///< perspective camera around +Z, 0 = looking along +Y... see figures.cpp
+  double azimuth_deg = -60.0;   ///< camera direction about +Z, from +X (matplotlib's azim)
   double elevation_deg = 28.0;  ///< above the horizon
   int snapshots = 5;            ///< robot glyphs at this many evenly spaced times (plus maneuvers)
+  // Which figures to draw (each still needs its data).
   bool flight_3d = true;
   bool flight_top = true;
+  bool plan = true;
+  bool objectives = true;
+  bool leader_state = true;
 };
 
 /// Writes into `out_dir` (created when missing) every figure the data allows:

@@ -18,9 +18,9 @@ namespace vleader::render {
 namespace colors {
 inline constexpr Color kObstacle{0.85f, 0.12f, 0.10f, 0.30f};  ///< translucent red
 inline constexpr Color kObstacleEdge{0.35f, 0.03f, 0.03f, 1.f};
-inline constexpr Color kLeader{0.12f, 0.34f, 0.80f, 1.f};    ///< blue
-inline constexpr Color kFollower{0.96f, 0.52f, 0.05f, 1.f};  ///< orange
-inline constexpr Color kInitial{0.12f, 0.34f, 0.80f, 1.f};   ///< blue
+inline constexpr Color kLeader{0.12f, 0.34f, 0.80f, 1.f};     ///< blue
+inline constexpr Color kFollower{0.96f, 0.52f, 0.05f, 1.f};   ///< orange
+inline constexpr Color kInitial{0.12f, 0.34f, 0.80f, 1.f};    ///< blue
 inline constexpr Color kOptimised{0.10f, 0.62f, 0.22f, 1.f};  ///< green
 inline constexpr Color kMedian{0.85f, 0.10f, 0.10f, 1.f};     ///< box plot median, outliers
 inline constexpr Color kBox{0.12f, 0.34f, 0.80f, 1.f};        ///< box plot box
