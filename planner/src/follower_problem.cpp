@@ -1,0 +1,309 @@
+#include "vleader/planner/follower_problem.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <stdexcept>
+
+#include "vleader/planner/kinematics.hpp"
+#include "vleader/planner/leader_problem.hpp"
+#include "vleader/scene/distance_field.hpp"
+
+namespace vleader {
+
+namespace {
+
+constexpr int kFollowerVars = 3;     // [v_t, v_n, ω] per element (thesis 4.5: no α, fixed Δt)
+constexpr double kSmoothMaxK = 8.0;  // same sharpness as the leader's smooth maximum (thesis 4.4)
+constexpr double kAbsEps = 0.01;     // smoothing of |ω| [rad/s], as the leader's curvature term
+constexpr double kInfinity = 2e19;   // Ipopt's +infinity
+constexpr double kMinNorm = 1e-9;    // robots closer than this: no direction for the gradient [m]
+
+// Element variable of each follower variable (column 5j + kElementVar[q] -> 3j + q).
+constexpr int kElementVar[kFollowerVars] = {kVt, kVn, kOmega};
+
+double smoothAbs(double v, double eps, double* d) {
+  const double r = std::sqrt(v * v + eps * eps);
+  if (d) *d = v / r;
+  return r - eps;
+}
+
+// Row counts, in the order of the constraint vector.
+struct Layout {
+  int N = 0, K = 0, robots = 0;
+  int obstacle = 0, separation = 0, deviation = 0, accel = 0;  // first row of each block
+  int rows = 0;
+};
+
+Layout layoutOf(const FollowerProblemSetup& s) {
+  Layout l;
+  l.N = s.horizon;
+  l.K = s.samples_per_element;
+  l.robots = static_cast<int>(s.others.size());
+  l.obstacle = 0;
+  l.separation = l.N * l.K;
+  l.deviation = l.separation + l.robots * l.N;
+  l.accel = l.deviation + l.N;
+  l.rows = l.accel + 6 * l.N;
+  return l;
+}
+
+std::vector<ControlElement> toElements(const FollowerProblemSetup& s, const Eigen::VectorXd& x) {
+  std::vector<ControlElement> e(s.horizon);
+  for (int j = 0; j < s.horizon; ++j) {
+    e[j].alpha = 0.0;
+    e[j].vt = x[kFollowerVars * j + 0];
+    e[j].vn = x[kFollowerVars * j + 1];
+    e[j].omega = x[kFollowerVars * j + 2];
+    e[j].dt = s.dt;
+  }
+  return e;
+}
+
+// The whole evaluation; objective, constraints and derivatives share the sampled trajectory and
+// the distance queries (nlp.hpp). Values are written in the order of the constructor's structure.
+void evaluateFollower(const FollowerProblemSetup& setup, const Eigen::VectorXd& x, bool deriv,
+                      NlpEvaluation& out, FollowerTerms* terms) {
+  const Layout L = layoutOf(setup);
+  const int N = L.N, K = L.K, n = kFollowerVars * N;
+  const auto elements = toElements(setup, x);
+  const auto& S = setup.settings;
+  const auto& W = S.weights;
+  const auto& Lim = setup.limits;
+
+  SamplingOptions so;
+  so.samples_per_element = K;
+  so.include_start = false;  // the start pose does not depend on x
+  so.jacobian = deriv;
+  so.migrations = false;  // followers do not migrate (thesis 4.5)
+  const SampledTrajectory traj = sampleTrajectory(setup.start, elements, MigrationModel{}, so);
+
+  out.g.setZero(L.rows);
+  if (deriv) {
+    out.grad.setZero(n);
+    // Structure size: per element j the position rows use 3(j+1) columns.
+    int nnz = 0;
+    for (int j = 0; j < N; ++j) nnz += (K + L.robots + 1) * kFollowerVars * (j + 1) + 6 * (j > 0 ? 2 : 1);
+    out.jac_values.setZero(nnz);
+  }
+  Eigen::Index jv = 0;
+
+  // d position_s / d x in follower columns (only the leading 3(j+1) columns are non-zero).
+  Eigen::Matrix<double, 3, Eigen::Dynamic> Jpos(3, n);
+  auto positionJacobian = [&](int s, int cols) {
+    for (int c = 0; c < cols; ++c)
+      Jpos.col(c) = traj.jacobian.block<3, 1>(
+          4 * s, kElementVars * (c / kFollowerVars) + kElementVar[c % kFollowerVars]);
+  };
+
+  // Smooth maximum M = (1/k) ln(1 + Σ (e^{k p_i} − 1)) of the penalties, as the leader's (thesis
+  // 4.4), with the other robots counted as obstacles (thesis 4.5).
+  const double D = S.detection_distance, safety = setup.safety_distance;
+  double lse_sum = 0.0;
+  Eigen::VectorXd lse_grad = Eigen::VectorXd::Zero(deriv ? n : 0);  // Σ e^{k p_i} dp_i/dx
+  auto addPenalty = [&](double clearance, const Eigen::RowVectorXd* dclear, int cols) {
+    double dp = 0.0;
+    const double p = obstaclePenalty(clearance, D, safety, &dp);
+    if (p <= 0.0) return;
+    const double ek = std::exp(kSmoothMaxK * p);
+    lse_sum += ek - 1.0;
+    if (deriv && dclear && dp != 0.0) lse_grad.head(cols) += (ek * dp) * dclear->head(cols).transpose();
+  };
+
+  Eigen::RowVectorXd drow(n);
+
+  // --- Obstacle clearance rows, one per sample (thesis 4.5: as the leader's) ---
+  for (int s = 0; s < N * K; ++s) {
+    const int j = traj.element[s], cols = kFollowerVars * (j + 1);
+    const Eigen::Vector3d& P = traj.poses[s].position;
+    DistanceResult dr;
+    dr.distance = INFINITY;
+    if (setup.field) dr = setup.field->query(P, setup.robot_radius);
+    const double clearance = std::min(dr.distance, 1e6);  // +inf when there is no obstacle
+    out.g[L.obstacle + s] = clearance - safety;
+    const bool has = dr.obstacle >= 0;
+    if (deriv) {
+      drow.head(cols).setZero();
+      if (has) {
+        positionJacobian(s, cols);
+        drow.head(cols) = dr.gradient.transpose() * Jpos.leftCols(cols);
+      }
+      for (int c = 0; c < cols; ++c) out.jac_values[jv++] = drow[c];
+    }
+    addPenalty(clearance, has ? &drow : nullptr, cols);
+  }
+
+  // Element-end samples: P_k at t = Δt·k, k = 1..N (sample index kK − 1).
+  auto endSample = [&](int j) { return j * K + K - 1; };
+
+  // --- Separation from the other robots' predicted positions; their penalty points ---
+  const double min_sep2 = setup.min_separation * setup.min_separation;
+  for (int i = 0; i < L.robots; ++i) {
+    for (int j = 0; j < N; ++j) {
+      const int s = endSample(j), cols = kFollowerVars * (j + 1);
+      const Eigen::Vector3d d = traj.poses[s].position - setup.others[i][j];
+      const double d2 = d.squaredNorm(), dist = std::sqrt(d2);
+      out.g[L.separation + i * N + j] = d2 - min_sep2;
+      if (deriv) {
+        positionJacobian(s, cols);
+        drow.head(cols) = 2.0 * d.transpose() * Jpos.leftCols(cols);
+        for (int c = 0; c < cols; ++c) out.jac_values[jv++] = drow[c];
+      }
+      // Robot-robot clearance between the two spheres' surfaces (thesis 4.5).
+      const double clearance = dist - 2.0 * setup.robot_radius;
+      if (deriv && dist > kMinNorm) {
+        drow.head(cols) *= 0.5 / dist;  // d|d|/dx = dᵀ/|d| · J
+        addPenalty(clearance, &drow, cols);
+      } else {
+        addPenalty(clearance, nullptr, cols);
+      }
+    }
+  }
+
+  const double obstacle_term = std::log1p(lse_sum) / kSmoothMaxK;
+  if (deriv) out.grad += (W.obstacle / (1.0 + lse_sum)) * lse_grad;
+
+  // --- Deviation from the desired positions: constraint and formation term (thesis 4.5) ---
+  const double max_dev2 = S.max_deviation * S.max_deviation;
+  double formation = 0.0;
+  for (int j = 0; j < N; ++j) {
+    const int s = endSample(j), cols = kFollowerVars * (j + 1);
+    const Eigen::Vector3d e = traj.poses[s].position - setup.desired[j];
+    const double e2 = e.squaredNorm();
+    formation += e2;
+    out.g[L.deviation + j] = max_dev2 - e2;
+    if (deriv) {
+      positionJacobian(s, cols);
+      drow.head(cols) = 2.0 * e.transpose() * Jpos.leftCols(cols);
+      for (int c = 0; c < cols; ++c) out.jac_values[jv++] = -drow[c];
+      out.grad.head(cols) += W.formation * drow.head(cols).transpose();
+    }
+  }
+
+  // --- Acceleration limits between consecutive elements (and from `current`), as the leader's
+  // without the maneuver relaxation: g = a Δt ∓ (u_j − u_{j−1}) ≥ 0 ---
+  const double accel[kFollowerVars] = {Lim.accel_max, Lim.accel_max, Lim.omega_accel_max};
+  const double cur0[kFollowerVars] = {setup.current.vt, setup.current.vn, setup.current.omega};
+  for (int j = 0; j < N; ++j) {
+    for (int q = 0; q < kFollowerVars; ++q) {
+      const double prev = j == 0 ? cur0[q] : x[kFollowerVars * (j - 1) + q];
+      const double delta = x[kFollowerVars * j + q] - prev;
+      for (int side = 0; side < 2; ++side) {
+        const double sign = side == 0 ? -1.0 : 1.0;
+        out.g[L.accel + 6 * j + 2 * q + side] = accel[q] * setup.dt + sign * delta;
+        if (deriv) {
+          if (j > 0) out.jac_values[jv++] = -sign;  // column 3(j−1)+q, then 3j+q
+          out.jac_values[jv++] = sign;
+        }
+      }
+    }
+  }
+
+  // --- Curvature Σ|ω|Δt and control difference from the offset-adapted leader controls ---
+  double curvature = 0.0, control = 0.0;
+  for (int j = 0; j < N; ++j) {
+    const ControlElement& e = elements[j];
+    const ControlElement& r = setup.reference[j];
+    double dabs = 0.0;
+    curvature += smoothAbs(e.omega, kAbsEps, &dabs) * setup.dt;
+    const Eigen::Vector3d du(e.vt - r.vt, e.vn - r.vn, e.omega - r.omega);
+    control += du.squaredNorm();
+    if (deriv) {
+      auto g = out.grad.segment<kFollowerVars>(kFollowerVars * j);
+      g += 2.0 * W.control * du;
+      g[2] += W.curvature * dabs * setup.dt;
+    }
+  }
+
+  assert(!deriv || jv == out.jac_values.size());
+  out.f =
+      W.obstacle * obstacle_term + W.formation * formation + W.curvature * curvature + W.control * control;
+  if (terms) {
+    terms->obstacle = obstacle_term;
+    terms->formation = formation;
+    terms->curvature = curvature;
+    terms->control = control;
+    terms->total = out.f;
+  }
+}
+
+}  // namespace
+
+FollowerProblem::FollowerProblem(FollowerProblemSetup setup) : setup_(std::move(setup)) {
+  const int N = setup_.horizon;
+  if (N < 1) throw std::invalid_argument("FollowerProblem: horizon < 1");
+  if (setup_.samples_per_element < 1) throw std::invalid_argument("FollowerProblem: samples_per_element < 1");
+  if (!(setup_.dt > 0.0)) throw std::invalid_argument("FollowerProblem: dt <= 0");
+  if (static_cast<int>(setup_.desired.size()) != N)
+    throw std::invalid_argument("FollowerProblem: desired positions != horizon");
+  if (static_cast<int>(setup_.reference.size()) != N)
+    throw std::invalid_argument("FollowerProblem: reference controls != horizon");
+  for (const auto& o : setup_.others)
+    if (static_cast<int>(o.size()) != N)
+      throw std::invalid_argument("FollowerProblem: other robot's predictions != horizon");
+
+  // Position-based rows of element j depend on the controls of elements 0..j only.
+  const Layout L = layoutOf(setup_);
+  auto addRow = [&](int row, int j) {
+    for (int c = 0; c < kFollowerVars * (j + 1); ++c) structure_.emplace_back(row, c);
+  };
+  for (int s = 0; s < N * L.K; ++s) addRow(L.obstacle + s, s / L.K);
+  for (int i = 0; i < L.robots; ++i)
+    for (int j = 0; j < N; ++j) addRow(L.separation + i * N + j, j);
+  for (int j = 0; j < N; ++j) addRow(L.deviation + j, j);
+  // Acceleration rows: the channel's own column in elements j−1 and j.
+  for (int j = 0; j < N; ++j)
+    for (int q = 0; q < kFollowerVars; ++q)
+      for (int side = 0; side < 2; ++side) {
+        const int row = L.accel + 6 * j + 2 * q + side;
+        if (j > 0) structure_.emplace_back(row, kFollowerVars * (j - 1) + q);
+        structure_.emplace_back(row, kFollowerVars * j + q);
+      }
+}
+
+int FollowerProblem::numVariables() const { return kFollowerVars * setup_.horizon; }
+
+int FollowerProblem::numConstraints() const { return layoutOf(setup_).rows; }
+
+void FollowerProblem::bounds(Eigen::VectorXd& xl, Eigen::VectorXd& xu, Eigen::VectorXd& gl,
+                             Eigen::VectorXd& gu) const {
+  const int N = setup_.horizon;
+  const auto& Lim = setup_.limits;
+  xl.resize(kFollowerVars * N);
+  xu.resize(kFollowerVars * N);
+  // The leader's limits, not its plan's speeds: a follower behind its place may fly faster.
+  for (int j = 0; j < N; ++j) {
+    xl.segment<kFollowerVars>(kFollowerVars * j) << Lim.vt_min, -Lim.vn_max, -Lim.omega_max;
+    xu.segment<kFollowerVars>(kFollowerVars * j) << Lim.vt_max, Lim.vn_max, Lim.omega_max;
+  }
+  gl.setZero(numConstraints());  // every row is written as g ≥ 0
+  gu.setConstant(numConstraints(), kInfinity);
+}
+
+const std::vector<std::pair<int, int>>& FollowerProblem::jacobianStructure() const { return structure_; }
+
+void FollowerProblem::evaluate(const Eigen::VectorXd& x, bool derivatives, NlpEvaluation& out) const {
+  evaluateFollower(setup_, x, derivatives, out, nullptr);
+}
+
+FollowerTerms FollowerProblem::terms(const Eigen::VectorXd& x) const {
+  FollowerTerms t;
+  NlpEvaluation e;
+  evaluateFollower(setup_, x, false, e, &t);
+  return t;
+}
+
+std::vector<ControlElement> FollowerProblem::elements(const Eigen::VectorXd& x) const {
+  return toElements(setup_, x);
+}
+
+Eigen::VectorXd FollowerProblem::pack(const std::vector<ControlElement>& elements) const {
+  if (static_cast<int>(elements.size()) != setup_.horizon)
+    throw std::invalid_argument("FollowerProblem::pack: elements != horizon");
+  Eigen::VectorXd x(kFollowerVars * setup_.horizon);
+  for (int j = 0; j < setup_.horizon; ++j)
+    x.segment<kFollowerVars>(kFollowerVars * j) << elements[j].vt, elements[j].vn, elements[j].omega;
+  return x;
+}
+
+}  // namespace vleader
