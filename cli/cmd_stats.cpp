@@ -1,0 +1,408 @@
+// `vleader stats SCENARIO -o DIR` (thesis 6.6, Table 6, figures 24-27) and `vleader stats-merge`.
+// Output files and the resume rule: docs/statistics.md.
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "command.hpp"
+#include "vleader/common/atomic_file.hpp"
+#include "vleader/common/input_error.hpp"
+#include "vleader/planner/leader_planner.hpp"
+#include "vleader/scenarios/scenario_loader.hpp"
+#include "vleader/scenarios/statistics.hpp"
+
+#if __has_include("vleader/render/plot.hpp")
+#include "vleader/render/plot.hpp"
+#define VLEADER_STATS_FIGURES 1
+#else
+#define VLEADER_STATS_FIGURES 0
+#endif
+
+namespace vleader::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+InputError usage(const std::string& what) { return InputError(InputLocation{}, what); }
+
+std::string joinLines(const std::string& header, const std::vector<StatsRunResult>& results,
+                      std::string (*line)(const StatsRunResult&)) {
+  std::string out = header + "\n";
+  for (const auto& r : results) out += line(r) + "\n";
+  return out;
+}
+
+/// What a directory's batch is: resume and merge check it.
+struct Batch {
+  std::string scenario;  ///< absolute path
+  int runs = 0;
+  std::vector<double> weights;
+  std::uint64_t seed = 1;
+  StatsShard shard;
+
+  nlohmann::json toJson() const {
+    nlohmann::json w = nlohmann::json::array();
+    for (double x : weights) w.push_back(formatWeight(x));
+    return {{"scenario", scenario},
+            {"runs", runs},
+            {"weights", w},
+            {"seed", seed},
+            {"shard", std::to_string(shard.index) + "/" + std::to_string(shard.count)}};
+  }
+  static Batch fromFile(const std::string& path) {
+    Batch b;
+    try {
+      const auto j = nlohmann::json::parse(readFile(path));
+      b.scenario = j.at("scenario").get<std::string>();
+      b.runs = j.at("runs").get<int>();
+      for (const auto& w : j.at("weights")) b.weights.push_back(std::stod(w.get<std::string>()));
+      b.seed = j.at("seed").get<std::uint64_t>();
+      b.shard = parseShard(j.at("shard").get<std::string>());
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw InputError(InputLocation{path, "", 0, 0}, std::string("not a stats batch file: ") + e.what());
+    }
+    return b;
+  }
+  /// Same batch apart from the shard.
+  bool sameBatch(const Batch& o) const {
+    if (scenario != o.scenario || runs != o.runs || seed != o.seed || weights.size() != o.weights.size())
+      return false;
+    for (std::size_t i = 0; i < weights.size(); ++i)
+      if (formatWeight(weights[i]) != formatWeight(o.weights[i])) return false;
+    return true;
+  }
+};
+
+// --- figures (thesis figures 24-27) ---------------------------------------------------------
+
+#if VLEADER_STATS_FIGURES
+void writeFigureAtomically(const render::FigureSpec& f, const std::string& path) {
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + ".png";
+  render::writeFigure(f, tmp);
+  fs::rename(tmp, path);
+}
+
+void writeBoxPlot(const std::string& path, const std::string& title, const std::string& y_label,
+                  const std::vector<StatsRunResult>& results, const std::vector<double>& weights,
+                  double (*value)(const StatsRunResult&)) {
+  render::BoxPlot p;
+  p.title = title;
+  p.x_label = "rotation maneuver penalty weight";
+  p.y_label = y_label;
+  p.whisker = 1.5;
+  for (double w : weights) {
+    render::BoxGroup g;
+    g.label = formatWeight(w);
+    for (const auto& r : results)
+      if (formatWeight(r.weight) == g.label && r.feasible && std::isfinite(value(r)))
+        g.values.push_back(value(r));
+    p.groups.push_back(std::move(g));
+  }
+  render::FigureSpec f;
+  f.width = 1280;
+  f.height = 800;
+  f.panels.push_back(p);
+  writeFigureAtomically(f, path);
+}
+
+std::vector<Eigen::Vector3d> pathPoints(const Pose& start, const std::vector<ControlElement>& elements,
+                                        const StatsProblem& problem, const Scenario& s) {
+  std::vector<Eigen::Vector3d> pts;
+  for (const auto& t : timedSamples(start, elements, problem.formation.migration, 0.05, 0.0,
+                                    s.limits.accel_max, s.planner.migration_time))
+    pts.push_back(t.pose.position);
+  return pts;
+}
+
+/// Four runs (0-3, or the first four of a shard) at the middle weight, solved again: a run is a
+/// pure function of (seed, run, weight), so this is the run of runs.csv.
+void writeExamples(const std::string& path, const Scenario& s, const Batch& b, const std::vector<int>& runs) {
+  const StatsProblem problem = prepareStatistics(s);
+  const double weight = b.weights[b.weights.size() / 2];
+  LeaderPlanner planner;
+  render::FigureSpec f;
+  f.width = 1600;
+  f.height = 1200;
+  f.columns = 2;
+  f.title = "Generated scenarios (rotation weight " + formatWeight(weight) + ")";
+  const Pose start{s.start.position, s.start.yaw};
+  for (int run : runs) {
+    const StatsRunDetail d = solveStatsRun(s, problem, planner, b.seed, run, weight);
+    render::MapView v;
+    v.title =
+        "run " + std::to_string(run) + ": " + std::to_string(d.result.rotation_maneuvers) + " maneuvers";
+    v.obstacles = d.obstacles;
+    v.paths.push_back({"initial", pathPoints(start, problem.initial, problem, s), render::colors::kInitial,
+                       2.0, render::LineStyle::Solid});
+    if (!d.optimised.empty())
+      v.paths.push_back({"optimised", pathPoints(start, d.optimised, problem, s), render::colors::kOptimised,
+                         2.0, render::LineStyle::Solid});
+    v.points.push_back(
+        {"start", s.start.position, render::MarkerShape::FilledCircle, render::colors::kBlack});
+    v.points.push_back({"goal", s.goal, render::MarkerShape::Star, render::colors::kBlack});
+    f.panels.push_back(v);
+  }
+  writeFigureAtomically(f, path);
+}
+#endif
+
+// --- outputs ------------------------------------------------------------------------------------
+
+/// runs.csv, timing.csv, table.md, table.csv and the figures; returns the count of infeasible runs.
+int writeOutputs(const std::string& dir, const Batch& b, std::vector<StatsRunResult> results, bool figures,
+                 const GlobalOptions& g) {
+  sortStatsResults(results);
+  // The table is computed from the values as written, so a resumed or merged batch (which reads
+  // them back) gives the same bytes as one computed in one go.
+  const std::string runs_csv = joinLines(runsCsvHeader(), results, runsCsvLine);
+  auto timing = results;
+  results = parseRunsCsv(runs_csv, dir + "/runs.csv");
+  writeFileAtomically(dir + "/runs.csv", runs_csv);
+  writeFileAtomically(dir + "/timing.csv", joinLines(timingCsvHeader(), timing, timingCsvLine));
+  const auto table = statsTable(results, b.weights);
+  writeFileAtomically(dir + "/table.csv", statsTableCsv(table));
+  writeFileAtomically(dir + "/table.md", statsTableMarkdown(table));
+  writeFileAtomically(dir + "/batch.json", b.toJson().dump(2) + "\n");
+  if (figures) {
+#if VLEADER_STATS_FIGURES
+    writeBoxPlot(dir + "/box_min_obstacle_distance.png", "Minimal distance to obstacles", "distance [m]",
+                 results, b.weights, [](const StatsRunResult& r) { return r.min_obstacle_distance; });
+    writeBoxPlot(dir + "/box_time_of_flight.png", "Time of flight", "time of flight [s]", results, b.weights,
+                 [](const StatsRunResult& r) { return r.time_of_flight; });
+    writeBoxPlot(dir + "/box_curvature.png", "Trajectory curvature", "curvature [rad]", results, b.weights,
+                 [](const StatsRunResult& r) { return r.curvature; });
+    std::vector<int> example_runs;
+    for (const auto& r : results)
+      if (example_runs.size() < 4 && (example_runs.empty() || example_runs.back() != r.run))
+        example_runs.push_back(r.run);
+    try {
+      writeExamples(dir + "/examples.png", loadScenario(b.scenario), b, example_runs);
+    } catch (const InputError& e) {
+      info(g, std::string("stats: no examples figure: ") + e.what());
+    }
+#else
+    info(g, "stats: this build has no plot primitives; figures skipped");
+#endif
+  }
+  int infeasible = 0;
+  for (const auto& r : results) infeasible += r.feasible ? 0 : 1;
+  return infeasible;
+}
+
+class ProgressBar {
+ public:
+  ProgressBar(bool enabled, int already) : enabled_(enabled), already_(already) {}
+  void update(int finished, int total) {
+    if (!enabled_ || total == 0) return;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double eta = finished > 0 ? elapsed / finished * (total - finished) : 0.0;
+    const int width = 30;
+    const int filled = static_cast<int>(width * static_cast<double>(finished) / total);
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "\rstats [%s%s] %d/%d%s  %5.1f%%  ETA %dm%02ds ",
+                  std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(), finished, total,
+                  already_ ? (" (+" + std::to_string(already_) + " resumed)").c_str() : "",
+                  100.0 * finished / total, static_cast<int>(eta) / 60, static_cast<int>(eta) % 60);
+    std::cerr << buf << std::flush;
+    if (finished == total) std::cerr << "\n";
+  }
+
+ private:
+  bool enabled_;
+  int already_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+// --- vleader stats --------------------------------------------------------------------------
+
+struct StatsArgs {
+  std::string scenario, out;
+  std::optional<int> runs, jobs;
+  std::optional<std::string> weights, shard;
+  std::optional<std::uint64_t> seed;
+  bool no_figures = false;
+};
+
+int runStats(const StatsArgs& a, const GlobalOptions& g) {
+  // Argument checks first: a bad argument never loads or writes anything.
+  StatsOptions o;
+  if (a.runs && *a.runs < 1) throw usage("--runs must be at least 1, got " + std::to_string(*a.runs));
+  if (a.jobs && *a.jobs < 1) throw usage("--jobs must be at least 1, got " + std::to_string(*a.jobs));
+  if (a.weights) o.weights = parseWeights(*a.weights);
+  if (a.shard) o.shard = parseShard(*a.shard);
+
+  const Scenario s = loadScenario(a.scenario);
+  if (!s.statistics)
+    throw InputError(InputLocation{a.scenario, "statistics", 0, 0},
+                     "the scenario has no 'statistics' block (random obstacles, weights, runs)");
+  o.runs = a.runs.value_or(s.statistics->runs);
+  if (!a.weights) o.weights = s.statistics->weights;
+  o.jobs = a.jobs.value_or(std::max(1u, std::thread::hardware_concurrency()));
+  o.seed = a.seed.value_or(s.simulation.seed);
+  if (const std::string e = o.validate(); !e.empty()) throw usage(e);
+
+  Batch b;
+  b.scenario = fs::absolute(a.scenario).lexically_normal().string();
+  b.runs = o.runs;
+  b.weights = o.weights;
+  b.seed = o.seed;
+  b.shard = o.shard;
+
+  const std::string dir = a.out;
+  fs::create_directories(dir);
+  const std::string batch_file = dir + "/batch.json";
+  const std::string partial_file = dir + "/runs.partial.csv";
+
+  // Resume: the finished runs of the same batch, from the partial file of an interrupted call or
+  // the runs.csv of a finished one.
+  std::vector<StatsRunResult> done;
+  const bool has_partial = fs::exists(partial_file), has_runs = fs::exists(dir + "/runs.csv");
+  if (has_partial || has_runs) {
+    if (!fs::exists(batch_file))
+      throw usage(dir + " holds results without batch.json; choose another output directory");
+    const Batch old = Batch::fromFile(batch_file);
+    if (!old.sameBatch(b) || old.shard.index != b.shard.index || old.shard.count != b.shard.count)
+      throw usage(dir + " holds a different batch (scenario, runs, weights, seed or shard differ: see " +
+                  batch_file + "); choose another output directory or delete it");
+    if (has_partial) {
+      done = parseRunsCsv(readFile(partial_file), partial_file);
+    } else {
+      done = parseRunsCsv(readFile(dir + "/runs.csv"), dir + "/runs.csv");
+      if (fs::exists(dir + "/timing.csv"))
+        applyTimingCsv(readFile(dir + "/timing.csv"), dir + "/timing.csv", done);
+    }
+  }
+  writeFileAtomically(batch_file, b.toJson().dump(2) + "\n");
+  for (const auto& r : done) o.skip.emplace_back(r.run, r.weight);
+  // The partial file rewritten with what is kept (drops a line cut by an interruption), then
+  // appended and flushed as runs finish.
+  writeFileAtomically(partial_file, joinLines(partialCsvHeader(), done, partialCsvLine));
+  std::ofstream partial(partial_file, std::ios::app);
+  if (!partial) throw std::runtime_error("cannot append to " + partial_file);
+
+  if (!done.empty())
+    info(g, "stats: resuming, " + std::to_string(done.size()) + " runs already done in " + dir);
+  ProgressBar bar(g.progress(), static_cast<int>(done.size()));
+  const auto t0 = std::chrono::steady_clock::now();
+  auto fresh = runStatistics(s, o, [&](const StatsRunResult& r, int finished, int total) {
+    partial << partialCsvLine(r) << "\n" << std::flush;
+    bar.update(finished, total);
+  });
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  partial.close();
+
+  // Only the runs of this batch (a resumed partial file could hold nothing else, but be strict).
+  std::vector<StatsRunResult> all;
+  for (const auto& r : done)
+    if (r.run < o.runs && o.shard.contains(r.run)) all.push_back(r);
+  all.insert(all.end(), fresh.begin(), fresh.end());
+  const int infeasible = writeOutputs(dir, b, all, !a.no_figures, g);
+  fs::remove(partial_file);
+
+  std::ostringstream msg;
+  msg.precision(1);
+  msg << std::fixed << "stats: " << fresh.size() << " runs solved in " << wall << " s on " << o.jobs
+      << " jobs";
+  if (!done.empty()) msg << " (" << done.size() << " resumed)";
+  msg << ", " << infeasible << " infeasible of " << all.size() << "; results in " << dir;
+  info(g, msg.str());
+  return infeasible == 0 ? kSuccess : kFlightFailed;
+}
+
+std::function<int()> setupStats(CLI::App& sub, const GlobalOptions& g) {
+  auto a = std::make_shared<StatsArgs>();
+  sub.add_option("scenario", a->scenario, "Scenario file with a 'statistics' block")->required();
+  sub.add_option("-o,--output", a->out, "Output directory (an interrupted batch resumes in it)")->required();
+  sub.add_option("--runs", a->runs, "Runs per weight (default: the scenario's statistics.runs)");
+  sub.add_option("--weights", a->weights,
+                 "Comma-separated rotation penalty weights (default: the scenario's)");
+  sub.add_option("--jobs", a->jobs, "Threads (default: all cores)");
+  sub.add_option("--shard", a->shard, "K/N: only the runs with index % N == K-1 (1 <= K <= N)");
+  sub.add_option("--seed", a->seed, "Batch seed (default: the scenario's simulation.seed)");
+  sub.add_flag("--no-figures", a->no_figures, "Skip the box plots and the examples figure");
+  return [a, &g]() { return runStats(*a, g); };
+}
+VLEADER_COMMAND("stats", "Statistical analysis of thesis 6.6: random obstacles, one optimisation per weight",
+                40, setupStats);
+
+// --- vleader stats-merge --------------------------------------------------------------------
+
+struct MergeArgs {
+  std::vector<std::string> dirs;
+  std::string out;
+  bool no_figures = false;
+};
+
+int runMerge(const MergeArgs& a, const GlobalOptions& g) {
+  std::optional<Batch> batch;
+  std::vector<StatsRunResult> all;
+  std::map<std::pair<int, std::string>, std::string> seen;  // (run, weight) -> directory
+  for (const auto& dir : a.dirs) {
+    const std::string runs_file = dir + "/runs.csv";
+    if (!fs::exists(dir + "/batch.json") || !fs::exists(runs_file))
+      throw usage(dir + " is not a finished stats directory (no batch.json or runs.csv)");
+    const Batch b = Batch::fromFile(dir + "/batch.json");
+    if (batch && !batch->sameBatch(b))
+      throw usage(dir + " belongs to a different batch than " + a.dirs.front() +
+                  " (scenario, runs, weights or seed differ)");
+    if (!batch) batch = b;
+    auto results = parseRunsCsv(readFile(runs_file), runs_file);
+    if (fs::exists(dir + "/timing.csv"))
+      applyTimingCsv(readFile(dir + "/timing.csv"), dir + "/timing.csv", results);
+    for (const auto& r : results) {
+      const auto key = std::make_pair(r.run, formatWeight(r.weight));
+      const auto [it, fresh] = seen.emplace(key, dir);
+      if (!fresh)
+        throw usage("run " + std::to_string(r.run) + " at weight " + key.second + " is in both " +
+                    it->second + " and " + dir);
+      all.push_back(r);
+    }
+  }
+  Batch b = *batch;
+  b.shard = StatsShard{};
+  std::vector<std::string> missing;
+  for (int run = 0; run < b.runs; ++run)
+    for (double w : b.weights)
+      if (!seen.count({run, formatWeight(w)})) missing.push_back(std::to_string(run) + "@" + formatWeight(w));
+  if (!missing.empty()) {
+    // An incomplete merge is bad input (a shard not given or not finished): nothing is written.
+    std::string list;
+    for (std::size_t i = 0; i < missing.size() && i < 10; ++i) list += (i ? ", " : "") + missing[i];
+    if (missing.size() > 10) list += ", ...";
+    throw usage("stats-merge: " + std::to_string(missing.size()) + " of " +
+                std::to_string(b.runs * b.weights.size()) +
+                " results (run@weight) are missing; a shard not given or not finished? " + list);
+  }
+  fs::create_directories(a.out);
+  const int infeasible = writeOutputs(a.out, b, all, !a.no_figures, g);
+  info(g, "stats-merge: " + std::to_string(all.size()) + " runs from " + std::to_string(a.dirs.size()) +
+              " directories, " + std::to_string(infeasible) + " infeasible; results in " + a.out);
+  return infeasible == 0 ? kSuccess : kFlightFailed;
+}
+
+std::function<int()> setupMerge(CLI::App& sub, const GlobalOptions& g) {
+  auto a = std::make_shared<MergeArgs>();
+  sub.add_option("dirs", a->dirs, "Output directories of `vleader stats --shard`")->required();
+  sub.add_option("-o,--output", a->out, "Output directory of the merged batch")->required();
+  sub.add_flag("--no-figures", a->no_figures, "Skip the box plots and the examples figure");
+  return [a, &g]() { return runMerge(*a, g); };
+}
+VLEADER_COMMAND("stats-merge", "Join the output directories of sharded `vleader stats` runs", 41, setupMerge);
+
+}  // namespace
+}  // namespace vleader::cli

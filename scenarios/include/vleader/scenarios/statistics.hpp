@@ -1,0 +1,160 @@
+#pragma once
+// The statistical analysis of thesis 6.6 (DESIGN §6, Table 6): a fixed start, goal and initial
+// trajectory; per run two random boxes placed so the initial trajectory stays clear; the initial
+// trajectory optimised once per rotation-penalty weight. Every run is seeded from (seed, run index)
+// only, so results do not depend on the number of threads or on sharding.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "vleader/planner/control_element.hpp"
+#include "vleader/planner/formation_geometry.hpp"
+#include "vleader/scenarios/scenario.hpp"
+#include "vleader/scene/obstacle.hpp"
+
+namespace vleader {
+
+class LeaderPlanner;
+
+/// A slice of a batch: the runs with index % count == index - 1 (index is 1-based, as Slurm's
+/// SLURM_ARRAY_TASK_ID with --array=1-N).
+struct StatsShard {
+  int index = 1;
+  int count = 1;
+  bool contains(int run) const { return run % count == index - 1; }
+};
+
+/// Parses "K/N" with 1 <= K <= N; throws InputError at key `--shard` otherwise.
+StatsShard parseShard(const std::string& text);
+/// Parses "0,25,50" (finite, non-negative, no duplicates, at least one); InputError at `--weights`.
+std::vector<double> parseWeights(const std::string& text);
+
+/// The seed of run `run` in a batch seeded `seed`: splitmix64 of both.
+std::uint64_t statsRunSeed(std::uint64_t seed, int run);
+
+/// The part of a batch every run shares: formation, initial trajectory and the points of the
+/// leader's initial path that the random boxes must keep clear of.
+struct StatsProblem {
+  FormationGeometry formation;
+  std::vector<ControlElement> initial;
+  int variable_elements = 0;
+  std::vector<Eigen::Vector3d> initial_path;  ///< leader positions every ~4 cm, start and end included
+};
+
+/// Checks the scenario has a `statistics` block, builds and checks the initial trajectory against
+/// the scenario's own obstacles. Throws InputError naming the scenario and key.
+StatsProblem prepareStatistics(const Scenario& s);
+
+/// The random boxes of one run (axis-aligned, named "random_<run>_<i>").
+struct RandomObstacles {
+  std::vector<Obstacle> boxes;
+  bool complete = false;  ///< false: not every box could be placed within the try budget
+  int tries = 0;          ///< candidates drawn
+};
+
+/// Places spec.obstacles_per_run boxes uniformly in the region (centres inside it, sizes uniform in
+/// [size_min, size_max]) by rejection sampling with at most `max_tries` candidates per box: a box is
+/// rejected when any point of `keep_clear` is closer than robot_radius + min_clearance to it (the
+/// distance of the robot's surface, as the planner measures clearance) or when it overlaps one
+/// already placed. Pure function of its arguments: draws come from std::mt19937_64 seeded with
+/// `run_seed`, mapped to [0, 1) by this file (not std::uniform_real_distribution, whose output
+/// differs between standard libraries).
+RandomObstacles randomObstacles(const StatisticsSpec& spec, const std::vector<Eigen::Vector3d>& keep_clear,
+                                double robot_radius, std::uint64_t run_seed, int max_tries = 10000);
+
+/// One optimisation of a batch.
+struct StatsRunResult {
+  int run = 0;
+  double weight = 0.0;
+  std::uint64_t seed = 0;              ///< statsRunSeed(batch seed, run)
+  std::string status;                  ///< solver status ("success", ...), or "no_placement"
+  bool feasible = false;               ///< LeaderPlan::feasible and the goal reached
+  double time_of_flight = 0.0;         ///< [s], hover times included
+  int rotation_maneuvers = 0;          ///< |α| > 0.05 rad
+  double min_obstacle_distance = 0.0;  ///< robot surface to the nearest obstacle [m]
+  double curvature = 0.0;              ///< Σ |ω_j| Δt_j [rad]
+  double solve_ms = 0.0;
+};
+
+/// A run in full, for the examples figure: its boxes, the initial and the optimised elements.
+struct StatsRunDetail {
+  StatsRunResult result;
+  std::vector<Obstacle> obstacles;  ///< the scenario's own, then the run's boxes
+  std::vector<ControlElement> optimised;
+};
+
+/// Solves run `run` at `weight` (the scenario's rotation weight replaced by it). `planner` is not
+/// thread-safe: each thread needs its own.
+StatsRunDetail solveStatsRun(const Scenario& s, const StatsProblem& problem, LeaderPlanner& planner,
+                             std::uint64_t seed, int run, double weight);
+
+struct StatsOptions {
+  int runs = 300;
+  std::vector<double> weights = {0, 25, 50, 75, 150, 300, 1000};
+  int jobs = 1;
+  StatsShard shard;
+  std::uint64_t seed = 1;
+  /// (run, weight) pairs already done (resume): not solved again.
+  std::vector<std::pair<int, double>> skip;
+  /// Empty when valid, else what is wrong (runs < 1, no weights, jobs < 1, bad shard).
+  std::string validate() const;
+};
+
+/// Called once per finished run, serialised (never concurrently), with the count of runs finished
+/// so far in this call and the count this call will solve.
+using StatsRunCallback = std::function<void(const StatsRunResult& result, int finished, int total)>;
+
+/// Solves every (run in shard, weight) pair not in options.skip: in this process with jobs = 1,
+/// else in options.jobs forked worker processes (POSIX; one LeaderPlanner each) because Ipopt's
+/// linear solver MUMPS is not thread-safe. Results pass through their runs.partial.csv text form
+/// either way, so they are identical for any jobs and shard. Returns the new results sorted by run, then by
+/// weight's position in options.weights. Throws InputError when the options or the scenario are invalid.
+std::vector<StatsRunResult> runStatistics(const Scenario& s, const StatsOptions& options,
+                                          const StatsRunCallback& on_run = {});
+
+/// Sorts by run, then weight.
+void sortStatsResults(std::vector<StatsRunResult>& results);
+
+/// Table 6 per weight. Runs with more than two maneuvers are counted in maneuvers_2 ("two or more").
+struct StatsTableColumn {
+  double weight = 0.0;
+  int runs = 0;
+  int feasible = 0;
+  int maneuvers_2 = 0, maneuvers_1 = 0, maneuvers_0 = 0;
+  int maneuvers_more = 0;  ///< of maneuvers_2, those with more than two
+  /// Averages over the feasible runs (NaN when there are none).
+  double avg_time_of_flight = 0.0, avg_min_obstacle_distance = 0.0, avg_curvature = 0.0;
+};
+/// One column per weight in the order of `weights` (weights with no results get an empty column).
+std::vector<StatsTableColumn> statsTable(const std::vector<StatsRunResult>& results,
+                                         const std::vector<double>& weights);
+
+// Text formats (docs/statistics.md). Fixed precision, so equal results give equal bytes.
+
+/// A weight as written: shortest of up to 6 decimals ("0", "25", "12.5").
+std::string formatWeight(double w);
+/// runs.csv: run,weight,seed,status,feasible,time_of_flight,rotation_maneuvers,
+/// min_obstacle_distance,curvature (no timing: that differs from run to run).
+std::string runsCsvHeader();
+std::string runsCsvLine(const StatsRunResult& r);
+/// timing.csv: run,weight,solve_ms.
+std::string timingCsvHeader();
+std::string timingCsvLine(const StatsRunResult& r);
+/// runs.partial.csv (resume): the runs.csv columns then solve_ms.
+std::string partialCsvHeader();
+std::string partialCsvLine(const StatsRunResult& r);
+
+/// Parses runs.csv or runs.partial.csv text. A last line without its newline (an interrupted write)
+/// is ignored; any other malformed line throws InputError naming `file` and the line.
+std::vector<StatsRunResult> parseRunsCsv(const std::string& text, const std::string& file);
+/// Parses timing.csv and sets solve_ms of the matching results.
+void applyTimingCsv(const std::string& text, const std::string& file, std::vector<StatsRunResult>& results);
+
+/// table.csv and table.md in Table 6's layout (rows: maneuver counts, averages; columns: weights).
+std::string statsTableCsv(const std::vector<StatsTableColumn>& table);
+std::string statsTableMarkdown(const std::vector<StatsTableColumn>& table);
+
+}  // namespace vleader
