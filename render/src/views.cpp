@@ -213,7 +213,7 @@ void drawTopView(Canvas& c, const Style& st, const SceneContent& s, const Rect& 
     }
     if (outline.size() < 3) continue;
     c.polygon(outline, o.fill.withAlpha(std::min(1.f, o.fill.a * 1.6f)));
-    const double w = 1.3 * st.line;
+    const double w = 1.3 * st.line * (s.obstacles.size() > 50 ? 0.45 : 1.0);
     c.polyline(outline, w, o.edge, dashFor(o.edge_style, w), true);
   }
   drawContentLines(c, st, s, proj);
@@ -429,7 +429,9 @@ void drawPerspectiveView(Canvas& c, const Style& st, const SceneContent& s, cons
     };
     for (const auto& e : o.hull.edges) {
       const bool front = facing(e.face0) || facing(e.face1);
-      const double w = (front ? 1.3 : 0.8) * st.line;
+      // Maps with hundreds of hulls would turn black with full-width edges.
+      const double thin = s.obstacles.size() > 50 ? 0.45 : 1.0;
+      const double w = (front ? 1.3 : 0.8) * st.line * thin;
       const Color col = front ? o.edge : o.edge.withAlpha(0.35f);
       c.line(prj(o.hull.vertices[e.a]), prj(o.hull.vertices[e.b]), w, col, dashFor(o.edge_style, w));
     }
