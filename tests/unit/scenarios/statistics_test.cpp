@@ -1,0 +1,222 @@
+// The statistics generator, argument parsing, text formats and Table 6 aggregation (thesis 6.6).
+
+#include "vleader/scenarios/statistics.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "vleader/common/input_error.hpp"
+#include "vleader/planner/initial_trajectory.hpp"
+#include "vleader/scenarios/scenario_loader.hpp"
+#include "vleader/scene/distance_field.hpp"
+
+namespace vleader {
+namespace {
+
+const std::string kScenario = std::string(VLEADER_SCENARIOS_DIR) + "/statistics.yaml";
+
+std::vector<Eigen::Vector3d> corners(const Obstacle& o) { return o.vertices(); }
+
+TEST(StatsSeed, DependsOnlyOnSeedAndRun) {
+  EXPECT_EQ(statsRunSeed(1, 0), statsRunSeed(1, 0));
+  EXPECT_NE(statsRunSeed(1, 0), statsRunSeed(1, 1));
+  EXPECT_NE(statsRunSeed(1, 0), statsRunSeed(2, 0));
+  std::set<std::uint64_t> seeds;
+  for (int run = 0; run < 1000; ++run) seeds.insert(statsRunSeed(7, run));
+  EXPECT_EQ(seeds.size(), 1000u);
+}
+
+class StatsGenerator : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    scenario = loadScenario(kScenario);
+    ASSERT_TRUE(scenario.statistics.has_value());
+    problem = prepareStatistics(scenario);
+  }
+  Scenario scenario;
+  StatsProblem problem;
+};
+
+TEST_F(StatsGenerator, SameSeedAndRunGiveSameBoxes) {
+  const auto& spec = *scenario.statistics;
+  for (int run = 0; run < 5; ++run) {
+    const auto a = randomObstacles(spec, problem.initial_path, scenario.robot_radius, statsRunSeed(1, run));
+    const auto b = randomObstacles(spec, problem.initial_path, scenario.robot_radius, statsRunSeed(1, run));
+    ASSERT_TRUE(a.complete);
+    ASSERT_EQ(a.boxes.size(), b.boxes.size());
+    EXPECT_EQ(a.tries, b.tries);
+    for (std::size_t i = 0; i < a.boxes.size(); ++i) EXPECT_EQ(corners(a.boxes[i]), corners(b.boxes[i]));
+  }
+}
+
+TEST_F(StatsGenerator, DifferentRunsGiveDifferentBoxes) {
+  const auto& spec = *scenario.statistics;
+  const auto a = randomObstacles(spec, problem.initial_path, scenario.robot_radius, statsRunSeed(1, 0));
+  const auto b = randomObstacles(spec, problem.initial_path, scenario.robot_radius, statsRunSeed(1, 1));
+  ASSERT_TRUE(a.complete && b.complete);
+  EXPECT_NE(corners(a.boxes[0]), corners(b.boxes[0]));
+}
+
+TEST_F(StatsGenerator, BoxesKeepTheInitialTrajectoryClearAndStayInRange) {
+  const auto& spec = *scenario.statistics;
+  const Pose start{scenario.start.position, scenario.start.yaw};
+  for (int run = 0; run < 40; ++run) {
+    const auto r = randomObstacles(spec, problem.initial_path, scenario.robot_radius, statsRunSeed(3, run));
+    ASSERT_TRUE(r.complete) << "run " << run;
+    ASSERT_EQ(static_cast<int>(r.boxes.size()), spec.obstacles_per_run);
+    for (const auto& box : r.boxes) {
+      const Aabb bb = bounds(box);
+      const Eigen::Vector3d center = 0.5 * (bb.min + bb.max), size = bb.max - bb.min;
+      for (int a = 0; a < 3; ++a) {
+        EXPECT_GE(center[a], spec.region_min[a] - 1e-9);
+        EXPECT_LE(center[a], spec.region_max[a] + 1e-9);
+        EXPECT_GE(size[a], spec.size_min[a] - 1e-9);
+        EXPECT_LE(size[a], spec.size_max[a] + 1e-9);
+      }
+    }
+    const DistanceField field(r.boxes);
+    // Checked independently of the generator's own samples, on a 1 cm resampling; the generator
+    // samples every ~4 cm, so the clearance between its samples may dip by about 2 cm.
+    const ClearanceReport c = checkClearance(start, problem.initial, problem.formation.migration, field,
+                                             scenario.robot_radius, 0.01);
+    EXPECT_GE(c.min_clearance, spec.min_clearance - 0.02) << "run " << run;
+    EXPECT_GE(field.query(scenario.start.position, scenario.robot_radius).distance, spec.min_clearance);
+    EXPECT_GE(field.query(scenario.goal, scenario.robot_radius).distance, spec.min_clearance);
+  }
+}
+
+TEST(StatsGeneratorLimits, ReportsWhenBoxesCannotBePlaced) {
+  StatisticsSpec spec;
+  spec.region_min = Eigen::Vector3d(-1, -1, -1);
+  spec.region_max = Eigen::Vector3d(1, 1, 1);
+  spec.size_min = spec.size_max = Eigen::Vector3d::Constant(1.0);
+  spec.min_clearance = 5.0;  // nowhere in the region is 5 m from the origin's point
+  const auto r = randomObstacles(spec, {Eigen::Vector3d::Zero()}, 0.1, 42, 100);
+  EXPECT_FALSE(r.complete);
+  EXPECT_EQ(r.tries, 100);
+}
+
+TEST(StatsShardArg, ParsesKOverN) {
+  const StatsShard s = parseShard("2/3");
+  EXPECT_EQ(s.index, 2);
+  EXPECT_EQ(s.count, 3);
+  EXPECT_FALSE(s.contains(0));
+  EXPECT_TRUE(s.contains(1));
+  EXPECT_TRUE(s.contains(4));
+  EXPECT_NO_THROW(parseShard("3/3"));
+  EXPECT_NO_THROW(parseShard("1/1"));
+  for (const char* bad : {"4/3", "0/3", "1/0", "-1/3", "a/b", "1/", "/3", "3", "", "1/3/4", " 1/3"})
+    EXPECT_THROW(parseShard(bad), InputError) << bad;
+  try {
+    parseShard("4/3");
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().key_path, "--shard");
+    EXPECT_NE(std::string(e.what()).find("4/3"), std::string::npos);
+  }
+}
+
+TEST(StatsShardArg, ShardsPartitionTheRuns) {
+  for (int run = 0; run < 20; ++run) {
+    int owners = 0;
+    for (int k = 1; k <= 3; ++k) owners += StatsShard{k, 3}.contains(run) ? 1 : 0;
+    EXPECT_EQ(owners, 1);
+  }
+}
+
+TEST(StatsWeightsArg, ParsesAndRejects) {
+  EXPECT_EQ(parseWeights("0,25,1000"), (std::vector<double>{0, 25, 1000}));
+  EXPECT_EQ(parseWeights(" 12.5 "), (std::vector<double>{12.5}));
+  for (const char* bad : {"", ",", "1,,2", "1,", "-1", "nan", "inf", "x", "1,1"})
+    EXPECT_THROW(parseWeights(bad), InputError) << bad;
+}
+
+TEST(StatsOptionsValidate, NamesTheBadOption) {
+  StatsOptions o;
+  EXPECT_EQ(o.validate(), "");
+  o.runs = 0;
+  EXPECT_NE(o.validate().find("--runs"), std::string::npos);
+  o = StatsOptions{};
+  o.jobs = 0;
+  EXPECT_NE(o.validate().find("--jobs"), std::string::npos);
+  o = StatsOptions{};
+  o.weights.clear();
+  EXPECT_NE(o.validate().find("--weights"), std::string::npos);
+  o = StatsOptions{};
+  o.shard = {4, 3};
+  EXPECT_NE(o.validate().find("--shard"), std::string::npos);
+}
+
+StatsRunResult result(int run, double weight, int maneuvers, double tof, bool feasible = true) {
+  StatsRunResult r;
+  r.run = run;
+  r.weight = weight;
+  r.seed = statsRunSeed(1, run);
+  r.status = "success";
+  r.feasible = feasible;
+  r.time_of_flight = tof;
+  r.rotation_maneuvers = maneuvers;
+  r.min_obstacle_distance = 1.0 + run;
+  r.curvature = 0.5 * maneuvers;
+  r.solve_ms = 12.345;
+  return r;
+}
+
+TEST(StatsFormats, LinesRoundTripAndTimingIsSeparate) {
+  const StatsRunResult r = result(3, 12.5, 2, 28.123456789);
+  const std::string line = runsCsvLine(r);
+  EXPECT_EQ(line.find("12.345"), std::string::npos) << "runs.csv must not carry timing";
+  const auto parsed = parseRunsCsv(runsCsvHeader() + "\n" + line + "\n", "runs.csv");
+  ASSERT_EQ(parsed.size(), 1u);
+  EXPECT_EQ(runsCsvLine(parsed[0]), line);
+  EXPECT_EQ(parsed[0].seed, r.seed);
+  EXPECT_EQ(formatWeight(12.5), "12.5");
+  EXPECT_EQ(formatWeight(1000), "1000");
+  EXPECT_EQ(formatWeight(0), "0");
+  const auto partial = parseRunsCsv(partialCsvHeader() + "\n" + partialCsvLine(r) + "\n", "runs.partial.csv");
+  ASSERT_EQ(partial.size(), 1u);
+  EXPECT_DOUBLE_EQ(partial[0].solve_ms, 12.345);
+}
+
+TEST(StatsFormats, InterruptedLastLineIsDropped) {
+  const std::string text = partialCsvHeader() + "\n" + partialCsvLine(result(0, 0, 2, 28)) + "\n" +
+                           partialCsvLine(result(1, 0, 2, 28)).substr(0, 10);
+  EXPECT_EQ(parseRunsCsv(text, "runs.partial.csv").size(), 1u);
+  EXPECT_THROW(parseRunsCsv("bad,header\n", "x.csv"), InputError);
+  EXPECT_THROW(parseRunsCsv(runsCsvHeader() + "\n1,2,3\n", "x.csv"), InputError);
+}
+
+TEST(StatsTable, CountsManeuversTwoOrMoreAndAveragesFeasibleRuns) {
+  std::vector<StatsRunResult> rs = {result(0, 0, 2, 28), result(1, 0, 3, 30), result(2, 0, 1, 26),
+                                    result(3, 0, 0, 100, false), result(0, 1000, 0, 31)};
+  const auto t = statsTable(rs, {0, 1000, 50});
+  ASSERT_EQ(t.size(), 3u);
+  EXPECT_EQ(t[0].runs, 4);
+  EXPECT_EQ(t[0].maneuvers_2, 2);
+  EXPECT_EQ(t[0].maneuvers_more, 1);
+  EXPECT_EQ(t[0].maneuvers_1, 1);
+  EXPECT_EQ(t[0].maneuvers_0, 1);
+  EXPECT_EQ(t[0].feasible, 3);
+  EXPECT_DOUBLE_EQ(t[0].avg_time_of_flight, 28.0);
+  EXPECT_EQ(t[1].maneuvers_0, 1);
+  EXPECT_EQ(t[2].runs, 0);
+  EXPECT_TRUE(std::isnan(t[2].avg_curvature));
+  const std::string md = statsTableMarkdown(t);
+  EXPECT_NE(md.find("| 2 rotation maneuvers | 2 | 0 | 0 |"), std::string::npos) << md;
+  EXPECT_NE(statsTableCsv(t).find("maneuvers_2,2,0,0\n"), std::string::npos);
+}
+
+TEST(StatsSort, ByRunThenWeight) {
+  std::vector<StatsRunResult> rs = {result(1, 1000, 0, 1), result(0, 1000, 0, 1), result(1, 0, 0, 1),
+                                    result(0, 0, 0, 1)};
+  sortStatsResults(rs);
+  EXPECT_EQ(rs[0].run, 0);
+  EXPECT_EQ(rs[0].weight, 0);
+  EXPECT_EQ(rs[1].weight, 1000);
+  EXPECT_EQ(rs[2].run, 1);
+  EXPECT_EQ(rs[2].weight, 0);
+}
+
+}  // namespace
+}  // namespace vleader
