@@ -120,13 +120,13 @@ TEST(GoldenFigures, ByteIdenticalAcrossLlvmpipeThreadCounts) {
   fs::copy(kGolden / "fixtures" / "flight", a, fs::copy_options::recursive);
   fs::copy(kGolden / "fixtures" / "flight", b, fs::copy_options::recursive);
   const std::string bin = VLEADER_BINARY;
-  ASSERT_EQ(std::system(
-                ("LP_NUM_THREADS=1 " + bin + " render " + a.string() + " --width 640 --height 400 >/dev/null 2>&1")
-                    .c_str()),
+  ASSERT_EQ(std::system(("LP_NUM_THREADS=1 " + bin + " render " + a.string() +
+                         " --width 640 --height 400 >/dev/null 2>&1")
+                            .c_str()),
             0);
-  ASSERT_EQ(std::system(
-                ("LP_NUM_THREADS=4 " + bin + " render " + b.string() + " --width 640 --height 400 >/dev/null 2>&1")
-                    .c_str()),
+  ASSERT_EQ(std::system(("LP_NUM_THREADS=4 " + bin + " render " + b.string() +
+                         " --width 640 --height 400 >/dev/null 2>&1")
+                            .c_str()),
             0);
   for (const char* f : {"flight_3d.png", "flight_top.png", "objectives.png", "leader_state.png"})
     EXPECT_EQ(readBytes(a / "figures" / f), readBytes(b / "figures" / f)) << f;
