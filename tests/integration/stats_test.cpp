@@ -1,0 +1,156 @@
+// `vleader stats` / `stats-merge` through the real binary on a reduced batch (6 runs x weights
+// {0, 1000}): merged shards equal the unsharded batch byte for byte, --jobs does not change the
+// result, an interrupted batch resumes, the thesis' trends (6.6) hold, bad arguments exit 2.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "vleader/scenarios/statistics.hpp"
+
+namespace vleader {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kBinary = VLEADER_BINARY;
+const std::string kScenario = std::string(VLEADER_SCENARIOS_DIR) + "/statistics.yaml";
+const std::string kBatch = " --runs 6 --weights 0,1000 --no-figures -q";
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// Runs vleader with `args`; returns its exit code, stderr in *err.
+int vleader(const std::string& args, std::string* err = nullptr) {
+  const fs::path err_file = fs::temp_directory_path() / ("vleader_stats_err_" + std::to_string(::getpid()));
+  const int status = std::system((kBinary + " " + args + " 2>" + err_file.string() + " >/dev/null").c_str());
+  if (err) *err = slurp(err_file.string());
+  fs::remove(err_file);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+class StatsBatch : public ::testing::Test {
+ protected:
+  static fs::path root;
+  static void SetUpTestSuite() {
+    root = fs::temp_directory_path() / ("vleader_stats_test_" + std::to_string(::getpid()));
+    fs::remove_all(root);
+    fs::create_directories(root);
+    // Exit 0, or 1 when some run is infeasible (reported; outputs written either way).
+    auto ok = [](int code) { return code == 0 || code == 1; };
+    ASSERT_TRUE(ok(vleader("stats " + kScenario + " -o " + dir("all") + kBatch + " --jobs 2")));
+    for (int k = 1; k <= 3; ++k)
+      ASSERT_TRUE(ok(vleader("stats " + kScenario + " -o " + dir("shard" + std::to_string(k)) + kBatch +
+                             " --jobs 1 --shard " + std::to_string(k) + "/3")));
+  }
+  static void TearDownTestSuite() { fs::remove_all(root); }
+  static std::string dir(const std::string& name) { return (root / name).string(); }
+};
+fs::path StatsBatch::root;
+
+TEST_F(StatsBatch, WritesTheOutputs) {
+  for (const char* f : {"runs.csv", "timing.csv", "table.md", "table.csv", "batch.json"})
+    EXPECT_TRUE(fs::exists(dir("all") + "/" + f)) << f;
+  EXPECT_FALSE(fs::exists(dir("all") + "/runs.partial.csv"));
+  const auto runs = parseRunsCsv(slurp(dir("all") + "/runs.csv"), "runs.csv");
+  ASSERT_EQ(runs.size(), 12u);
+  EXPECT_EQ(runs[0].run, 0);
+  EXPECT_EQ(runs[0].weight, 0.0);
+  EXPECT_EQ(runs[1].weight, 1000.0);
+  EXPECT_EQ(runs[11].run, 5);
+}
+
+TEST_F(StatsBatch, MergedShardsEqualTheUnshardedBatchByteForByte) {
+  // The shards ran with --jobs 1, the whole batch with --jobs 2: this also shows --jobs does not
+  // change the result.
+  const int code = vleader("stats-merge " + dir("shard1") + " " + dir("shard2") + " " + dir("shard3") +
+                           " -o " + dir("merged") + " --no-figures -q");
+  ASSERT_TRUE(code == 0 || code == 1) << code;
+  EXPECT_EQ(slurp(dir("merged") + "/runs.csv"), slurp(dir("all") + "/runs.csv"));
+  EXPECT_EQ(slurp(dir("merged") + "/table.csv"), slurp(dir("all") + "/table.csv"));
+  EXPECT_EQ(slurp(dir("merged") + "/table.md"), slurp(dir("all") + "/table.md"));
+}
+
+TEST_F(StatsBatch, JobsOneAndTwoGiveIdenticalResults) {
+  const int code =
+      vleader("stats " + kScenario + " -o " + dir("shard1_jobs2") + kBatch + " --jobs 2 --shard 1/3");
+  ASSERT_TRUE(code == 0 || code == 1);
+  EXPECT_EQ(slurp(dir("shard1_jobs2") + "/runs.csv"), slurp(dir("shard1") + "/runs.csv"));
+}
+
+TEST_F(StatsBatch, InterruptedBatchResumesWithoutRecomputing) {
+  // An interrupted shard 3/3: two runs finished, a third cut mid-line.
+  const auto done = parseRunsCsv(slurp(dir("shard3") + "/runs.csv"), "runs.csv");
+  ASSERT_EQ(done.size(), 4u);
+  fs::create_directories(dir("resumed"));
+  fs::copy_file(dir("shard3") + "/batch.json", dir("resumed") + "/batch.json");
+  {
+    std::ofstream p(dir("resumed") + "/runs.partial.csv", std::ios::binary);
+    p << partialCsvHeader() << "\n"
+      << partialCsvLine(done[0]) << "\n"
+      << partialCsvLine(done[1]) << "\n"
+      << partialCsvLine(done[2]).substr(0, 12);
+  }
+  std::string err;
+  const int code = vleader("stats " + kScenario + " -o " + dir("resumed") +
+                               " --runs 6 --weights 0,1000 --no-figures --jobs 1 "
+                               "--shard 3/3",
+                           &err);
+  ASSERT_TRUE(code == 0 || code == 1) << err;
+  EXPECT_NE(err.find("2 runs already done"), std::string::npos) << err;
+  EXPECT_NE(err.find("stats: 2 runs solved"), std::string::npos) << err;
+  EXPECT_EQ(slurp(dir("resumed") + "/runs.csv"), slurp(dir("shard3") + "/runs.csv"));
+  EXPECT_FALSE(fs::exists(dir("resumed") + "/runs.partial.csv"));
+}
+
+TEST_F(StatsBatch, FollowsTheThesisTrends) {
+  // Thesis 6.6: a higher rotation weight keeps fewer maneuvers, replacing them by curves.
+  const auto runs = parseRunsCsv(slurp(dir("all") + "/runs.csv"), "runs.csv");
+  const auto t = statsTable(runs, {0, 1000});
+  int maneuvers_0 = 0, maneuvers_1000 = 0;
+  for (const auto& r : runs) (r.weight == 0 ? maneuvers_0 : maneuvers_1000) += r.rotation_maneuvers;
+  EXPECT_LE(maneuvers_1000, maneuvers_0);
+  EXPECT_LE(t[1].maneuvers_2, t[0].maneuvers_2);
+  EXPECT_GE(t[1].avg_curvature, t[0].avg_curvature) << slurp(dir("all") + "/table.md");
+}
+
+TEST_F(StatsBatch, EveryRunIsFeasible) {
+  for (const auto& r : parseRunsCsv(slurp(dir("all") + "/runs.csv"), "runs.csv"))
+    EXPECT_TRUE(r.feasible) << "run " << r.run << " weight " << r.weight << ": " << r.status;
+}
+
+TEST_F(StatsBatch, MergeRejectsDuplicatesAndMissingShards) {
+  std::string err;
+  EXPECT_EQ(vleader("stats-merge " + dir("shard1") + " " + dir("shard1") + " -o " + dir("dup"), &err), 2);
+  EXPECT_NE(err.find("is in both"), std::string::npos) << err;
+  EXPECT_EQ(vleader("stats-merge " + dir("shard1") + " " + dir("shard2") + " -o " + dir("missing"), &err), 2);
+  EXPECT_NE(err.find("missing"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir("missing") + "/runs.csv"));
+}
+
+TEST(StatsArgs, BadArgumentsExitTwoWithAClearMessage) {
+  const fs::path out = fs::temp_directory_path() / ("vleader_stats_bad_" + std::to_string(::getpid()));
+  const std::string base = "stats " + kScenario + " -o " + out.string() + " ";
+  const std::pair<const char*, const char*> cases[] = {
+      {"--shard 4/3", "--shard"},    {"--shard 0/3", "--shard"},   {"--shard x", "--shard"},
+      {"--weights ''", "--weights"}, {"--weights ,", "--weights"}, {"--runs -3", "--runs"},
+      {"--runs 0", "--runs"},        {"--jobs 0", "--jobs"}};
+  for (const auto& [args, key] : cases) {
+    std::string err;
+    EXPECT_EQ(vleader(base + args, &err), 2) << args;
+    EXPECT_NE(err.find(key), std::string::npos) << args << ": " << err;
+  }
+  EXPECT_FALSE(fs::exists(out)) << "a bad argument must not create the output directory";
+  fs::remove_all(out);
+}
+
+}  // namespace
+}  // namespace vleader
