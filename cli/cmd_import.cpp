@@ -47,7 +47,7 @@ std::string summary(const ImportResult& r, const std::string& out) {
   s << "  coverage: worst uncovered distance " << r.worst_uncovered_distance << " m over "
     << r.coverage_samples << " samples (" << (r.coverage_ok ? "ok" : "FAILED") << ")\n";
   s << "  map: " << r.obstacles.size() << " convex obstacles, extent " << e.x() << " x " << e.y() << " x "
-    << e.z() << " m -> " << out << " (" << r.seconds << " s)\n";
+    << e.z() << " m -> " << out << " (" << r.seconds << " s, Nef " << r.nef_seconds << " s CPU)\n";
   return s.str();
 }
 
@@ -78,7 +78,7 @@ VLEADER_COMMAND(
                      "Closed non-convex pieces with more triangles fall back to slabs")
           ->capture_default_str();
       sub.add_option("--nef-time-limit", a->options.nef_time_limit,
-                     "[s] total time budget for Nef decompositions")
+                     "[s] total CPU-time budget for Nef decompositions")
           ->capture_default_str();
       sub.add_flag("--allow-uncovered", a->allow_uncovered,
                    "Write the map even when the coverage check fails (warns loudly)");

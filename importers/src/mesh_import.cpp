@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <filesystem>
 #include <iomanip>
 #include <limits>
@@ -55,6 +56,14 @@ constexpr double kMaxExtent = 10000.0;  // [m] larger is a unit mistake, not a b
 
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// The Nef budget counts this thread's CPU time, not wall time, so a loaded machine does not
+// change which pieces get decomposed (and so the map file).
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
 
 std::string fmt(double v, int precision = 3) {
   std::ostringstream s;
@@ -228,6 +237,10 @@ Obstacle makeObstacle(const std::string& name, const Polytope& hull) {
   o.name = name;
   o.shape = ObstacleShape::Convex;
   o.points = hull.vertices;
+  // CGAL's hull lists vertices in no fixed order; sorted, the same mesh gives the same map file.
+  std::sort(o.points.begin(), o.points.end(), [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+  });
   return o;
 }
 
@@ -485,9 +498,10 @@ struct Builder {
       } else if (nef_seconds >= opt.nef_time_limit) {
         why = "Nef time budget of " + fmt(opt.nef_time_limit) + " s used up";
       } else {
-        const auto t0 = Clock::now();
+        const double t0 = threadCpuSeconds();
         const auto dec = importers_detail::decomposeClosedPiece(s);
-        nef_seconds += secondsSince(t0);
+        nef_seconds += threadCpuSeconds() - t0;
+        result.nef_seconds = nef_seconds;
         if (dec.ok) {
           std::vector<Polytope> parts;
           for (const auto& pts : dec.parts)

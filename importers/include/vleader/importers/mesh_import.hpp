@@ -31,9 +31,10 @@ struct ImportOptions {
   /// Closed non-convex pieces with more triangles than this are not given to the Nef
   /// decomposition (its cost grows fast) but fall back to slabs.
   std::size_t nef_max_faces = 2000;
-  /// [s] total time budget for Nef decompositions in one import; once spent, the remaining
-  /// closed non-convex pieces fall back to slabs.
-  double nef_time_limit = 5.0;
+  /// [s] total CPU-time budget for Nef decompositions in one import; once spent, the remaining
+  /// closed non-convex pieces fall back to slabs. A safety net for pathological meshes:
+  /// nef_max_faces is the guard that does not depend on the machine.
+  double nef_time_limit = 20.0;
   /// Coverage: fail (InputError) instead of only reporting when the worst uncovered distance
   /// exceeds convex_tolerance.
   bool fail_on_uncovered = true;
@@ -87,7 +88,8 @@ struct ImportResult {
   std::string source_sha256;  ///< hex digest of the file's bytes
   double unit_scale = 1.0;    ///< metres per file unit found in the file's metadata
   char up_axis_used = 'z';
-  double seconds = 0.0;  ///< wall time of the import
+  double seconds = 0.0;      ///< wall time of the import
+  double nef_seconds = 0.0;  ///< CPU time spent in Nef decompositions
 };
 
 /// Imports a mesh file. Throws InputError (naming the file) for a missing, empty, truncated or
