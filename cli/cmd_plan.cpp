@@ -22,13 +22,15 @@ nlohmann::json planMetrics(const Scenario& s, const LeaderPlan& p) {
   nlohmann::json m;
   m["reached_goal"] = p.reached_goal;
   m["time_of_flight"] = timeOfFlight(p.elements, 0.0, s.limits.accel_max, s.planner.migration_time);
-  m["min_obstacle_distance"] = p.clearance.obstacle >= 0 ? nlohmann::json(p.clearance.min_clearance) : nlohmann::json(nullptr);
+  m["min_obstacle_distance"] =
+      p.clearance.obstacle >= 0 ? nlohmann::json(p.clearance.min_clearance) : nlohmann::json(nullptr);
   m["rotation_maneuvers"] = countManeuvers(p.elements);
   m["curvature"] = trajectoryCurvature(p.elements);
   m["feasible"] = p.feasible;
   m["elements"] = p.elements.size();
-  m["objective"] = {{"total", p.terms.total},       {"obstacle", p.terms.obstacle}, {"curvature", p.terms.curvature},
-                    {"length", p.terms.length},     {"time", p.terms.time},         {"goal", p.terms.goal},
+  m["objective"] = {{"total", p.terms.total},         {"obstacle", p.terms.obstacle},
+                    {"curvature", p.terms.curvature}, {"length", p.terms.length},
+                    {"time", p.terms.time},           {"goal", p.terms.goal},
                     {"rotation", p.terms.rotation}};
   return m;
 }
@@ -49,8 +51,8 @@ int runPlan(const std::string& scenario_path, const std::string& out_dir, const 
   const LeaderPlan plan = planner.solve(setup, initial, false);
 
   const Pose start{s.start.position, s.start.yaw};
-  auto rows = rowsOf("initial", timedSamples(start, initial, formation.migration, 0.1, 0.0, s.limits.accel_max,
-                                             s.planner.migration_time));
+  auto rows = rowsOf("initial", timedSamples(start, initial, formation.migration, 0.1, 0.0,
+                                             s.limits.accel_max, s.planner.migration_time));
   const auto lead = rowsOf("leader", timedSamples(start, plan.elements, formation.migration, 0.1, 0.0,
                                                   s.limits.accel_max, s.planner.migration_time));
   rows.insert(rows.end(), lead.begin(), lead.end());
@@ -77,8 +79,8 @@ int runPlan(const std::string& scenario_path, const std::string& out_dir, const 
   return plan.feasible ? kSuccess : kFlightFailed;
 }
 
-VLEADER_COMMAND("plan", "One global leader optimisation from the initial trajectory (initial vs optimised)", 20,
-                [](CLI::App& sub, const GlobalOptions& g) -> std::function<int()> {
+VLEADER_COMMAND("plan", "One global leader optimisation from the initial trajectory (initial vs optimised)",
+                20, [](CLI::App& sub, const GlobalOptions& g) -> std::function<int()> {
                   auto scenario = std::make_shared<std::string>();
                   auto out = std::make_shared<std::string>();
                   sub.add_option("scenario", *scenario, "Scenario file")->required();

@@ -44,7 +44,9 @@ void writeTrajectoryCsv(const std::string& path, const std::vector<TrajectoryRow
   });
 }
 
-void writeJson(const std::string& path, const nlohmann::json& j) { writeFileAtomically(path, j.dump(2) + "\n"); }
+void writeJson(const std::string& path, const nlohmann::json& j) {
+  writeFileAtomically(path, j.dump(2) + "\n");
+}
 
 void writeSceneJson(const std::string& path, const Scenario& s, const std::vector<double>& discovered_at) {
   nlohmann::json obs = nlohmann::json::array();
@@ -63,7 +65,8 @@ void writeSceneJson(const std::string& path, const Scenario& s, const std::vecto
       j["vertices"] = v;
     }
     const double t = i < discovered_at.size() ? discovered_at[i] : 0.0;
-    j["discovered_at"] = o.knownFromStart() || !std::isfinite(t) ? nlohmann::json(nullptr) : nlohmann::json(t);
+    j["discovered_at"] =
+        o.knownFromStart() || !std::isfinite(t) ? nlohmann::json(nullptr) : nlohmann::json(t);
     obs.push_back(j);
   }
   nlohmann::json j;
@@ -81,12 +84,14 @@ void writeSceneJson(const std::string& path, const Scenario& s, const std::vecto
 nlohmann::json timeStats(std::vector<double> ms) {
   if (ms.empty()) return {{"median", 0.0}, {"p95", 0.0}, {"max", 0.0}};
   std::sort(ms.begin(), ms.end());
-  auto q = [&](double f) { return ms[std::min(ms.size() - 1, static_cast<size_t>(std::floor(f * (ms.size() - 1) + 0.5)))]; };
+  auto q = [&](double f) {
+    return ms[std::min(ms.size() - 1, static_cast<size_t>(std::floor(f * (ms.size() - 1) + 0.5)))];
+  };
   return {{"median", q(0.5)}, {"p95", q(0.95)}, {"max", ms.back()}};
 }
 
-void writeMrsTrajectory(const std::string& path, const std::vector<TrajectoryRow>& all, const std::string& robot,
-                        double step) {
+void writeMrsTrajectory(const std::string& path, const std::vector<TrajectoryRow>& all,
+                        const std::string& robot, double step) {
   std::vector<const TrajectoryRow*> rows;
   for (const auto& r : all)
     if (r.robot == robot) rows.push_back(&r);

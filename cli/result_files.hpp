@@ -30,7 +30,7 @@ nlohmann::json timeStats(std::vector<double> ms);
 
 /// mrs/<robot>.txt: "x,y,z,heading" every 0.2 s (the MRS UAV system's trajectory loader format),
 /// resampled linearly from the rows of one robot.
-void writeMrsTrajectory(const std::string& path, const std::vector<TrajectoryRow>& rows, const std::string& robot,
-                        double step = 0.2);
+void writeMrsTrajectory(const std::string& path, const std::vector<TrajectoryRow>& rows,
+                        const std::string& robot, double step = 0.2);
 
 }  // namespace vleader::cli

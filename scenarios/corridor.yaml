@@ -1,21 +1,26 @@
 name: corridor
 description: "Thesis 6.3 (table 3): a 2 m wide indoor corridor with three 90° turns"
 
-# Box walls 0.2 m thick whose inner faces are 1 m from the centreline
-# (0,0) -> (5,0) -> (5,5) -> (10,5) -> (10,-0.5): left, right, right turn.
+# Box walls 0.2 m thick whose inner faces are 1.3 m from the centreline
+# (0,0) -> (6,0) -> (6,6) -> (12,6) -> (12,-1): left, right, right turn. The corridor is 2.6 m
+# wide so the migration circle of table 3's formation (radius 0.7 m) plus robot radius and safety
+# distance fits at each corner; solid blocks close the outside so the corridor is the only route.
 map:
   obstacles:
-    - {name: left_1, type: box, center: [1.25, 1.1, 1.5], size: [5.7, 0.2, 3.0]}
-    - {name: left_2, type: box, center: [3.9, 3.5, 1.5], size: [0.2, 5.2, 3.0]}
-    - {name: left_3, type: box, center: [7.5, 6.1, 1.5], size: [7.2, 0.2, 3.0]}
-    - {name: left_4, type: box, center: [11.1, 2.25, 1.5], size: [0.2, 7.7, 3.0]}
-    - {name: right_1, type: box, center: [2.25, -1.1, 1.5], size: [7.7, 0.2, 3.0]}
-    - {name: right_2, type: box, center: [6.1, 1.5, 1.5], size: [0.2, 5.2, 3.0]}
-    - {name: right_3, type: box, center: [7.5, 3.9, 1.5], size: [3.2, 0.2, 3.0]}
-    - {name: right_4, type: box, center: [8.9, 1.25, 1.5], size: [0.2, 5.7, 3.0]}
-
+    - {name: s1_left, type: box, center: [1.850, 1.400, 1.5], size: [5.700, 0.200, 3.0]}
+    - {name: s1_right, type: box, center: [3.250, -1.400, 1.5], size: [8.500, 0.200, 3.0]}
+    - {name: s2_left, type: box, center: [4.600, 4.400, 1.5], size: [0.200, 6.200, 3.0]}
+    - {name: s2_right, type: box, center: [7.400, 1.700, 1.5], size: [0.200, 6.000, 3.0]}
+    - {name: s3_left, type: box, center: [9.100, 7.400, 1.5], size: [8.800, 0.200, 3.0]}
+    - {name: s3_right, type: box, center: [9.000, 4.600, 1.5], size: [3.400, 0.200, 3.0]}
+    - {name: s4_left, type: box, center: [13.400, 2.400, 1.5], size: [0.200, 9.800, 3.0]}
+    - {name: s4_right, type: box, center: [10.600, 1.100, 1.5], size: [0.200, 7.200, 3.0]}
+    - {name: back_wall, type: box, center: [-1.1, 0.0, 1.5], size: [0.2, 3.0, 3.0]}
+    - {name: inner_block, type: box, center: [9.0, 0.5, 1.5], size: [3.4, 8.0, 3.0]}
+    - {name: outer_block, type: box, center: [6.0, -3.0, 1.5], size: [16.0, 3.0, 3.0]}
+    - {name: corner_block, type: box, center: [2.5, 5.0, 1.5], size: [4.0, 7.0, 3.0]}
 start: {position: [0, 0, 1.5], yaw: 0}
-goal: {position: [10, -0.5, 1.5], tolerance: 0.3}
+goal: {position: [12, -1, 1.5], tolerance: 0.3}
 
 formation:
   followers:  # table 3
@@ -37,7 +42,7 @@ planner:
 
 initial:
   type: waypoints
-  waypoints: [[5, 0, 1.5], [5, 5, 1.5], [10, 5, 1.5], [10, -0.5, 1.5]]
+  waypoints: [[6, 0, 1.5], [6, 6, 1.5], [12, 6, 1.5], [12, -1, 1.5]]
   corners: maneuver
   speed: 0.8
 

@@ -142,7 +142,8 @@ FormationGeometry prepareFormation(const FormationSpec& spec) {
     g.safety_radius = c.norm() - half;
     if (g.safety_radius <= 0.0 || c.x() >= 0.0)
       throw std::invalid_argument("the leader is not in front of the formation (thesis 5.1): its distance " +
-                                  std::to_string(c.norm()) + " m from the migration circle's centre must exceed half " +
+                                  std::to_string(c.norm()) +
+                                  " m from the migration circle's centre must exceed half " +
                                   "the largest follower distance " + std::to_string(half) +
                                   " m, with the centre behind the leader (p > 0)");
   }

@@ -20,7 +20,8 @@ Eigen::Vector2d rotate2(double a, const Eigen::Vector2d& v) {
 // α such that after migrating by α the leader's heading points at `target` (fixed point: the
 // migration moves the leader, which moves the direction to the target).
 double maneuverTowards(const Pose& pose, const Eigen::Vector3d& target, const MigrationModel& m) {
-  double alpha = wrapAngle(std::atan2(target.y() - pose.position.y(), target.x() - pose.position.x()) - pose.yaw);
+  double alpha =
+      wrapAngle(std::atan2(target.y() - pose.position.y(), target.x() - pose.position.x()) - pose.yaw);
   for (int it = 0; it < 30; ++it) {
     const Pose q = migrate(pose, alpha, m);
     const double want = std::atan2(target.y() - q.position.y(), target.x() - q.position.x());
@@ -127,34 +128,46 @@ std::vector<ControlElement> legsThroughWaypoints(const Pose& start, const std::v
   return legs;
 }
 
-std::vector<ControlElement> layOutExtendedVector(const std::vector<ControlElement>& legs, const LeaderSettings& s,
-                                                 const MotionLimits& lim, int* variable_elements) {
+std::vector<ControlElement> layOutExtendedVector(const std::vector<ControlElement>& legs,
+                                                 const LeaderSettings& s, const MotionLimits& lim,
+                                                 int* variable_elements) {
   if (legs.empty()) throw std::invalid_argument("empty initial trajectory");
   const int N = s.horizon_fixed;
-  const double Tf = N * s.dt;
   std::vector<ControlElement> out;
   std::vector<ControlElement> rest(legs.begin() + 1, legs.end());
   ControlElement first = legs.front();
-  auto fixedFrom = [&](ControlElement c, double scale) {
-    for (int k = 0; k < N; ++k) {
-      ControlElement e = c;
-      e.vt *= scale;
-      e.vn *= scale;
-      e.omega *= scale;
-      e.dt = s.dt;
-      e.alpha = k == 0 ? c.alpha : 0.0;
-      out.push_back(e);
+  // The fixed part flies the start of the first leg, accelerating from rest within the limit
+  // (so the guess is feasible, thesis 4.4); the rest of the leg becomes variable elements.
+  const double a = std::max(lim.accel_max, 1e-6);
+  const double len0 = first.vt * first.dt;
+  double v = 0.0, covered = 0.0;
+  for (int k = 0; k < N; ++k) {
+    const double vmax_here = std::min(first.vt, v + a * s.dt);
+    // Do not fly past the leg: leave at least Δt_min of it, or end it exactly at the fixed part.
+    double vk = vmax_here;
+    const double left = len0 - covered;
+    if (left <= 0)
+      vk = 0.0;
+    else if (vk * s.dt > left)
+      vk = left / s.dt;
+    ControlElement e = first;
+    e.vt = vk;
+    e.vn = first.dt > 0 ? first.vn * vk / std::max(first.vt, 1e-9) : 0.0;
+    e.omega = first.omega * vk / std::max(first.vt, 1e-9);
+    e.dt = s.dt;
+    e.alpha = k == 0 ? first.alpha : 0.0;
+    out.push_back(e);
+    covered += vk * s.dt;
+    v = vk;
+  }
+  {
+    const double left = len0 - covered;
+    if (left > 1e-9) {
+      ControlElement remainder = first;
+      remainder.alpha = 0.0;
+      remainder.dt = left / first.vt;
+      rest.insert(rest.begin(), remainder);
     }
-  };
-  if (first.dt >= Tf + s.dt_min) {
-    fixedFrom(first, 1.0);
-    ControlElement remainder = first;
-    remainder.alpha = 0.0;
-    remainder.dt = first.dt - Tf;
-    rest.insert(rest.begin(), remainder);
-  } else {
-    // The first leg is flown within the fixed part, more slowly (same path).
-    fixedFrom(first, first.dt / Tf);
   }
   // Variable part: split legs to fit Δt_max, then split the longest until there are M.
   std::vector<ControlElement> var;
@@ -176,7 +189,8 @@ std::vector<ControlElement> layOutExtendedVector(const std::vector<ControlElemen
     }
   }
   while (static_cast<int>(var.size()) < s.horizon_variable && !var.empty()) {
-    auto it = std::max_element(var.begin(), var.end(), [](const auto& a, const auto& b) { return a.dt < b.dt; });
+    auto it =
+        std::max_element(var.begin(), var.end(), [](const auto& a, const auto& b) { return a.dt < b.dt; });
     if (it->dt / 2 < s.dt_min) break;
     ControlElement second = *it;
     it->dt /= 2;
@@ -257,8 +271,8 @@ ClearanceReport checkClearance(const Pose& start, const std::vector<ControlEleme
 }
 
 int countManeuvers(const std::vector<ControlElement>& elements, double threshold) {
-  return static_cast<int>(
-      std::count_if(elements.begin(), elements.end(), [&](const auto& e) { return std::abs(e.alpha) > threshold; }));
+  return static_cast<int>(std::count_if(elements.begin(), elements.end(),
+                                        [&](const auto& e) { return std::abs(e.alpha) > threshold; }));
 }
 
 double trajectoryCurvature(const std::vector<ControlElement>& elements) {
@@ -281,8 +295,8 @@ double timeOfFlight(const std::vector<ControlElement>& elements, double v0, doub
 }
 
 std::vector<TimedSample> timedSamples(const Pose& start, const std::vector<ControlElement>& elements,
-                                      const MigrationModel& m, double step, double v0, double accel, double t_mig,
-                                      double threshold) {
+                                      const MigrationModel& m, double step, double v0, double accel,
+                                      double t_mig, double threshold) {
   std::vector<TimedSample> out;
   Pose pose = start;
   double t = 0.0;

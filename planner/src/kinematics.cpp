@@ -65,7 +65,7 @@ Pose propagate(const Pose& start, double vt, double vn, double omega, double tau
   sincTerms(phi, S, C, dS, dC);
   const double c0 = std::cos(start.yaw), s0 = std::sin(start.yaw);
   const double L = vt * tau;
-  const double ux = c0 * S - s0 * C, uy = s0 * S + c0 * C;     // chord direction / |L|
+  const double ux = c0 * S - s0 * C, uy = s0 * S + c0 * C;        // chord direction / |L|
   const double dux = c0 * dS - s0 * dC, duy = s0 * dS + c0 * dC;  // d u / d φ
   Pose p;
   p.position.x() = start.position.x() + L * ux;

@@ -7,10 +7,15 @@
 
 namespace vleader {
 
+namespace {
+constexpr double kManeuverThreshold = 0.05;  // [rad] issue 3: maneuvers are |α| > 0.05
+}  // namespace
+
 LeaderPlanner::LeaderPlanner() : solver_(std::make_unique<NlpSolver>()) {}
 LeaderPlanner::~LeaderPlanner() = default;
 
-LeaderPlan LeaderPlanner::judge(const LeaderProblemSetup& setup, const std::vector<ControlElement>& elements) {
+LeaderPlan LeaderPlanner::judge(const LeaderProblemSetup& setup,
+                                const std::vector<ControlElement>& elements) {
   LeaderPlan plan;
   plan.elements = elements;
   plan.variable_elements = setup.variable_elements;
@@ -28,8 +33,8 @@ LeaderPlan LeaderPlanner::judge(const LeaderProblemSetup& setup, const std::vect
   plan.reached_goal = (end.position - setup.goal).norm() <= setup.goal_tolerance + 1e-6;
   const double violation = maxViolation(problem, x);
   // 1 mm of slack: Ipopt's constraint tolerance and the sampled constraints.
-  plan.feasible = violation < 1e-3 && plan.clearance.min_clearance >= setup.safety_distance - 1e-3 &&
-                  plan.reached_goal;
+  plan.feasible =
+      violation < 1e-3 && plan.clearance.min_clearance >= setup.safety_distance - 1e-3 && plan.reached_goal;
   plan.summary.max_violation = violation;
   plan.summary.cost = plan.terms.total;
   return plan;
@@ -37,15 +42,43 @@ LeaderPlan LeaderPlanner::judge(const LeaderProblemSetup& setup, const std::vect
 
 LeaderPlan LeaderPlanner::solve(const LeaderProblemSetup& setup, const std::vector<ControlElement>& guess,
                                 bool warm) {
-  LeaderProblem problem(setup);
+  LeaderProblemSetup st = setup;
+  if (st.alpha_free.empty()) {
+    st.alpha_free.resize(guess.size());
+    for (size_t j = 0; j < guess.size(); ++j)
+      st.alpha_free[j] = std::abs(guess[j].alpha) > kManeuverThreshold;
+  }
+  LeaderProblem problem(st);
   NlpSolverOptions o;
   o.max_iterations = setup.settings.max_iterations;
   o.tolerance = setup.settings.tolerance;
   o.max_cpu_time = setup.settings.max_cpu_time;
   o.warm_start = warm;
   solver_->setOptions(o);
-  const SolveSummary summary = solver_->solve(problem, packElements(guess));
-  LeaderPlan plan = judge(setup, unpackElements(summary.x));
+  SolveSummary summary = solver_->solve(problem, packElements(guess));
+  // A maneuver the solver shrank below the counting threshold is removed: α = 0 exactly, and a
+  // short warm re-solve repairs what the snap changed.
+  std::vector<ControlElement> result = unpackElements(summary.x);
+  bool snapped = false;
+  for (size_t j = 0; j < result.size(); ++j)
+    if (st.alpha_free[j] && std::abs(result[j].alpha) <= kManeuverThreshold) {
+      result[j].alpha = 0.0;
+      st.alpha_free[j] = false;
+      snapped = true;
+    }
+  if (snapped) {
+    LeaderProblem again(st);
+    o.warm_start = true;
+    solver_->setOptions(o);
+    const SolveSummary second = solver_->solve(again, packElements(result));
+    const double ms = summary.solve_ms;
+    const int its = summary.iterations;
+    summary = second;
+    summary.solve_ms += ms;
+    summary.iterations += its;
+    result = unpackElements(summary.x);
+  }
+  LeaderPlan plan = judge(st, result);
   plan.summary = summary;
   plan.feasible = plan.feasible && summary.max_violation < 1e-3;
   return plan;

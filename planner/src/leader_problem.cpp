@@ -12,7 +12,9 @@ namespace vleader {
 namespace {
 
 constexpr double kManeuverEps = 0.05;   // [rad] α below this is "no maneuver" (issue 3: 0.05 rad)
-constexpr double kSmoothMaxK = 8.0;     // sharpness of the smooth maximum of obstacle penalties
+constexpr double kSmoothMaxK = 3.0;     // sharpness of the smooth maximum of obstacle penalties
+constexpr double kSampleMargin = 0.03;  // [m] between samples a path may pass closer than at them
+constexpr double kSoftMinK = 40.0;      // soft-min of distances: conservative by at most ln(K+1)/40 m
 constexpr double kPenaltyCap = 4.0;     // u = (D−c)/(D−s) capped: deep inside, the constraint rules
 constexpr double kAbsEps = 0.01;        // smoothing of |ω| [rad/s]
 constexpr double kSpeedEps = 1e-3;      // smoothing of the speed norm [m/s]
@@ -61,19 +63,53 @@ double LeaderProblem::hoverTime(double v_before, double v_after) const {
   return std::abs(v_before) / acc + setup_.settings.migration_time + std::abs(v_after) / acc;
 }
 
-LeaderProblem::LeaderProblem(LeaderProblemSetup setup) : setup_(std::move(setup)) {
+LeaderProblem::LeaderProblem(LeaderProblemSetup setup, const std::vector<ControlElement>& reference,
+                             double margin)
+    : setup_(std::move(setup)) {
   if (!setup_.field) throw std::invalid_argument("LeaderProblem: no distance field");
   if (numElements() < 1) throw std::invalid_argument("LeaderProblem: no elements");
   const int E = numElements(), K = setup_.settings.samples_per_element;
   num_samples_ = E * K + 1;
-  // Obstacle row s (sample s) depends on the variables of elements 0..element(s).
+  for (int s = 0; s < num_samples_; ++s)
+    sample_cols_.push_back(kElementVars * ((s == 0 ? 0 : (s - 1) / K) + 1));
+
+  // Candidate obstacles per sample from the reference trajectory; constraint rows are per
+  // (element, obstacle near any of its samples).
+  const int n_obs = static_cast<int>(setup_.field->obstacles().size());
+  candidates_.assign(num_samples_, {});
+  follower_candidates_.assign(num_samples_, {});
+  element_candidates_.assign(E, {});
+  const double reach = setup_.settings.detection_distance + margin;
+  const double freach = reach + setup_.formation.bounding_radius;
+  std::vector<Pose> ref_poses;
+  if (static_cast<int>(reference.size()) == E) {
+    SamplingOptions so;
+    so.samples_per_element = K;
+    so.jacobian = false;
+    ref_poses = sampleTrajectory(setup_.start, reference, setup_.formation.migration, so).poses;
+  }
   for (int s = 0; s < num_samples_; ++s) {
     const int j = s == 0 ? 0 : (s - 1) / K;
-    const int cols = kElementVars * (j + 1);
-    obstacle_row_cols_.push_back(cols);
-    for (int c = 0; c < cols; ++c) structure_.emplace_back(s, c);
+    for (int i = 0; i < n_obs; ++i) {
+      const double d = ref_poses.empty()
+                           ? -1.0
+                           : setup_.field->queryOne(i, ref_poses[s].position, setup_.robot_radius).distance;
+      if (d < reach) {
+        candidates_[s].push_back(i);
+        auto& ec = element_candidates_[j];
+        if (std::find(ec.begin(), ec.end(), i) == ec.end()) ec.push_back(i);
+      }
+      if (d < freach) follower_candidates_[s].push_back(i);
+    }
   }
-  const int goal_row = num_samples_;
+  int row = 0;
+  for (int j = 0; j < E; ++j) {
+    std::sort(element_candidates_[j].begin(), element_candidates_[j].end());
+    for (size_t k = 0; k < element_candidates_[j].size(); ++k, ++row)
+      for (int c = 0; c < kElementVars * (j + 1); ++c) structure_.emplace_back(row, c);
+  }
+  num_obstacle_rows_ = row;
+  const int goal_row = num_obstacle_rows_;
   for (int c = 0; c < kElementVars * E; ++c) structure_.emplace_back(goal_row, c);
   // Acceleration rows: 6 per element (v_t, v_n, ω; each two-sided), over elements j−1 and j.
   for (int j = 0; j < E; ++j) {
@@ -83,7 +119,7 @@ LeaderProblem::LeaderProblem(LeaderProblemSetup setup) : setup_(std::move(setup)
   }
 }
 
-int LeaderProblem::numConstraints() const { return num_samples_ + 1 + 6 * numElements(); }
+int LeaderProblem::numConstraints() const { return num_obstacle_rows_ + 1 + 6 * numElements(); }
 
 void LeaderProblem::bounds(Eigen::VectorXd& xl, Eigen::VectorXd& xu, Eigen::VectorXd& gl,
                            Eigen::VectorXd& gu) const {
@@ -94,14 +130,17 @@ void LeaderProblem::bounds(Eigen::VectorXd& xl, Eigen::VectorXd& xu, Eigen::Vect
   xu.resize(kElementVars * E);
   for (int j = 0; j < E; ++j) {
     const bool fixed = j < setup_.fixed_elements;
-    xl.segment<5>(5 * j) << -M_PI, L.vt_min, -L.vn_max, -L.omega_max, fixed ? S.dt : S.dt_min;
-    xu.segment<5>(5 * j) << M_PI, L.vt_max, L.vn_max, L.omega_max, fixed ? S.dt : S.dt_max;
+    const bool alpha_free =
+        setup_.alpha_free.empty() || (j < static_cast<int>(setup_.alpha_free.size()) && setup_.alpha_free[j]);
+    const double amax = alpha_free ? M_PI : 0.0;
+    xl.segment<5>(5 * j) << -amax, L.vt_min, -L.vn_max, -L.omega_max, fixed ? S.dt : S.dt_min;
+    xu.segment<5>(5 * j) << amax, L.vt_max, L.vn_max, L.omega_max, fixed ? S.dt : S.dt_max;
   }
   const int m = numConstraints();
   gl.setZero(m);
   gu.setConstant(m, 2e19);  // Ipopt's +infinity
-  gl[num_samples_] = -2e19;
-  gu[num_samples_] = setup_.goal_tolerance * setup_.goal_tolerance;
+  gl[num_obstacle_rows_] = -2e19;
+  gu[num_obstacle_rows_] = setup_.goal_tolerance * setup_.goal_tolerance;
 }
 
 LeaderTerms LeaderProblem::terms(const Eigen::VectorXd& x) const {
@@ -141,8 +180,8 @@ void LeaderProblem::evaluateImpl(const Eigen::VectorXd& x, bool deriv, NlpEvalua
   const double D = S.detection_distance, safety = setup_.safety_distance;
   // Smooth maximum M = (1/k) ln(1 + Σ (e^{k p_i} − 1)): 0 when every penalty is 0, → max p_i.
   double lse_sum = 0.0;
-  std::vector<double> pen_exp;                  // e^{k p_i} per penalised point
-  std::vector<Eigen::RowVectorXd> pen_grad;     // dp_i/dx per penalised point (only if p_i > 0)
+  std::vector<double> pen_exp;               // e^{k p_i} per penalised point
+  std::vector<Eigen::RowVectorXd> pen_grad;  // dp_i/dx per penalised point (only if p_i > 0)
   auto addPenaltyPoint = [&](double clearance, const Eigen::RowVectorXd* dclear_dx) {
     double dp = 0.0;
     const double p = obstaclePenalty(clearance, D, safety, &dp);
@@ -158,19 +197,45 @@ void LeaderProblem::evaluateImpl(const Eigen::VectorXd& x, bool deriv, NlpEvalua
   const auto& offsets = setup_.formation.offsets;
   const Eigen::Vector2d c = setup_.formation.migration.center_offset;
   Eigen::RowVectorXd drow(n);
+  // Per (element, obstacle): soft-min over the element's samples (its start and its K samples),
+  // −(1/k) ln Σ e^{−k d_s} ≤ min d_s, so the constraint is conservative by at most ln(K+1)/k.
+  const int K = S.samples_per_element;
+  struct RowAcc {
+    double sum = 0.0, dmin = 1e300;
+    std::vector<double> w;
+    std::vector<Eigen::RowVectorXd> grads;
+  };
+  std::vector<std::vector<RowAcc>> acc(E);
+  for (int j = 0; j < E; ++j) acc[j].resize(element_candidates_[j].size());
+  auto sampleElements = [&](int s) {
+    // Sample s is the end of element (s−1)/K and, at element boundaries, the start of the next.
+    std::vector<int> js;
+    if (s == 0) return std::vector<int>{0};
+    const int j = (s - 1) / K;
+    js.push_back(j);
+    if ((s - 1) % K == K - 1 && j + 1 < E) js.push_back(j + 1);
+    return js;
+  };
   for (int s = 0; s < ns; ++s) {
     const Pose& P = traj.poses[s];
-    const DistanceResult dr = setup_.field->query(P.position, setup_.robot_radius);
-    const double clearance = std::min(dr.distance, 1e6);
-    out.g[s] = clearance - safety;
-    if (deriv) {
-      const int cols = obstacle_row_cols_[s];
-      drow.setZero();
-      if (dr.obstacle >= 0) drow.head(cols) = dr.gradient.transpose() * traj.jacobian.block(4 * s, 0, 3, cols);
-      for (int k = 0; k < cols; ++k) out.jac_values[jv++] = drow[k];
+    const int cols = sample_cols_[s];
+    for (int oi : candidates_[s]) {
+      const DistanceResult dr = setup_.field->queryOne(oi, P.position, setup_.robot_radius);
+      if (deriv) {
+        drow.setZero();
+        drow.head(cols) = dr.gradient.transpose() * traj.jacobian.block(4 * s, 0, 3, cols);
+      }
+      addPenaltyPoint(dr.distance, deriv ? &drow : nullptr);
+      for (int j : sampleElements(s)) {
+        const auto& ec = element_candidates_[j];
+        const auto it = std::lower_bound(ec.begin(), ec.end(), oi);
+        if (it == ec.end() || *it != oi) continue;
+        RowAcc& r = acc[j][it - ec.begin()];
+        r.dmin = std::min(r.dmin, dr.distance);
+        r.w.push_back(dr.distance);
+        if (deriv) r.grads.push_back(drow);
+      }
     }
-    addPenaltyPoint(clearance, deriv && dr.obstacle >= 0 ? &drow : nullptr);
-
     if (!S.include_followers) continue;
     // Followers' desired positions, straight-formation approximation (thesis 5.2.3) with the
     // offsets rotated by the maneuvers so far: D = P + R(θ−A)(d − c) + R(θ)c + r ẑ.
@@ -182,34 +247,59 @@ void LeaderProblem::evaluateImpl(const Eigen::VectorXd& x, bool deriv, NlpEvalua
       Eigen::Vector3d Dp;
       Dp.head<2>() = P.position.head<2>() + rot2(th - A) * e + rot2(th) * c;
       Dp.z() = P.position.z() + o.r;
-      const DistanceResult fr = setup_.field->query(Dp, setup_.robot_radius);
-      if (fr.distance >= D) continue;
-      Eigen::RowVectorXd fd;
-      if (deriv && fr.obstacle >= 0) {
-        const int cols = kElementVars * (j + 1);
-        const Eigen::Vector2d dth = drot2(th - A) * e + drot2(th) * c;
-        const Eigen::Vector2d dA = -drot2(th - A) * e;
-        fd.setZero(n);
-        const auto Jb = traj.jacobian.block(4 * s, 0, 4, cols);
-        Eigen::RowVectorXd dpos = fr.gradient.transpose() * Jb.topRows(3);
-        dpos += (fr.gradient.head<2>().dot(dth)) * Jb.row(3);
-        fd.head(cols) = dpos;
-        const double gA = fr.gradient.head<2>().dot(dA);
-        for (int i = 0; i <= j; ++i) fd[5 * i + kAlpha] += gA;
+      for (int oi : follower_candidates_[s]) {
+        const DistanceResult fr = setup_.field->queryOne(oi, Dp, setup_.robot_radius);
+        if (fr.distance >= D) continue;
+        Eigen::RowVectorXd fd;
+        if (deriv) {
+          const int cols = kElementVars * (j + 1);
+          const Eigen::Vector2d dth = drot2(th - A) * e + drot2(th) * c;
+          const Eigen::Vector2d dA = -drot2(th - A) * e;
+          fd.setZero(n);
+          const auto Jb = traj.jacobian.block(4 * s, 0, 4, cols);
+          Eigen::RowVectorXd dpos = fr.gradient.transpose() * Jb.topRows(3);
+          dpos += (fr.gradient.head<2>().dot(dth)) * Jb.row(3);
+          fd.head(cols) = dpos;
+          const double gA = fr.gradient.head<2>().dot(dA);
+          for (int i = 0; i <= j; ++i) fd[5 * i + kAlpha] += gA;
+        }
+        addPenaltyPoint(fr.distance, deriv ? &fd : nullptr);
       }
-      addPenaltyPoint(fr.distance, deriv && fr.obstacle >= 0 ? &fd : nullptr);
     }
+  }
+  {
+    int orow = 0;
+    for (int j = 0; j < E; ++j)
+      for (size_t c = 0; c < element_candidates_[j].size(); ++c, ++orow) {
+        RowAcc& r = acc[j][c];
+        const int cols = kElementVars * (j + 1);
+        if (r.w.empty()) {  // no sample of this element near it (cannot happen by construction)
+          out.g[orow] = 1e6;
+          if (deriv) jv += cols;
+          continue;
+        }
+        double sum = 0.0;
+        for (double d : r.w) sum += std::exp(-kSoftMinK * (d - r.dmin));
+        out.g[orow] = r.dmin - std::log(sum) / kSoftMinK - safety - kSampleMargin;
+        if (deriv) {
+          Eigen::RowVectorXd g = Eigen::RowVectorXd::Zero(n);
+          for (size_t q = 0; q < r.w.size(); ++q)
+            g += (std::exp(-kSoftMinK * (r.w[q] - r.dmin)) / sum) * r.grads[q];
+          for (int k = 0; k < cols; ++k) out.jac_values[jv++] = g[k];
+        }
+      }
   }
   const double obstacle_term = std::log1p(lse_sum) / kSmoothMaxK;
   if (deriv) {
-    for (size_t i = 0; i < pen_exp.size(); ++i) out.grad += W.obstacle * (pen_exp[i] / (1.0 + lse_sum)) * pen_grad[i].transpose();
+    for (size_t i = 0; i < pen_exp.size(); ++i)
+      out.grad += W.obstacle * (pen_exp[i] / (1.0 + lse_sum)) * pen_grad[i].transpose();
   }
 
   // --- Goal constraint and term ---
   const Pose& Pend = traj.poses.back();
   const Eigen::Vector3d eg = Pend.position - setup_.goal;
   const double goal_term = eg.squaredNorm();
-  out.g[num_samples_] = goal_term;
+  out.g[num_obstacle_rows_] = goal_term;
   if (deriv) {
     const Eigen::RowVectorXd dgoal = 2.0 * eg.transpose() * traj.jacobian.block(4 * (ns - 1), 0, 3, n);
     for (int k = 0; k < n; ++k) out.jac_values[jv++] = dgoal[k];
@@ -217,7 +307,7 @@ void LeaderProblem::evaluateImpl(const Eigen::VectorXd& x, bool deriv, NlpEvalua
   }
 
   // --- Acceleration limits between consecutive elements (relaxed across a maneuver's hover) ---
-  const int base = num_samples_ + 1;
+  const int base = num_obstacle_rows_ + 1;
   for (int j = 0; j < E; ++j) {
     const ControlElement& cur = elements[j];
     const ControlElement& prev = j == 0 ? setup_.current : elements[j - 1];

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 
 #include "vleader/planner/nlp.hpp"
 
@@ -13,14 +14,22 @@ namespace vleader {
 
 const char* toString(SolveStatus s) {
   switch (s) {
-    case SolveStatus::Success: return "success";
-    case SolveStatus::AcceptableLevel: return "acceptable";
-    case SolveStatus::Infeasible: return "infeasible";
-    case SolveStatus::MaxIterations: return "max_iterations";
-    case SolveStatus::MaxTime: return "max_time";
-    case SolveStatus::NumericalFailure: return "numerical_failure";
-    case SolveStatus::InvalidProblem: return "invalid_problem";
-    case SolveStatus::Other: return "other";
+    case SolveStatus::Success:
+      return "success";
+    case SolveStatus::AcceptableLevel:
+      return "acceptable";
+    case SolveStatus::Infeasible:
+      return "infeasible";
+    case SolveStatus::MaxIterations:
+      return "max_iterations";
+    case SolveStatus::MaxTime:
+      return "max_time";
+    case SolveStatus::NumericalFailure:
+      return "numerical_failure";
+    case SolveStatus::InvalidProblem:
+      return "invalid_problem";
+    case SolveStatus::Other:
+      return "other";
   }
   return "other";
 }
@@ -77,8 +86,8 @@ class TnlpAdapter : public Ipopt::TNLP {
     }
     return true;
   }
-  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*, Index, bool init_lambda,
-                          Number*) override {
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*, Index,
+                          bool init_lambda, Number*) override {
     if (init_z || init_lambda) return false;
     // Start strictly inside the bounds (Ipopt pushes otherwise, and we control how).
     for (Index i = 0; i < n; ++i) x[i] = std::clamp(x0_[i], xl_[i], xu_[i]);
@@ -117,8 +126,8 @@ class TnlpAdapter : public Ipopt::TNLP {
               Number*) override {
     return false;  // limited-memory Hessian
   }
-  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number inf_pr, Number, Number, Number, Number,
-                             Number, Number, Index, const Ipopt::IpoptData*,
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number inf_pr, Number, Number, Number,
+                             Number, Number, Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     (void)inf_pr;
     return true;
@@ -139,10 +148,27 @@ class TnlpAdapter : public Ipopt::TNLP {
       x_ = Eigen::Map<const Eigen::VectorXd>(x, n);
       p_.evaluate(x_, true, eval_);
       have_ = true;
+      // Keep the best feasible point seen: an iteration-capped solve then never returns
+      // something worse than a feasible guess.
+      if (std::isfinite(eval_.f) && eval_.f < best_feasible_f_) {
+        double v = 0.0;
+        for (int i = 0; i < eval_.g.size(); ++i) v = std::max({v, gl_[i] - eval_.g[i], eval_.g[i] - gu_[i]});
+        for (int i = 0; i < n; ++i) v = std::max({v, xl_[i] - x_[i], x_[i] - xu_[i]});
+        if (v <= feasibility_tol_) {
+          best_feasible_f_ = eval_.f;
+          best_feasible_ = x_;
+        }
+      }
     }
     return std::isfinite(eval_.f);
   }
 
+ public:
+  Eigen::VectorXd best_feasible_;
+  double best_feasible_f_ = INFINITY;
+  double feasibility_tol_ = 1e-6;
+
+ private:
   const NlpProblem& p_;
   Eigen::VectorXd x0_, xl_, xu_, gl_, gu_, x_;
   NlpEvaluation eval_;
@@ -151,20 +177,28 @@ class TnlpAdapter : public Ipopt::TNLP {
 
 SolveStatus mapStatus(Ipopt::ApplicationReturnStatus s) {
   switch (s) {
-    case Ipopt::Solve_Succeeded: return SolveStatus::Success;
-    case Ipopt::Solved_To_Acceptable_Level: return SolveStatus::AcceptableLevel;
-    case Ipopt::Infeasible_Problem_Detected: return SolveStatus::Infeasible;
-    case Ipopt::Maximum_Iterations_Exceeded: return SolveStatus::MaxIterations;
-    case Ipopt::Maximum_CpuTime_Exceeded: return SolveStatus::MaxTime;
+    case Ipopt::Solve_Succeeded:
+      return SolveStatus::Success;
+    case Ipopt::Solved_To_Acceptable_Level:
+      return SolveStatus::AcceptableLevel;
+    case Ipopt::Infeasible_Problem_Detected:
+      return SolveStatus::Infeasible;
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return SolveStatus::MaxIterations;
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return SolveStatus::MaxTime;
     case Ipopt::Restoration_Failed:
     case Ipopt::Error_In_Step_Computation:
     case Ipopt::Search_Direction_Becomes_Too_Small:
     case Ipopt::Diverging_Iterates:
-    case Ipopt::Invalid_Number_Detected: return SolveStatus::NumericalFailure;
+    case Ipopt::Invalid_Number_Detected:
+      return SolveStatus::NumericalFailure;
     case Ipopt::Invalid_Problem_Definition:
     case Ipopt::Invalid_Option:
-    case Ipopt::Not_Enough_Degrees_Of_Freedom: return SolveStatus::InvalidProblem;
-    default: return SolveStatus::Other;
+    case Ipopt::Not_Enough_Degrees_Of_Freedom:
+      return SolveStatus::InvalidProblem;
+    default:
+      return SolveStatus::Other;
   }
 }
 
@@ -177,10 +211,15 @@ struct NlpSolver::Impl {
 NlpSolver::NlpSolver(NlpSolverOptions options) : impl_(std::make_unique<Impl>()) {
   impl_->app = IpoptApplicationFactory();
   auto o = impl_->app->Options();
-  o->SetIntegerValue("print_level", 0);
+  // VLEADER_IPOPT_PRINT=5 shows Ipopt's iteration log (debugging only; the library stays quiet).
+  const char* pl = std::getenv("VLEADER_IPOPT_PRINT");
+  o->SetIntegerValue("print_level", pl ? std::atoi(pl) : 0);
   o->SetStringValue("sb", "yes");  // no banner
   o->SetStringValue("hessian_approximation", "limited-memory");
   o->SetStringValue("mu_strategy", "adaptive");
+  // MUMPS' default workspace (mumps_mem_percent 1000 %) is allocated and freed at every
+  // factorisation; for our small sparse systems it dominated the solve time.
+  o->SetIntegerValue("mumps_mem_percent", 5);
   impl_->app->Initialize();
   setOptions(options);
 }
@@ -215,11 +254,19 @@ void NlpSolver::setOptions(const NlpSolverOptions& options) {
 SolveSummary NlpSolver::solve(const NlpProblem& problem, const Eigen::VectorXd& x0) {
   const auto t0 = std::chrono::steady_clock::now();
   Ipopt::SmartPtr<TnlpAdapter> tnlp = new TnlpAdapter(problem, x0);
-  const Ipopt::ApplicationReturnStatus rs = impl_->app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
+  const Ipopt::ApplicationReturnStatus rs =
+      impl_->app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
   SolveSummary s;
   s.status = mapStatus(rs);
   s.x = tnlp->best_;
   if (s.x.size() != x0.size()) s.x = x0;
+  if (tnlp->best_feasible_.size() == x0.size()) {
+    // Not converged, or converged to a worse or infeasible point: the best feasible iterate wins.
+    NlpEvaluation last;
+    problem.evaluate(s.x, false, last);
+    const double v = maxViolation(problem, s.x);
+    if (v > tnlp->feasibility_tol_ || !(last.f <= tnlp->best_feasible_f_)) s.x = tnlp->best_feasible_;
+  }
   if (IsValid(impl_->app->Statistics())) s.iterations = impl_->app->Statistics()->IterationCount();
   NlpEvaluation e;
   problem.evaluate(s.x, false, e);

@@ -41,7 +41,8 @@ std::vector<ControlElement> scenarioInitialTrajectory(const Scenario& s, const F
     case InitialKind::Auto: {
       std::vector<Eigen::Vector3d> wps = s.initial.waypoints;
       if (s.initial.kind == InitialKind::Auto)
-        throw errorAt(s, "initial.type", "'auto' needs the OMPL path planner, which this build does not have yet");
+        throw errorAt(s, "initial.type",
+                      "'auto' needs the OMPL path planner, which this build does not have yet");
       if (wps.empty() || (wps.back() - s.goal).norm() > 1e-9) wps.push_back(s.goal);
       WaypointOptions o;
       o.corners = s.initial.corners == CornerMode::Arc ? CornerStyle::Arc : CornerStyle::Maneuver;
@@ -85,8 +86,9 @@ void checkStartAndGoal(const Scenario& s, const DistanceField& field) {
   const DistanceResult b = field.query(s.goal, s.robot_radius);
   if (b.obstacle >= 0 && b.distance < s.safety_distance)
     throw errorAt(s, "goal.position",
-                  "the goal " + fmt(s.goal) + " is " + (b.distance < 0 ? "inside" : "within the safety distance of") +
-                      " obstacle '" + obs[b.obstacle].name + "'");
+                  "the goal " + fmt(s.goal) + " is " +
+                      (b.distance < 0 ? "inside" : "within the safety distance of") + " obstacle '" +
+                      obs[b.obstacle].name + "'");
 }
 
 void checkInitialTrajectory(const Scenario& s, const FormationGeometry& formation, const DistanceField& field,
@@ -96,8 +98,8 @@ void checkInitialTrajectory(const Scenario& s, const FormationGeometry& formatio
   if (r.obstacle >= 0 && r.min_clearance < s.safety_distance) {
     std::ostringstream o;
     o.precision(3);
-    o << "the initial trajectory is infeasible: at t = " << r.time << " s it passes " << fmt(r.where) << " with "
-      << r.min_clearance << " m clearance to obstacle '" << field.obstacles()[r.obstacle].name
+    o << "the initial trajectory is infeasible: at t = " << r.time << " s it passes " << fmt(r.where)
+      << " with " << r.min_clearance << " m clearance to obstacle '" << field.obstacles()[r.obstacle].name
       << "' (safety distance " << s.safety_distance << " m)";
     throw errorAt(s, "initial", o.str());
   }

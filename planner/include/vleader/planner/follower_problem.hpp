@@ -15,10 +15,10 @@ namespace vleader {
 class DistanceField;
 
 struct FollowerProblemSetup {
-  Pose start;                   ///< the follower's pose now
-  ControlElement current;       ///< controls flown just before (acceleration limits of element 0)
-  int horizon = 6;              ///< N
-  double dt = 0.25;             ///< Δt of every element (the MPC step)
+  Pose start;              ///< the follower's pose now
+  ControlElement current;  ///< controls flown just before (acceleration limits of element 0)
+  int horizon = 6;         ///< N
+  double dt = 0.25;        ///< Δt of every element (the MPC step)
   /// Desired positions at t = Δt·k, k = 1..N, from the leader's current plan and this follower's
   /// curvilinear offset (thesis 4.5).
   std::vector<Eigen::Vector3d> desired;
@@ -52,7 +52,8 @@ class FollowerProblem : public NlpProblem {
   explicit FollowerProblem(FollowerProblemSetup setup);
   int numVariables() const override;
   int numConstraints() const override;
-  void bounds(Eigen::VectorXd& x_l, Eigen::VectorXd& x_u, Eigen::VectorXd& g_l, Eigen::VectorXd& g_u) const override;
+  void bounds(Eigen::VectorXd& x_l, Eigen::VectorXd& x_u, Eigen::VectorXd& g_l,
+              Eigen::VectorXd& g_u) const override;
   const std::vector<std::pair<int, int>>& jacobianStructure() const override;
   void evaluate(const Eigen::VectorXd& x, bool derivatives, NlpEvaluation& out) const override;
   FollowerTerms terms(const Eigen::VectorXd& x) const;

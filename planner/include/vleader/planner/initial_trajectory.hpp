@@ -31,21 +31,25 @@ struct WaypointOptions {
 /// place about its centre there (the migration rotates about it, 5.2.2), so the leader flies
 /// parallel to the polyline, the circle radius ahead of it. With arcs the leader's own path
 /// follows the polyline with rounded corners.
-std::vector<ControlElement> legsThroughWaypoints(const Pose& start, const std::vector<Eigen::Vector3d>& waypoints,
-                                                 const MigrationModel& migration, const WaypointOptions& options);
+std::vector<ControlElement> legsThroughWaypoints(const Pose& start,
+                                                 const std::vector<Eigen::Vector3d>& waypoints,
+                                                 const MigrationModel& migration,
+                                                 const WaypointOptions& options);
 
 /// Lays legs out as N fixed elements of Δt followed by at least M variable ones within
 /// [Δt_min, Δt_max] (DESIGN §2): the fixed part flies the first leg; longer legs are split. The
 /// geometry is preserved exactly (same end pose).
-std::vector<ControlElement> layOutExtendedVector(const std::vector<ControlElement>& legs, const LeaderSettings& settings,
-                                                 const MotionLimits& limits, int* variable_elements);
+std::vector<ControlElement> layOutExtendedVector(const std::vector<ControlElement>& legs,
+                                                 const LeaderSettings& settings, const MotionLimits& limits,
+                                                 int* variable_elements);
 
 /// The receding-horizon shift (thesis 4.1, figure 2) after the first element was applied: the
 /// fixed elements move up by one, the first variable element gives Δt to a new last fixed element
 /// and is removed when what is left of it is shorter than Δt_min (its rest is added to the next).
 /// `variable_elements` is updated.
-std::vector<ControlElement> shiftExtendedVector(const std::vector<ControlElement>& elements, int fixed_elements,
-                                                int& variable_elements, const LeaderSettings& settings);
+std::vector<ControlElement> shiftExtendedVector(const std::vector<ControlElement>& elements,
+                                                int fixed_elements, int& variable_elements,
+                                                const LeaderSettings& settings);
 
 /// Where a trajectory comes closest to the obstacles, sampled finely.
 struct ClearanceReport {
@@ -57,8 +61,8 @@ struct ClearanceReport {
 
 /// Samples the leader's trajectory every `spacing` metres at most (and every element end).
 ClearanceReport checkClearance(const Pose& start, const std::vector<ControlElement>& elements,
-                               const MigrationModel& migration, const DistanceField& field, double robot_radius,
-                               double spacing);
+                               const MigrationModel& migration, const DistanceField& field,
+                               double robot_radius, double spacing);
 
 /// Count of elements with |α| > threshold (issue 3: 0.05 rad).
 int countManeuvers(const std::vector<ControlElement>& elements, double threshold = 0.05);

@@ -37,19 +37,19 @@ Pose migrate(const Pose& pose, double alpha, const MigrationModel& model);
 /// (x, y, z, yaw) with respect to every element variable (forward-mode chain rule).
 struct SampledTrajectory {
   std::vector<Pose> poses;
-  std::vector<int> element;      ///< element index of each sample
-  std::vector<double> time;      ///< time of each sample from the trajectory start [s]
-  std::vector<double> alpha_sum; ///< Σ α up to and including the sample's element
+  std::vector<int> element;       ///< element index of each sample
+  std::vector<double> time;       ///< time of each sample from the trajectory start [s]
+  std::vector<double> alpha_sum;  ///< Σ α up to and including the sample's element
   /// Row block 4*s .. 4*s+3 is d(x, y, z, yaw)_s / d x, columns 5*j + ElementVar.
   Eigen::MatrixXd jacobian;
   bool has_jacobian = false;
 };
 
 struct SamplingOptions {
-  int samples_per_element = 4;   ///< samples at τ = Δt·k/K, k = 1..K (plus the start if include_start)
-  bool include_start = true;     ///< the start pose as sample 0 (after a first-element migration)
+  int samples_per_element = 4;  ///< samples at τ = Δt·k/K, k = 1..K (plus the start if include_start)
+  bool include_start = true;    ///< the start pose as sample 0 (after a first-element migration)
   bool jacobian = true;
-  bool migrations = true;        ///< apply α at element starts (leader); followers have none
+  bool migrations = true;  ///< apply α at element starts (leader); followers have none
 };
 
 SampledTrajectory sampleTrajectory(const Pose& start, const std::vector<ControlElement>& elements,

@@ -19,14 +19,18 @@ struct LeaderProblemSetup {
   ControlElement current;  ///< controls flown just before (acceleration limits of element 0)
   Eigen::Vector3d goal = Eigen::Vector3d::Zero();
   double goal_tolerance = 0.3;
-  int fixed_elements = 6;     ///< N (their Δt is settings.dt)
-  int variable_elements = 10; ///< M
+  int fixed_elements = 6;                ///< N (their Δt is settings.dt)
+  int variable_elements = 10;            ///< M
   const DistanceField* field = nullptr;  ///< the obstacles known now (must outlive the problem)
   FormationGeometry formation;           ///< current offsets and migration model
   LeaderSettings settings;
   MotionLimits limits;
   double robot_radius = 0.15;
   double safety_distance = 0.2;
+  /// Which elements' α is a decision variable; the others are held at 0. The rotation penalty's
+  /// ln(|bα|+1) funnel (b = 1000) makes α = 0 a numerically stiff point, so maneuvers are kept or
+  /// removed where the initial guess has them (thesis 6.6 behaviour), not invented. Empty: all free.
+  std::vector<bool> alpha_free;
 };
 
 /// The value of every objective term, unweighted (objectives.csv, summaries).
@@ -35,9 +39,16 @@ struct LeaderTerms {
   double total = 0;  ///< weighted sum = the objective
 };
 
+/// Obstacle constraints are one row per (sample, nearby obstacle): the distance to one convex
+/// obstacle is smooth, while the distance to the nearest one is not where two are equally near
+/// (a corridor's centreline). "Nearby" is decided on a reference trajectory (the initial guess):
+/// obstacles within detection distance + `candidate_margin` of its samples (plus the formation's
+/// bounding radius for the followers' positions). The planner re-solves with fresh candidates if a
+/// result strays near an obstacle that was not one.
 class LeaderProblem : public NlpProblem {
  public:
-  explicit LeaderProblem(LeaderProblemSetup setup);
+  explicit LeaderProblem(LeaderProblemSetup setup, const std::vector<ControlElement>& reference = {},
+                         double candidate_margin = 1.5);
 
   int numVariables() const override { return kElementVars * numElements(); }
   int numConstraints() const override;
@@ -56,16 +67,22 @@ class LeaderProblem : public NlpProblem {
   double hoverTime(double v_before, double v_after) const;
 
   /// Constraint index ranges (for diagnostics and tests).
-  int numObstacleConstraints() const { return num_samples_; }
-  int goalConstraintIndex() const { return num_samples_; }
+  int numObstacleConstraints() const { return num_obstacle_rows_; }
+  int goalConstraintIndex() const { return num_obstacle_rows_; }
+  int numSamples() const { return num_samples_; }
 
  private:
   void evaluateImpl(const Eigen::VectorXd& x, bool derivatives, NlpEvaluation& out, LeaderTerms* terms) const;
 
   LeaderProblemSetup setup_;
   int num_samples_ = 0;
+  int num_obstacle_rows_ = 0;
+  std::vector<std::vector<int>> candidates_;  ///< per sample: obstacle indices with a row
+  std::vector<int> all_obstacles_;            ///< penalty candidates for followers' positions per sample
+  std::vector<std::vector<int>> follower_candidates_;
+  std::vector<std::vector<int>> element_candidates_;  ///< per element, sorted: one constraint row each
   std::vector<std::pair<int, int>> structure_;
-  std::vector<int> obstacle_row_cols_;  ///< number of leading columns each obstacle row uses
+  std::vector<int> sample_cols_;  ///< number of leading columns each sample depends on
 };
 
 /// Objective penalty of a clearance c (thesis 4.4): 0 beyond the detection distance D, rising

@@ -14,9 +14,9 @@ namespace vleader {
 /// shared by objective, constraints and their derivatives).
 struct NlpEvaluation {
   double f = 0.0;
-  Eigen::VectorXd grad;       ///< n
-  Eigen::VectorXd g;          ///< m
-  Eigen::VectorXd jac_values; ///< values in the order of jacobianStructure()
+  Eigen::VectorXd grad;        ///< n
+  Eigen::VectorXd g;           ///< m
+  Eigen::VectorXd jac_values;  ///< values in the order of jacobianStructure()
 };
 
 class NlpProblem {
@@ -33,9 +33,9 @@ class NlpProblem {
 };
 
 enum class SolveStatus {
-  Success,           ///< converged to a local optimum within tolerance
-  AcceptableLevel,   ///< stopped at Ipopt's acceptable level
-  Infeasible,        ///< converged to a point of local infeasibility
+  Success,          ///< converged to a local optimum within tolerance
+  AcceptableLevel,  ///< stopped at Ipopt's acceptable level
+  Infeasible,       ///< converged to a point of local infeasibility
   MaxIterations,
   MaxTime,
   NumericalFailure,
@@ -63,7 +63,7 @@ struct NlpSolverOptions {
   double acceptable_tolerance = 1e-4;
   double constraint_tolerance = 1e-6;
   double max_cpu_time = 10.0;
-  bool warm_start = false;  ///< initial point taken as is (warm start bound push is small)
+  bool warm_start = false;         ///< initial point taken as is (warm start bound push is small)
   bool check_derivatives = false;  ///< Ipopt's first-order derivative test (debugging)
   /// Ipopt's bound_relax_factor (its default 1e-8 lets bounds be exceeded by that).
   double bound_relax = 1e-10;

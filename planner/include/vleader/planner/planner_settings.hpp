@@ -10,11 +10,11 @@ namespace vleader {
 
 /// Limits of the control inputs (thesis 4.3) shared by leader and followers.
 struct MotionLimits {
-  double vt_min = 0.0;       ///< tangential speed [m/s]
+  double vt_min = 0.0;  ///< tangential speed [m/s]
   double vt_max = 1.0;
-  double vn_max = 0.5;       ///< |vertical speed| [m/s]
-  double omega_max = 1.0;    ///< |yaw rate| [rad/s]
-  double accel_max = 1.0;    ///< |Δv_t|, |Δv_n| per second between consecutive elements [m/s^2]
+  double vn_max = 0.5;           ///< |vertical speed| [m/s]
+  double omega_max = 1.0;        ///< |yaw rate| [rad/s]
+  double accel_max = 1.0;        ///< |Δv_t|, |Δv_n| per second between consecutive elements [m/s^2]
   double omega_accel_max = 2.0;  ///< |Δω| per second between consecutive elements [rad/s^2]
 };
 
@@ -36,28 +36,28 @@ struct LeaderWeights {
 };
 
 struct LeaderSettings {
-  int horizon_fixed = 6;         ///< N elements of fixed duration (the MPC step)
-  int horizon_variable = 10;     ///< M elements of variable duration
-  double dt = 0.25;              ///< MPC step = fixed element duration [s]
-  double dt_min = 0.1;           ///< bounds of the variable durations [s]
-  double dt_max = 4.0;
-  int samples_per_element = 6;   ///< obstacle samples per element
+  int horizon_fixed = 6;      ///< N elements of fixed duration (the MPC step)
+  int horizon_variable = 10;  ///< M elements of variable duration
+  double dt = 0.25;           ///< MPC step = fixed element duration [s]
+  double dt_min = 0.1;        ///< bounds of the variable durations [s]
+  double dt_max = 2.0;
+  int samples_per_element = 8;      ///< obstacle samples per element
   double detection_distance = 1.5;  ///< obstacle penalty is 0 beyond this clearance [m]
   LeaderWeights weights;
   RotationPenaltyParams rotation_penalty;
-  double migration_time = 0.5;   ///< time the virtual leader takes to migrate [s] (hover time)
-  bool include_followers = true; ///< obstacle term at the followers' desired positions too
+  double migration_time = 0.5;        ///< time the virtual leader takes to migrate [s] (hover time)
+  bool include_followers = true;      ///< obstacle term at the followers' desired positions too
   bool try_arc_for_maneuver = false;  ///< also try each maneuver replaced by an arc (DESIGN §2)
   int max_iterations = 200;
   double tolerance = 1e-6;
-  double max_cpu_time = 10.0;    ///< per solve [s]
+  double max_cpu_time = 10.0;  ///< per solve [s]
 };
 
 struct FollowerWeights {
   double obstacle = 1.0;
   double formation = 10.0;  ///< deviation from the desired position
   double curvature = 0.1;
-  double control = 1.0;     ///< difference from the leader's (offset-adapted) control
+  double control = 1.0;  ///< difference from the leader's (offset-adapted) control
 };
 
 struct FollowerSettings {
