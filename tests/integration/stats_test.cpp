@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 
 const std::string kBinary = VLEADER_BINARY;
 const std::string kScenario = std::string(VLEADER_SCENARIOS_DIR) + "/statistics.yaml";
-const std::string kBatch = " --runs 6 --weights 0,1000 --no-figures -q";
+const std::string kBatch = " --runs 6 --weights 0,1000 --no-figures";
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -72,7 +72,7 @@ TEST_F(StatsBatch, MergedShardsEqualTheUnshardedBatchByteForByte) {
   // The shards ran with --jobs 1, the whole batch with --jobs 2: this also shows --jobs does not
   // change the result.
   const int code = vleader("stats-merge " + dir("shard1") + " " + dir("shard2") + " " + dir("shard3") +
-                           " -o " + dir("merged") + " --no-figures -q");
+                           " -o " + dir("merged") + " --no-figures");
   ASSERT_TRUE(code == 0 || code == 1) << code;
   EXPECT_EQ(slurp(dir("merged") + "/runs.csv"), slurp(dir("all") + "/runs.csv"));
   EXPECT_EQ(slurp(dir("merged") + "/table.csv"), slurp(dir("all") + "/table.csv"));
