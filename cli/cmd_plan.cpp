@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "figures_hook.hpp"
 #include "result_files.hpp"
 #include "vleader/planner/leader_planner.hpp"
 #include "vleader/scenarios/scenario_loader.hpp"
@@ -35,7 +36,8 @@ nlohmann::json planMetrics(const Scenario& s, const LeaderPlan& p) {
   return m;
 }
 
-int runPlan(const std::string& scenario_path, const std::string& out_dir, const GlobalOptions& g) {
+int runPlan(const std::string& scenario_path, const std::string& out_dir, bool figures,
+            const GlobalOptions& g) {
   const Scenario s = loadScenario(scenario_path);
   // A global plan knows the whole map, including obstacles that a flight discovers later.
   const DistanceField field(s.obstacles);
@@ -73,6 +75,7 @@ int runPlan(const std::string& scenario_path, const std::string& out_dir, const 
   m["message"] = plan.summary.message;
   writeJson(out_dir + "/metrics.json", m);
   writeMrsTrajectory(out_dir + "/mrs/leader.txt", rows, "leader");
+  if (figures) renderFiguresFor(out_dir, s.render, g);
 
   info(g, "plan: " + std::string(plan.feasible ? "success" : "FAILED") + " (" + plan.summary.message + "), " +
               std::to_string(countManeuvers(plan.elements)) + " maneuvers, results in " + out_dir);
@@ -85,7 +88,9 @@ VLEADER_COMMAND("plan", "One global leader optimisation from the initial traject
                   auto out = std::make_shared<std::string>();
                   sub.add_option("scenario", *scenario, "Scenario file")->required();
                   sub.add_option("-o,--output", *out, "Output directory")->required();
-                  return [=, &g]() { return runPlan(*scenario, *out, g); };
+                  auto no_fig = std::make_shared<bool>(false);
+                  sub.add_flag("--no-figures", *no_fig, "Do not render figures");
+                  return [=, &g]() { return runPlan(*scenario, *out, !*no_fig, g); };
                 });
 
 }  // namespace

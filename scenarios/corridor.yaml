@@ -7,15 +7,15 @@ description: "Thesis 6.3 (table 3): a 2 m wide indoor corridor with three 90° t
 # distance fits at each corner; solid blocks close the outside so the corridor is the only route.
 map:
   obstacles:
-    - {name: s1_left, type: box, center: [1.850, 1.400, 1.5], size: [5.700, 0.200, 3.0]}
-    - {name: s1_right, type: box, center: [3.250, -1.400, 1.5], size: [8.500, 0.200, 3.0]}
+    - {name: s1_left, type: box, center: [1.500, 1.400, 1.5], size: [6.400, 0.200, 3.0]}
+    - {name: s1_right, type: box, center: [2.900, -1.400, 1.5], size: [9.200, 0.200, 3.0]}
     - {name: s2_left, type: box, center: [4.600, 4.400, 1.5], size: [0.200, 6.200, 3.0]}
     - {name: s2_right, type: box, center: [7.400, 1.700, 1.5], size: [0.200, 6.000, 3.0]}
     - {name: s3_left, type: box, center: [9.100, 7.400, 1.5], size: [8.800, 0.200, 3.0]}
     - {name: s3_right, type: box, center: [9.000, 4.600, 1.5], size: [3.400, 0.200, 3.0]}
     - {name: s4_left, type: box, center: [13.400, 2.400, 1.5], size: [0.200, 9.800, 3.0]}
     - {name: s4_right, type: box, center: [10.600, 1.100, 1.5], size: [0.200, 7.200, 3.0]}
-    - {name: back_wall, type: box, center: [-1.1, 0.0, 1.5], size: [0.2, 3.0, 3.0]}
+    - {name: back_wall, type: box, center: [-1.7, 0.0, 1.5], size: [0.2, 3.0, 3.0]}
     - {name: inner_block, type: box, center: [9.0, 0.5, 1.5], size: [3.4, 8.0, 3.0]}
     - {name: outer_block, type: box, center: [6.0, -3.0, 1.5], size: [16.0, 3.0, 3.0]}
     - {name: corner_block, type: box, center: [2.5, 5.0, 1.5], size: [4.0, 7.0, 3.0]}

@@ -1,0 +1,91 @@
+#pragma once
+// The closed loop (DESIGN §2 "Closed loop", thesis 4.1 figure 2, 5.2.1–5.2.4): each MPC step
+// discovers obstacles, solves the leader then the followers (in follower order 1..n), applies
+// the first elements and logs. A rotation maneuver brings the formation to a hover, migrates the
+// virtual leader on its circle, rotates the headings and recomputes the offsets.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "vleader/planner/control_element.hpp"
+#include "vleader/planner/formation_geometry.hpp"
+#include "vleader/planner/planner_settings.hpp"
+#include "vleader/scene/obstacle.hpp"
+
+namespace vleader {
+
+struct FlightSetup {
+  Pose start;
+  Eigen::Vector3d goal = Eigen::Vector3d::Zero();
+  double goal_tolerance = 0.3;
+  std::vector<Obstacle> obstacles;  ///< all of them; discovery decides what the planners see
+  FormationGeometry formation;
+  std::vector<ControlElement> initial;  ///< the leader's initial extended vector
+  int variable_elements = 0;            ///< M of `initial`
+  LeaderSettings leader;
+  FollowerSettings follower;
+  MotionLimits limits;
+  double robot_radius = 0.15;
+  double safety_distance = 0.2;
+  double min_separation = 0.3;
+  double max_time = 120.0;
+  double settle_speed = 0.05;  ///< hover / "settled" below this speed [m/s]
+  /// Re-solve the leader every this many steps (and at once after a discovery or a failed check).
+  /// The virtual leader flies its plan exactly, so in between the shifted plan stays valid.
+  int leader_replan_every = 4;
+  int leader_mpc_iterations = 40;  ///< iteration cap of a warm-started leader MPC solve
+  double max_hover_time = 8.0;     ///< a hover that does not settle by then migrates anyway [s]
+};
+
+/// One robot's logged state: robot 0 is the leader, i ≥ 1 follower i.
+struct FlightRow {
+  double t = 0.0;
+  int robot = 0;
+  Pose pose;
+  double vt = 0, vn = 0, omega = 0;
+};
+
+struct ObjectiveRow {
+  double t = 0.0;
+  int robot = 0;
+  double total = 0, obstacle = 0, formation = 0, curvature = 0, control = 0;
+};
+
+struct FlightEvent {
+  std::string type;  ///< rotation_maneuver, discovery, replan, solver_failure, fallback, hover
+  double t = 0.0;
+  int robot = 0;
+  std::string message;
+  // rotation_maneuver
+  double alpha = 0.0, radius = 0.0, hover_time = 0.0;
+  Eigen::Vector3d center = Eigen::Vector3d::Zero(), leader_before = Eigen::Vector3d::Zero(),
+                  leader_after = Eigen::Vector3d::Zero();
+  // discovery
+  std::string obstacle;
+};
+
+enum class FlightStatus { ReachedGoal, MaxTime, Collision };
+const char* toString(FlightStatus s);
+
+struct FlightResult {
+  FlightStatus status = FlightStatus::MaxTime;
+  double time_of_flight = 0.0;
+  int steps = 0;
+  int rotation_maneuvers = 0;
+  std::vector<FlightRow> rows;
+  std::vector<ObjectiveRow> objectives;
+  std::vector<FlightEvent> events;
+  std::vector<double> leader_solve_ms, follower_solve_ms;
+  std::vector<double> discovered_at;  ///< per obstacle; +inf when never discovered
+  /// Measured on the executed trajectories every Δt/10, against all obstacles (known or not).
+  double min_obstacle_distance = 1e300;  ///< robot surface to obstacle, followers [m]
+  double min_leader_obstacle_distance = 1e300;
+  double min_inter_robot_distance = 1e300;  ///< centre distance between followers [m]
+  double curvature = 0.0;                   ///< leader: Σ|ω|Δt flown
+  int leader_fallbacks = 0, follower_fallbacks = 0;
+};
+
+FlightResult flyFormation(const FlightSetup& setup);
+
+}  // namespace vleader
