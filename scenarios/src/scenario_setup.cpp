@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "vleader/common/input_error.hpp"
+#include "vleader/planner/auto_path.hpp"
 #include "vleader/planner/initial_trajectory.hpp"
 
 namespace vleader {
@@ -40,9 +41,52 @@ std::vector<ControlElement> scenarioInitialTrajectory(const Scenario& s, const F
     case InitialKind::Waypoints:
     case InitialKind::Auto: {
       std::vector<Eigen::Vector3d> wps = s.initial.waypoints;
-      if (s.initial.kind == InitialKind::Auto)
-        throw errorAt(s, "initial.type",
-                      "'auto' needs the OMPL path planner, which this build does not have yet");
+      if (s.initial.kind == InitialKind::Auto) {
+        // A collision-free polyline for the formation's bounding sphere (DESIGN §4). With
+        // maneuver corners the intermediate waypoints are corners of the formation centre's path,
+        // so the path starts at the centre; with arcs the leader itself follows it.
+        const double clearance =
+            formation.bounding_radius + s.robot_radius + s.safety_distance + s.initial.auto_margin;
+        Eigen::Vector3d from = s.start.position;
+        if (s.initial.corners == CornerMode::Maneuver) {
+          const double c = std::cos(s.start.yaw), sn = std::sin(s.start.yaw);
+          const Eigen::Vector2d& off = formation.migration.center_offset;
+          from.head<2>() += Eigen::Vector2d(c * off.x() - sn * off.y(), sn * off.x() + c * off.y());
+        }
+        const auto clear = [&](const Eigen::Vector3d& p, const std::string& key, const std::string& what) {
+          const DistanceResult d = field.query(p, clearance);
+          if (d.obstacle >= 0 && d.distance <= 0.0)
+            throw errorAt(s, key,
+                          "the " + what + " " + fmt(p) + " is closer than the formation's clearance (" +
+                              std::to_string(clearance) + " m) to obstacle '" +
+                              field.obstacles()[d.obstacle].name + "'; no collision-free path can start there");
+        };
+        clear(from, "start.position", s.initial.corners == CornerMode::Maneuver ? "formation centre at the start" : "start");
+        clear(s.goal, "goal.position", "goal");
+        // Bounds: the obstacles' bounds a few metres wider, clipped in z around start and goal.
+        Aabb box;
+        for (const auto& ob : field.obstacles()) box.extend(bounds(ob));
+        const Eigen::Vector3d pad = Eigen::Vector3d::Constant(clearance + 3.0);
+        for (const Eigen::Vector3d& p : {from, s.goal}) {
+          box.extend(p - pad);
+          box.extend(p + pad);
+        }
+        box.min.head<2>() -= Eigen::Vector2d::Constant(3.0);
+        box.max.head<2>() += Eigen::Vector2d::Constant(3.0);
+        const double zspan = clearance + 1.0;
+        box.min.z() = std::min(from.z(), s.goal.z()) - zspan;
+        box.max.z() = std::max(from.z(), s.goal.z()) + zspan;
+        const auto path = findFormationPath(field, from, s.goal, clearance, box, s.initial.auto_time_limit,
+                                            static_cast<unsigned>(s.simulation.seed));
+        if (!path) {
+          std::ostringstream m;
+          m << "no collision-free path for the formation (bounding radius " << formation.bounding_radius
+            << " m, clearance " << clearance << " m) found within " << s.initial.auto_time_limit
+            << " s from " << fmt(from) << " to the goal " << fmt(s.goal);
+          throw errorAt(s, "initial", m.str());
+        }
+        wps.assign(path->begin() + 1, path->end());  // interior points, then the goal
+      }
       if (wps.empty() || (wps.back() - s.goal).norm() > 1e-9) wps.push_back(s.goal);
       WaypointOptions o;
       o.corners = s.initial.corners == CornerMode::Arc ? CornerStyle::Arc : CornerStyle::Maneuver;
