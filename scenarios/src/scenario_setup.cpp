@@ -59,9 +59,11 @@ std::vector<ControlElement> scenarioInitialTrajectory(const Scenario& s, const F
             throw errorAt(s, key,
                           "the " + what + " " + fmt(p) + " is closer than the formation's clearance (" +
                               std::to_string(clearance) + " m) to obstacle '" +
-                              field.obstacles()[d.obstacle].name + "'; no collision-free path can start there");
+                              field.obstacles()[d.obstacle].name +
+                              "'; no collision-free path can start there");
         };
-        clear(from, "start.position", s.initial.corners == CornerMode::Maneuver ? "formation centre at the start" : "start");
+        clear(from, "start.position",
+              s.initial.corners == CornerMode::Maneuver ? "formation centre at the start" : "start");
         clear(s.goal, "goal.position", "goal");
         // Bounds: the obstacles' bounds a few metres wider, clipped in z around start and goal.
         Aabb box;
@@ -81,8 +83,8 @@ std::vector<ControlElement> scenarioInitialTrajectory(const Scenario& s, const F
         if (!path) {
           std::ostringstream m;
           m << "no collision-free path for the formation (bounding radius " << formation.bounding_radius
-            << " m, clearance " << clearance << " m) found within " << s.initial.auto_time_limit
-            << " s from " << fmt(from) << " to the goal " << fmt(s.goal);
+            << " m, clearance " << clearance << " m) found within " << s.initial.auto_time_limit << " s from "
+            << fmt(from) << " to the goal " << fmt(s.goal);
           throw errorAt(s, "initial", m.str());
         }
         wps.assign(path->begin() + 1, path->end());  // interior points, then the goal
