@@ -7,6 +7,11 @@ map:
   obstacles:
     - {name: block_a, type: box, center: [1.5, 3.25, 1.5], size: [3.0, 3.5, 3.0]}
     - {name: block_b, type: box, center: [7.0, 0.75, 1.5], size: [4.0, 3.5, 3.0]}
+    # Boundary walls close the channel, so the Z is the only way.
+    - {name: wall_south, type: box, center: [4.0, -1.1, 1.5], size: [11.0, 0.2, 3.0]}
+    - {name: wall_north, type: box, center: [5.0, 5.1, 1.5], size: [11.0, 0.2, 3.0]}
+    - {name: wall_west, type: box, center: [-1.6, 0.25, 1.5], size: [0.2, 2.5, 3.0]}
+    - {name: wall_east, type: box, center: [10.1, 3.75, 1.5], size: [0.2, 2.5, 3.0]}
 
 start: {position: [0, 0, 1.5], yaw: 0}
 goal: {position: [8, 4, 1.5], tolerance: 0.3}
@@ -25,6 +30,9 @@ min_separation: 0.3
 limits: {vt_min: 0.0, vt_max: 1.0, vn_max: 0.5, omega_max: 1.0, accel_max: 1.0, omega_accel_max: 2.0}
 
 planner:
+  # 6.1 tests the maneuver itself: the initial trajectory's two maneuvers are flown as given
+  # (with weight 75 the optimiser would replace them by arcs, thesis 6.6).
+  optimize_maneuvers: false
   horizon_fixed: 6
   horizon_variable: 10
   dt: 0.25

@@ -45,8 +45,12 @@ LeaderPlan LeaderPlanner::solve(const LeaderProblemSetup& setup, const std::vect
   LeaderProblemSetup st = setup;
   if (st.alpha_free.empty()) {
     st.alpha_free.resize(guess.size());
-    for (size_t j = 0; j < guess.size(); ++j)
-      st.alpha_free[j] = std::abs(guess[j].alpha) > kManeuverThreshold;
+    st.alpha_fixed.assign(guess.size(), 0.0);
+    for (size_t j = 0; j < guess.size(); ++j) {
+      const bool maneuver = std::abs(guess[j].alpha) > kManeuverThreshold;
+      st.alpha_free[j] = maneuver && st.settings.optimize_maneuvers;
+      if (maneuver && !st.settings.optimize_maneuvers) st.alpha_fixed[j] = guess[j].alpha;
+    }
   }
   LeaderProblem problem(st);
   NlpSolverOptions o;

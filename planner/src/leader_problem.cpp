@@ -132,9 +132,11 @@ void LeaderProblem::bounds(Eigen::VectorXd& xl, Eigen::VectorXd& xu, Eigen::Vect
     const bool fixed = j < setup_.fixed_elements;
     const bool alpha_free =
         setup_.alpha_free.empty() || (j < static_cast<int>(setup_.alpha_free.size()) && setup_.alpha_free[j]);
-    const double amax = alpha_free ? M_PI : 0.0;
-    xl.segment<5>(5 * j) << -amax, L.vt_min, -L.vn_max, -L.omega_max, fixed ? S.dt : S.dt_min;
-    xu.segment<5>(5 * j) << amax, L.vt_max, L.vn_max, L.omega_max, fixed ? S.dt : S.dt_max;
+    const double a0 = j < static_cast<int>(setup_.alpha_fixed.size()) ? setup_.alpha_fixed[j] : 0.0;
+    xl.segment<5>(5 * j) << (alpha_free ? -M_PI : a0), L.vt_min, -L.vn_max, -L.omega_max,
+        fixed ? S.dt : S.dt_min;
+    xu.segment<5>(5 * j) << (alpha_free ? M_PI : a0), L.vt_max, L.vn_max, L.omega_max,
+        fixed ? S.dt : S.dt_max;
   }
   const int m = numConstraints();
   gl.setZero(m);

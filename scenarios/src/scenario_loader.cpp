@@ -533,7 +533,7 @@ void readLeader(const Value& v, LeaderSettings& p, double safety_distance) {
   const Mapping m(v,
                   {"horizon_fixed", "horizon_variable", "dt", "dt_min", "dt_max", "samples_per_element",
                    "detection_distance", "weights", "rotation_penalty", "migration_time", "include_followers",
-                   "try_arc_for_maneuver", "max_iterations", "tolerance", "max_cpu_time"});
+                   "try_arc_for_maneuver", "optimize_maneuvers", "max_iterations", "tolerance", "max_cpu_time"});
   m.integer("horizon_fixed", p.horizon_fixed, 1, 1000);
   m.integer("horizon_variable", p.horizon_variable, 1, 1000);
   m.number("dt", p.dt).number("dt_min", p.dt_min).number("dt_max", p.dt_max);
@@ -574,6 +574,7 @@ void readLeader(const Value& v, LeaderSettings& p, double safety_distance) {
   m.nonNegative("migration_time", p.migration_time);
   m.boolean("include_followers", p.include_followers);
   m.boolean("try_arc_for_maneuver", p.try_arc_for_maneuver);
+  m.boolean("optimize_maneuvers", p.optimize_maneuvers);
   m.integer("max_iterations", p.max_iterations, 1, 1000000);
   m.number("tolerance", p.tolerance).number("max_cpu_time", p.max_cpu_time);
   m.positive("tolerance", p.tolerance);

@@ -31,6 +31,8 @@ struct LeaderProblemSetup {
   /// ln(|bα|+1) funnel (b = 1000) makes α = 0 a numerically stiff point, so maneuvers are kept or
   /// removed where the initial guess has them (thesis 6.6 behaviour), not invented. Empty: all free.
   std::vector<bool> alpha_free;
+  /// α of the elements that are not free (default 0).
+  std::vector<double> alpha_fixed;
 };
 
 /// The value of every objective term, unweighted (objectives.csv, summaries).

@@ -48,6 +48,9 @@ struct LeaderSettings {
   double migration_time = 0.5;        ///< time the virtual leader takes to migrate [s] (hover time)
   bool include_followers = true;      ///< obstacle term at the followers' desired positions too
   bool try_arc_for_maneuver = false;  ///< also try each maneuver replaced by an arc (DESIGN §2)
+  /// false: the initial trajectory's maneuvers are flown with their α as given (everything else
+  /// is optimised); true: α is a decision variable where the guess has a maneuver.
+  bool optimize_maneuvers = true;
   int max_iterations = 200;
   double tolerance = 1e-6;
   double max_cpu_time = 10.0;  ///< per solve [s]
