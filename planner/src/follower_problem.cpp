@@ -15,7 +15,7 @@ namespace {
 
 constexpr int kFollowerVars = 3;     // [v_t, v_n, ω] per element (thesis 4.5: no α, fixed Δt)
 constexpr double kSmoothMaxK = 8.0;  // same sharpness as the leader's smooth maximum (thesis 4.4)
-constexpr double kAbsEps = 0.01;     // smoothing of |ω| [rad/s], as the leader's curvature term
+constexpr double kAbsEps = 0.1;      // smoothing of |ω| [rad/s], as the leader's curvature term
 constexpr double kInfinity = 2e19;   // Ipopt's +infinity
 constexpr double kMinNorm = 1e-9;    // robots closer than this: no direction for the gradient [m]
 

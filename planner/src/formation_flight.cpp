@@ -316,7 +316,8 @@ FlightResult flyFormation(const FlightSetup& S) {
       fs.settings = S.follower;
       fs.limits = S.limits;
       fs.robot_radius = S.robot_radius;
-      fs.safety_distance = S.safety_distance + 0.03;  // between its 2 samples per element a follower may pass closer
+      fs.safety_distance =
+          S.safety_distance + 0.03;  // between its 2 samples per element a follower may pass closer
       fs.min_separation = S.min_separation;
       FollowerProblem fp(fs);
       const std::vector<ControlElement> guess = shifted(f.plan, dt);

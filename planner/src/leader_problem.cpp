@@ -16,8 +16,9 @@ constexpr double kSmoothMaxK = 3.0;     // sharpness of the smooth maximum of ob
 constexpr double kSampleMargin = 0.03;  // [m] between samples a path may pass closer than at them
 constexpr double kSoftMinK = 40.0;      // soft-min of distances: conservative by at most ln(K+1)/40 m
 constexpr double kPenaltyCap = 4.0;     // u = (D−c)/(D−s) capped: deep inside, the constraint rules
-constexpr double kAbsEps = 0.01;        // smoothing of |ω| [rad/s]
-constexpr double kSpeedEps = 1e-3;      // smoothing of the speed norm [m/s]
+constexpr double kAbsEps =
+    0.1;  // smoothing of |ω| [rad/s]: quadratic below ~0.1 rad/s, so ω = 0 is no stiff kink
+constexpr double kSpeedEps = 1e-3;  // smoothing of the speed norm [m/s]
 
 double smoothAbs(double v, double eps, double* d) {
   const double r = std::sqrt(v * v + eps * eps);
@@ -109,17 +110,20 @@ LeaderProblem::LeaderProblem(LeaderProblemSetup setup, const std::vector<Control
       for (int c = 0; c < kElementVars * (j + 1); ++c) structure_.emplace_back(row, c);
   }
   num_obstacle_rows_ = row;
+  // Goal: three rows, the end point's offset per axis (a squared norm would have a zero gradient
+  // at the goal, where the initial trajectory ends: no constraint qualification there).
   const int goal_row = num_obstacle_rows_;
-  for (int c = 0; c < kElementVars * E; ++c) structure_.emplace_back(goal_row, c);
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < kElementVars * E; ++c) structure_.emplace_back(goal_row + r, c);
   // Acceleration rows: 6 per element (v_t, v_n, ω; each two-sided), over elements j−1 and j.
   for (int j = 0; j < E; ++j) {
     const int first = kElementVars * std::max(0, j - 1), last = kElementVars * (j + 1);
     for (int r = 0; r < 6; ++r)
-      for (int c = first; c < last; ++c) structure_.emplace_back(goal_row + 1 + 6 * j + r, c);
+      for (int c = first; c < last; ++c) structure_.emplace_back(goal_row + 3 + 6 * j + r, c);
   }
 }
 
-int LeaderProblem::numConstraints() const { return num_obstacle_rows_ + 1 + 6 * numElements(); }
+int LeaderProblem::numConstraints() const { return num_obstacle_rows_ + 3 + 6 * numElements(); }
 
 void LeaderProblem::bounds(Eigen::VectorXd& xl, Eigen::VectorXd& xu, Eigen::VectorXd& gl,
                            Eigen::VectorXd& gu) const {
@@ -141,8 +145,12 @@ void LeaderProblem::bounds(Eigen::VectorXd& xl, Eigen::VectorXd& xu, Eigen::Vect
   const int m = numConstraints();
   gl.setZero(m);
   gu.setConstant(m, 2e19);  // Ipopt's +infinity
-  gl[num_obstacle_rows_] = -2e19;
-  gu[num_obstacle_rows_] = setup_.goal_tolerance * setup_.goal_tolerance;
+  // Per axis within tol/√3: the box lies inside the tolerance ball.
+  const double h = setup_.goal_tolerance / std::sqrt(3.0);
+  for (int r = 0; r < 3; ++r) {
+    gl[num_obstacle_rows_ + r] = -h;
+    gu[num_obstacle_rows_ + r] = h;
+  }
 }
 
 LeaderTerms LeaderProblem::terms(const Eigen::VectorXd& x) const {
@@ -301,15 +309,16 @@ void LeaderProblem::evaluateImpl(const Eigen::VectorXd& x, bool deriv, NlpEvalua
   const Pose& Pend = traj.poses.back();
   const Eigen::Vector3d eg = Pend.position - setup_.goal;
   const double goal_term = eg.squaredNorm();
-  out.g[num_obstacle_rows_] = goal_term;
+  for (int r = 0; r < 3; ++r) out.g[num_obstacle_rows_ + r] = eg[r];
   if (deriv) {
-    const Eigen::RowVectorXd dgoal = 2.0 * eg.transpose() * traj.jacobian.block(4 * (ns - 1), 0, 3, n);
-    for (int k = 0; k < n; ++k) out.jac_values[jv++] = dgoal[k];
-    out.grad += W.goal * dgoal.transpose();
+    const auto Jend = traj.jacobian.block(4 * (ns - 1), 0, 3, n);
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < n; ++k) out.jac_values[jv++] = Jend(r, k);
+    out.grad += W.goal * (2.0 * eg.transpose() * Jend).transpose();
   }
 
   // --- Acceleration limits between consecutive elements (relaxed across a maneuver's hover) ---
-  const int base = num_obstacle_rows_ + 1;
+  const int base = num_obstacle_rows_ + 3;
   for (int j = 0; j < E; ++j) {
     const ControlElement& cur = elements[j];
     const ControlElement& prev = j == 0 ? setup_.current : elements[j - 1];
@@ -372,8 +381,19 @@ void LeaderProblem::evaluateImpl(const Eigen::VectorXd& x, bool deriv, NlpEvalua
     }
   }
 
+  double smooth = 0.0;
+  for (int j = 1; j < E; ++j) {
+    for (int v : {kVt, kVn, kOmega, kDt}) {
+      const double d = x[5 * j + v] - x[5 * (j - 1) + v];
+      smooth += d * d;
+      if (deriv) {
+        out.grad[5 * j + v] += W.smoothness * 2 * d;
+        out.grad[5 * (j - 1) + v] -= W.smoothness * 2 * d;
+      }
+    }
+  }
   out.f = W.obstacle * obstacle_term + W.curvature * curvature + W.length * length + W.time * time +
-          W.goal * goal_term + W.rotation * rotation;
+          W.goal * goal_term + W.rotation * rotation + W.smoothness * smooth;
   if (terms) {
     terms->obstacle = obstacle_term;
     terms->curvature = curvature;

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <string>
 
 #include "vleader/planner/nlp.hpp"
 
@@ -216,6 +217,7 @@ NlpSolver::NlpSolver(NlpSolverOptions options) : impl_(std::make_unique<Impl>())
   o->SetIntegerValue("print_level", pl ? std::atoi(pl) : 0);
   o->SetStringValue("sb", "yes");  // no banner
   o->SetStringValue("hessian_approximation", "limited-memory");
+  o->SetIntegerValue("limited_memory_max_history", 20);
   o->SetStringValue("mu_strategy", "adaptive");
   // MUMPS' default workspace (mumps_mem_percent 1000 %) is allocated and freed at every
   // factorisation; for our small sparse systems it dominated the solve time.
@@ -233,13 +235,38 @@ void NlpSolver::setOptions(const NlpSolverOptions& options) {
   auto o = impl_->app->Options();
   o->SetIntegerValue("max_iter", options.max_iterations);
   o->SetNumericValue("tol", options.tolerance);
-  o->SetNumericValue("acceptable_tol", options.acceptable_tolerance);
+  o->SetNumericValue("acceptable_tol", std::max(options.acceptable_tolerance, 1.0));
   o->SetIntegerValue("acceptable_iter", 5);
+  // Stagnation counts as convergence: with a limited-memory Hessian the dual infeasibility of
+  // these non-convex problems stalls around 1e-2..1 long after the objective stopped changing.
+  o->SetNumericValue("acceptable_obj_change_tol", 1e-4);
   o->SetNumericValue("constr_viol_tol", options.constraint_tolerance);
-  o->SetNumericValue("acceptable_constr_viol_tol", 10 * options.constraint_tolerance);
+  o->SetNumericValue("acceptable_constr_viol_tol", options.constraint_tolerance);
   o->SetNumericValue("max_cpu_time", options.max_cpu_time);
   o->SetNumericValue("bound_relax_factor", options.bound_relax);
   o->SetStringValue("derivative_test", options.check_derivatives ? "first-order" : "none");
+  // VLEADER_IPOPT_OPTIONS="name=value,name=value" overrides Ipopt options (experiments only).
+  if (const char* extra = std::getenv("VLEADER_IPOPT_OPTIONS")) {
+    std::string all(extra);
+    size_t pos = 0;
+    while (pos < all.size()) {
+      const size_t end = std::min(all.find(',', pos), all.size());
+      const std::string kv = all.substr(pos, end - pos);
+      const size_t eq = kv.find('=');
+      if (eq != std::string::npos) {
+        const std::string k = kv.substr(0, eq), v = kv.substr(eq + 1);
+        char* stop = nullptr;
+        const double num = std::strtod(v.c_str(), &stop);
+        if (stop && *stop == 0 && v.find('.') == std::string::npos && v.find('e') == std::string::npos)
+          o->SetIntegerValue(k, static_cast<int>(num));
+        else if (stop && *stop == 0)
+          o->SetNumericValue(k, num);
+        else
+          o->SetStringValue(k, v);
+      }
+      pos = end + 1;
+    }
+  }
   if (options.warm_start) {
     o->SetNumericValue("bound_push", 1e-6);
     o->SetNumericValue("bound_frac", 1e-6);

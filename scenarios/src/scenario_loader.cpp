@@ -530,10 +530,10 @@ void readLimits(const Value& v, MotionLimits& l) {
 }
 
 void readLeader(const Value& v, LeaderSettings& p, double safety_distance) {
-  const Mapping m(v,
-                  {"horizon_fixed", "horizon_variable", "dt", "dt_min", "dt_max", "samples_per_element",
-                   "detection_distance", "weights", "rotation_penalty", "migration_time", "include_followers",
-                   "try_arc_for_maneuver", "optimize_maneuvers", "max_iterations", "tolerance", "max_cpu_time"});
+  const Mapping m(
+      v, {"horizon_fixed", "horizon_variable", "dt", "dt_min", "dt_max", "samples_per_element",
+          "detection_distance", "weights", "rotation_penalty", "migration_time", "include_followers",
+          "try_arc_for_maneuver", "optimize_maneuvers", "max_iterations", "tolerance", "max_cpu_time"});
   m.integer("horizon_fixed", p.horizon_fixed, 1, 1000);
   m.integer("horizon_variable", p.horizon_variable, 1, 1000);
   m.number("dt", p.dt).number("dt_min", p.dt_min).number("dt_max", p.dt_max);
@@ -549,8 +549,9 @@ void readLeader(const Value& v, LeaderSettings& p, double safety_distance) {
     m.failAt("detection_distance", "must be greater than safety_distance " + Fmt::fmt(safety_distance) +
                                        ", got " + Fmt::fmt(p.detection_distance));
   if (auto w = m.get("weights")) {
-    const Mapping wm(*w, {"obstacle", "curvature", "length", "time", "goal", "rotation"});
+    const Mapping wm(*w, {"obstacle", "curvature", "length", "time", "goal", "rotation", "smoothness"});
     LeaderWeights& lw = p.weights;
+    wm.number("smoothness", lw.smoothness);
     wm.number("obstacle", lw.obstacle).number("curvature", lw.curvature).number("length", lw.length);
     wm.number("time", lw.time).number("goal", lw.goal).number("rotation", lw.rotation);
     for (const auto& [k, x] : std::vector<std::pair<const char*, double>>{{"obstacle", lw.obstacle},

@@ -123,7 +123,8 @@ TEST(ScenarioFlight, RotationManeuverHoversThenMigratesAndIsDeterministic) {
   EXPECT_GE(m["min_obstacle_distance"].get<double>(), 0.2);
   EXPECT_GE(m["min_inter_robot_distance"].get<double>(), 0.3);
   int maneuvers = 0;
-  for (const auto& e : readJson(a + "/events.json")["events"])
+  const auto events = readJson(a + "/events.json");  // keep it alive: the loop iterates a member
+  for (const auto& e : events["events"])
     if (e["type"] == "rotation_maneuver") {
       ++maneuvers;
       EXPECT_GT(e["hover_time"].get<double>(), 0.0) << "thesis 5.2.1: hover before the migration";

@@ -619,7 +619,8 @@ TEST(ShippedScenarios, EveryFileUnderScenariosLoads) {
     if (detectFileKind(p) != VleaderFileKind::Scenario) continue;
     const Scenario s = loadScenario(p);
     stems.insert(e.path().stem().string());
-    EXPECT_NE(s.description.find("Thesis 6."), std::string::npos) << s.description;
+    if (e.path().stem() != "office")  // the one shipped scenario that is not a thesis experiment
+      EXPECT_NE(s.description.find("Thesis 6."), std::string::npos) << s.description;
     EXPECT_NEAR(s.start.position.z(), 1.5, 0.3);
     EXPECT_NEAR(s.goal.z(), 1.5, 0.3);
     EXPECT_DOUBLE_EQ(s.robot_radius, 0.15);

@@ -33,6 +33,10 @@ struct LeaderWeights {
   double time = 1.0;
   double goal = 10.0;
   double rotation = 75.0;  ///< thesis 6.6 recommended value
+  /// Σ of squared changes of (v_t, v_n, ω, Δt) between consecutive elements. Not in the thesis: a
+  /// small regulariser that makes the optimum unique (otherwise any split of a straight leg among
+  /// elements is equally good) so the solver converges.
+  double smoothness = 0.05;
 };
 
 struct LeaderSettings {
@@ -53,7 +57,9 @@ struct LeaderSettings {
   bool optimize_maneuvers = true;
   int max_iterations = 200;
   double tolerance = 1e-6;
-  double max_cpu_time = 10.0;  ///< per solve [s]
+  /// Per solve [s]. A safety net only: results must not depend on the speed of the machine, so the
+  /// iteration caps normally end a solve (runs are byte-identical run to run).
+  double max_cpu_time = 600.0;
 };
 
 struct FollowerWeights {
