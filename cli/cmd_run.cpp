@@ -80,11 +80,12 @@ int runFlight(const std::string& scenario_path, const std::string& out_dir, bool
   writeJson(out_dir + "/events.json", nlohmann::json{{"events", ev}});
 
   writeFileAtomically(out_dir + "/objectives.csv", [&](std::ostream& o) {
-    o << "t,robot,total,obstacle,formation,curvature,control\n";
+    o << "t,robot,total,obstacle,formation,curvature,control,deviation\n";
     char buf[256];
     for (const auto& x : r.objectives) {
-      std::snprintf(buf, sizeof buf, "%.4f,%s,%.6f,%.6f,%.6f,%.6f,%.6f\n", x.t, robotName(x.robot).c_str(),
-                    x.total, x.obstacle, x.formation, x.curvature, x.control);
+      std::snprintf(buf, sizeof buf, "%.4f,%s,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n", x.t,
+                    robotName(x.robot).c_str(), x.total, x.obstacle, x.formation, x.curvature, x.control,
+                    x.deviation);
       o << buf;
     }
   });
@@ -102,6 +103,7 @@ int runFlight(const std::string& scenario_path, const std::string& out_dir, bool
   m["min_inter_robot_distance"] = r.min_inter_robot_distance;
   m["rotation_maneuvers"] = r.rotation_maneuvers;
   m["curvature"] = r.curvature;
+  m["max_formation_deviation"] = r.max_deviation;
   m["leader_solve_ms"] = timeStats(r.leader_solve_ms);
   m["follower_solve_ms"] = timeStats(r.follower_solve_ms);
   m["leader_solves"] = r.leader_solve_ms.size();

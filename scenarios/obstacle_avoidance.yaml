@@ -1,14 +1,14 @@
 name: obstacle_avoidance
 description: "Thesis 6.2 (table 2): a gap narrower than the formation, an obstacle discovered in flight, then a turn"
 
-# The formation is 0.8 m wide between follower centres (1.1 m with the robots); the gap between
-# the two walls at x = 3 is 0.9 m clear, so the followers must leave their offsets to pass
-# (follower.max_deviation). The pillar at x = 5.3 stands on the initial path and is only sensed
+# The formation is 0.8 m wide between follower centres (1.1 m with the robots, 1.4 m with the
+# safety distance); the gap between the two walls at x = 3 is 1.2 m clear, so the followers must
+# leave their offsets by ~0.15 m to pass (follower.max_deviation). The pillar at x = 5.3 stands on the initial path and is only sensed
 # within 2 m, i.e. just after the gap; the course then turns north.
 map:
   obstacles:
-    - {name: gap_left, type: box, center: [3.0, 1.95, 1.5], size: [0.4, 3.0, 3.0]}
-    - {name: gap_right, type: box, center: [3.0, -1.95, 1.5], size: [0.4, 3.0, 3.0]}
+    - {name: gap_left, type: box, center: [3.0, 2.1, 1.5], size: [0.4, 3.0, 3.0]}
+    - {name: gap_right, type: box, center: [3.0, -2.1, 1.5], size: [0.4, 3.0, 3.0]}
     - {name: surprise, type: box, center: [5.3, 0.0, 1.5], size: [0.5, 0.5, 3.0], discovered_within: 2.0}
 
 start: {position: [0, 0, 1.5], yaw: 0}

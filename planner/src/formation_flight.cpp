@@ -318,7 +318,7 @@ FlightResult flyFormation(const FlightSetup& S) {
       fs.robot_radius = S.robot_radius;
       fs.safety_distance =
           S.safety_distance + 0.03;  // between its 2 samples per element a follower may pass closer
-      fs.min_separation = S.min_separation;
+      fs.min_separation = S.min_separation + 0.02;  // separation is constrained at element ends only
       FollowerProblem fp(fs);
       const std::vector<ControlElement> guess = shifted(f.plan, dt);
       const SolveSummary sum = follower_solver.solve(fp, fp.pack(guess));
@@ -350,7 +350,9 @@ FlightResult flyFormation(const FlightSetup& S) {
       f.plan = next;
       predicted[i] = predict(f.pose, next, Nf);
       const FollowerTerms ft = fp.terms(fp.pack(next));
-      R.objectives.push_back({t, i + 1, ft.total, ft.obstacle, ft.formation, ft.curvature, ft.control});
+      const double dev = (f.pose.position - path.desiredPosition(offsets[i])).norm();
+      if (!hovering && !at_goal) R.max_deviation = std::max(R.max_deviation, dev);
+      R.objectives.push_back({t, i + 1, ft.total, ft.obstacle, ft.formation, ft.curvature, ft.control, dev});
     }
 
     // --- Apply the first elements; measure clearance and separation on the way (Δt/10) ---

@@ -93,6 +93,32 @@ TEST(ScenarioPlan, RotationManeuverPlanKeepsItsManeuvers) {
   EXPECT_GE(m["min_obstacle_distance"].get<double>(), 0.2);
 }
 
+TEST(ScenarioPlan, RaisingTheRotationWeightReplacesManeuversByCurves) {
+  // Thesis 5.3 / 6.6: on the 6.1 course, with α optimised, weight 0 keeps the initial trajectory's
+  // two maneuvers and weight 1000 replaces them by curves (the channel is wide enough for arcs).
+  const fs::path dir = fs::temp_directory_path() / ("vleader_it_weights_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string base = readText(scenario("rotation_maneuver"));
+  const std::string key = "  optimize_maneuvers: false";
+  ASSERT_NE(base.find(key), std::string::npos);
+  int maneuvers[2] = {0, 0};
+  const int weights[2] = {0, 1000};
+  for (int k = 0; k < 2; ++k) {
+    std::string text = base;
+    text.replace(text.find(key), key.size(),
+                 "  optimize_maneuvers: true\n  weights: {rotation: " + std::to_string(weights[k]) + "}");
+    const std::string file = (dir / ("w" + std::to_string(weights[k]) + ".yaml")).string();
+    std::ofstream(file) << text;
+    const std::string out = (dir / ("out" + std::to_string(k))).string();
+    ASSERT_EQ(runVleader("plan " + file + " -o " + out + " --no-figures"), 0);
+    const auto m = readJson(out + "/metrics.json");
+    maneuvers[k] = m["rotation_maneuvers"].get<int>();
+    EXPECT_GE(m["min_obstacle_distance"].get<double>(), 0.2);
+  }
+  EXPECT_EQ(maneuvers[0], 2);
+  EXPECT_LT(maneuvers[1], maneuvers[0]);
+}
+
 TEST(ScenarioFlight, CorridorFlightFliesTheThreeTurnsSafely) {
   const std::string dir = outDir("run_corridor");
   std::string out;
@@ -139,6 +165,87 @@ TEST(ScenarioFlight, RotationManeuverHoversThenMigratesAndIsDeterministic) {
   EXPECT_GE(maneuvers, 1);
   ASSERT_EQ(runVleader("run " + scenario("rotation_maneuver") + " -o " + b + " --no-figures"), 0);
   EXPECT_EQ(readText(a + "/trajectory.csv"), readText(b + "/trajectory.csv"));
+}
+
+// Rows of one robot from objectives.csv: t and the deviation column (last).
+std::vector<std::pair<double, double>> deviations(const std::string& dir, const std::string& robot) {
+  std::ifstream in(dir + "/objectives.csv");
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::pair<double, double>> out;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::vector<std::string> f;
+    for (std::string c; std::getline(ss, c, ',');) f.push_back(c);
+    if (f.size() >= 8 && f[1] == robot) out.emplace_back(std::stod(f[0]), std::stod(f[7]));
+  }
+  return out;
+}
+
+TEST(ScenarioFlight, ObstacleAvoidanceDeformsThroughTheGapAndReplansOnDiscovery) {
+  const std::string dir = outDir("run_oa");
+  std::string out;
+  ASSERT_EQ(runVleader("run " + scenario("obstacle_avoidance") + " -o " + dir + " --no-figures", &out), 0)
+      << out;
+  const auto m = readJson(dir + "/metrics.json");
+  EXPECT_TRUE(m["reached_goal"].get<bool>());
+  EXPECT_GE(m["min_obstacle_distance"].get<double>(), 0.15);  // safety distance of obstacle_avoidance.yaml
+  EXPECT_GE(m["min_inter_robot_distance"].get<double>(), 0.3);
+  // A discovery, then a re-plan at the same step.
+  const auto events = readJson(dir + "/events.json");
+  double discovered = -1, replanned = -1;
+  for (const auto& e : events["events"]) {
+    if (e["type"] == "discovery" && discovered < 0) discovered = e["t"].get<double>();
+    if (e["type"] == "replan" && discovered >= 0 && replanned < 0) replanned = e["t"].get<double>();
+  }
+  ASSERT_GE(discovered, 0.0);
+  EXPECT_GE(replanned, discovered);
+  EXPECT_LE(replanned, discovered + 0.5);
+  // Some follower leaves its desired position by > 0.1 m while it is in the gap (walls at x = 3,
+  // 1.2 m apart, narrower than the formation's 1.4 m with safety distance).
+  double worst_in_gap = 0.0;
+  for (int f = 1; f <= 4; ++f) {
+    const auto track = leaderTrack(dir, "f" + std::to_string(f));
+    const auto dev = deviations(dir, "f" + std::to_string(f));
+    // trajectory rows are logged after each step: row k+1 is the position after the solve at t_k.
+    for (size_t k = 0; k < dev.size() && k + 1 < track.size(); ++k)
+      if (std::abs(track[k][0] - 3.0) < 0.5) worst_in_gap = std::max(worst_in_gap, dev[k].second);
+  }
+  EXPECT_GT(worst_in_gap, 0.1);
+}
+
+TEST(ScenarioFlight, SlalomFliesAHighlyCurvedPathWithAManeuver) {
+  const std::string dir = outDir("run_slalom");
+  std::string out;
+  ASSERT_EQ(runVleader("run " + scenario("slalom") + " -o " + dir + " --no-figures", &out), 0) << out;
+  const auto m = readJson(dir + "/metrics.json");
+  EXPECT_TRUE(m["reached_goal"].get<bool>());
+  EXPECT_GE(m["min_obstacle_distance"].get<double>(), 0.2);
+  EXPECT_GE(m["min_inter_robot_distance"].get<double>(), 0.3);
+  EXPECT_GE(m["rotation_maneuvers"].get<int>(), 1);
+  // Thesis 6.4: highly curved. The net heading change start → goal is ~1.6 rad; weaving round the
+  // three pillars adds more (2.65 rad measured), a straight-through path would add none.
+  EXPECT_GT(m["curvature"].get<double>(), 2.0);
+}
+
+TEST(ScenarioFlight, LargeFormationKeepsAllTenFollowersSeparated) {
+  const std::string dir = outDir("run_large");
+  std::string out;
+  ASSERT_EQ(runVleader("run " + scenario("large_formation") + " -o " + dir + " --no-figures", &out), 0)
+      << out;
+  const auto m = readJson(dir + "/metrics.json");
+  EXPECT_TRUE(m["reached_goal"].get<bool>());
+  EXPECT_GE(m["min_obstacle_distance"].get<double>(), 0.2);
+  EXPECT_GE(m["min_inter_robot_distance"].get<double>(), 0.3);  // over all 45 pairs of followers
+  for (int f = 1; f <= 10; ++f) EXPECT_TRUE(fs::exists(dir + "/mrs/f" + std::to_string(f) + ".txt")) << f;
+  // Two levels (table 5: r = ±0.25 m): the followers' heights span about 0.5 m.
+  double zmin = 1e9, zmax = -1e9;
+  for (int f = 1; f <= 10; ++f)
+    for (const auto& p : leaderTrack(dir, "f" + std::to_string(f))) {
+      zmin = std::min(zmin, p[2]);
+      zmax = std::max(zmax, p[2]);
+    }
+  EXPECT_NEAR(zmax - zmin, 0.5, 0.1);
 }
 
 TEST(ScenarioFlight, BadScenariosExitTwoWithAMessage) {

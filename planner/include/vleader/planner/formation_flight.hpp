@@ -50,6 +50,7 @@ struct ObjectiveRow {
   double t = 0.0;
   int robot = 0;
   double total = 0, obstacle = 0, formation = 0, curvature = 0, control = 0;
+  double deviation = 0;  ///< |position − desired position| now [m] (thesis 6.2: the formation deforms)
 };
 
 struct FlightEvent {
@@ -83,6 +84,7 @@ struct FlightResult {
   double min_leader_obstacle_distance = 1e300;
   double min_inter_robot_distance = 1e300;  ///< centre distance between followers [m]
   double curvature = 0.0;                   ///< leader: Σ|ω|Δt flown
+  double max_deviation = 0.0;               ///< largest follower deviation from its desired position [m]
   int leader_fallbacks = 0, follower_fallbacks = 0;
 };
 
