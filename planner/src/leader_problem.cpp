@@ -74,14 +74,20 @@ LeaderProblem::LeaderProblem(LeaderProblemSetup setup, const std::vector<Control
   for (int s = 0; s < num_samples_; ++s)
     sample_cols_.push_back(kElementVars * ((s == 0 ? 0 : (s - 1) / K) + 1));
 
-  // Candidate obstacles per sample from the reference trajectory; constraint rows are per
-  // (element, obstacle near any of its samples).
-  const int n_obs = static_cast<int>(setup_.field->obstacles().size());
+  // Candidate obstacles from the reference trajectory. Constraint rows: per (element, obstacle
+  // within safety distance + `margin` of one of its samples). Penalty terms: the few nearest
+  // obstacles within detection distance + margin of each sample (and of the followers' positions).
+  // An AABB test first keeps this cheap on maps of hundreds of obstacles.
+  const auto& obstacles = setup_.field->obstacles();
+  const int n_obs = static_cast<int>(obstacles.size());
   candidates_.assign(num_samples_, {});
+  penalized_.assign(num_samples_, {});
   follower_candidates_.assign(num_samples_, {});
   element_candidates_.assign(E, {});
   const double reach = setup_.settings.detection_distance + margin;
+  const double creach = setup_.safety_distance + margin;
   const double freach = reach + setup_.formation.bounding_radius;
+  constexpr size_t kPenaltyNearest = 4;
   std::vector<Pose> ref_poses;
   if (static_cast<int>(reference.size()) == E) {
     SamplingOptions so;
@@ -89,19 +95,40 @@ LeaderProblem::LeaderProblem(LeaderProblemSetup setup, const std::vector<Control
     so.jacobian = false;
     ref_poses = sampleTrajectory(setup_.start, reference, setup_.formation.migration, so).poses;
   }
+  std::vector<Aabb> boxes;
+  boxes.reserve(n_obs);
+  for (const auto& o : obstacles) boxes.push_back(vleader::bounds(o));
+  std::vector<std::pair<double, int>> near;
   for (int s = 0; s < num_samples_; ++s) {
     const int j = s == 0 ? 0 : (s - 1) / K;
+    near.clear();
+    std::vector<std::pair<double, int>> fnear;
     for (int i = 0; i < n_obs; ++i) {
-      const double d = ref_poses.empty()
-                           ? -1.0
-                           : setup_.field->queryOne(i, ref_poses[s].position, setup_.robot_radius).distance;
-      if (d < reach) {
-        candidates_[s].push_back(i);
-        auto& ec = element_candidates_[j];
-        if (std::find(ec.begin(), ec.end(), i) == ec.end()) ec.push_back(i);
+      double d = -1.0;
+      if (!ref_poses.empty()) {
+        const Eigen::Vector3d& p = ref_poses[s].position;
+        const Eigen::Vector3d out = (boxes[i].min - p).cwiseMax(p - boxes[i].max).cwiseMax(0.0);
+        if (out.norm() - setup_.robot_radius >= freach) continue;
+        d = setup_.field->queryOne(i, p, setup_.robot_radius).distance;
       }
-      if (d < freach) follower_candidates_[s].push_back(i);
+      if (d < reach) near.emplace_back(d, i);
+      if (d < freach) fnear.emplace_back(d, i);
     }
+    std::sort(near.begin(), near.end());
+    std::sort(fnear.begin(), fnear.end());
+    for (size_t k = 0; k < near.size(); ++k) {
+      const bool constrained = near[k].first < creach;
+      const bool penalized = k < kPenaltyNearest || ref_poses.empty();
+      if (!constrained && !penalized) continue;
+      candidates_[s].push_back(near[k].second);
+      penalized_[s].push_back(penalized);
+      if (constrained) {
+        auto& ec = element_candidates_[j];
+        if (std::find(ec.begin(), ec.end(), near[k].second) == ec.end()) ec.push_back(near[k].second);
+      }
+    }
+    for (size_t k = 0; k < fnear.size() && (k < kPenaltyNearest + 2 || ref_poses.empty()); ++k)
+      follower_candidates_[s].push_back(fnear[k].second);
   }
   int row = 0;
   for (int j = 0; j < E; ++j) {
@@ -229,13 +256,14 @@ void LeaderProblem::evaluateImpl(const Eigen::VectorXd& x, bool deriv, NlpEvalua
   for (int s = 0; s < ns; ++s) {
     const Pose& P = traj.poses[s];
     const int cols = sample_cols_[s];
-    for (int oi : candidates_[s]) {
+    for (size_t ci = 0; ci < candidates_[s].size(); ++ci) {
+      const int oi = candidates_[s][ci];
       const DistanceResult dr = setup_.field->queryOne(oi, P.position, setup_.robot_radius);
       if (deriv) {
         drow.setZero();
         drow.head(cols) = dr.gradient.transpose() * traj.jacobian.block(4 * s, 0, 3, cols);
       }
-      addPenaltyPoint(dr.distance, deriv ? &drow : nullptr);
+      if (penalized_[s][ci]) addPenaltyPoint(dr.distance, deriv ? &drow : nullptr);
       for (int j : sampleElements(s)) {
         const auto& ec = element_candidates_[j];
         const auto it = std::lower_bound(ec.begin(), ec.end(), oi);

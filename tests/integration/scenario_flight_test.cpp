@@ -238,14 +238,21 @@ TEST(ScenarioFlight, LargeFormationKeepsAllTenFollowersSeparated) {
   EXPECT_GE(m["min_obstacle_distance"].get<double>(), 0.2);
   EXPECT_GE(m["min_inter_robot_distance"].get<double>(), 0.3);  // over all 45 pairs of followers
   for (int f = 1; f <= 10; ++f) EXPECT_TRUE(fs::exists(dir + "/mrs/f" + std::to_string(f) + ".txt")) << f;
-  // Two levels (table 5: r = ±0.25 m): the followers' heights span about 0.5 m.
-  double zmin = 1e9, zmax = -1e9;
-  for (int f = 1; f <= 10; ++f)
+  // Two levels (table 5: r = −0.25 for f1, f4, f6, f8, f10 and +0.25 for the others): over the
+  // flight the upper group flies 0.5 m above the lower one on average (followers may deviate
+  // up to max_deviation, so single samples vary; 0.1 m tolerance).
+  double upper = 0, lower = 0;
+  int nu = 0, nl = 0;
+  for (int f = 1; f <= 10; ++f) {
+    const bool low = f == 1 || f == 4 || f == 6 || f == 8 || f == 10;
     for (const auto& p : leaderTrack(dir, "f" + std::to_string(f))) {
-      zmin = std::min(zmin, p[2]);
-      zmax = std::max(zmax, p[2]);
+      (low ? lower : upper) += p[2];
+      ++(low ? nl : nu);
     }
-  EXPECT_NEAR(zmax - zmin, 0.5, 0.1);
+  }
+  ASSERT_GT(nu, 0);
+  ASSERT_GT(nl, 0);
+  EXPECT_NEAR(upper / nu - lower / nl, 0.5, 0.1);
 }
 
 TEST(ScenarioFlight, BadScenariosExitTwoWithAMessage) {

@@ -111,10 +111,7 @@ TEST_F(StatsBatch, InterruptedBatchResumesWithoutRecomputing) {
   EXPECT_FALSE(fs::exists(dir("resumed") + "/runs.partial.csv"));
 }
 
-// Disabled until the planner reproduces Table 6: with the current leader problem the maneuvers of
-// the initial trajectory are replaced by curves already at weight 0 (hover time alone makes a curve
-// cheaper), so the weight has nothing left to change. Issue 7 stays open for this.
-TEST_F(StatsBatch, DISABLED_FollowsTheThesisTrends) {
+TEST_F(StatsBatch, FollowsTheThesisTrends) {
   // Thesis 6.6: a higher rotation weight keeps fewer maneuvers, replacing them by curves.
   const auto runs = parseRunsCsv(slurp(dir("all") + "/runs.csv"), "runs.csv");
   const auto t = statsTable(runs, {0, 1000});

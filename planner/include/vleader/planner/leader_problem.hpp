@@ -50,7 +50,7 @@ struct LeaderTerms {
 class LeaderProblem : public NlpProblem {
  public:
   explicit LeaderProblem(LeaderProblemSetup setup, const std::vector<ControlElement>& reference = {},
-                         double candidate_margin = 1.5);
+                         double candidate_margin = 1.0);
 
   int numVariables() const override { return kElementVars * numElements(); }
   int numConstraints() const override;
@@ -79,7 +79,8 @@ class LeaderProblem : public NlpProblem {
   LeaderProblemSetup setup_;
   int num_samples_ = 0;
   int num_obstacle_rows_ = 0;
-  std::vector<std::vector<int>> candidates_;  ///< per sample: obstacle indices with a row
+  std::vector<std::vector<int>> candidates_;  ///< per sample: obstacles queried there
+  std::vector<std::vector<char>> penalized_;  ///< per sample and candidate: in the penalty term
   std::vector<int> all_obstacles_;            ///< penalty candidates for followers' positions per sample
   std::vector<std::vector<int>> follower_candidates_;
   std::vector<std::vector<int>> element_candidates_;  ///< per element, sorted: one constraint row each
