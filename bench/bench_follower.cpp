@@ -39,12 +39,15 @@ FollowerProblemSetup stepSetup(const DistanceField& field, const Pose& start, co
   return s;
 }
 
+// state.range(0): 0 = Ipopt, 1 = SLSQP (the closed loop's default for followers).
 void BM_FollowerMpcStep(benchmark::State& state) {
   // Two boxes beside the corridor, within the 1 m detection distance of the follower's samples.
   const DistanceField field{{makeBox("left", {0.8, 0.9, 1.0}, {0.6, 0.4, 2.0}, 0.3),
                              makeBox("right", {1.4, -0.75, 1.0}, {0.5, 0.3, 2.0}, -0.2)}};
   NlpSolverOptions opt;
   opt.warm_start = true;
+  opt.tolerance = 1e-5;  // as formation_flight.cpp
+  opt.algorithm = state.range(0) == 0 ? NlpAlgorithm::InteriorPoint : NlpAlgorithm::Sqp;
   NlpSolver solver(opt);
 
   // First step from a 0.25 m lateral error, initial point = reference controls.
@@ -66,16 +69,25 @@ void BM_FollowerMpcStep(benchmark::State& state) {
   const Eigen::VectorXd x0 = problem.pack(shifted);
 
   int iterations = 0, failures = 0;
+  double cost = 0.0;
   for (auto _ : state) {
     const SolveSummary r = solver.solve(problem, x0);
     iterations = r.iterations;
+    cost = r.cost;
     if (!usable(r.status)) ++failures;
     benchmark::DoNotOptimize(r.x.data());
   }
-  state.counters["ipopt_iterations"] = iterations;
+  state.counters["iterations"] = iterations;
   state.counters["failures"] = failures;
+  state.counters["cost"] = cost;
 }
-BENCHMARK(BM_FollowerMpcStep)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_FollowerMpcStep)
+    ->ArgName("sqp")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 
 // The problem's share of a step: one evaluation with derivatives (what Ipopt calls per iteration).
 void BM_FollowerEvaluate(benchmark::State& state) {

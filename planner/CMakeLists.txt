@@ -1,5 +1,7 @@
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
-vleader_module(NAME planner DEPS vleader::scene PRIVATE_DEPS PkgConfig::IPOPT)
+# NLopt 2.7 (libnlopt-dev) for SLSQP, the dense SQP backend of small problems.
+find_package(NLopt REQUIRED)
+vleader_module(NAME planner DEPS vleader::scene PRIVATE_DEPS PkgConfig::IPOPT NLopt::nlopt)
 # OMPL (1.5) gives variables, not a target; private to the one file that finds initial paths.
 find_package(ompl REQUIRED)
 target_include_directories(vleader_planner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})

@@ -130,6 +130,7 @@ FlightResult flyFormation(const FlightSetup& S) {
 
   LeaderPlanner leader_planner;
   NlpSolverOptions fopt;
+  fopt.algorithm = S.follower.algorithm;
   fopt.max_iterations = S.follower.max_iterations;
   fopt.warm_start = true;
   fopt.tolerance = 1e-5;

@@ -54,6 +54,7 @@ LeaderPlan LeaderPlanner::solve(const LeaderProblemSetup& setup, const std::vect
   }
   LeaderProblem problem(st);
   NlpSolverOptions o;
+  o.algorithm = setup.settings.algorithm;
   o.max_iterations = setup.settings.max_iterations;
   o.tolerance = setup.settings.tolerance;
   o.max_cpu_time = setup.settings.max_cpu_time;

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "nlp_backends.hpp"
 #include "vleader/planner/nlp.hpp"
 
 namespace vleader {
@@ -149,25 +150,13 @@ class TnlpAdapter : public Ipopt::TNLP {
       x_ = Eigen::Map<const Eigen::VectorXd>(x, n);
       p_.evaluate(x_, true, eval_);
       have_ = true;
-      // Keep the best feasible point seen: an iteration-capped solve then never returns
-      // something worse than a feasible guess.
-      if (std::isfinite(eval_.f) && eval_.f < best_feasible_f_) {
-        double v = 0.0;
-        for (int i = 0; i < eval_.g.size(); ++i) v = std::max({v, gl_[i] - eval_.g[i], eval_.g[i] - gu_[i]});
-        for (int i = 0; i < n; ++i) v = std::max({v, xl_[i] - x_[i], x_[i] - xu_[i]});
-        if (v <= feasibility_tol_) {
-          best_feasible_f_ = eval_.f;
-          best_feasible_ = x_;
-        }
-      }
+      best.offer(x_, eval_, xl_, xu_, gl_, gu_);
     }
     return std::isfinite(eval_.f);
   }
 
  public:
-  Eigen::VectorXd best_feasible_;
-  double best_feasible_f_ = INFINITY;
-  double feasibility_tol_ = 1e-6;
+  BestFeasible best;
 
  private:
   const NlpProblem& p_;
@@ -279,6 +268,26 @@ void NlpSolver::setOptions(const NlpSolverOptions& options) {
 }
 
 SolveSummary NlpSolver::solve(const NlpProblem& problem, const Eigen::VectorXd& x0) {
+  NlpAlgorithm algorithm = options_.algorithm;
+  // VLEADER_NLP=ipopt|sqp overrides the algorithm (experiments only).
+  if (const char* a = std::getenv("VLEADER_NLP")) {
+    const std::string v(a);
+    if (v == "ipopt") algorithm = NlpAlgorithm::InteriorPoint;
+    if (v == "sqp") algorithm = NlpAlgorithm::Sqp;
+  }
+  if (algorithm == NlpAlgorithm::Sqp) {
+    SolveSummary s = solveSqp(problem, x0, options_);
+    if (usable(s.status)) return s;
+    // Not usable: Ipopt from the best point SLSQP found (its time counts too).
+    SolveSummary ip = solveInteriorPoint(problem, s.max_violation <= 1e-6 ? s.x : x0);
+    ip.solve_ms += s.solve_ms;
+    ip.message = s.message + "; then " + ip.message;
+    return ip;
+  }
+  return solveInteriorPoint(problem, x0);
+}
+
+SolveSummary NlpSolver::solveInteriorPoint(const NlpProblem& problem, const Eigen::VectorXd& x0) {
   const auto t0 = std::chrono::steady_clock::now();
   Ipopt::SmartPtr<TnlpAdapter> tnlp = new TnlpAdapter(problem, x0);
   const Ipopt::ApplicationReturnStatus rs =
@@ -287,12 +296,12 @@ SolveSummary NlpSolver::solve(const NlpProblem& problem, const Eigen::VectorXd& 
   s.status = mapStatus(rs);
   s.x = tnlp->best_;
   if (s.x.size() != x0.size()) s.x = x0;
-  if (tnlp->best_feasible_.size() == x0.size()) {
+  if (tnlp->best.x.size() == x0.size()) {
     // Not converged, or converged to a worse or infeasible point: the best feasible iterate wins.
     NlpEvaluation last;
     problem.evaluate(s.x, false, last);
     const double v = maxViolation(problem, s.x);
-    if (v > tnlp->feasibility_tol_ || !(last.f <= tnlp->best_feasible_f_)) s.x = tnlp->best_feasible_;
+    if (v > tnlp->best.tolerance || !(last.f <= tnlp->best.f)) s.x = tnlp->best.x;
   }
   if (IsValid(impl_->app->Statistics())) s.iterations = impl_->app->Statistics()->IterationCount();
   NlpEvaluation e;

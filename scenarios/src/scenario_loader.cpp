@@ -529,11 +529,16 @@ void readLimits(const Value& v, MotionLimits& l) {
     m.failAt("vt_min", "vt_min " + Fmt::fmt(l.vt_min) + " is greater than vt_max " + Fmt::fmt(l.vt_max));
 }
 
+void readSolver(const Mapping& m, NlpAlgorithm& out) {
+  if (auto s = m.get("solver"))
+    out = s->word({"sqp", "ipopt"}) == "sqp" ? NlpAlgorithm::Sqp : NlpAlgorithm::InteriorPoint;
+}
+
 void readLeader(const Value& v, LeaderSettings& p, double safety_distance) {
-  const Mapping m(
-      v, {"horizon_fixed", "horizon_variable", "dt", "dt_min", "dt_max", "samples_per_element",
-          "detection_distance", "weights", "rotation_penalty", "migration_time", "include_followers",
-          "try_arc_for_maneuver", "optimize_maneuvers", "max_iterations", "tolerance", "max_cpu_time"});
+  const Mapping m(v, {"horizon_fixed", "horizon_variable", "dt", "dt_min", "dt_max", "samples_per_element",
+                      "detection_distance", "weights", "rotation_penalty", "migration_time",
+                      "include_followers", "try_arc_for_maneuver", "optimize_maneuvers", "solver",
+                      "max_iterations", "tolerance", "max_cpu_time"});
   m.integer("horizon_fixed", p.horizon_fixed, 1, 1000);
   m.integer("horizon_variable", p.horizon_variable, 1, 1000);
   m.number("dt", p.dt).number("dt_min", p.dt_min).number("dt_max", p.dt_max);
@@ -576,6 +581,7 @@ void readLeader(const Value& v, LeaderSettings& p, double safety_distance) {
   m.boolean("include_followers", p.include_followers);
   m.boolean("try_arc_for_maneuver", p.try_arc_for_maneuver);
   m.boolean("optimize_maneuvers", p.optimize_maneuvers);
+  readSolver(m, p.algorithm);
   m.integer("max_iterations", p.max_iterations, 1, 1000000);
   m.number("tolerance", p.tolerance).number("max_cpu_time", p.max_cpu_time);
   m.positive("tolerance", p.tolerance);
@@ -583,7 +589,9 @@ void readLeader(const Value& v, LeaderSettings& p, double safety_distance) {
 }
 
 void readFollower(const Value& v, FollowerSettings& f, double safety_distance) {
-  const Mapping m(v, {"horizon", "max_deviation", "detection_distance", "weights", "max_iterations"});
+  const Mapping m(v,
+                  {"horizon", "max_deviation", "detection_distance", "weights", "solver", "max_iterations"});
+  readSolver(m, f.algorithm);
   m.integer("horizon", f.horizon, 1, 1000);
   m.number("max_deviation", f.max_deviation).number("detection_distance", f.detection_distance);
   m.positive("max_deviation", f.max_deviation);

@@ -162,6 +162,13 @@ FollowerProblemSetup straightSetup(const DistanceField* field, double lateral_of
 
 Eigen::VectorXd referenceX(const FollowerProblem& p) { return p.pack(p.setup().reference); }
 
+// Another robot flying alongside, 0.4 m to the left.
+FollowerProblemSetup withNeighbourOnTheLeft(FollowerProblemSetup s) {
+  s.others.resize(1);
+  for (int k = 1; k <= s.horizon; ++k) s.others[0].emplace_back(0.5 * 0.25 * k, 0.4, 1.0);
+  return s;
+}
+
 TEST(FollowerProblem, SolveReturnsTowardsTheDesiredPositions) {
   const DistanceField empty{{}};
   FollowerProblem p(straightSetup(&empty, 0.3));
@@ -181,9 +188,7 @@ TEST(FollowerProblem, SolveKeepsClearanceAndSeparation) {
   // A ball the straight flight would graze (robot sphere inside it) and another robot flying
   // alongside on the left; passing above needs ~0.25 m of the 0.5 m allowed deviation.
   const DistanceField field{{makeSphere("ball", {0.65, 0.0, 0.8}, 0.1)}};
-  FollowerProblemSetup s = straightSetup(&field, 0.0);
-  s.others.resize(1);
-  for (int k = 1; k <= s.horizon; ++k) s.others[0].emplace_back(0.5 * 0.25 * k, 0.4, 1.0);
+  const FollowerProblemSetup s = withNeighbourOnTheLeft(straightSetup(&field, 0.0));
   FollowerProblem p(s);
   NlpEvaluation e0;
   p.evaluate(referenceX(p), false, e0);
@@ -216,4 +221,23 @@ TEST(FollowerProblem, RejectsMismatchedInputs) {
 }
 
 }  // namespace
+// The closed loop solves follower steps with SLSQP; Ipopt must find the same optimum (both are
+// local methods started from the same point on a problem whose only non-convexity here is the
+// ball, so the costs agree to the solvers' tolerances: 1e-3 relative is loose for both).
+TEST(FollowerProblem, SqpAndIpoptAgreeOnTheStepsOptimum) {
+  const DistanceField field{{makeSphere("ball", {0.65, 0.0, 0.8}, 0.1)}};
+  FollowerProblem p(withNeighbourOnTheLeft(straightSetup(&field, 0.1)));
+  NlpSolverOptions o;
+  o.tolerance = 1e-8;
+  NlpSolver ipopt(o);
+  o.algorithm = NlpAlgorithm::Sqp;
+  NlpSolver sqp(o);
+  const SolveSummary a = ipopt.solve(p, referenceX(p)), b = sqp.solve(p, referenceX(p));
+  ASSERT_TRUE(usable(a.status)) << a.message;
+  ASSERT_TRUE(usable(b.status)) << b.message;
+  EXPECT_LT(b.max_violation, 1e-6);
+  EXPECT_NEAR(b.cost, a.cost, 1e-3 * std::abs(a.cost)) << a.message << " / " << b.message;
+  EXPECT_EQ(b.message.rfind("slsqp", 0), 0u) << "SLSQP itself solved it, no Ipopt retry: " << b.message;
+}
+
 }  // namespace vleader

@@ -57,7 +57,16 @@ struct SolveSummary {
   Eigen::VectorXd x;
 };
 
+/// Which method solves the problem (both real solvers; see docs/performance.md for why two).
+enum class NlpAlgorithm {
+  InteriorPoint,  ///< Ipopt with a limited-memory Hessian (sparse; any size)
+  /// NLopt's SLSQP: dense SQP with a full BFGS Hessian; fast for small problems (≲ 200 variables).
+  /// A result that is not usable is retried with Ipopt.
+  Sqp
+};
+
 struct NlpSolverOptions {
+  NlpAlgorithm algorithm = NlpAlgorithm::InteriorPoint;
   int max_iterations = 200;
   double tolerance = 1e-6;
   double acceptable_tolerance = 1e-4;
@@ -70,8 +79,9 @@ struct NlpSolverOptions {
   std::string validate() const;  ///< empty when valid
 };
 
-/// Ipopt with a limited-memory Hessian; the application is created once and reused across
-/// solves (DEPENDENCIES.md: ~5 ms fixed overhead otherwise). Not thread-safe: one solver per thread.
+/// Ipopt with a limited-memory Hessian, or SLSQP (options.algorithm); the Ipopt application is created once
+/// and reused across solves (DEPENDENCIES.md: ~5 ms fixed overhead otherwise). Not thread-safe: one solver
+/// per thread.
 class NlpSolver {
  public:
   explicit NlpSolver(NlpSolverOptions options = {});
@@ -84,6 +94,7 @@ class NlpSolver {
   void setOptions(const NlpSolverOptions& options);
 
  private:
+  SolveSummary solveInteriorPoint(const NlpProblem& problem, const Eigen::VectorXd& x0);
   struct Impl;
   NlpSolverOptions options_;
   std::unique_ptr<Impl> impl_;

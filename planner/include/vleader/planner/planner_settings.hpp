@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "vleader/planner/nlp.hpp"
+
 namespace vleader {
 
 /// Limits of the control inputs (thesis 4.3) shared by leader and followers.
@@ -55,6 +57,8 @@ struct LeaderSettings {
   /// false: the initial trajectory's maneuvers are flown with their α as given (everything else
   /// is optimised); true: α is a decision variable where the guess has a maneuver.
   bool optimize_maneuvers = true;
+  /// The leader's solver (docs/scenario-format.md `planner.solver`).
+  NlpAlgorithm algorithm = NlpAlgorithm::InteriorPoint;
   int max_iterations = 200;
   double tolerance = 1e-6;
   /// Per solve [s]. A safety net only: results must not depend on the speed of the machine, so the
@@ -74,6 +78,8 @@ struct FollowerSettings {
   double max_deviation = 0.5;       ///< bound on |position - desired| [m] (lets the formation deform, 6.2)
   double detection_distance = 1.0;  ///< [m]
   FollowerWeights weights;
+  /// Small dense problems (3N variables): SLSQP, ~50× faster than Ipopt here (performance.md).
+  NlpAlgorithm algorithm = NlpAlgorithm::Sqp;
   int max_iterations = 100;
 };
 

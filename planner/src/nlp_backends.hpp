@@ -1,0 +1,34 @@
+#pragma once
+// The solver backends behind NlpSolver (private to planner/).
+
+#include <algorithm>
+#include <cmath>
+
+#include "vleader/planner/nlp.hpp"
+
+namespace vleader {
+
+/// The best feasible point of a solve: an iteration-capped solve then never returns something
+/// worse than a feasible iterate (both backends keep one).
+struct BestFeasible {
+  Eigen::VectorXd x;
+  double f = INFINITY;
+  double tolerance = 1e-6;
+  /// Offers the evaluated point (x, e) within the bounds (xl, xu, gl, gu).
+  void offer(const Eigen::VectorXd& xv, const NlpEvaluation& e, const Eigen::VectorXd& xl,
+             const Eigen::VectorXd& xu, const Eigen::VectorXd& gl, const Eigen::VectorXd& gu) {
+    if (!std::isfinite(e.f) || !(e.f < f)) return;
+    double v = 0.0;
+    for (int i = 0; i < e.g.size(); ++i) v = std::max({v, gl[i] - e.g[i], e.g[i] - gu[i]});
+    for (int i = 0; i < xv.size(); ++i) v = std::max({v, xl[i] - xv[i], xv[i] - xu[i]});
+    if (v <= tolerance) {
+      f = e.f;
+      x = xv;
+    }
+  }
+};
+
+/// NLopt's SLSQP: dense SQP with a BFGS Hessian, for small problems (nlp_solver_sqp.cpp).
+SolveSummary solveSqp(const NlpProblem& problem, const Eigen::VectorXd& x0, const NlpSolverOptions& options);
+
+}  // namespace vleader
