@@ -2,7 +2,9 @@
 //
 // Broad phase: FCL's dynamic AABB tree over every obstacle. Narrow phase per obstacle:
 //  - box and sphere: closed form (exact, and cheaper than GJK);
-//  - convex hull, query point outside: FCL GJK (libccd) against a probe sphere of negligible radius;
+//  - convex hull, query point outside: for hulls of up to kExactFaceLimit triangles, the nearest
+//    point of the faces visible from the point (exact, ~5× faster than GJK for the 12-triangle slabs
+//    of imported maps); for larger hulls FCL GJK (libccd) against a probe sphere of negligible radius;
 //  - convex hull, query point inside: the least-penetrated face plane, which is exact for a point
 //    in a convex polytope and avoids EPA (slow, ~1e-3 m error at FCL's default tolerance, and the
 //    Debian libfcl assert trap on overlap, DEPENDENCIES.md).
@@ -18,6 +20,7 @@
 #include <fcl/narrowphase/distance.h>
 
 #include <Eigen/Geometry>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -40,6 +43,10 @@ constexpr double kProbeRadius = 1e-9;
 // libccd, 1e-9 gives ~1e-6 m for ~30 % more time (DEPENDENCIES.md).
 constexpr double kGjkTolerance = 1e-9;
 
+// Hulls with at most this many triangles are measured face by face (exact); larger ones by GJK,
+// whose cost grows with the number of vertices more slowly.
+constexpr std::size_t kExactFaceLimit = 48;
+
 // Below this separation the direction (p - witness) is noise; the face normal is used instead.
 constexpr double kDirectionFloor = 1e-12;
 
@@ -59,6 +66,7 @@ struct Body {
   // Convex: outward unit normals and offsets of the hull's face planes (n . x <= d inside).
   std::vector<Eigen::Vector3d> normals;
   std::vector<double> offsets;
+  std::vector<std::array<Eigen::Vector3d, 3>> triangles;  // corners of face i (same order)
   std::unique_ptr<fcl::CollisionObjectd> object;
 };
 
@@ -151,6 +159,30 @@ void polishWitness(const Body& b, const Eigen::Vector3d& p, PointDistance& r) {
   r.distance = d;
 }
 
+// Nearest point of triangle abc to p, by the Voronoi region of p (vertex, edge or face region;
+// Ericson, Real-Time Collision Detection, 5.1.5).
+Eigen::Vector3d closestOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                                  const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0.0 && d2 <= 0.0) return a;
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0.0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return a + (d1 / (d1 - d3)) * ab;
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0.0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return a + (d2 / (d2 - d6)) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
+    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+  const double denom = 1.0 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
 PointDistance convexDistance(const Body& b, const Eigen::Vector3d& p) {
   std::size_t face = 0;
   double s = -kInf;
@@ -166,6 +198,25 @@ PointDistance convexDistance(const Body& b, const Eigen::Vector3d& p) {
     r.distance = s;
     r.witness = p - s * b.normals[face];
     r.gradient = b.normals[face];
+    return r;
+  }
+
+  if (b.triangles.size() <= kExactFaceLimit) {
+    // Outside: the nearest point of the solid is on a face whose plane p is in front of.
+    double best2 = kInf;
+    for (std::size_t i = 0; i < b.triangles.size(); ++i) {
+      if (b.normals[i].dot(p) - b.offsets[i] <= 0.0) continue;
+      const auto& t = b.triangles[i];
+      const Eigen::Vector3d w = closestOnTriangle(p, t[0], t[1], t[2]);
+      const double d2 = (p - w).squaredNorm();
+      if (d2 < best2) {
+        best2 = d2;
+        r.witness = w;
+      }
+    }
+    r.distance = std::sqrt(best2);
+    const Eigen::Vector3d v = p - r.witness;
+    r.gradient = r.distance > kDirectionFloor ? Eigen::Vector3d(v / r.distance) : b.normals[face];
     return r;
   }
 
@@ -238,6 +289,7 @@ Body makeBody(const Obstacle& o, int index) {
           if (len == 0.0) continue;  // a sliver carries no half-space
           b.normals.push_back(n / len);
           b.offsets.push_back(b.normals.back().dot(a));
+          b.triangles.push_back({a, hull.vertices[t[1]], hull.vertices[t[2]]});
         }
         geometry = std::make_shared<fcl::Convexd>(vertices, static_cast<int>(hull.triangles.size()), faces);
         break;

@@ -197,10 +197,10 @@ TEST(DistanceField, SphereQuerySubtractsRadius) {
 
 // ---- convex hulls -----------------------------------------------------------------------------
 
-TEST(DistanceField, ConvexHullMatchesBruteForce) {
-  std::mt19937 rng(11);
-  const Eigen::Vector3d c(60, -25, 8);
-  const auto cloud = randomPoints(rng, 25, c, 2.0);
+// Both narrow-phase paths: a small hull is measured face by face, a large one (more than 48
+// triangles) by GJK.
+void expectHullMatchesBruteForce(const std::vector<Eigen::Vector3d>& cloud, const Eigen::Vector3d& c) {
+  std::mt19937 rng(12);
   const ConvexHull h = computeConvexHull(cloud);
   const DistanceField f({makeConvex("c", cloud)});
   int inside = 0;
@@ -216,6 +216,24 @@ TEST(DistanceField, ConvexHullMatchesBruteForce) {
     inside += ref < 0.0;
   }
   EXPECT_GT(inside, 30);
+}
+
+TEST(DistanceField, ConvexHullMatchesBruteForce) {
+  std::mt19937 rng(11);
+  const Eigen::Vector3d c(60, -25, 8);
+  const auto cloud = randomPoints(rng, 25, c, 2.0);
+  ASSERT_LE(computeConvexHull(cloud).triangles.size(), 48u);
+  expectHullMatchesBruteForce(cloud, c);
+}
+
+TEST(DistanceField, LargeConvexHullMatchesBruteForce) {
+  std::mt19937 rng(13);
+  const Eigen::Vector3d c(-20, 5, 3);
+  std::vector<Eigen::Vector3d> cloud;
+  for (const auto& d : randomPoints(rng, 300, Eigen::Vector3d::Zero(), 1.0))
+    if (d.norm() > 0.1) cloud.push_back(c + 2.0 * d.normalized());
+  ASSERT_GT(computeConvexHull(cloud).triangles.size(), 48u);
+  expectHullMatchesBruteForce(cloud, c);
 }
 
 TEST(DistanceField, EightPointHullEqualsBox) {
