@@ -6,6 +6,8 @@
 #include <optional>
 #include <vector>
 
+#include "vleader/scene/triangle.hpp"
+
 namespace vleader::importers_detail {
 
 struct Polytope {
@@ -26,8 +28,6 @@ struct Polytope {
 /// (thinner than `flat_tolerance`).
 std::optional<Polytope> convexHull(const std::vector<Eigen::Vector3d>& points, double flat_tolerance = 1e-9);
 
-/// Closest point on triangle (a, b, c) to p (Ericson, Real-Time Collision Detection 5.1.5).
-Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                                       const Eigen::Vector3d& b, const Eigen::Vector3d& c);
+using vleader::closestPointOnTriangle;  // scene/triangle.hpp
 
 }  // namespace vleader::importers_detail

@@ -29,6 +29,7 @@
 
 #include "obstacle_geometry.hpp"
 #include "vleader/scene/convex_hull.hpp"
+#include "vleader/scene/triangle.hpp"
 
 namespace vleader {
 namespace {
@@ -159,30 +160,6 @@ void polishWitness(const Body& b, const Eigen::Vector3d& p, PointDistance& r) {
   r.distance = d;
 }
 
-// Nearest point of triangle abc to p, by the Voronoi region of p (vertex, edge or face region;
-// Ericson, Real-Time Collision Detection, 5.1.5).
-Eigen::Vector3d closestOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                                  const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
-  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0.0 && d2 <= 0.0) return a;
-  const Eigen::Vector3d bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0.0 && d4 <= d3) return b;
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return a + (d1 / (d1 - d3)) * ab;
-  const Eigen::Vector3d cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0.0 && d5 <= d6) return c;
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return a + (d2 / (d2 - d6)) * ac;
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
-    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
-  const double denom = 1.0 / (va + vb + vc);
-  return a + ab * (vb * denom) + ac * (vc * denom);
-}
-
 PointDistance convexDistance(const Body& b, const Eigen::Vector3d& p) {
   std::size_t face = 0;
   double s = -kInf;
@@ -207,7 +184,7 @@ PointDistance convexDistance(const Body& b, const Eigen::Vector3d& p) {
     for (std::size_t i = 0; i < b.triangles.size(); ++i) {
       if (b.normals[i].dot(p) - b.offsets[i] <= 0.0) continue;
       const auto& t = b.triangles[i];
-      const Eigen::Vector3d w = closestOnTriangle(p, t[0], t[1], t[2]);
+      const Eigen::Vector3d w = closestPointOnTriangle(p, t[0], t[1], t[2]);
       const double d2 = (p - w).squaredNorm();
       if (d2 < best2) {
         best2 = d2;
