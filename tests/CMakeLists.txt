@@ -19,7 +19,12 @@ function(vleader_test_folder dir name)
     VLEADER_BINARY="$<TARGET_FILE:vleader>"
     VLEADER_SHARED_MESHES="${PROJECT_SOURCE_DIR}/tests/data/meshes")
   vleader_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  set(_env "")
+  if(VLEADER_SANITIZE)
+    # Leaks inside third-party drivers are not ours (sanitizer/lsan.supp says which and why).
+    set(_env ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/lsan.supp:print_suppressions=0")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ${_env})
 endfunction()
 
 set(_all vleader::common vleader::scene vleader::planner vleader::scenarios vleader::render vleader::importers)

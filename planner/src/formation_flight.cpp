@@ -131,6 +131,10 @@ FlightResult flyFormation(const FlightSetup& S) {
   LeaderPlanner leader_planner;
   NlpSolverOptions fopt;
   fopt.algorithm = S.follower.algorithm;
+  // A failed follower step flies the shifted last plan (below). An Ipopt retry of an SLSQP failure
+  // costs ~30–100 ms, and the steps that fail are infeasible ones (the desired positions out of
+  // reach after a maneuver or a replan), where Ipopt fails too.
+  fopt.sqp_retry = false;
   fopt.max_iterations = S.follower.max_iterations;
   fopt.warm_start = true;
   fopt.tolerance = 1e-5;

@@ -9,6 +9,38 @@ namespace vleader {
 
 namespace {
 constexpr double kManeuverThreshold = 0.05;  // [rad] issue 3: maneuvers are |α| > 0.05
+
+// Candidate obstacles come from a reference trajectory (leader_problem.hpp): first the guess, then
+// the result, until the result meets the constraints of the problem built around itself (a result
+// that strayed near an obstacle the guess was far from gets that obstacle's rows and is re-solved).
+constexpr int kCandidateRounds = 3;
+
+SolveSummary solveAround(NlpSolver& solver, const LeaderProblemSetup& st, NlpSolverOptions o,
+                         std::vector<ControlElement>& elements) {
+  SolveSummary total;
+  double ms = 0.0;
+  int iterations = 0;
+  std::vector<ControlElement> reference = elements;
+  for (int round = 0; round < kCandidateRounds; ++round) {
+    const LeaderProblem problem(st, reference);
+    solver.setOptions(o);
+    total = solver.solve(problem, packElements(elements));
+    ms += total.solve_ms;
+    iterations += total.iterations;
+    elements = unpackElements(total.x);
+    // Only rows the solved problem did not have can make the result worse here; 0.1 mm of
+    // slack keeps the solver's own tolerance from triggering a round.
+    const LeaderProblem around(st, elements);
+    const double own = total.max_violation;
+    total.max_violation = std::max(own, maxViolation(around, total.x));
+    if (total.max_violation <= own + 1e-4) break;
+    reference = elements;
+    o.warm_start = true;
+  }
+  total.solve_ms = ms;
+  total.iterations = iterations;
+  return total;
+}
 }  // namespace
 
 LeaderPlanner::LeaderPlanner() : solver_(std::make_unique<NlpSolver>()) {}
@@ -19,7 +51,7 @@ LeaderPlan LeaderPlanner::judge(const LeaderProblemSetup& setup,
   LeaderPlan plan;
   plan.elements = elements;
   plan.variable_elements = setup.variable_elements;
-  LeaderProblem problem(setup);
+  const LeaderProblem problem(setup, elements);
   const Eigen::VectorXd x = packElements(elements);
   plan.terms = problem.terms(x);
   // Finer than the planner's samples by 10: element length / (10 K), at least every 2 cm.
@@ -52,18 +84,16 @@ LeaderPlan LeaderPlanner::solve(const LeaderProblemSetup& setup, const std::vect
       if (maneuver && !st.settings.optimize_maneuvers) st.alpha_fixed[j] = guess[j].alpha;
     }
   }
-  LeaderProblem problem(st);
   NlpSolverOptions o;
   o.algorithm = setup.settings.algorithm;
   o.max_iterations = setup.settings.max_iterations;
   o.tolerance = setup.settings.tolerance;
   o.max_cpu_time = setup.settings.max_cpu_time;
   o.warm_start = warm;
-  solver_->setOptions(o);
-  SolveSummary summary = solver_->solve(problem, packElements(guess));
+  std::vector<ControlElement> result = guess;
+  SolveSummary summary = solveAround(*solver_, st, o, result);
   // A maneuver the solver shrank below the counting threshold is removed: α = 0 exactly, and a
   // short warm re-solve repairs what the snap changed.
-  std::vector<ControlElement> result = unpackElements(summary.x);
   bool snapped = false;
   for (size_t j = 0; j < result.size(); ++j)
     if (st.alpha_free[j] && std::abs(result[j].alpha) <= kManeuverThreshold) {
@@ -72,16 +102,12 @@ LeaderPlan LeaderPlanner::solve(const LeaderProblemSetup& setup, const std::vect
       snapped = true;
     }
   if (snapped) {
-    LeaderProblem again(st);
     o.warm_start = true;
-    solver_->setOptions(o);
-    const SolveSummary second = solver_->solve(again, packElements(result));
     const double ms = summary.solve_ms;
     const int its = summary.iterations;
-    summary = second;
+    summary = solveAround(*solver_, st, o, result);
     summary.solve_ms += ms;
     summary.iterations += its;
-    result = unpackElements(summary.x);
   }
   LeaderPlan plan = judge(st, result);
   plan.summary = summary;

@@ -130,6 +130,31 @@ LeaderProblem::LeaderProblem(LeaderProblemSetup setup, const std::vector<Control
     for (size_t k = 0; k < fnear.size() && (k < kPenaltyNearest + 2 || ref_poses.empty()); ++k)
       follower_candidates_[s].push_back(fnear[k].second);
   }
+  // Element durations change during a solve, so an obstacle near element j's samples on the
+  // reference may come near those of j ± 1: each element's rows cover its neighbours' obstacles
+  // too (without this the leader slipped past the far side of a slalom pillar between rounds).
+  if (!ref_poses.empty()) {
+    std::vector<std::vector<int>> widened(E);
+    for (int j = 0; j < E; ++j) {
+      for (int dj = -1; dj <= 1; ++dj)
+        if (j + dj >= 0 && j + dj < E)
+          widened[j].insert(widened[j].end(), element_candidates_[j + dj].begin(),
+                            element_candidates_[j + dj].end());
+      std::sort(widened[j].begin(), widened[j].end());
+      widened[j].erase(std::unique(widened[j].begin(), widened[j].end()), widened[j].end());
+    }
+    element_candidates_ = std::move(widened);
+    for (int s = 0; s < num_samples_; ++s) {
+      const int j = s == 0 ? 0 : (s - 1) / K;
+      const bool boundary = s > 0 && (s - 1) % K == K - 1 && j + 1 < E;
+      for (int jj = j; jj <= (boundary ? j + 1 : j); ++jj)
+        for (int oi : element_candidates_[jj])
+          if (std::find(candidates_[s].begin(), candidates_[s].end(), oi) == candidates_[s].end()) {
+            candidates_[s].push_back(oi);
+            penalized_[s].push_back(false);
+          }
+    }
+  }
   int row = 0;
   for (int j = 0; j < E; ++j) {
     std::sort(element_candidates_[j].begin(), element_candidates_[j].end());

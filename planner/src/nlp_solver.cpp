@@ -277,7 +277,7 @@ SolveSummary NlpSolver::solve(const NlpProblem& problem, const Eigen::VectorXd& 
   }
   if (algorithm == NlpAlgorithm::Sqp) {
     SolveSummary s = solveSqp(problem, x0, options_);
-    if (usable(s.status)) return s;
+    if (usable(s.status) || !options_.sqp_retry) return s;
     // Not usable: Ipopt from the best point SLSQP found (its time counts too).
     SolveSummary ip = solveInteriorPoint(problem, s.max_violation <= 1e-6 ? s.x : x0);
     ip.solve_ms += s.solve_ms;

@@ -255,6 +255,27 @@ TEST(ScenarioFlight, LargeFormationKeepsAllTenFollowersSeparated) {
   EXPECT_NEAR(upper / nu - lower / nl, 0.5, 0.1);
 }
 
+TEST(ScenarioFlight, OfficeFliesFromRoomToRoomOnTheImportedMap) {
+  // Issue 6: the imported office (846 hulls), initial path by OMPL, start in the north-west room
+  // and goal in the east wing, which meet only around the wall end at (3.27, 2.3).
+  const std::string dir = outDir("run_office");
+  std::string out;
+  ASSERT_EQ(runVleader("run " + scenario("office") + " -o " + dir + " --no-figures", &out), 0) << out;
+  const auto m = readJson(dir + "/metrics.json");
+  EXPECT_TRUE(m["reached_goal"].get<bool>());
+  EXPECT_GE(m["min_obstacle_distance"].get<double>(), 0.15);    // safety distance of office.yaml
+  EXPECT_GE(m["min_inter_robot_distance"].get<double>(), 0.3);  // min separation
+  // Every robot ends in the east wing (x > 3.27, y < 2.3) having started in the room.
+  for (const std::string robot : {"leader", "f1", "f2", "f3", "f4"}) {
+    const auto track = leaderTrack(dir, robot);
+    ASSERT_FALSE(track.empty()) << robot;
+    EXPECT_LT(track.front()[0], 3.27) << robot;
+    EXPECT_GT(track.front()[1], 2.3) << robot;
+    EXPECT_GT(track.back()[0], 3.27) << robot;
+    EXPECT_LT(track.back()[1], 2.3) << robot;
+  }
+}
+
 TEST(ScenarioFlight, BadScenariosExitTwoWithAMessage) {
   const fs::path dir = fs::temp_directory_path() / ("vleader_it_bad_" + std::to_string(::getpid()));
   fs::create_directories(dir);

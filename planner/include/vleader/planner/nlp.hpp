@@ -61,12 +61,15 @@ struct SolveSummary {
 enum class NlpAlgorithm {
   InteriorPoint,  ///< Ipopt with a limited-memory Hessian (sparse; any size)
   /// NLopt's SLSQP: dense SQP with a full BFGS Hessian; fast for small problems (≲ 200 variables).
-  /// A result that is not usable is retried with Ipopt.
+  /// A result that is not usable is retried with Ipopt (NlpSolverOptions::sqp_retry).
   Sqp
 };
 
 struct NlpSolverOptions {
   NlpAlgorithm algorithm = NlpAlgorithm::InteriorPoint;
+  /// Sqp only: retry an unusable SLSQP result with Ipopt. Callers with a cheap fallback of their
+  /// own (the followers fly their shifted last plan) turn it off.
+  bool sqp_retry = true;
   int max_iterations = 200;
   double tolerance = 1e-6;
   double acceptable_tolerance = 1e-4;
