@@ -20,11 +20,15 @@ function(vleader_test_folder dir name)
     VLEADER_SHARED_MESHES="${PROJECT_SOURCE_DIR}/tests/data/meshes")
   vleader_warnings(${name})
   set(_env "")
+  set(_timeout 600)
   if(VLEADER_SANITIZE)
     # Leaks inside third-party drivers are not ours (sanitizer/lsan.supp says which and why).
     set(_env ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/lsan.supp:print_suppressions=0")
+    # Instrumented Ipopt callbacks and distance queries run 3–5× slower; the statistics batches
+    # of the integration tests need more than the Release budget.
+    set(_timeout 3600)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ${_env})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT ${_timeout} ${_env})
 endfunction()
 
 set(_all vleader::common vleader::scene vleader::planner vleader::scenarios vleader::render vleader::importers)
