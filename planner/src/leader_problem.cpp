@@ -37,6 +37,15 @@ Eigen::Matrix2d drot2(double a) {
   return r;
 }
 
+// The elements a sample belongs to: sample s > 0 is the end of element (s−1)/K and, at element
+// boundaries, the start of the next; sample 0 is the start of element 0.
+std::vector<int> elementsOfSample(int s, int K, int E) {
+  if (s == 0) return {0};
+  const int j = (s - 1) / K;
+  if ((s - 1) % K == K - 1 && j + 1 < E) return {j, j + 1};
+  return {j};
+}
+
 }  // namespace
 
 double obstaclePenalty(double c, double D, double s, double* d) {
@@ -145,9 +154,7 @@ LeaderProblem::LeaderProblem(LeaderProblemSetup setup, const std::vector<Control
     }
     element_candidates_ = std::move(widened);
     for (int s = 0; s < num_samples_; ++s) {
-      const int j = s == 0 ? 0 : (s - 1) / K;
-      const bool boundary = s > 0 && (s - 1) % K == K - 1 && j + 1 < E;
-      for (int jj = j; jj <= (boundary ? j + 1 : j); ++jj)
+      for (int jj : elementsOfSample(s, K, E))
         for (int oi : element_candidates_[jj])
           if (std::find(candidates_[s].begin(), candidates_[s].end(), oi) == candidates_[s].end()) {
             candidates_[s].push_back(oi);
@@ -269,15 +276,6 @@ void LeaderProblem::evaluateImpl(const Eigen::VectorXd& x, bool deriv, NlpEvalua
   };
   std::vector<std::vector<RowAcc>> acc(E);
   for (int j = 0; j < E; ++j) acc[j].resize(element_candidates_[j].size());
-  auto sampleElements = [&](int s) {
-    // Sample s is the end of element (s−1)/K and, at element boundaries, the start of the next.
-    std::vector<int> js;
-    if (s == 0) return std::vector<int>{0};
-    const int j = (s - 1) / K;
-    js.push_back(j);
-    if ((s - 1) % K == K - 1 && j + 1 < E) js.push_back(j + 1);
-    return js;
-  };
   for (int s = 0; s < ns; ++s) {
     const Pose& P = traj.poses[s];
     const int cols = sample_cols_[s];
@@ -289,7 +287,7 @@ void LeaderProblem::evaluateImpl(const Eigen::VectorXd& x, bool deriv, NlpEvalua
         drow.head(cols) = dr.gradient.transpose() * traj.jacobian.block(4 * s, 0, 3, cols);
       }
       if (penalized_[s][ci]) addPenaltyPoint(dr.distance, deriv ? &drow : nullptr);
-      for (int j : sampleElements(s)) {
+      for (int j : elementsOfSample(s, K, E)) {
         const auto& ec = element_candidates_[j];
         const auto it = std::lower_bound(ec.begin(), ec.end(), oi);
         if (it == ec.end() || *it != oi) continue;

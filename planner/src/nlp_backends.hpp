@@ -26,6 +26,13 @@ struct BestFeasible {
       x = xv;
     }
   }
+  /// The solver's final point, or the best feasible iterate when that one is infeasible or worse.
+  Eigen::VectorXd choose(const NlpProblem& problem, const Eigen::VectorXd& final_x) const {
+    if (x.size() != final_x.size()) return final_x;
+    NlpEvaluation last;
+    problem.evaluate(final_x, false, last);
+    return maxViolation(problem, final_x) > tolerance || !(last.f <= f) ? x : final_x;
+  }
 };
 
 /// NLopt's SLSQP: dense SQP with a BFGS Hessian, for small problems (nlp_solver_sqp.cpp).

@@ -296,13 +296,8 @@ SolveSummary NlpSolver::solveInteriorPoint(const NlpProblem& problem, const Eige
   s.status = mapStatus(rs);
   s.x = tnlp->best_;
   if (s.x.size() != x0.size()) s.x = x0;
-  if (tnlp->best.x.size() == x0.size()) {
-    // Not converged, or converged to a worse or infeasible point: the best feasible iterate wins.
-    NlpEvaluation last;
-    problem.evaluate(s.x, false, last);
-    const double v = maxViolation(problem, s.x);
-    if (v > tnlp->best.tolerance || !(last.f <= tnlp->best.f)) s.x = tnlp->best.x;
-  }
+  // Not converged, or converged to a worse or infeasible point: the best feasible iterate wins.
+  s.x = tnlp->best.choose(problem, s.x);
   if (IsValid(impl_->app->Statistics())) s.iterations = impl_->app->Statistics()->IterationCount();
   NlpEvaluation e;
   problem.evaluate(s.x, false, e);

@@ -166,13 +166,7 @@ SolveSummary solveSqp(const NlpProblem& problem, const Eigen::VectorXd& x0, cons
   SolveSummary s;
   s.status = mapStatus(r);
   s.iterations = c.evaluations;
-  s.x = Eigen::Map<const Eigen::VectorXd>(x.data(), n);
-  s.max_violation = maxViolation(problem, s.x);
-  if (c.best.x.size() == n) {
-    NlpEvaluation last;
-    problem.evaluate(s.x, false, last);
-    if (s.max_violation > c.best.tolerance || !(last.f <= c.best.f)) s.x = c.best.x;
-  }
+  s.x = c.best.choose(problem, Eigen::Map<const Eigen::VectorXd>(x.data(), n));
   NlpEvaluation e;
   problem.evaluate(s.x, false, e);
   s.cost = e.f;
