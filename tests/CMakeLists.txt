@@ -35,6 +35,8 @@ set(_all vleader::common vleader::scene vleader::planner vleader::scenarios vlea
 vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/unit/common test_common vleader::common)
 vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/unit/scene test_scene vleader::scene)
 vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/unit/planner test_planner vleader::planner)
+# The QP solver of the SQP backend is private to planner/ and tested on its own.
+target_include_directories(test_planner PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/unit/scenarios test_scenarios vleader::scenarios)
 vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/unit/render test_render vleader::render)
 vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/unit/importers test_importers vleader::importers)

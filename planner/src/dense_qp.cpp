@@ -1,0 +1,231 @@
+#include "dense_qp.hpp"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace vleader {
+
+namespace {
+
+constexpr double kInfiniteBound = 1e19;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// One constraint nᵀx ≥ b of the active set: row `index` of C (normal sign·C_i) or variable
+// bound `index` (normal sign·e_i). Equalities are added first and never dropped.
+struct Constraint {
+  bool row = true;
+  int index = 0;
+  double sign = 1.0;
+  bool equality = false;
+};
+
+class GoldfarbIdnani {
+ public:
+  GoldfarbIdnani(const DenseQp& qp, double tol) : qp_(qp), tol_(tol), n_(static_cast<int>(qp.g.size())) {
+    Ct_ = qp.C.transpose();
+    row_norm_.resize(qp.C.rows());
+    for (int i = 0; i < qp.C.rows(); ++i) row_norm_[i] = std::max(1.0, Ct_.col(i).norm());
+    R_.setZero(n_, n_);
+    u_.setZero(n_);
+    d_.resize(n_);
+    active_lo_.assign(qp.C.rows() + n_, 0);
+    active_hi_.assign(qp.C.rows() + n_, 0);
+  }
+
+  DenseQpResult solve(int max_iterations) {
+    DenseQpResult res;
+    const int m = static_cast<int>(qp_.C.rows());
+    res.y.setZero(m);
+    res.z.setZero(n_);
+    max_iterations_ = max_iterations > 0 ? max_iterations : 10 * (n_ + m) + 100;
+    const Eigen::LLT<Eigen::MatrixXd> llt(qp_.H);
+    if (llt.info() != Eigen::Success) {
+      res.status = DenseQpStatus::NotConvex;
+      res.x.setZero(n_);
+      return res;
+    }
+    // J = L⁻ᵀ: then Jᵀ H J = I, and x = −H⁻¹g is the unconstrained minimum.
+    J_.setIdentity(n_, n_);
+    llt.matrixU().solveInPlace(J_);
+    x_ = -llt.solve(qp_.g);
+
+    auto finish = [&](DenseQpStatus status) {
+      res.status = status;
+      res.x = x_;
+      res.iterations = iterations_;
+      for (int k = 0; k < q_; ++k) {
+        const Constraint& c = active_[k];
+        (c.row ? res.y : res.z)[c.index] += c.sign * u_[k];
+      }
+      return res;
+    };
+
+    // Equalities first (thesis-independent: the goal rows of a problem may be equalities).
+    for (int i = 0; i < m; ++i) {
+      if (!(qp_.c_l[i] > -kInfiniteBound && qp_.c_u[i] < kInfiniteBound && qp_.c_u[i] - qp_.c_l[i] <= 0.0))
+        continue;
+      Constraint c{true, i, 1.0, true};
+      if (Ct_.col(i).dot(x_) - qp_.c_l[i] > 0.0) c.sign = -1.0;
+      const Outcome o = add(c);
+      if (o != Outcome::Added && o != Outcome::Redundant)
+        return finish(o == Outcome::Limit ? DenseQpStatus::MaxIterations : DenseQpStatus::Infeasible);
+    }
+
+    Eigen::VectorXd cx(m);
+    for (;;) {
+      // The most violated constraint, by its violation relative to the row's norm.
+      cx.noalias() = qp_.C * x_;
+      double worst = -tol_;
+      Constraint p;
+      bool found = false;
+      auto consider = [&](double slack, double norm, const Constraint& c) {
+        if (slack < -tol_ * norm && slack / norm < worst) {
+          worst = slack / norm;
+          p = c;
+          found = true;
+        }
+      };
+      for (int i = 0; i < m; ++i) {
+        if (qp_.c_u[i] - qp_.c_l[i] <= 0.0) continue;  // equality (already active)
+        if (!active_lo_[i] && qp_.c_l[i] > -kInfiniteBound)
+          consider(cx[i] - qp_.c_l[i], row_norm_[i], {true, i, 1.0, false});
+        if (!active_hi_[i] && qp_.c_u[i] < kInfiniteBound)
+          consider(qp_.c_u[i] - cx[i], row_norm_[i], {true, i, -1.0, false});
+      }
+      for (int j = 0; j < n_; ++j) {
+        if (!active_lo_[m + j] && qp_.x_l[j] > -kInfiniteBound)
+          consider(x_[j] - qp_.x_l[j], 1.0, {false, j, 1.0, false});
+        if (!active_hi_[m + j] && qp_.x_u[j] < kInfiniteBound)
+          consider(qp_.x_u[j] - x_[j], 1.0, {false, j, -1.0, false});
+      }
+      if (!found) return finish(DenseQpStatus::Optimal);
+      const Outcome o = add(p);
+      if (o == Outcome::Infeasible) return finish(DenseQpStatus::Infeasible);
+      if (o == Outcome::Limit) return finish(DenseQpStatus::MaxIterations);
+    }
+  }
+
+ private:
+  enum class Outcome { Added, Redundant, Infeasible, Limit };
+
+  double bound(const Constraint& c) const {
+    if (c.row) return c.sign > 0 ? qp_.c_l[c.index] : -qp_.c_u[c.index];
+    return c.sign > 0 ? qp_.x_l[c.index] : -qp_.x_u[c.index];
+  }
+  double dotNormal(const Constraint& c, const Eigen::VectorXd& v) const {
+    return c.sign * (c.row ? Ct_.col(c.index).dot(v) : v[c.index]);
+  }
+  double slack(const Constraint& c) const { return dotNormal(c, x_) - bound(c); }
+  void markActive(const Constraint& c, char on) {
+    const int k = c.row ? c.index : static_cast<int>(qp_.C.rows()) + c.index;
+    (c.sign > 0 || c.equality ? active_lo_ : active_hi_)[k] = on;
+  }
+
+  // Steps towards satisfying p (Goldfarb–Idnani step 2): primal along z = J₂J₂ᵀn within the
+  // null space of the active normals, dual along r = R⁻¹J₁ᵀn; a partial step drops the active
+  // constraint whose multiplier reaches 0 first.
+  Outcome add(const Constraint& p) {
+    double up = 0.0;  // p's multiplier
+    for (;;) {
+      if (++iterations_ > max_iterations_) return Outcome::Limit;
+      const double sp = slack(p);
+      if (p.row)
+        d_.noalias() = J_.transpose() * Ct_.col(p.index);
+      else
+        d_ = J_.row(p.index).transpose();
+      d_ *= p.sign;
+      const int free = n_ - q_;
+      z_.noalias() = J_.rightCols(free) * d_.tail(free);
+      r_ = R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>().solve(d_.head(q_));
+      double t1 = kInf;
+      int k = -1;
+      for (int j = 0; j < q_; ++j)
+        if (!active_[j].equality && r_[j] > 1e-14 && u_[j] / r_[j] < t1) {
+          t1 = u_[j] / r_[j];
+          k = j;
+        }
+      const double zn = d_.tail(free).squaredNorm();  // = nᵀz
+      const bool dependent = !(zn > 1e-20 * std::max(1.0, d_.squaredNorm()));
+      const double t2 = dependent ? kInf : -sp / zn;
+      if (dependent && k < 0) return sp >= -tol_ ? Outcome::Redundant : Outcome::Infeasible;
+      const double t = std::min(t1, t2);
+      if (!dependent) x_ += t * z_;
+      u_.head(q_) -= t * r_;
+      up += t;
+      if (!dependent && t2 <= t1) {
+        // Rotate d so that only its first q + 1 entries are non-zero; J follows (J ← J Gᵀ).
+        for (int i = n_ - 1; i > q_; --i) rotateColumns(i - 1, i, d_[i - 1], d_[i], &d_);
+        R_.col(q_).head(q_ + 1) = d_.head(q_ + 1);
+        active_.push_back(p);
+        u_[q_] = up;
+        ++q_;
+        markActive(p, 1);
+        return Outcome::Added;
+      }
+      drop(k);
+    }
+  }
+
+  // Givens rotation G with G·[a; b] = [h; 0], applied to J's columns i, j (and to v's entries).
+  void rotateColumns(int i, int j, double a, double b, Eigen::VectorXd* v) {
+    if (b == 0.0) return;
+    const double h = std::hypot(a, b), c = a / h, s = b / h;
+    for (int r = 0; r < n_; ++r) {
+      const double ji = J_(r, i), jj = J_(r, j);
+      J_(r, i) = c * ji + s * jj;
+      J_(r, j) = -s * ji + c * jj;
+    }
+    if (v) {
+      (*v)[i] = h;
+      (*v)[j] = 0.0;
+    }
+  }
+
+  // Removes the k-th active constraint; R's Hessenberg part is made triangular again.
+  void drop(int k) {
+    markActive(active_[k], 0);
+    active_.erase(active_.begin() + k);
+    for (int j = k; j + 1 < q_; ++j) {
+      u_[j] = u_[j + 1];
+      R_.col(j).head(q_) = R_.col(j + 1).head(q_);
+    }
+    R_.col(q_ - 1).setZero();
+    u_[q_ - 1] = 0.0;
+    --q_;
+    for (int j = k; j < q_; ++j) {
+      const double a = R_(j, j), b = R_(j + 1, j);
+      if (b == 0.0) continue;
+      const double h = std::hypot(a, b), c = a / h, s = b / h;
+      for (int col = j; col < q_; ++col) {
+        const double rj = R_(j, col), rj1 = R_(j + 1, col);
+        R_(j, col) = c * rj + s * rj1;
+        R_(j + 1, col) = -s * rj + c * rj1;
+      }
+      R_(j + 1, j) = 0.0;
+      rotateColumns(j, j + 1, a, b, nullptr);
+    }
+  }
+
+  const DenseQp& qp_;
+  double tol_;
+  int n_;
+  int q_ = 0;
+  int iterations_ = 0, max_iterations_ = 0;
+  Eigen::MatrixXd Ct_, J_, R_;
+  Eigen::VectorXd x_, u_, d_, z_, r_;
+  std::vector<double> row_norm_;
+  std::vector<Constraint> active_;
+  std::vector<char> active_lo_, active_hi_;
+};
+
+}  // namespace
+
+DenseQpResult solveDenseQp(const DenseQp& qp, double feasibility_tolerance, int max_iterations) {
+  GoldfarbIdnani solver(qp, feasibility_tolerance);
+  return solver.solve(max_iterations);
+}
+
+}  // namespace vleader

@@ -1,0 +1,140 @@
+// The Goldfarb–Idnani QP solver of the SQP backend. A convex QP's solution is certified by its
+// KKT conditions, so random problems are checked against them (stationarity, primal and dual
+// feasibility, complementarity) rather than against another solver; plus hand-worked cases.
+
+#include "dense_qp.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <random>
+
+namespace {
+
+using namespace vleader;
+constexpr double kInf = 2e19;
+
+// Largest KKT residual of a claimed solution (0 for an exact optimum).
+double kktResidual(const DenseQp& qp, const DenseQpResult& r) {
+  double worst = (qp.H * r.x + qp.g - qp.C.transpose() * r.y - r.z).lpNorm<Eigen::Infinity>();
+  const Eigen::VectorXd cx = qp.C * r.x;
+  for (int i = 0; i < cx.size(); ++i) {
+    worst = std::max({worst, qp.c_l[i] - cx[i], cx[i] - qp.c_u[i]});
+    // y_i > 0 only at the lower bound, < 0 only at the upper bound.
+    if (r.y[i] > 0) worst = std::max(worst, std::min(r.y[i], cx[i] - qp.c_l[i]));
+    if (r.y[i] < 0) worst = std::max(worst, std::min(-r.y[i], qp.c_u[i] - cx[i]));
+  }
+  for (int j = 0; j < r.x.size(); ++j) {
+    worst = std::max({worst, qp.x_l[j] - r.x[j], r.x[j] - qp.x_u[j]});
+    if (r.z[j] > 0) worst = std::max(worst, std::min(r.z[j], r.x[j] - qp.x_l[j]));
+    if (r.z[j] < 0) worst = std::max(worst, std::min(-r.z[j], qp.x_u[j] - r.x[j]));
+  }
+  return worst;
+}
+
+DenseQp randomQp(std::mt19937& rng, int n, int m, bool equalities) {
+  std::normal_distribution<double> N(0.0, 1.0);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  DenseQp qp;
+  const Eigen::MatrixXd A = Eigen::MatrixXd::NullaryExpr(n, n, [&] { return N(rng); });
+  qp.H = A * A.transpose() + 0.1 * Eigen::MatrixXd::Identity(n, n);
+  qp.g = Eigen::VectorXd::NullaryExpr(n, [&] { return 3.0 * N(rng); });
+  qp.C = Eigen::MatrixXd::NullaryExpr(m, n, [&] { return N(rng); });
+  // Feasible by construction: every constraint holds at x_f.
+  const Eigen::VectorXd xf = Eigen::VectorXd::NullaryExpr(n, [&] { return 0.5 * N(rng); });
+  const Eigen::VectorXd cf = qp.C * xf;
+  qp.c_l.resize(m);
+  qp.c_u.resize(m);
+  for (int i = 0; i < m; ++i) {
+    const double kind = U(rng);
+    if (equalities && kind < 0.1) {
+      qp.c_l[i] = qp.c_u[i] = cf[i];
+    } else if (kind < 0.5) {
+      qp.c_l[i] = cf[i] - U(rng);
+      qp.c_u[i] = kInf;
+    } else if (kind < 0.8) {
+      qp.c_l[i] = -kInf;
+      qp.c_u[i] = cf[i] + U(rng);
+    } else {
+      qp.c_l[i] = cf[i] - U(rng);
+      qp.c_u[i] = cf[i] + 0.1 * U(rng);
+    }
+  }
+  qp.x_l = xf.array() - 1.0;
+  qp.x_u = xf.array() + 0.5;
+  return qp;
+}
+
+TEST(DenseQp, RandomFeasibleProblemsMeetTheirKktConditions) {
+  std::mt19937 rng(7);
+  int active_total = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int n = 2 + trial % 40, m = 1 + (trial * 7) % 90;
+    const DenseQp qp = randomQp(rng, n, m, trial % 2 == 0);
+    const DenseQpResult r = solveDenseQp(qp);
+    ASSERT_EQ(r.status, DenseQpStatus::Optimal) << "trial " << trial;
+    // Residuals of a backward-stable solve with condition numbers ~1e3: 1e-8 is ample.
+    EXPECT_LE(kktResidual(qp, r), 1e-8) << "trial " << trial << " n " << n << " m " << m;
+    active_total += (r.y.array() != 0).count() + (r.z.array() != 0).count();
+  }
+  EXPECT_GT(active_total, 100);  // the problems do exercise the active set
+}
+
+TEST(DenseQp, HandWorkedProjectionOntoAHalfPlane) {
+  // min ½|x − (2, 2)|² s.t. x₁ + x₂ ≤ 2: the projection (1, 1), multiplier −2 on the upper side.
+  DenseQp qp;
+  qp.H = Eigen::Matrix2d::Identity();
+  qp.g = Eigen::Vector2d(-2, -2);
+  qp.C = Eigen::RowVector2d(1, 1);
+  qp.c_l = Eigen::VectorXd::Constant(1, -kInf);
+  qp.c_u = Eigen::VectorXd::Constant(1, 2.0);
+  qp.x_l = Eigen::Vector2d::Constant(-kInf);
+  qp.x_u = Eigen::Vector2d::Constant(kInf);
+  const DenseQpResult r = solveDenseQp(qp);
+  ASSERT_EQ(r.status, DenseQpStatus::Optimal);
+  EXPECT_NEAR(r.x[0], 1.0, 1e-12);
+  EXPECT_NEAR(r.x[1], 1.0, 1e-12);
+  EXPECT_NEAR(r.y[0], -1.0, 1e-12);  // H x + g = (−1, −1) = Cᵀ y
+}
+
+TEST(DenseQp, DegenerateActiveSetsAndRedundantEqualities) {
+  // Three constraints through the optimum of a 2-variable problem (one is redundant), and an
+  // equality given twice: the solver must not stall or call it infeasible.
+  DenseQp qp;
+  qp.H = Eigen::Matrix2d::Identity();
+  qp.g = Eigen::Vector2d(-3, -3);
+  qp.C.resize(5, 2);
+  qp.C << 1, 0, 0, 1, 1, 1, 1, -1, 2, -2;
+  qp.c_l = Eigen::VectorXd::Constant(5, -kInf);
+  qp.c_u.resize(5);
+  qp.c_u << 1, 1, 2, kInf, kInf;
+  qp.c_l[3] = qp.c_u[3] = 0.0;  // x₁ = x₂ ...
+  qp.c_l[4] = qp.c_u[4] = 0.0;  // ... twice
+  qp.x_l = Eigen::Vector2d::Constant(-kInf);
+  qp.x_u = Eigen::Vector2d::Constant(kInf);
+  const DenseQpResult r = solveDenseQp(qp);
+  ASSERT_EQ(r.status, DenseQpStatus::Optimal);
+  EXPECT_NEAR(r.x[0], 1.0, 1e-12);
+  EXPECT_NEAR(r.x[1], 1.0, 1e-12);
+  EXPECT_LE(kktResidual(qp, r), 1e-10);
+}
+
+TEST(DenseQp, InfeasibleConstraintsAndANonConvexHessianAreReported) {
+  DenseQp qp;
+  qp.H = Eigen::Matrix2d::Identity();
+  qp.g = Eigen::Vector2d::Zero();
+  qp.C.resize(2, 2);
+  qp.C << 1, 1, 1, 1;
+  qp.c_l = Eigen::Vector2d(1.0, -kInf);
+  qp.c_u = Eigen::Vector2d(kInf, 0.0);  // x₁ + x₂ ≥ 1 and ≤ 0
+  qp.x_l = Eigen::Vector2d::Constant(-kInf);
+  qp.x_u = Eigen::Vector2d::Constant(kInf);
+  EXPECT_EQ(solveDenseQp(qp).status, DenseQpStatus::Infeasible);
+  qp.c_u[1] = kInf;
+  qp.x_u = Eigen::Vector2d(0.2, 0.2);  // the bounds make x₁ + x₂ ≥ 1 impossible
+  EXPECT_EQ(solveDenseQp(qp).status, DenseQpStatus::Infeasible);
+  qp.H(1, 1) = -1.0;
+  EXPECT_EQ(solveDenseQp(qp).status, DenseQpStatus::NotConvex);
+}
+
+}  // namespace
