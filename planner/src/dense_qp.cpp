@@ -152,6 +152,8 @@ class GoldfarbIdnani {
       const double t2 = dependent ? kInf : -sp / zn;
       if (dependent && k < 0) return sp >= -tol_ ? Outcome::Redundant : Outcome::Infeasible;
       const double t = std::min(t1, t2);
+      // NaN data (or no step at all) must not reach drop(−1).
+      if (!(t < kInf) || (k < 0 && !(t2 <= t1))) return Outcome::Infeasible;
       if (!dependent) x_ += t * z_;
       u_.head(q_) -= t * r_;
       up += t;

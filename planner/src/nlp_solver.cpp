@@ -274,6 +274,19 @@ SolveSummary NlpSolver::solve(const NlpProblem& problem, const Eigen::VectorXd& 
     const std::string v(a);
     if (v == "ipopt") algorithm = NlpAlgorithm::InteriorPoint;
     if (v == "sqp") algorithm = NlpAlgorithm::Sqp;
+    if (v == "asqp") algorithm = NlpAlgorithm::ActiveSetSqp;
+  }
+  last_hessian_.resize(0, 0);
+  if (algorithm == NlpAlgorithm::ActiveSetSqp) {
+    Eigen::MatrixXd h = std::move(hessian_guess_);
+    hessian_guess_.resize(0, 0);
+    SolveSummary s = solveActiveSetSqp(problem, x0, options_, &h);
+    last_hessian_ = std::move(h);
+    if (usable(s.status) || !options_.sqp_retry) return s;
+    SolveSummary ip = solveInteriorPoint(problem, s.max_violation <= 1e-6 ? s.x : x0);
+    ip.solve_ms += s.solve_ms;
+    ip.message = s.message + "; then " + ip.message;
+    return ip;
   }
   if (algorithm == NlpAlgorithm::Sqp) {
     SolveSummary s = solveSqp(problem, x0, options_);

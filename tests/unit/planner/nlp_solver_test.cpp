@@ -1,4 +1,4 @@
-// Both solver backends on problems with known answers: Hock–Schittkowski problem 71 (the classic
+// Every solver backend on problems with known answers: Hock–Schittkowski problem 71 (the classic
 // test with an equality, an inequality and bounds; f* = 17.0140173 at x* = (1, 4.743, 3.821, 1.379))
 // and a problem without a feasible point, which must come back as a reported status.
 
@@ -71,9 +71,9 @@ class NoFeasiblePoint : public NlpProblem {
   std::vector<std::pair<int, int>> structure_{{0, 0}};
 };
 
-class BothSolvers : public ::testing::TestWithParam<NlpAlgorithm> {};
+class EverySolver : public ::testing::TestWithParam<NlpAlgorithm> {};
 
-TEST_P(BothSolvers, SolveHockSchittkowski71ToItsKnownOptimum) {
+TEST_P(EverySolver, SolveHockSchittkowski71ToItsKnownOptimum) {
   NlpSolverOptions o;
   o.algorithm = GetParam();
   o.tolerance = 1e-10;
@@ -87,7 +87,7 @@ TEST_P(BothSolvers, SolveHockSchittkowski71ToItsKnownOptimum) {
   EXPECT_NEAR(s.x[0], 1.0, 1e-4);
 }
 
-TEST_P(BothSolvers, AProblemWithoutAFeasiblePointIsAReportedFailure) {
+TEST_P(EverySolver, AProblemWithoutAFeasiblePointIsAReportedFailure) {
   NlpSolverOptions o;
   o.algorithm = GetParam();
   o.max_iterations = 50;
@@ -100,9 +100,20 @@ TEST_P(BothSolvers, AProblemWithoutAFeasiblePointIsAReportedFailure) {
   EXPECT_FALSE(s.message.empty());
 }
 
-INSTANTIATE_TEST_SUITE_P(Nlp, BothSolvers, ::testing::Values(NlpAlgorithm::InteriorPoint, NlpAlgorithm::Sqp),
-                         [](const auto& info) {
-                           return info.param == NlpAlgorithm::Sqp ? std::string("Sqp") : std::string("Ipopt");
-                         });
+std::string algorithmName(const ::testing::TestParamInfo<NlpAlgorithm>& p) {
+  switch (p.param) {
+    case NlpAlgorithm::Sqp:
+      return "Slsqp";
+    case NlpAlgorithm::ActiveSetSqp:
+      return "ActiveSetSqp";
+    default:
+      return "Ipopt";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Nlp, EverySolver,
+                         ::testing::Values(NlpAlgorithm::InteriorPoint, NlpAlgorithm::Sqp,
+                                           NlpAlgorithm::ActiveSetSqp),
+                         algorithmName);
 
 }  // namespace

@@ -62,7 +62,10 @@ enum class NlpAlgorithm {
   InteriorPoint,  ///< Ipopt with a limited-memory Hessian (sparse; any size)
   /// NLopt's SLSQP: dense SQP with a full BFGS Hessian; fast for small problems (≲ 200 variables).
   /// A result that is not usable is retried with Ipopt (NlpSolverOptions::sqp_retry).
-  Sqp
+  Sqp,
+  /// vleader's own line-search SQP: damped BFGS, Goldfarb–Idnani QP, L1 merit; its quasi-Newton
+  /// matrix can be carried from one MPC step to the next (NlpSolver::setHessianGuess).
+  ActiveSetSqp
 };
 
 struct NlpSolverOptions {
@@ -96,11 +99,18 @@ class NlpSolver {
   const NlpSolverOptions& options() const { return options_; }
   void setOptions(const NlpSolverOptions& options);
 
+  /// ActiveSetSqp only: the quasi-Newton matrix (n × n, symmetric positive definite) the next
+  /// solve starts from instead of the identity; used once. Empty: the identity.
+  void setHessianGuess(Eigen::MatrixXd hessian) { hessian_guess_ = std::move(hessian); }
+  /// ActiveSetSqp only: the quasi-Newton matrix at the end of the last solve (empty otherwise).
+  const Eigen::MatrixXd& lastHessian() const { return last_hessian_; }
+
  private:
   SolveSummary solveInteriorPoint(const NlpProblem& problem, const Eigen::VectorXd& x0);
   struct Impl;
   NlpSolverOptions options_;
   std::unique_ptr<Impl> impl_;
+  Eigen::MatrixXd hessian_guess_, last_hessian_;
 };
 
 /// Largest violation of bounds and constraints at x (0 when feasible).

@@ -1,0 +1,269 @@
+// The active-set SQP backend (private): a line-search SQP in the manner of Powell (1978) and
+// Han: each iteration solves the QP of a damped-BFGS model of the Lagrangian and the linearised
+// constraints with the Goldfarb–Idnani dual method (dense_qp.hpp), then backtracks on the L1
+// merit function with Powell's per-constraint penalty weights. Two things set it apart from
+// SLSQP for our MPC problems: the quasi-Newton matrix can be handed in and taken out (the
+// receding horizon shifts it to the next step instead of relearning the curvature from the
+// identity), and variables fixed by their bounds (α of elements without a maneuver, Δt of the
+// fixed elements) leave the QP altogether.
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+#include "dense_qp.hpp"
+#include "nlp_backends.hpp"
+
+namespace vleader {
+
+namespace {
+
+constexpr double kInfinite = 1e19;
+constexpr double kArmijo = 1e-4;
+constexpr int kMaxBacktracks = 10;
+constexpr int kStallIterations = 3;  // merit unchanged this often (relatively) counts as converged
+
+double rowViolation(double g, double gl, double gu) { return std::max({0.0, gl - g, g - gu}); }
+
+}  // namespace
+
+SolveSummary solveActiveSetSqp(const NlpProblem& problem, const Eigen::VectorXd& x0,
+                               const NlpSolverOptions& options, Eigen::MatrixXd* hessian) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const int n = problem.numVariables(), m = problem.numConstraints();
+  Eigen::VectorXd xl, xu, gl, gu;
+  problem.bounds(xl, xu, gl, gu);
+  std::vector<int> free;
+  for (int i = 0; i < n; ++i)
+    if (xu[i] - xl[i] > 0.0) free.push_back(i);
+  const int nf = static_cast<int>(free.size());
+  const auto& structure = problem.jacobianStructure();
+  const double ctol = options.constraint_tolerance;
+
+  Eigen::VectorXd x = x0.cwiseMax(xl).cwiseMin(xu);
+  NlpEvaluation e, et;
+  problem.evaluate(x, true, e);
+  int evaluations = 1;
+  BestFeasible best;
+  best.tolerance = std::max(ctol, 1e-6);
+  best.offer(x, e, xl, xu, gl, gu);
+
+  // Dense Jacobian over the free columns.
+  std::vector<int> column(n, -1);
+  for (int k = 0; k < nf; ++k) column[free[k]] = k;
+  auto denseJacobian = [&](const NlpEvaluation& ev, Eigen::MatrixXd& Jd) {
+    Jd.setZero(m, nf);
+    for (size_t k = 0; k < structure.size(); ++k) {
+      const int c = column[structure[k].second];
+      if (c >= 0) Jd(structure[k].first, c) += ev.jac_values[k];
+    }
+  };
+  auto freeGradient = [&](const NlpEvaluation& ev) {
+    Eigen::VectorXd gf(nf);
+    for (int k = 0; k < nf; ++k) gf[k] = ev.grad[free[k]];
+    return gf;
+  };
+  auto violations = [&](const Eigen::VectorXd& g, Eigen::VectorXd& v) {
+    v.resize(m);
+    for (int i = 0; i < m; ++i) v[i] = rowViolation(g[i], gl[i], gu[i]);
+  };
+
+  Eigen::MatrixXd B = Eigen::MatrixXd::Identity(nf, nf);
+  bool fresh = true;  // B is the identity, not yet scaled by a first curvature pair
+  if (hessian && hessian->rows() == n && hessian->cols() == n) {
+    for (int a = 0; a < nf; ++a)
+      for (int b = 0; b < nf; ++b) B(a, b) = (*hessian)(free[a], free[b]);
+    fresh = false;
+  }
+
+  Eigen::MatrixXd Jd, Jt;
+  denseJacobian(e, Jd);
+  Eigen::VectorXd gf = freeGradient(e), viol;
+  violations(e.g, viol);
+  Eigen::VectorXd mu = Eigen::VectorXd::Zero(m);  // penalty weights of the L1 merit function
+
+  // VLEADER_SQP_TRACE=1 prints one line per iteration on stderr (debugging only).
+  const bool trace = std::getenv("VLEADER_SQP_TRACE") != nullptr;
+  SolveSummary s;
+  s.status = SolveStatus::MaxIterations;
+  int iterations = 0, stalled = 0;
+  DenseQp qp;
+  const int reset_every = std::getenv("VLEADER_SQP_RESET") ? std::atoi(std::getenv("VLEADER_SQP_RESET")) : 0;
+  for (; iterations < options.max_iterations; ++iterations) {
+    if (reset_every > 0 && iterations > 0 && iterations % reset_every == 0) {
+      B.setIdentity();
+      fresh = true;
+    }
+    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > options.max_cpu_time) {
+      s.status = SolveStatus::MaxTime;
+      break;
+    }
+    qp.H = B;
+    qp.g = gf;
+    qp.C = Jd;
+    qp.c_l.resize(m);
+    qp.c_u.resize(m);
+    for (int i = 0; i < m; ++i) {
+      qp.c_l[i] = gl[i] > -kInfinite ? gl[i] - e.g[i] : -2 * kInfinite;
+      qp.c_u[i] = gu[i] < kInfinite ? gu[i] - e.g[i] : 2 * kInfinite;
+    }
+    qp.x_l.resize(nf);
+    qp.x_u.resize(nf);
+    for (int k = 0; k < nf; ++k) {
+      qp.x_l[k] = xl[free[k]] > -kInfinite ? xl[free[k]] - x[free[k]] : -2 * kInfinite;
+      qp.x_u[k] = xu[free[k]] < kInfinite ? xu[free[k]] - x[free[k]] : 2 * kInfinite;
+    }
+    DenseQpResult r = solveDenseQp(qp);
+    if (r.status == DenseQpStatus::NotConvex) {
+      B.setIdentity();
+      fresh = true;
+      continue;
+    }
+    double sigma = 0.0;
+    if (r.status != DenseQpStatus::Optimal) {
+      // Linearisation without a feasible step: the elastic QP moves the rows' bounds towards
+      // their current values by σ ∈ [0, 1] (σ = 1 admits d = 0) at a high price per unit of σ.
+      // The price must not grow with the penalty weights: those follow the elastic multipliers,
+      // which follow the price (a feedback that blew the merit function up to 1e30 on the office map).
+      const double price = 1e3 * std::max(1.0, gf.lpNorm<Eigen::Infinity>());
+      DenseQp el;
+      el.H.setZero(nf + 1, nf + 1);
+      el.H.topLeftCorner(nf, nf) = B;
+      el.H(nf, nf) = 1.0;
+      el.g.resize(nf + 1);
+      el.g << gf, price;
+      el.C.resize(m, nf + 1);
+      el.C.leftCols(nf) = Jd;
+      for (int i = 0; i < m; ++i)
+        el.C(i, nf) = qp.c_l[i] > 0.0 ? qp.c_l[i] : (qp.c_u[i] < 0.0 ? qp.c_u[i] : 0.0);
+      el.c_l = qp.c_l;
+      el.c_u = qp.c_u;
+      el.x_l.resize(nf + 1);
+      el.x_u.resize(nf + 1);
+      el.x_l << qp.x_l, 0.0;
+      el.x_u << qp.x_u, 1.0;
+      r = solveDenseQp(el);
+      if (r.status != DenseQpStatus::Optimal) {
+        s.status = SolveStatus::NumericalFailure;
+        break;
+      }
+      sigma = r.x[nf];
+      r.x.conservativeResize(nf);
+    }
+    const Eigen::VectorXd& d = r.x;
+    if (!d.allFinite()) {
+      s.status = SolveStatus::NumericalFailure;
+      break;
+    }
+    const double pred = gf.dot(d);
+    if (sigma == 0.0 && viol.maxCoeff() <= ctol &&
+        std::abs(pred) <= options.tolerance * std::max(1.0, std::abs(e.f))) {
+      s.status = SolveStatus::Success;
+      break;
+    }
+    // Powell's penalty weights: at least |y_i|, decreasing slowly.
+    for (int i = 0; i < m; ++i) mu[i] = std::max(std::abs(r.y[i]), 0.5 * (mu[i] + std::abs(r.y[i])));
+    const double phi0 = e.f + mu.dot(viol);
+    double D = pred - (1.0 - sigma) * mu.dot(viol);
+    D = std::min(D, -1e-14 * std::max(1.0, std::abs(phi0)));
+
+    double alpha = 1.0, phit = 0.0;
+    bool accepted = false;
+    Eigen::VectorXd xt, violt;
+    for (int ls = 0; ls <= kMaxBacktracks; ++ls) {
+      xt = x;
+      for (int k = 0; k < nf; ++k) xt[free[k]] += alpha * d[k];
+      xt = xt.cwiseMax(xl).cwiseMin(xu);
+      problem.evaluate(xt, true, et);
+      ++evaluations;
+      best.offer(xt, et, xl, xu, gl, gu);
+      violations(et.g, violt);
+      phit = et.f + mu.dot(violt);
+      if (std::isfinite(phit) && phit <= phi0 + kArmijo * alpha * D) {
+        accepted = true;
+        break;
+      }
+      // Minimiser of the quadratic through φ(0), φ'(0) and φ(α), kept in [0.1α, 0.5α].
+      double next = 0.5 * alpha;
+      if (std::isfinite(phit)) {
+        const double den = 2.0 * (phit - phi0 - D * alpha);
+        if (den > 0.0) next = -D * alpha * alpha / den;
+      }
+      alpha = std::clamp(next, 0.1 * alpha, 0.5 * alpha);
+    }
+    if (!accepted) {
+      if (!fresh) {  // a stale quasi-Newton matrix: start its learning again once
+        B.setIdentity();
+        fresh = true;
+        continue;
+      }
+      s.status = viol.maxCoeff() <= ctol ? SolveStatus::AcceptableLevel : SolveStatus::NumericalFailure;
+      break;
+    }
+
+    // Damped BFGS update of the Lagrangian's Hessian (Powell 1978), multipliers of the QP.
+    Eigen::MatrixXd Jdt;
+    denseJacobian(et, Jdt);
+    const Eigen::VectorXd gft = freeGradient(et);
+    const Eigen::VectorXd step = alpha * d;
+    Eigen::VectorXd yv = (gft - Jdt.transpose() * r.y) - (gf - Jd.transpose() * r.y);
+    double sy = step.dot(yv);
+    if (fresh && sy > 0.0) {
+      B *= yv.squaredNorm() / sy;  // Shanno–Phua scaling of the first matrix
+      fresh = false;
+    }
+    const Eigen::VectorXd Bs = B * step;
+    const double sBs = step.dot(Bs);
+    if (sy < 0.2 * sBs) {
+      const double theta = 0.8 * sBs / (sBs - sy);
+      yv = theta * yv + (1.0 - theta) * Bs;
+      sy = step.dot(yv);
+    }
+    if (sBs > 0.0 && sy > 0.0) {
+      B.noalias() += yv * yv.transpose() / sy;
+      B.noalias() -= Bs * Bs.transpose() / sBs;
+    }
+
+    if (trace)
+      std::fprintf(stderr,
+                   "sqp %3d f %.6g viol %.3g merit %.6g alpha %.3g sigma %.3g qp %d pred %.3g |d| %.3g\n",
+                   iterations, et.f, violt.maxCoeff(), phit, alpha, sigma, r.iterations, pred,
+                   d.lpNorm<Eigen::Infinity>());
+    const bool small = std::abs(phit - phi0) <= options.tolerance * std::max(1.0, std::abs(phi0));
+    x = xt;
+    std::swap(e, et);
+    Jd.swap(Jdt);
+    gf = gft;
+    viol = violt;
+    stalled = small ? stalled + 1 : 0;
+    if (stalled >= kStallIterations && viol.maxCoeff() <= ctol) {
+      s.status = SolveStatus::AcceptableLevel;
+      ++iterations;
+      break;
+    }
+  }
+
+  if (hessian) {
+    hessian->setIdentity(n, n);
+    for (int a = 0; a < nf; ++a)
+      for (int b = 0; b < nf; ++b) (*hessian)(free[a], free[b]) = B(a, b);
+  }
+  s.iterations = iterations;
+  s.x = best.choose(problem, x);
+  NlpEvaluation fin;
+  problem.evaluate(s.x, false, fin);
+  s.cost = fin.f;
+  s.max_violation = maxViolation(problem, s.x);
+  if (usable(s.status) && s.max_violation > 10 * best.tolerance) s.status = SolveStatus::Infeasible;
+  s.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  s.message = std::string("active-set sqp: ") + toString(s.status) + " after " + std::to_string(iterations) +
+              " iterations (" + std::to_string(evaluations) + " evaluations), max violation " +
+              std::to_string(s.max_violation);
+  return s;
+}
+
+}  // namespace vleader
