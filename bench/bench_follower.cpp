@@ -47,7 +47,7 @@ void BM_FollowerMpcStep(benchmark::State& state) {
   NlpSolverOptions opt;
   opt.warm_start = true;
   opt.tolerance = 1e-5;  // as formation_flight.cpp
-  opt.algorithm = state.range(0) == 0 ? NlpAlgorithm::InteriorPoint : NlpAlgorithm::Sqp;
+  opt.algorithm = state.range(0) == 0 ? NlpAlgorithm::InteriorPoint : NlpAlgorithm::Slsqp;
   NlpSolver solver(opt);
 
   // First step from a 0.25 m lateral error, initial point = reference controls.

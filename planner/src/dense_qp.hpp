@@ -1,6 +1,6 @@
 #pragma once
 // A dense strictly convex quadratic program and its solver (private to planner/): the QP
-// subproblem of the active-set SQP backend (nlp_solver_active_set.cpp).
+// subproblem of the active-set SQP backend (nlp_solver_sqp.cpp).
 //
 //   min ½ xᵀHx + gᵀx   s.t.   c_l ≤ C x ≤ c_u,   x_l ≤ x ≤ x_u
 //

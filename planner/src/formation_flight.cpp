@@ -323,11 +323,22 @@ FlightResult flyFormation(const FlightSetup& S) {
       fs.robot_radius = S.robot_radius;
       fs.safety_distance =
           S.safety_distance + 0.03;  // between its 2 samples per element a follower may pass closer
-      fs.min_separation = S.min_separation + 0.02;  // separation is constrained at element ends only
-      FollowerProblem fp(fs);
+      fs.min_separation = S.min_separation + 0.04;  // separation is constrained at element ends only
       const std::vector<ControlElement> guess = shifted(f.plan, dt);
-      const SolveSummary sum = follower_solver.solve(fp, fp.pack(guess));
-      R.follower_solve_ms.push_back(sum.solve_ms);
+      FollowerProblem first(fs);
+      SolveSummary sum = follower_solver.solve(first, first.pack(guess));
+      double solve_ms = sum.solve_ms;
+      // The deviation bound is what lets the formation deform (thesis 5.5, 6.2), not a safety
+      // rule: when a desired position comes near an obstacle the bound and the clearance rows can
+      // exclude each other, so one retry doubles it before the follower falls back.
+      const bool relax = !usable(sum.status) && sum.max_violation >= 1e-4;
+      if (relax) {
+        fs.settings.max_deviation *= 2.0;
+        sum = follower_solver.solve(FollowerProblem(fs), first.pack(guess));
+        solve_ms += sum.solve_ms;
+      }
+      const FollowerProblem fp = relax ? FollowerProblem(fs) : std::move(first);
+      R.follower_solve_ms.push_back(solve_ms);
       std::vector<ControlElement> next;
       if (usable(sum.status) || sum.max_violation < 1e-4) {
         next = fp.elements(sum.x);

@@ -16,7 +16,7 @@ constexpr double kManeuverThreshold = 0.05;  // [rad] issue 3: maneuvers are |α
 constexpr int kCandidateRounds = 3;
 
 SolveSummary solveAround(NlpSolver& solver, const LeaderProblemSetup& st, NlpSolverOptions o,
-                         std::vector<ControlElement>& elements) {
+                         std::vector<ControlElement>& elements, Eigen::MatrixXd& hessian) {
   SolveSummary total;
   double ms = 0.0;
   int iterations = 0;
@@ -24,7 +24,9 @@ SolveSummary solveAround(NlpSolver& solver, const LeaderProblemSetup& st, NlpSol
   for (int round = 0; round < kCandidateRounds; ++round) {
     const LeaderProblem problem(st, reference);
     solver.setOptions(o);
+    solver.setHessianGuess(hessian);
     total = solver.solve(problem, packElements(elements));
+    hessian = solver.lastHessian();
     ms += total.solve_ms;
     iterations += total.iterations;
     elements = unpackElements(total.x);
@@ -41,6 +43,39 @@ SolveSummary solveAround(NlpSolver& solver, const LeaderProblemSetup& st, NlpSol
   total.iterations = iterations;
   return total;
 }
+// The quasi-Newton matrix of the previous MPC solve mapped onto the shifted vector
+// (shiftExtendedVector): element j + 1 becomes j for the fixed part, the first variable element
+// becomes the new last fixed one, and the rest stay or move up by one when an element was
+// removed. The one new element gets the diagonal of its predecessor. A principal submatrix of a
+// positive definite matrix plus a positive diagonal block stays positive definite.
+Eigen::MatrixXd shiftedHessian(const Eigen::MatrixXd& old, int old_fixed, int new_elements, int fixed) {
+  const int old_elements = static_cast<int>(old.rows()) / kElementVars;
+  if (old.rows() != old.cols() || old.rows() == 0 || old_fixed != fixed) return {};
+  std::vector<int> from(new_elements, -1);
+  if (new_elements == old_elements) {
+    for (int j = 0; j < new_elements; ++j) from[j] = j < fixed ? j + 1 : (j == fixed ? -1 : j);
+  } else if (new_elements == old_elements - 1) {
+    for (int j = 0; j < new_elements; ++j) from[j] = j + 1;
+  } else {
+    return {};
+  }
+  const int n = kElementVars * new_elements;
+  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(n, n);
+  for (int a = 0; a < new_elements; ++a) {
+    if (from[a] < 0) {
+      const int src = kElementVars * std::min(fixed, old_elements - 1);
+      for (int k = 0; k < kElementVars; ++k)
+        h(kElementVars * a + k, kElementVars * a + k) = old(src + k, src + k);
+      continue;
+    }
+    for (int b = 0; b < new_elements; ++b)
+      if (from[b] >= 0)
+        h.block<kElementVars, kElementVars>(kElementVars * a, kElementVars * b) =
+            old.block<kElementVars, kElementVars>(kElementVars * from[a], kElementVars * from[b]);
+  }
+  return h;
+}
+
 }  // namespace
 
 LeaderPlanner::LeaderPlanner() : solver_(std::make_unique<NlpSolver>()) {}
@@ -91,7 +126,10 @@ LeaderPlan LeaderPlanner::solve(const LeaderProblemSetup& setup, const std::vect
   o.max_cpu_time = setup.settings.max_cpu_time;
   o.warm_start = warm;
   std::vector<ControlElement> result = guess;
-  SolveSummary summary = solveAround(*solver_, st, o, result);
+  Eigen::MatrixXd hessian;
+  if (warm)
+    hessian = shiftedHessian(hessian_, hessian_fixed_, static_cast<int>(guess.size()), st.fixed_elements);
+  SolveSummary summary = solveAround(*solver_, st, o, result, hessian);
   // A maneuver the solver shrank below the counting threshold is removed: α = 0 exactly, and a
   // short warm re-solve repairs what the snap changed.
   bool snapped = false;
@@ -105,10 +143,12 @@ LeaderPlan LeaderPlanner::solve(const LeaderProblemSetup& setup, const std::vect
     o.warm_start = true;
     const double ms = summary.solve_ms;
     const int its = summary.iterations;
-    summary = solveAround(*solver_, st, o, result);
+    summary = solveAround(*solver_, st, o, result, hessian);
     summary.solve_ms += ms;
     summary.iterations += its;
   }
+  hessian_ = std::move(hessian);
+  hessian_fixed_ = st.fixed_elements;
   LeaderPlan plan = judge(st, result);
   plan.summary = summary;
   plan.feasible = plan.feasible && summary.max_violation < 1e-3;

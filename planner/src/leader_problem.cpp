@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "vleader/planner/rotation_penalty.hpp"
@@ -45,6 +46,9 @@ std::vector<int> elementsOfSample(int s, int K, int E) {
   if ((s - 1) % K == K - 1 && j + 1 < E) return {j, j + 1};
   return {j};
 }
+
+// Start of element j's post-migration state Jacobian (4 × (5j + 1)) in Scratch::jac_post.
+size_t postOffset(int j) { return 4 * (static_cast<size_t>(kElementVars) * j * (j - 1) / 2 + j); }
 
 }  // namespace
 
@@ -107,6 +111,10 @@ LeaderProblem::LeaderProblem(LeaderProblemSetup setup, const std::vector<Control
   std::vector<Aabb> boxes;
   boxes.reserve(n_obs);
   for (const auto& o : obstacles) boxes.push_back(vleader::bounds(o));
+  for (const auto& b : boxes) {
+    box_min_.push_back(b.min);
+    box_max_.push_back(b.max);
+  }
   std::vector<std::pair<double, int>> near;
   for (int s = 0; s < num_samples_; ++s) {
     const int j = s == 0 ? 0 : (s - 1) / K;
@@ -169,6 +177,30 @@ LeaderProblem::LeaderProblem(LeaderProblemSetup setup, const std::vector<Control
       for (int c = 0; c < kElementVars * (j + 1); ++c) structure_.emplace_back(row, c);
   }
   num_obstacle_rows_ = row;
+  // Which rows each (sample, candidate) feeds, and where each row's soft-min entries go.
+  std::vector<int> element_row(E + 1, 0);
+  for (int j = 0; j < E; ++j)
+    element_row[j + 1] = element_row[j] + static_cast<int>(element_candidates_[j].size());
+  slot_begin_.assign(num_samples_ + 1, 0);
+  for (int s = 0; s < num_samples_; ++s)
+    slot_begin_[s + 1] = slot_begin_[s] + static_cast<int>(candidates_[s].size());
+  slot_rows_.assign(slot_begin_.back(), {-1, -1});
+  std::vector<int> row_entries(num_obstacle_rows_, 0);
+  for (int s = 0; s < num_samples_; ++s) {
+    for (size_t ci = 0; ci < candidates_[s].size(); ++ci) {
+      int k = 0;
+      for (int j : elementsOfSample(s, K, E)) {
+        const auto& ec = element_candidates_[j];
+        const auto it = std::lower_bound(ec.begin(), ec.end(), candidates_[s][ci]);
+        if (it == ec.end() || *it != candidates_[s][ci]) continue;
+        const int r = element_row[j] + static_cast<int>(it - ec.begin());
+        slot_rows_[slot_begin_[s] + ci][k++] = r;
+        ++row_entries[r];
+      }
+    }
+  }
+  row_entry_begin_.assign(num_obstacle_rows_ + 1, 0);
+  for (int r = 0; r < num_obstacle_rows_; ++r) row_entry_begin_[r + 1] = row_entry_begin_[r] + row_entries[r];
   // Goal: three rows, the end point's offset per axis (a squared norm would have a zero gradient
   // at the goal, where the initial trajectory ends: no constraint qualification there).
   const int goal_row = num_obstacle_rows_;
@@ -223,6 +255,86 @@ void LeaderProblem::evaluate(const Eigen::VectorXd& x, bool derivatives, NlpEval
   evaluateImpl(x, derivatives, out, nullptr);
 }
 
+// The chain rule of sampleTrajectory (kinematics.cpp; keep the two alike), factored: sample s of
+// element j has d(x, y, z, yaw)_s/dx = J4(s) · Jpost(j) + (its own columns), J4 being the first
+// four columns of propagate's Jacobian and Jpost(j) the state's after j's migration. Keeping the
+// factors instead of the product per sample (the library builds full 4 × n blocks, zeros past the
+// sample's element) lets every consumer contract with J4 first: a 4-vector per sample, then one
+// pass over Jpost(j) per element instead of one per sample. The derivative tests check it.
+void LeaderProblem::sampleLeader(const std::vector<ControlElement>& elements, bool jacobian) const {
+  Scratch& sc = scratch_;
+  const int E = numElements(), K = setup_.settings.samples_per_element;
+  sc.poses.resize(num_samples_);
+  sc.alpha_sum.resize(num_samples_);
+  if (jacobian) {
+    sc.jp.resize(32 * static_cast<size_t>(num_samples_));
+    sc.jac_post.resize(postOffset(E));
+    sc.jac_state.assign(4 * static_cast<size_t>(kElementVars) * E, 0.0);
+  }
+  double* Js = sc.jac_state.data();  // 4 × n column-major; columns past the current element stay 0
+  const MigrationModel& migration = setup_.formation.migration;
+  const Eigen::Vector2d c = migration.center_offset;
+  Pose state = setup_.start;
+  double alpha_sum = 0.0;
+  Eigen::Matrix<double, 4, 8> Jp;
+  int s = 0;
+  for (int j = 0; j < E; ++j) {
+    const ControlElement& e = elements[j];
+    const int before = kElementVars * j;  // columns the state depends on before element j
+    if (jacobian) {                       // migration at the element's start (thesis 5.2.2)
+      const Eigen::Vector2d dP_dtheta = (Eigen::Matrix2d::Identity() - rot2(e.alpha)) * drot2(state.yaw) * c;
+      const Eigen::Vector2d dP_dalpha = -drot2(e.alpha) * rot2(state.yaw) * c;
+      for (int k = 0; k < before; ++k) {
+        Js[4 * k] += dP_dtheta.x() * Js[4 * k + 3];
+        Js[4 * k + 1] += dP_dtheta.y() * Js[4 * k + 3];
+      }
+      Js[4 * (before + kAlpha)] += dP_dalpha.x();
+      Js[4 * (before + kAlpha) + 1] += dP_dalpha.y();
+      Js[4 * (before + kAlpha) + 3] += 1.0;
+      std::copy(Js, Js + 4 * (before + 1), sc.jac_post.data() + postOffset(j));
+    }
+    state = migrate(state, e.alpha, migration);
+    alpha_sum += e.alpha;
+    if (j == 0) {  // the start pose (after a first-element migration) is sample 0: J4 = I
+      sc.poses[0] = state;
+      sc.alpha_sum[0] = alpha_sum;
+      if (jacobian) {
+        Jp.setZero();
+        Jp.leftCols<4>().setIdentity();
+        std::copy(Jp.data(), Jp.data() + 32, sc.jp.data());
+      }
+      ++s;
+    }
+    if (K < 1) break;  // no samples past the start
+    for (int k = 1; k <= K; ++k, ++s) {
+      const double tau = e.dt * (static_cast<double>(k) / K);
+      if (jacobian) {
+        sc.poses[s] = propagate(state, e.vt, e.vn, e.omega, tau, Jp);
+        std::copy(Jp.data(), Jp.data() + 32, sc.jp.data() + 32 * s);
+      } else {
+        sc.poses[s] = propagate(state, e.vt, e.vn, e.omega, tau);
+      }
+      sc.alpha_sum[s] = alpha_sum;
+    }
+    // The element's end is its last sample (fraction 1); its Jacobian starts the next element.
+    state = sc.poses[s - 1];
+    if (jacobian) {
+      const double* jp = sc.jp.data() + 32 * (s - 1);  // column-major: J(r, i) = jp[4i + r]
+      const double* P = sc.jac_post.data() + postOffset(j);
+      for (int q = 0; q <= before; ++q)
+        for (int r = 0; r < 4; ++r)
+          Js[4 * q + r] = jp[r] * P[4 * q] + jp[4 + r] * P[4 * q + 1] + jp[8 + r] * P[4 * q + 2] +
+                          jp[12 + r] * P[4 * q + 3];
+      for (int r = 0; r < 4; ++r) {
+        Js[4 * (before + kVt) + r] = jp[16 + r];
+        Js[4 * (before + kVn) + r] = jp[20 + r];
+        Js[4 * (before + kOmega) + r] = jp[24 + r];
+        Js[4 * (before + kDt) + r] = jp[28 + r];
+      }
+    }
+  }
+}
+
 void LeaderProblem::evaluateImpl(const Eigen::VectorXd& x, bool deriv, NlpEvaluation& out,
                                  LeaderTerms* terms) const {
   const int E = numElements(), n = kElementVars * E;
@@ -231,141 +343,205 @@ void LeaderProblem::evaluateImpl(const Eigen::VectorXd& x, bool deriv, NlpEvalua
   const auto& W = S.weights;
   const auto& Lim = setup_.limits;
 
-  SamplingOptions so;
-  so.samples_per_element = S.samples_per_element;
-  so.include_start = true;
-  so.jacobian = deriv;
-  const SampledTrajectory traj = sampleTrajectory(setup_.start, elements, setup_.formation.migration, so);
-  const int ns = static_cast<int>(traj.poses.size());
+  Scratch& sc = scratch_;
+  sampleLeader(elements, deriv);
+  const int ns = num_samples_;
+  const int K = S.samples_per_element;
+  auto elementOf = [&](int s) { return sample_cols_[s] / kElementVars - 1; };
+  // λᵀ d(x, y, z, yaw)_s/dx = (J4(s)ᵀλ)ᵀ Jpost(e) + λᵀ (own columns of e), e = elementOf(s)
+  // (sampleLeader): adds J4(s)ᵀλ to e's 4-vector u and the own columns to row.
+  auto covector = [&](int s, const double* lam, double* u, double* row) {
+    const double* jp = sc.jp.data() + 32 * s;  // column-major 4 × 8
+    auto dot = [&](int i) {
+      return jp[4 * i] * lam[0] + jp[4 * i + 1] * lam[1] + jp[4 * i + 2] * lam[2] + jp[4 * i + 3] * lam[3];
+    };
+    for (int i = 0; i < 4; ++i) u[i] += dot(i);
+    if (s == 0) return;  // the start after migration has no own columns
+    const double frac = static_cast<double>((s - 1) % K + 1) / K;
+    double* own = row + (sample_cols_[s] - kElementVars);
+    own[kVt] += dot(4);
+    own[kVn] += dot(5);
+    own[kOmega] += dot(6);
+    own[kDt] += dot(7) * frac;
+  };
+  // row[k] += u · Jpost(e)[:, k] over Jpost(e)'s 5e + 1 columns.
+  auto applyPost = [&](int e, const double* u, double* row) {
+    const double* P = sc.jac_post.data() + postOffset(e);
+    for (int k = 0; k <= kElementVars * e; ++k, P += 4)
+      row[k] += u[0] * P[0] + u[1] * P[1] + u[2] * P[2] + u[3] * P[3];
+  };
 
   out.g.setZero(numConstraints());
   if (deriv) {
     out.grad.setZero(n);
-    out.jac_values.setZero(static_cast<Eigen::Index>(structure_.size()));
+    out.jac_values.resize(static_cast<Eigen::Index>(structure_.size()));  // every entry is written
   }
   size_t jv = 0;  // running index into jac_values (rows in structure order)
+
+  sc.row_count.assign(num_obstacle_rows_, 0);
+  sc.row_dmin.assign(num_obstacle_rows_, 1e300);
+  sc.entries.resize(row_entry_begin_.back());
+  if (deriv) {
+    sc.sample_weight.assign(4 * static_cast<size_t>(ns), 0.0);
+    sc.alpha_weight.assign(E, 0.0);
+  }
 
   // --- Obstacle constraints at the leader's samples and penalty terms (thesis 4.4) ---
   const double D = S.detection_distance, safety = setup_.safety_distance;
   // Smooth maximum M = (1/k) ln(1 + Σ (e^{k p_i} − 1)): 0 when every penalty is 0, → max p_i.
+  // dM/dx = Σ e^{k p_i} dp_i/dx / (k (1 + Σ)): the factor e^{k p_i} dp_i/dc is accumulated per
+  // sample now and divided by 1 + Σ at the end.
   double lse_sum = 0.0;
-  std::vector<double> pen_exp;               // e^{k p_i} per penalised point
-  std::vector<Eigen::RowVectorXd> pen_grad;  // dp_i/dx per penalised point (only if p_i > 0)
-  auto addPenaltyPoint = [&](double clearance, const Eigen::RowVectorXd* dclear_dx) {
+  auto addPenaltyPoint = [&](double clearance) {  // returns e^{k p} dp/dc (0 if p = 0)
     double dp = 0.0;
     const double p = obstaclePenalty(clearance, D, safety, &dp);
-    if (p <= 0.0) return;
+    if (p <= 0.0) return 0.0;
     const double ek = std::exp(kSmoothMaxK * p);
     lse_sum += ek - 1.0;
-    if (deriv && dclear_dx) {
-      pen_exp.push_back(ek);
-      pen_grad.push_back(dp * *dclear_dx);
-    }
+    return ek * dp;
   };
 
   const auto& offsets = setup_.formation.offsets;
   const Eigen::Vector2d c = setup_.formation.migration.center_offset;
-  Eigen::RowVectorXd drow(n);
   // Per (element, obstacle): soft-min over the element's samples (its start and its K samples),
   // −(1/k) ln Σ e^{−k d_s} ≤ min d_s, so the constraint is conservative by at most ln(K+1)/k.
-  const int K = S.samples_per_element;
-  struct RowAcc {
-    double sum = 0.0, dmin = 1e300;
-    std::vector<double> w;
-    std::vector<Eigen::RowVectorXd> grads;
-  };
-  std::vector<std::vector<RowAcc>> acc(E);
-  for (int j = 0; j < E; ++j) acc[j].resize(element_candidates_[j].size());
   for (int s = 0; s < ns; ++s) {
-    const Pose& P = traj.poses[s];
-    const int cols = sample_cols_[s];
+    const Pose& P = sc.poses[s];
+    double* ws = deriv ? &sc.sample_weight[4 * s] : nullptr;
+    const int slot0 = slot_begin_[s];
     for (size_t ci = 0; ci < candidates_[s].size(); ++ci) {
       const int oi = candidates_[s][ci];
       const DistanceResult dr = setup_.field->queryOne(oi, P.position, setup_.robot_radius);
-      if (deriv) {
-        drow.setZero();
-        drow.head(cols) = dr.gradient.transpose() * traj.jacobian.block(4 * s, 0, 3, cols);
+      if (penalized_[s][ci]) {
+        const double f = addPenaltyPoint(dr.distance);
+        if (deriv)
+          for (int a = 0; a < 3; ++a) ws[a] += f * dr.gradient[a];
       }
-      if (penalized_[s][ci]) addPenaltyPoint(dr.distance, deriv ? &drow : nullptr);
-      for (int j : elementsOfSample(s, K, E)) {
-        const auto& ec = element_candidates_[j];
-        const auto it = std::lower_bound(ec.begin(), ec.end(), oi);
-        if (it == ec.end() || *it != oi) continue;
-        RowAcc& r = acc[j][it - ec.begin()];
-        r.dmin = std::min(r.dmin, dr.distance);
-        r.w.push_back(dr.distance);
-        if (deriv) r.grads.push_back(drow);
+      for (int r : slot_rows_[slot0 + ci]) {
+        if (r < 0) break;
+        SoftMinEntry& en = sc.entries[row_entry_begin_[r] + sc.row_count[r]++];
+        en.distance = dr.distance;
+        en.sample = s;
+        if (deriv) en.gradient = dr.gradient;
+        sc.row_dmin[r] = std::min(sc.row_dmin[r], dr.distance);
       }
     }
     if (!S.include_followers) continue;
     // Followers' desired positions, straight-formation approximation (thesis 5.2.3) with the
     // offsets rotated by the maneuvers so far: D = P + R(θ−A)(d − c) + R(θ)c + r ẑ.
-    const double A = traj.alpha_sum[s];  // Σ α of elements 0..element(s)
+    const double A = sc.alpha_sum[s];  // Σ α of elements 0..element(s)
     const double th = P.yaw;
-    const int j = traj.element[s];
+    const int j = sample_cols_[s] / kElementVars - 1;  // the sample's element
+    const Eigen::Matrix2d R_rel = rot2(th - A);
+    // Box distance b ≥ D + r > 0 implies clearance ≥ D; inside a box (b = 0) it implies nothing.
+    const double reach = D + setup_.robot_radius;
+    const double reach2 = reach > 0.0 ? reach * reach : std::numeric_limits<double>::infinity();
+    const Eigen::Vector2d Rc = rot2(th) * c;
     for (const auto& o : offsets) {
       const Eigen::Vector2d e = Eigen::Vector2d(-o.p, o.q) - c;
       Eigen::Vector3d Dp;
-      Dp.head<2>() = P.position.head<2>() + rot2(th - A) * e + rot2(th) * c;
+      Dp.head<2>() = P.position.head<2>() + R_rel * e + Rc;
       Dp.z() = P.position.z() + o.r;
+      bool have_dyaw = false;
+      Eigen::Vector2d dth, dA;
       for (int oi : follower_candidates_[s]) {
+        // Clearances ≥ D add nothing, and the obstacle lies inside its box: a box that far away
+        // needs no query (saves many of the followers' queries).
+        const Eigen::Vector3d outside = (box_min_[oi] - Dp).cwiseMax(Dp - box_max_[oi]).cwiseMax(0.0);
+        if (outside.squaredNorm() >= reach2) continue;
         const DistanceResult fr = setup_.field->queryOne(oi, Dp, setup_.robot_radius);
         if (fr.distance >= D) continue;
-        Eigen::RowVectorXd fd;
-        if (deriv) {
-          const int cols = kElementVars * (j + 1);
-          const Eigen::Vector2d dth = drot2(th - A) * e + drot2(th) * c;
-          const Eigen::Vector2d dA = -drot2(th - A) * e;
-          fd.setZero(n);
-          const auto Jb = traj.jacobian.block(4 * s, 0, 4, cols);
-          Eigen::RowVectorXd dpos = fr.gradient.transpose() * Jb.topRows(3);
-          dpos += (fr.gradient.head<2>().dot(dth)) * Jb.row(3);
-          fd.head(cols) = dpos;
-          const double gA = fr.gradient.head<2>().dot(dA);
-          for (int i = 0; i <= j; ++i) fd[5 * i + kAlpha] += gA;
+        const double f = addPenaltyPoint(fr.distance);
+        if (!deriv || f == 0.0) continue;
+        if (!have_dyaw) {
+          dth = drot2(th - A) * e + drot2(th) * c;
+          dA = -drot2(th - A) * e;
+          have_dyaw = true;
         }
-        addPenaltyPoint(fr.distance, deriv ? &fd : nullptr);
+        const Eigen::Vector2d g2 = fr.gradient.head<2>();
+        for (int a = 0; a < 3; ++a) ws[a] += f * fr.gradient[a];
+        ws[3] += f * g2.dot(dth);
+        sc.alpha_weight[j] += f * g2.dot(dA);  // D depends on every α up to element j
       }
     }
   }
   {
     int orow = 0;
     for (int j = 0; j < E; ++j)
-      for (size_t c = 0; c < element_candidates_[j].size(); ++c, ++orow) {
-        RowAcc& r = acc[j][c];
+      for (size_t ec = 0; ec < element_candidates_[j].size(); ++ec, ++orow) {
         const int cols = kElementVars * (j + 1);
-        if (r.w.empty()) {  // no sample of this element near it (cannot happen by construction)
+        const int count = sc.row_count[orow];
+        SoftMinEntry* en = sc.entries.data() + row_entry_begin_[orow];
+        if (count == 0) {  // no sample of this element near it (cannot happen by construction)
           out.g[orow] = 1e6;
-          if (deriv) jv += cols;
+          if (deriv)
+            for (int k = 0; k < cols; ++k) out.jac_values[jv++] = 0.0;
           continue;
         }
+        const double dmin = sc.row_dmin[orow];
         double sum = 0.0;
-        for (double d : r.w) sum += std::exp(-kSoftMinK * (d - r.dmin));
-        out.g[orow] = r.dmin - std::log(sum) / kSoftMinK - safety - kSampleMargin;
+        for (int q = 0; q < count; ++q) {
+          en[q].weight = std::exp(-kSoftMinK * (en[q].distance - dmin));
+          sum += en[q].weight;
+        }
+        out.g[orow] = dmin - std::log(sum) / kSoftMinK - safety - kSampleMargin;
         if (deriv) {
-          Eigen::RowVectorXd g = Eigen::RowVectorXd::Zero(n);
-          for (size_t q = 0; q < r.w.size(); ++q)
-            g += (std::exp(-kSoftMinK * (r.w[q] - r.dmin)) / sum) * r.grads[q];
-          for (int k = 0; k < cols; ++k) out.jac_values[jv++] = g[k];
+          double* row = out.jac_values.data() + jv;
+          std::fill(row, row + cols, 0.0);
+          // The element's samples factor through Jpost(j), its start sample through Jpost(j − 1).
+          double u[2][4] = {};
+          for (int q = 0; q < count; ++q) {
+            const double w = en[q].weight / sum;
+            const Eigen::Vector3d& g = en[q].gradient;
+            const double lam[4] = {w * g[0], w * g[1], w * g[2], 0.0};
+            covector(en[q].sample, lam, u[elementOf(en[q].sample) - j + 1], row);
+          }
+          for (int e = std::max(0, j - 1); e <= j; ++e) applyPost(e, u[e - j + 1], row);
+          jv += cols;
         }
       }
   }
   const double obstacle_term = std::log1p(lse_sum) / kSmoothMaxK;
   if (deriv) {
-    for (size_t i = 0; i < pen_exp.size(); ++i)
-      out.grad += W.obstacle * (pen_exp[i] / (1.0 + lse_sum)) * pen_grad[i].transpose();
+    const double scale = W.obstacle / (1.0 + lse_sum);
+    sc.u.assign(4 * static_cast<size_t>(E), 0.0);
+    sc.row.assign(n, 0.0);
+    for (int s = 0; s < ns; ++s) {
+      const double* ws = &sc.sample_weight[4 * s];
+      if (ws[0] == 0.0 && ws[1] == 0.0 && ws[2] == 0.0 && ws[3] == 0.0) continue;
+      covector(s, ws, &sc.u[4 * elementOf(s)], sc.row.data());
+    }
+    for (int e = 0; e < E; ++e) applyPost(e, &sc.u[4 * e], sc.row.data());
+    double later = 0.0;  // Σ over elements j ≥ i: α_i enters every later Σα
+    for (int i = E - 1; i >= 0; --i) {
+      later += sc.alpha_weight[i];
+      sc.row[5 * i + kAlpha] += later;
+    }
+    for (int k = 0; k < n; ++k) out.grad[k] += scale * sc.row[k];
   }
 
   // --- Goal constraint and term ---
-  const Pose& Pend = traj.poses.back();
+  const Pose& Pend = sc.poses.back();
   const Eigen::Vector3d eg = Pend.position - setup_.goal;
   const double goal_term = eg.squaredNorm();
   for (int r = 0; r < 3; ++r) out.g[num_obstacle_rows_ + r] = eg[r];
   if (deriv) {
-    const auto Jend = traj.jacobian.block(4 * (ns - 1), 0, 3, n);
-    for (int r = 0; r < 3; ++r)
-      for (int k = 0; k < n; ++k) out.jac_values[jv++] = Jend(r, k);
-    out.grad += W.goal * (2.0 * eg.transpose() * Jend).transpose();
+    const int s_end = ns - 1, e_end = elementOf(s_end);
+    for (int r = 0; r < 3; ++r) {
+      double* row = out.jac_values.data() + jv;
+      std::fill(row, row + n, 0.0);
+      double lam[4] = {0.0, 0.0, 0.0, 0.0}, u[4] = {0.0, 0.0, 0.0, 0.0};
+      lam[r] = 1.0;
+      covector(s_end, lam, u, row);
+      applyPost(e_end, u, row);
+      jv += n;
+    }
+    const double lam[4] = {2.0 * eg[0], 2.0 * eg[1], 2.0 * eg[2], 0.0};
+    double u[4] = {0.0, 0.0, 0.0, 0.0};
+    sc.row.assign(n, 0.0);
+    covector(s_end, lam, u, sc.row.data());
+    applyPost(e_end, u, sc.row.data());
+    for (int k = 0; k < n; ++k) out.grad[k] += W.goal * sc.row[k];
   }
 
   // --- Acceleration limits between consecutive elements (relaxed across a maneuver's hover) ---
@@ -389,14 +565,16 @@ void LeaderProblem::evaluateImpl(const Eigen::VectorXd& x, bool deriv, NlpEvalua
       for (int side = 0; side < 2; ++side) {
         const double sign = side == 0 ? -1.0 : 1.0;  // g = a τ + V s(α) ∓ Δ ≥ 0
         out.g[base + 6 * j + 2 * q + side] = ch[q].accel * tau + ch[q].relax * sa + sign * ch[q].delta;
-        if (deriv) {
-          Eigen::VectorXd row = Eigen::VectorXd::Zero(n);
-          row[5 * j + ch[q].var] += sign;
-          if (j > 0) row[5 * (j - 1) + ch[q].var] -= sign;
-          row[5 * j + kDt] += ch[q].accel * dtau_dcur;
-          if (j > 0) row[5 * (j - 1) + kDt] += ch[q].accel * dtau_dprev;
-          row[5 * j + kAlpha] += ch[q].relax * ds;
-          for (int k = first; k < last; ++k) out.jac_values[jv++] = row[k];
+        if (deriv) {  // written in place: columns first .. last−1 (elements j−1 and j)
+          double* row = out.jac_values.data() + jv;
+          std::fill(row, row + (last - first), 0.0);
+          auto at = [&](int col) -> double& { return row[col - first]; };
+          at(5 * j + ch[q].var) += sign;
+          if (j > 0) at(5 * (j - 1) + ch[q].var) -= sign;
+          at(5 * j + kDt) += ch[q].accel * dtau_dcur;
+          if (j > 0) at(5 * (j - 1) + kDt) += ch[q].accel * dtau_dprev;
+          at(5 * j + kAlpha) += ch[q].relax * ds;
+          jv += last - first;
         }
       }
     }

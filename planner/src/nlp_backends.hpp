@@ -35,10 +35,11 @@ struct BestFeasible {
   }
 };
 
-/// NLopt's SLSQP: dense SQP with a BFGS Hessian, for small problems (nlp_solver_sqp.cpp).
-SolveSummary solveSqp(const NlpProblem& problem, const Eigen::VectorXd& x0, const NlpSolverOptions& options);
+/// NLopt's SLSQP: dense SQP with a BFGS Hessian, for small problems (nlp_solver_slsqp.cpp).
+SolveSummary solveSlsqp(const NlpProblem& problem, const Eigen::VectorXd& x0,
+                        const NlpSolverOptions& options);
 
-/// vleader's line-search SQP (nlp_solver_active_set.cpp). `hessian`: in, the initial quasi-Newton
+/// vleader's line-search SQP (nlp_solver_sqp.cpp). `hessian`: in, the initial quasi-Newton
 /// matrix (n × n; any other size: the identity); out, the final one. May be null.
 SolveSummary solveActiveSetSqp(const NlpProblem& problem, const Eigen::VectorXd& x0,
                                const NlpSolverOptions& options, Eigen::MatrixXd* hessian);

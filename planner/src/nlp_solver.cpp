@@ -269,35 +269,33 @@ void NlpSolver::setOptions(const NlpSolverOptions& options) {
 
 SolveSummary NlpSolver::solve(const NlpProblem& problem, const Eigen::VectorXd& x0) {
   NlpAlgorithm algorithm = options_.algorithm;
-  // VLEADER_NLP=ipopt|sqp overrides the algorithm (experiments only).
+  // VLEADER_NLP=ipopt|slsqp|sqp overrides the algorithm (experiments only).
   if (const char* a = std::getenv("VLEADER_NLP")) {
     const std::string v(a);
     if (v == "ipopt") algorithm = NlpAlgorithm::InteriorPoint;
+    if (v == "slsqp") algorithm = NlpAlgorithm::Slsqp;
     if (v == "sqp") algorithm = NlpAlgorithm::Sqp;
-    if (v == "asqp") algorithm = NlpAlgorithm::ActiveSetSqp;
   }
   last_hessian_.resize(0, 0);
-  if (algorithm == NlpAlgorithm::ActiveSetSqp) {
+  if (algorithm == NlpAlgorithm::InteriorPoint) return solveInteriorPoint(problem, x0);
+  SolveSummary s;
+  if (algorithm == NlpAlgorithm::Sqp) {
     Eigen::MatrixXd h = std::move(hessian_guess_);
     hessian_guess_.resize(0, 0);
-    SolveSummary s = solveActiveSetSqp(problem, x0, options_, &h);
+    s = solveActiveSetSqp(problem, x0, options_, &h);
     last_hessian_ = std::move(h);
-    if (usable(s.status) || !options_.sqp_retry) return s;
-    SolveSummary ip = solveInteriorPoint(problem, s.max_violation <= 1e-6 ? s.x : x0);
-    ip.solve_ms += s.solve_ms;
-    ip.message = s.message + "; then " + ip.message;
-    return ip;
+  } else {
+    s = solveSlsqp(problem, x0, options_);
   }
-  if (algorithm == NlpAlgorithm::Sqp) {
-    SolveSummary s = solveSqp(problem, x0, options_);
-    if (usable(s.status) || !options_.sqp_retry) return s;
-    // Not usable: Ipopt from the best point SLSQP found (its time counts too).
-    SolveSummary ip = solveInteriorPoint(problem, s.max_violation <= 1e-6 ? s.x : x0);
-    ip.solve_ms += s.solve_ms;
-    ip.message = s.message + "; then " + ip.message;
-    return ip;
-  }
-  return solveInteriorPoint(problem, x0);
+  // An iteration cap on a feasible point is a result (the best feasible iterate); anything else
+  // that is not usable is retried with Ipopt from the best point found (its time counts too).
+  const bool capped_feasible =
+      s.status == SolveStatus::MaxIterations && s.max_violation <= 10 * options_.constraint_tolerance;
+  if (usable(s.status) || capped_feasible || !options_.sqp_retry) return s;
+  SolveSummary ip = solveInteriorPoint(problem, s.max_violation <= 1e-6 ? s.x : x0);
+  ip.solve_ms += s.solve_ms;
+  ip.message = s.message + "; then " + ip.message;
+  return ip;
 }
 
 SolveSummary NlpSolver::solveInteriorPoint(const NlpProblem& problem, const Eigen::VectorXd& x0) {

@@ -530,8 +530,10 @@ void readLimits(const Value& v, MotionLimits& l) {
 }
 
 void readSolver(const Mapping& m, NlpAlgorithm& out) {
-  if (auto s = m.get("solver"))
-    out = s->word({"sqp", "ipopt"}) == "sqp" ? NlpAlgorithm::Sqp : NlpAlgorithm::InteriorPoint;
+  if (auto s = m.get("solver")) {
+    const std::string w = s->word({"sqp", "slsqp", "ipopt"});
+    out = w == "sqp" ? NlpAlgorithm::Sqp : (w == "slsqp" ? NlpAlgorithm::Slsqp : NlpAlgorithm::InteriorPoint);
+  }
 }
 
 void readLeader(const Value& v, LeaderSettings& p, double safety_distance) {

@@ -230,7 +230,7 @@ TEST(FollowerProblem, SqpAndIpoptAgreeOnTheStepsOptimum) {
   NlpSolverOptions o;
   o.tolerance = 1e-8;
   NlpSolver ipopt(o);
-  o.algorithm = NlpAlgorithm::Sqp;
+  o.algorithm = NlpAlgorithm::Slsqp;
   NlpSolver sqp(o);
   const SolveSummary a = ipopt.solve(p, referenceX(p)), b = sqp.solve(p, referenceX(p));
   ASSERT_TRUE(usable(a.status)) << a.message;

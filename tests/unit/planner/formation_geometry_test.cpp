@@ -12,7 +12,9 @@ namespace {
 using test::compareMatrices;
 
 // Thesis table 1.
-std::vector<CurvilinearOffset> table1() { return {{0.3, 0.3, 0}, {0.3, -0.3, 0}, {0.8, 0.3, 0}, {0.8, -0.3, 0}}; }
+std::vector<CurvilinearOffset> table1() {
+  return {{0.3, 0.3, 0}, {0.3, -0.3, 0}, {0.8, 0.3, 0}, {0.8, -0.3, 0}};
+}
 
 TEST(FormationGeometry, DesiredPositionStraightByHand) {
   const Pose leader{{1.0, 2.0, 1.5}, M_PI / 2};  // flying +Y: behind is −Y, left is −X

@@ -86,8 +86,10 @@ TEST(Kinematics, MigrationRotatesAboutCircleCentreAndKeepsIt) {
 }
 
 std::vector<ControlElement> someElements(double omega_scale) {
-  return {{0.0, 0.8, 0.0, 0.2 * omega_scale, 0.25},  {0.4, 0.7, 0.1, -0.5 * omega_scale, 0.25},
-          {0.0, 0.9, -0.1, 1e-7, 1.3},               {-1.2, 0.6, 0.0, 0.7 * omega_scale, 2.1},
+  return {{0.0, 0.8, 0.0, 0.2 * omega_scale, 0.25},
+          {0.4, 0.7, 0.1, -0.5 * omega_scale, 0.25},
+          {0.0, 0.9, -0.1, 1e-7, 1.3},
+          {-1.2, 0.6, 0.0, 0.7 * omega_scale, 2.1},
           {0.0, 0.5, 0.05, 0.0, 0.8}};
 }
 

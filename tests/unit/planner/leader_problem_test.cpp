@@ -15,8 +15,8 @@ using test::numericJacobian;
 using test::Tol;
 
 struct Fixture {
-  DistanceField field{{makeBox("wall", {2.0, 1.2, 1.0}, {1.0, 0.4, 2.0}, 0.2),
-                       makeSphere("ball", {4.0, -0.9, 1.0}, 0.3)}};
+  DistanceField field{
+      {makeBox("wall", {2.0, 1.2, 1.0}, {1.0, 0.4, 2.0}, 0.2), makeSphere("ball", {4.0, -0.9, 1.0}, 0.3)}};
   LeaderProblemSetup setup() const {
     LeaderProblemSetup s;
     s.start = Pose{{0.0, 0.0, 1.0}, 0.1};
@@ -36,9 +36,9 @@ struct Fixture {
 };
 
 Eigen::VectorXd someX() {
-  const std::vector<ControlElement> e = {{0.0, 0.6, 0.0, 0.1, 0.25},  {0.0, 0.7, 0.05, -0.2, 0.25},
+  const std::vector<ControlElement> e = {{0.0, 0.6, 0.0, 0.1, 0.25},   {0.0, 0.7, 0.05, -0.2, 0.25},
                                          {0.02, 0.8, 0.0, 0.05, 0.25}, {0.9, 0.7, 0.0, 0.3, 1.5},
-                                         {0.0, 0.8, 0.1, -0.4, 2.0},  {-0.3, 0.6, 0.0, 1e-6, 1.2}};
+                                         {0.0, 0.8, 0.1, -0.4, 2.0},   {-0.3, 0.6, 0.0, 1e-6, 1.2}};
   return packElements(e);
 }
 

@@ -102,18 +102,18 @@ TEST_P(EverySolver, AProblemWithoutAFeasiblePointIsAReportedFailure) {
 
 std::string algorithmName(const ::testing::TestParamInfo<NlpAlgorithm>& p) {
   switch (p.param) {
-    case NlpAlgorithm::Sqp:
+    case NlpAlgorithm::Slsqp:
       return "Slsqp";
-    case NlpAlgorithm::ActiveSetSqp:
-      return "ActiveSetSqp";
+    case NlpAlgorithm::Sqp:
+      return "Sqp";
     default:
       return "Ipopt";
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(Nlp, EverySolver,
-                         ::testing::Values(NlpAlgorithm::InteriorPoint, NlpAlgorithm::Sqp,
-                                           NlpAlgorithm::ActiveSetSqp),
+                         ::testing::Values(NlpAlgorithm::InteriorPoint, NlpAlgorithm::Slsqp,
+                                           NlpAlgorithm::Sqp),
                          algorithmName);
 
 }  // namespace

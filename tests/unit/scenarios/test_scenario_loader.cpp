@@ -547,7 +547,7 @@ TEST(ScenarioLoaderDefaults, MinimalScenarioGetsDocumentedDefaults) {
   EXPECT_TRUE(s.planner.include_followers);
   EXPECT_FALSE(s.planner.try_arc_for_maneuver);
   EXPECT_EQ(s.follower.horizon, 6);
-  EXPECT_EQ(s.follower.algorithm, NlpAlgorithm::Sqp);
+  EXPECT_EQ(s.follower.algorithm, NlpAlgorithm::Slsqp);
   EXPECT_EQ(s.initial.kind, InitialKind::Waypoints);
   ASSERT_EQ(s.initial.waypoints.size(), 1u);  // straight to the goal
   EXPECT_TRUE(s.initial.waypoints[0].isApprox(s.goal));

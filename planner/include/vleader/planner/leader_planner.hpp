@@ -27,13 +27,16 @@ class LeaderPlanner {
  public:
   LeaderPlanner();
   ~LeaderPlanner();
-  /// `warm`: the guess is a shifted previous solution (MPC step).
+  /// `warm`: the guess is the previous solution after shiftExtendedVector (MPC step); the SQP
+  /// backend then also starts from the previous solve's quasi-Newton matrix, shifted likewise.
   LeaderPlan solve(const LeaderProblemSetup& setup, const std::vector<ControlElement>& guess, bool warm);
   /// Judges a given trajectory as `solve` judges its result (used for initial trajectories and fallbacks).
   static LeaderPlan judge(const LeaderProblemSetup& setup, const std::vector<ControlElement>& elements);
 
  private:
   std::unique_ptr<NlpSolver> solver_;
+  Eigen::MatrixXd hessian_;  ///< the last solve's quasi-Newton matrix (SQP backend), its elements:
+  int hessian_fixed_ = 0;    ///< N of that solve
 };
 
 }  // namespace vleader

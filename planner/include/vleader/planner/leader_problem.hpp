@@ -3,6 +3,7 @@
 // N elements of fixed duration then M of variable duration, each (α, v_t, v_n, ω, Δt).
 
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
 #include "vleader/planner/control_element.hpp"
@@ -75,6 +76,8 @@ class LeaderProblem : public NlpProblem {
 
  private:
   void evaluateImpl(const Eigen::VectorXd& x, bool derivatives, NlpEvaluation& out, LeaderTerms* terms) const;
+  /// sampleTrajectory's samples into scratch_: poses, Σα and the Jacobian's factors.
+  void sampleLeader(const std::vector<ControlElement>& elements, bool jacobian) const;
 
   LeaderProblemSetup setup_;
   int num_samples_ = 0;
@@ -86,6 +89,39 @@ class LeaderProblem : public NlpProblem {
   std::vector<std::vector<int>> element_candidates_;  ///< per element, sorted: one constraint row each
   std::vector<std::pair<int, int>> structure_;
   std::vector<int> sample_cols_;  ///< number of leading columns each sample depends on
+  // Static maps for the evaluation's inner loop (no searches there). A "slot" is one (sample,
+  // candidate) pair, numbered sample by sample in candidate order.
+  std::vector<int> slot_begin_;                     ///< per sample (+1 at the end): its first slot
+  std::vector<std::array<int, 2>> slot_rows_;       ///< per slot: obstacle rows it feeds (−1: none)
+  std::vector<int> row_entry_begin_;                ///< per obstacle row (+1): its soft-min entries
+  std::vector<Eigen::Vector3d> box_min_, box_max_;  ///< per obstacle: its axis-aligned bounds
+
+  // Scratch reused across evaluations: the solver calls evaluate thousands of times, and fresh
+  // n-long rows per distance query were most of its cost. One instance is evaluated by one thread
+  // at a time, so a per-instance buffer needs no lock.
+  struct SoftMinEntry {
+    Eigen::Vector3d gradient;  ///< d distance / d position at the sample
+    double distance;
+    double weight;  ///< e^{−k(d − d_min)}
+    int sample;
+  };
+  struct Scratch {
+    std::vector<Pose> poses;            ///< per sample
+    std::vector<double> alpha_sum;      ///< per sample: Σ α of elements 0..element(s)
+    std::vector<double> jp;             ///< per sample: propagate's 4 × 8 Jacobian (sample 0: [I 0])
+    std::vector<double> jac_post;       ///< per element j: 4 × (5j + 1), the state's after j's migration
+    std::vector<double> jac_state;      ///< 4 × n, the chain's running state Jacobian
+    std::vector<double> u;              ///< 4 per element: Σ J4ᵀλ of its samples
+    std::vector<double> row;            ///< n: one gradient being assembled
+    std::vector<SoftMinEntry> entries;  ///< row r's at row_entry_begin_[r] .. + row_count[r]
+    std::vector<int> row_count;
+    std::vector<double> row_dmin;
+    /// Σ e^{k p} dp/dc · dc/d(x, y, z, yaw) of the penalised points per sample (4 per sample):
+    /// chained with the sample's Jacobian once at the end, when the smooth maximum's Σ is known.
+    std::vector<double> sample_weight;
+    std::vector<double> alpha_weight;  ///< same for the followers' Σα dependence, per element
+  };
+  mutable Scratch scratch_;
 };
 
 /// Objective penalty of a clearance c (thesis 4.4): 0 beyond the detection distance D, rising

@@ -57,20 +57,20 @@ struct SolveSummary {
   Eigen::VectorXd x;
 };
 
-/// Which method solves the problem (both real solvers; see docs/performance.md for why two).
+/// Which method solves the problem (all real solvers; docs/performance.md says when which).
 enum class NlpAlgorithm {
   InteriorPoint,  ///< Ipopt with a limited-memory Hessian (sparse; any size)
-  /// NLopt's SLSQP: dense SQP with a full BFGS Hessian; fast for small problems (≲ 200 variables).
-  /// A result that is not usable is retried with Ipopt (NlpSolverOptions::sqp_retry).
-  Sqp,
-  /// vleader's own line-search SQP: damped BFGS, Goldfarb–Idnani QP, L1 merit; its quasi-Newton
-  /// matrix can be carried from one MPC step to the next (NlpSolver::setHessianGuess).
-  ActiveSetSqp
+  /// NLopt's SLSQP: dense SQP with a full BFGS Hessian; for small problems (≲ 200 variables).
+  Slsqp,
+  /// vleader's own line-search SQP (dense, ≲ 300 variables): damped BFGS, Goldfarb–Idnani QP,
+  /// L1 merit; its quasi-Newton matrix can be carried from one MPC step to the next
+  /// (NlpSolver::setHessianGuess), and variables fixed by their bounds leave the QP.
+  Sqp
 };
 
 struct NlpSolverOptions {
   NlpAlgorithm algorithm = NlpAlgorithm::InteriorPoint;
-  /// Sqp only: retry an unusable SLSQP result with Ipopt. Callers with a cheap fallback of their
+  /// Sqp and Slsqp: retry an unusable result with Ipopt. Callers with a cheap fallback of their
   /// own (the followers fly their shifted last plan) turn it off.
   bool sqp_retry = true;
   int max_iterations = 200;
@@ -85,9 +85,9 @@ struct NlpSolverOptions {
   std::string validate() const;  ///< empty when valid
 };
 
-/// Ipopt with a limited-memory Hessian, or SLSQP (options.algorithm); the Ipopt application is created once
-/// and reused across solves (DEPENDENCIES.md: ~5 ms fixed overhead otherwise). Not thread-safe: one solver
-/// per thread.
+/// Ipopt with a limited-memory Hessian, vleader's SQP or SLSQP (options.algorithm); the Ipopt application is
+/// created once and reused across solves (DEPENDENCIES.md: ~5 ms fixed overhead otherwise). Not thread-safe:
+/// one solver per thread.
 class NlpSolver {
  public:
   explicit NlpSolver(NlpSolverOptions options = {});
@@ -99,10 +99,10 @@ class NlpSolver {
   const NlpSolverOptions& options() const { return options_; }
   void setOptions(const NlpSolverOptions& options);
 
-  /// ActiveSetSqp only: the quasi-Newton matrix (n × n, symmetric positive definite) the next
+  /// Sqp only: the quasi-Newton matrix (n × n, symmetric positive definite) the next
   /// solve starts from instead of the identity; used once. Empty: the identity.
   void setHessianGuess(Eigen::MatrixXd hessian) { hessian_guess_ = std::move(hessian); }
-  /// ActiveSetSqp only: the quasi-Newton matrix at the end of the last solve (empty otherwise).
+  /// Sqp only: the quasi-Newton matrix at the end of the last solve (empty otherwise).
   const Eigen::MatrixXd& lastHessian() const { return last_hessian_; }
 
  private:

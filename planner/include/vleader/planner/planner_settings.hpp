@@ -57,8 +57,9 @@ struct LeaderSettings {
   /// false: the initial trajectory's maneuvers are flown with their α as given (everything else
   /// is optimised); true: α is a decision variable where the guess has a maneuver.
   bool optimize_maneuvers = true;
-  /// The leader's solver (docs/scenario-format.md `planner.solver`).
-  NlpAlgorithm algorithm = NlpAlgorithm::InteriorPoint;
+  /// The leader's solver (docs/scenario-format.md `planner.solver`): vleader's SQP, 20–80× faster
+  /// than Ipopt on the thesis scenarios at equal or lower cost (docs/performance.md).
+  NlpAlgorithm algorithm = NlpAlgorithm::Sqp;
   int max_iterations = 200;
   double tolerance = 1e-6;
   /// Per solve [s]. A safety net only: results must not depend on the speed of the machine, so the
@@ -79,7 +80,7 @@ struct FollowerSettings {
   double detection_distance = 1.0;  ///< [m]
   FollowerWeights weights;
   /// Small dense problems (3N variables): SLSQP, ~50× faster than Ipopt here (performance.md).
-  NlpAlgorithm algorithm = NlpAlgorithm::Sqp;
+  NlpAlgorithm algorithm = NlpAlgorithm::Slsqp;
   int max_iterations = 100;
 };
 
