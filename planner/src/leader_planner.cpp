@@ -13,7 +13,9 @@ constexpr double kManeuverThreshold = 0.05;  // [rad] issue 3: maneuvers are |α
 // Candidate obstacles come from a reference trajectory (leader_problem.hpp): first the guess, then
 // the result, until the result meets the constraints of the problem built around itself (a result
 // that strayed near an obstacle the guess was far from gets that obstacle's rows and is re-solved).
-constexpr int kCandidateRounds = 3;
+constexpr int kCandidateRounds = 4;
+constexpr double kCandidateMargin = 1.0;    // [m] LeaderProblem's default
+constexpr double kRestartViolation = 0.05;  // [m] of penetration of a row the round did not have
 
 SolveSummary solveAround(NlpSolver& solver, const LeaderProblemSetup& st, NlpSolverOptions o,
                          std::vector<ControlElement>& elements, Eigen::MatrixXd& hessian) {
@@ -21,8 +23,11 @@ SolveSummary solveAround(NlpSolver& solver, const LeaderProblemSetup& st, NlpSol
   double ms = 0.0;
   int iterations = 0;
   std::vector<ControlElement> reference = elements;
+  std::vector<std::vector<int>> rows;  // every earlier round's rows stay (no oscillation between rounds)
   for (int round = 0; round < kCandidateRounds; ++round) {
-    const LeaderProblem problem(st, reference);
+    const LeaderProblem problem(st, reference, kCandidateMargin, rows);
+    rows = problem.rowObstacles();
+    const std::vector<ControlElement> round_start = elements;
     solver.setOptions(o);
     solver.setHessianGuess(hessian);
     total = solver.solve(problem, packElements(elements));
@@ -32,12 +37,22 @@ SolveSummary solveAround(NlpSolver& solver, const LeaderProblemSetup& st, NlpSol
     elements = unpackElements(total.x);
     // Only rows the solved problem did not have can make the result worse here; 0.1 mm of
     // slack keeps the solver's own tolerance from triggering a round.
-    const LeaderProblem around(st, elements);
+    const LeaderProblem around(st, elements, kCandidateMargin, rows);
     const double own = total.max_violation;
     total.max_violation = std::max(own, maxViolation(around, total.x));
     if (total.max_violation <= own + 1e-4) break;
     reference = elements;
     o.warm_start = true;
+    // A result that went through an obstacle the problem did not know is hard to repair from
+    // inside (the SQP's elastic steps stalled at 0.5 m of penetration in a Table 6 run): when the
+    // round's start point is clear of the new rows as well, the next round starts there instead.
+    if (total.max_violation > kRestartViolation) {
+      const LeaderProblem next(st, reference, kCandidateMargin, rows);
+      if (maxViolation(next, packElements(round_start)) <= 1e-6) {
+        elements = round_start;
+        hessian.resize(0, 0);
+      }
+    }
   }
   total.solve_ms = ms;
   total.iterations = iterations;
@@ -152,6 +167,19 @@ LeaderPlan LeaderPlanner::solve(const LeaderProblemSetup& setup, const std::vect
   LeaderPlan plan = judge(st, result);
   plan.summary = summary;
   plan.feasible = plan.feasible && summary.max_violation < 1e-3;
+  if (!plan.feasible && !warm) {
+    // A global plan never ends worse than a feasible guess: the sampled rows can miss what the
+    // fine clearance check finds (1 of 2100 Table 6 runs). The summary says so. (An MPC step
+    // needs no such rule: the closed loop keeps its current plan when the new one is infeasible.)
+    LeaderPlan kept = judge(setup, guess);
+    if (kept.feasible) {
+      kept.summary = summary;
+      kept.summary.x = packElements(guess);
+      kept.summary.message += "; the optimised plan is not feasible (min clearance " +
+                              std::to_string(plan.clearance.min_clearance) + " m): the guess is kept";
+      return kept;
+    }
+  }
   return plan;
 }
 

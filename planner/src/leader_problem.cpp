@@ -78,7 +78,7 @@ double LeaderProblem::hoverTime(double v_before, double v_after) const {
 }
 
 LeaderProblem::LeaderProblem(LeaderProblemSetup setup, const std::vector<ControlElement>& reference,
-                             double margin)
+                             double margin, const std::vector<std::vector<int>>& kept_rows)
     : setup_(std::move(setup)) {
   if (!setup_.field) throw std::invalid_argument("LeaderProblem: no distance field");
   if (numElements() < 1) throw std::invalid_argument("LeaderProblem: no elements");
@@ -150,6 +150,12 @@ LeaderProblem::LeaderProblem(LeaderProblemSetup setup, const std::vector<Control
   // Element durations change during a solve, so an obstacle near element j's samples on the
   // reference may come near those of j ± 1: each element's rows cover its neighbours' obstacles
   // too (without this the leader slipped past the far side of a slalom pillar between rounds).
+  if (static_cast<int>(kept_rows.size()) == E)
+    for (int j = 0; j < E; ++j)
+      for (int oi : kept_rows[j])
+        if (std::find(element_candidates_[j].begin(), element_candidates_[j].end(), oi) ==
+            element_candidates_[j].end())
+          element_candidates_[j].push_back(oi);
   if (!ref_poses.empty()) {
     std::vector<std::vector<int>> widened(E);
     for (int j = 0; j < E; ++j) {

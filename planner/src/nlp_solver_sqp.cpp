@@ -29,6 +29,7 @@ constexpr int kStallIterations = 3;
 constexpr size_t kAcceptableWindow = 5;
 constexpr double kAcceptableChange = 1e-4;  // as the Ipopt backend's acceptable_obj_change_tol
 constexpr double kAcceptableViolation = 1e-3;
+constexpr double kPenaltyFloor = 0.1;
 // The quasi-Newton matrix restarts from the (scaled) identity this often. Single shooting makes
 // the curvature change a lot along the path (a maneuver's α crossing the rotation penalty's
 // funnel, obstacles coming into the detection distance); without restarts the corridor plan crawled
@@ -190,8 +191,12 @@ SolveSummary solveActiveSetSqp(const NlpProblem& problem, const Eigen::VectorXd&
       s.status = SolveStatus::Success;
       break;
     }
-    // Powell's penalty weights: at least |y_i|, decreasing slowly.
+    // Powell's penalty weights (at least |y_i|, decreasing slowly), with a floor of a tenth of the
+    // largest: rows whose multiplier is 0 could otherwise be violated for free (a re-solve with new
+    // obstacle rows went from 0.2 m to 3.8 m of violation that way), while one weight for all rows
+    // made the line search ten times slower on the office map.
     for (int i = 0; i < m; ++i) mu[i] = std::max(std::abs(r.y[i]), 0.5 * (mu[i] + std::abs(r.y[i])));
+    if (m > 0) mu = mu.cwiseMax(kPenaltyFloor * mu.maxCoeff());
     const double phi0 = e.f + mu.dot(viol);
     double D = pred - (1.0 - sigma) * mu.dot(viol);
     D = std::min(D, -1e-14 * std::max(1.0, std::abs(phi0)));

@@ -50,8 +50,13 @@ struct LeaderTerms {
 /// result strays near an obstacle that was not one.
 class LeaderProblem : public NlpProblem {
  public:
+  /// `kept_rows`: per element, obstacles that get a constraint row whatever the reference says
+  /// (the rows of earlier candidate rounds, so a re-solve cannot slip back into them).
   explicit LeaderProblem(LeaderProblemSetup setup, const std::vector<ControlElement>& reference = {},
-                         double candidate_margin = 1.0);
+                         double candidate_margin = 1.0, const std::vector<std::vector<int>>& kept_rows = {});
+
+  /// Per element, the obstacles with a constraint row (sorted).
+  const std::vector<std::vector<int>>& rowObstacles() const { return element_candidates_; }
 
   int numVariables() const override { return kElementVars * numElements(); }
   int numConstraints() const override;
