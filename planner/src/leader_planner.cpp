@@ -139,6 +139,10 @@ LeaderPlan LeaderPlanner::solve(const LeaderProblemSetup& setup, const std::vect
   o.max_iterations = setup.settings.max_iterations;
   o.tolerance = setup.settings.tolerance;
   o.max_cpu_time = setup.settings.max_cpu_time;
+  // 0.1 mm: the obstacle rows already hold kSampleMargin (3 cm) and a conservative soft minimum,
+  // and the plan is judged with 1 mm of slack; a tighter tolerance only made the SQP polish
+  // iterates 1e-5 m outside the rows for a hundred iterations.
+  o.constraint_tolerance = 1e-4;
   o.warm_start = warm;
   std::vector<ControlElement> result = guess;
   Eigen::MatrixXd hessian;
