@@ -127,6 +127,26 @@ TEST_F(StatsBatch, EveryRunIsFeasible) {
     EXPECT_TRUE(r.feasible) << "run " << r.run << " weight " << r.weight << ": " << r.status;
 }
 
+// Runs 39 (weight 75), 121 (50) and 138 (300) of the default batch once ended infeasible: a
+// result that went through an obstacle outside its candidate rows, a repair that stalled inside
+// it, a plan whose sampled rows missed what the fine clearance check found. 420 plans of the
+// full batch around them, every one feasible, with the thesis' trend between them.
+TEST(StatsFullBatch, TheOnceInfeasibleRunsAreFeasible) {
+  const fs::path out = fs::temp_directory_path() / ("vleader_stats_hard_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  ASSERT_EQ(vleader("stats " + kScenario + " -o " + out.string() +
+                    " --runs 140 --weights 50,75,300 --jobs 2 --no-figures"),
+            0);
+  const auto runs = parseRunsCsv(slurp((out / "runs.csv").string()), "runs.csv");
+  ASSERT_EQ(runs.size(), 420u);
+  for (const auto& r : runs)
+    EXPECT_TRUE(r.feasible) << "run " << r.run << " weight " << r.weight << ": " << r.status;
+  const auto t = statsTable(runs, {50, 75, 300});
+  // At these weights a kept maneuver costs ≥ 330 against seconds of flight: most runs drop both.
+  for (const auto& row : t) EXPECT_LT(row.maneuvers_2, 140 / 5);
+  fs::remove_all(out);
+}
+
 TEST_F(StatsBatch, MergeRejectsDuplicatesAndMissingShards) {
   std::string err;
   EXPECT_EQ(vleader("stats-merge " + dir("shard1") + " " + dir("shard1") + " -o " + dir("dup"), &err), 2);
