@@ -68,7 +68,11 @@ Eigen::MatrixXd shiftedHessian(const Eigen::MatrixXd& old, int old_fixed, int ne
   if (old.rows() != old.cols() || old.rows() == 0 || old_fixed != fixed) return {};
   std::vector<int> from(new_elements, -1);
   if (new_elements == old_elements) {
+    // (With no variable elements left, M = 0, the shift appends a hover element: the last has no
+    // predecessor in the old vector.)
     for (int j = 0; j < new_elements; ++j) from[j] = j < fixed ? j + 1 : (j == fixed ? -1 : j);
+    for (int& f : from)
+      if (f >= old_elements) f = -1;
   } else if (new_elements == old_elements - 1) {
     for (int j = 0; j < new_elements; ++j) from[j] = j + 1;
   } else {
