@@ -153,7 +153,46 @@ LeaderPlan LeaderPlanner::solve(const LeaderProblemSetup& setup, const std::vect
       return kept;
     }
   }
+  // (Not with optimize_maneuvers false: the user asked for the guess' maneuvers as given.)
+  if (!warm && st.settings.try_arc_for_maneuver && st.settings.optimize_maneuvers && plan.feasible)
+    tryArcs(st, o, plan);
   return plan;
+}
+
+void LeaderPlanner::tryArcs(LeaderProblemSetup st, NlpSolverOptions o, LeaderPlan& plan) {
+  // DESIGN §2: each maneuver the plan kept is also tried as an arc — α = 0 and the turn flown by
+  // the maneuver's own element (ω += α/Δt, within the limits) — re-solved warm; the cheaper
+  // feasible plan wins. Off by default: keeping the guess' maneuvers is the thesis' behaviour.
+  o.warm_start = true;
+  int tried = 0, replaced = 0;
+  for (size_t j = 0; j < plan.elements.size(); ++j) {
+    if (std::abs(plan.elements[j].alpha) <= kManeuverThreshold) continue;
+    ++tried;
+    std::vector<ControlElement> arc = plan.elements;
+    const double w = st.limits.omega_max;
+    arc[j].omega = std::clamp(arc[j].omega + arc[j].alpha / arc[j].dt, -w, w);
+    arc[j].alpha = 0.0;
+    LeaderProblemSetup sa = st;
+    sa.alpha_free[j] = false;
+    sa.alpha_fixed[j] = 0.0;
+    Eigen::MatrixXd hessian;
+    const SolveSummary s = solveAround(*solver_, sa, o, arc, hessian);
+    plan.summary.solve_ms += s.solve_ms;
+    plan.summary.iterations += s.iterations;
+    LeaderPlan candidate = judge(sa, arc);
+    candidate.feasible = candidate.feasible && s.max_violation < 1e-3;
+    if (candidate.feasible && candidate.terms.total < plan.terms.total) {
+      candidate.summary = s;
+      candidate.summary.solve_ms = plan.summary.solve_ms;
+      candidate.summary.iterations = plan.summary.iterations;
+      candidate.summary.message = plan.summary.message;
+      plan = std::move(candidate);
+      st = sa;
+      ++replaced;
+    }
+  }
+  plan.summary.message += "; try_arc_for_maneuver: " + std::to_string(replaced) + " of " +
+                          std::to_string(tried) + " maneuvers replaced by arcs";
 }
 
 }  // namespace vleader

@@ -119,6 +119,37 @@ TEST(ScenarioPlan, RaisingTheRotationWeightReplacesManeuversByCurves) {
   EXPECT_LT(maneuvers[1], maneuvers[0]);
 }
 
+TEST(ScenarioPlan, TryArcForManeuverKeepsTheCheaperOfManeuverAndArc) {
+  // DESIGN §2's option: at weight 0 the optimiser keeps the 6.1 course's two maneuvers; also trying
+  // each as an arc finds the cheaper plan (no hover time), and the summary says so.
+  const fs::path dir = fs::temp_directory_path() / ("vleader_it_arc_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string base = readText(scenario("rotation_maneuver"));
+  const std::string key = "  optimize_maneuvers: false";
+  ASSERT_NE(base.find(key), std::string::npos);
+  nlohmann::json m[2];
+  for (int k = 0; k < 2; ++k) {
+    std::string text = base;
+    text.replace(
+        text.find(key), key.size(),
+        std::string("  optimize_maneuvers: true\n  weights: {rotation: 0}\n  try_arc_for_maneuver: ") +
+            (k ? "true" : "false"));
+    const std::string file = (dir / ("arc" + std::to_string(k) + ".yaml")).string();
+    std::ofstream(file) << text;
+    const std::string out = (dir / ("out" + std::to_string(k))).string();
+    ASSERT_EQ(runVleader("plan " + file + " -o " + out + " --no-figures"), 0);
+    m[k] = readJson(out + "/metrics.json");
+    EXPECT_TRUE(m[k]["feasible"].get<bool>());
+    EXPECT_GE(m[k]["min_obstacle_distance"].get<double>(), 0.2);
+  }
+  EXPECT_EQ(m[0]["rotation_maneuvers"].get<int>(), 2);
+  EXPECT_LT(m[1]["rotation_maneuvers"].get<int>(), 2);
+  EXPECT_LT(m[1]["objective"]["total"].get<double>(), m[0]["objective"]["total"].get<double>());
+  EXPECT_NE(m[1]["message"].get<std::string>().find("replaced by arcs"), std::string::npos)
+      << m[1]["message"];
+  fs::remove_all(dir);
+}
+
 TEST(ScenarioFlight, CorridorFlightFliesTheThreeTurnsSafely) {
   const std::string dir = outDir("run_corridor");
   std::string out;

@@ -34,6 +34,9 @@ class LeaderPlanner {
   static LeaderPlan judge(const LeaderProblemSetup& setup, const std::vector<ControlElement>& elements);
 
  private:
+  /// planner.try_arc_for_maneuver: each maneuver of a global plan also tried as an arc.
+  void tryArcs(LeaderProblemSetup setup, NlpSolverOptions options, LeaderPlan& plan);
+
   std::unique_ptr<NlpSolver> solver_;
   Eigen::MatrixXd hessian_;  ///< the last solve's quasi-Newton matrix (SQP backend), its elements:
   int hessian_fixed_ = 0;    ///< N of that solve
