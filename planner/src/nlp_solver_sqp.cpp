@@ -1,7 +1,7 @@
 // The active-set SQP backend (private): a line-search SQP in the manner of Powell (1978) and
 // Han: each iteration solves the QP of a damped-BFGS model of the Lagrangian and the linearised
 // constraints with the Goldfarb–Idnani dual method (dense_qp.hpp), then backtracks on the L1
-// merit function with Powell's per-constraint penalty weights. Two things set it apart from
+// merit function with Powell's per-constraint penalty weights (floored). Two things set it apart from
 // SLSQP for our MPC problems: the quasi-Newton matrix can be handed in and taken out (the
 // receding horizon shifts it to the next step instead of relearning the curvature from the
 // identity), and variables fixed by their bounds (α of elements without a maneuver, Δt of the
@@ -25,7 +25,7 @@ namespace {
 constexpr double kInfinite = 1e19;
 constexpr double kArmijo = 1e-4;
 constexpr int kMaxBacktracks = 10;
-constexpr int kStallIterations = 3;
+constexpr int kStallIterations = 3;  // feasible and the merit unchanged this often: converged
 constexpr size_t kAcceptableWindow = 5;
 constexpr double kAcceptableChange = 1e-4;  // as the Ipopt backend's acceptable_obj_change_tol
 constexpr double kAcceptableViolation = 1e-3;
@@ -35,6 +35,7 @@ constexpr double kPenaltyFloor = 0.1;
 // funnel, obstacles coming into the detection distance); without restarts the corridor plan crawled
 // for 180 iterations on curvature learnt early (|d| ~ 1e-3), with a restart every 20 iterations
 // — the memory of Ipopt's limited-memory BFGS here — it converged in 76 (26.86 vs 27.5 at 200).
+// (With today's stopping rules: 144 iterations for both candidate rounds, cost 26.87.)
 constexpr int kRestartPeriod = 20;
 constexpr double kRestartStep = 0.5;  // [variable units: rad, m/s, rad/s, s]
 // No convergence test in the first iterations after a restart: the matrix does not know the
