@@ -325,19 +325,19 @@ FlightResult flyFormation(const FlightSetup& S) {
           S.safety_distance + 0.03;  // between its 2 samples per element a follower may pass closer
       fs.min_separation = S.min_separation + 0.04;  // separation is constrained at element ends only
       const std::vector<ControlElement> guess = shifted(f.plan, dt);
-      FollowerProblem first(fs);
-      SolveSummary sum = follower_solver.solve(first, first.pack(guess));
+      auto problem = std::make_unique<const FollowerProblem>(fs);
+      SolveSummary sum = follower_solver.solve(*problem, problem->pack(guess));
       double solve_ms = sum.solve_ms;
       // The deviation bound is what lets the formation deform (thesis 5.5, 6.2), not a safety
       // rule: when a desired position comes near an obstacle the bound and the clearance rows can
       // exclude each other, so one retry doubles it before the follower falls back.
-      const bool relax = !usable(sum.status) && sum.max_violation >= 1e-4;
-      if (relax) {
+      if (!usable(sum.status) && sum.max_violation >= 1e-4) {
         fs.settings.max_deviation *= 2.0;
-        sum = follower_solver.solve(FollowerProblem(fs), first.pack(guess));
+        problem = std::make_unique<const FollowerProblem>(fs);
+        sum = follower_solver.solve(*problem, problem->pack(guess));
         solve_ms += sum.solve_ms;
       }
-      const FollowerProblem fp = relax ? FollowerProblem(fs) : std::move(first);
+      const FollowerProblem& fp = *problem;
       R.follower_solve_ms.push_back(solve_ms);
       std::vector<ControlElement> next;
       if (usable(sum.status) || sum.max_violation < 1e-4) {

@@ -23,37 +23,34 @@ SolveSummary solveAround(NlpSolver& solver, const LeaderProblemSetup& st, NlpSol
   SolveSummary total;
   double ms = 0.0;
   int iterations = 0;
-  std::vector<ControlElement> reference = elements;
-  std::vector<std::vector<int>> rows;  // every earlier round's rows stay (no oscillation between rounds)
+  // Each round's problem is the one the previous round was checked against: built around the
+  // previous result, with every earlier round's rows (no oscillation between rounds).
+  auto problem = std::make_unique<const LeaderProblem>(st, elements, kCandidateMargin);
   for (int round = 0; round < kCandidateRounds; ++round) {
-    const LeaderProblem problem(st, reference, kCandidateMargin, rows);
-    rows = problem.rowObstacles();
     const std::vector<ControlElement> round_start = elements;
     solver.setOptions(o);
     solver.setHessianGuess(hessian);
-    total = solver.solve(problem, packElements(elements));
+    total = solver.solve(*problem, packElements(elements));
     hessian = solver.lastHessian();
     ms += total.solve_ms;
     iterations += total.iterations;
     elements = unpackElements(total.x);
     // Only rows the solved problem did not have can make the result worse here; 0.1 mm of
     // slack keeps the solver's own tolerance from triggering a round.
-    const LeaderProblem around(st, elements, kCandidateMargin, rows);
+    auto around =
+        std::make_unique<const LeaderProblem>(st, elements, kCandidateMargin, problem->rowObstacles());
     const double own = total.max_violation;
-    total.max_violation = std::max(own, maxViolation(around, total.x));
+    total.max_violation = std::max(own, maxViolation(*around, total.x));
     if (total.max_violation <= own + 1e-4) break;
-    reference = elements;
     o.warm_start = true;
     // A result that went through an obstacle the problem did not know is hard to repair from
     // inside (the SQP's elastic steps stalled at 0.5 m of penetration in a Table 6 run): when the
     // round's start point is clear of the new rows as well, the next round starts there instead.
-    if (total.max_violation > kRestartViolation) {
-      const LeaderProblem next(st, reference, kCandidateMargin, rows);
-      if (maxViolation(next, packElements(round_start)) <= 1e-6) {
-        elements = round_start;
-        hessian.resize(0, 0);
-      }
+    if (total.max_violation > kRestartViolation && maxViolation(*around, packElements(round_start)) <= 1e-6) {
+      elements = round_start;
+      hessian.resize(0, 0);
     }
+    problem = std::move(around);
   }
   total.solve_ms = ms;
   total.iterations = iterations;

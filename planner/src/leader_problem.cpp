@@ -448,8 +448,8 @@ void LeaderProblem::evaluateImpl(const Eigen::VectorXd& x, bool deriv, NlpEvalua
       Eigen::Vector3d Dp;
       Dp.head<2>() = P.position.head<2>() + R_rel * e + Rc;
       Dp.z() = P.position.z() + o.r;
-      bool have_dyaw = false;
-      Eigen::Vector2d dth, dA;
+      // d D / d yaw and d D / d Σα (cheap next to one distance query).
+      const Eigen::Vector2d dth = drot2(th - A) * e + drot2(th) * c, dA = -drot2(th - A) * e;
       for (int oi : follower_candidates_[s]) {
         // Clearances ≥ D add nothing, and the obstacle lies inside its box: a box that far away
         // needs no query (saves many of the followers' queries).
@@ -459,11 +459,6 @@ void LeaderProblem::evaluateImpl(const Eigen::VectorXd& x, bool deriv, NlpEvalua
         if (fr.distance >= D) continue;
         const double f = addPenaltyPoint(fr.distance);
         if (!deriv || f == 0.0) continue;
-        if (!have_dyaw) {
-          dth = drot2(th - A) * e + drot2(th) * c;
-          dA = -drot2(th - A) * e;
-          have_dyaw = true;
-        }
         const Eigen::Vector2d g2 = fr.gradient.head<2>();
         for (int a = 0; a < 3; ++a) ws[a] += f * fr.gradient[a];
         ws[3] += f * g2.dot(dth);

@@ -87,13 +87,12 @@ SolveSummary solveActiveSetSqp(const NlpProblem& problem, const Eigen::VectorXd&
     for (int i = 0; i < m; ++i) v[i] = rowViolation(g[i], gl[i], gu[i]);
   };
 
-  Eigen::MatrixXd B = Eigen::MatrixXd::Identity(nf, nf);
-  bool fresh = true;      // B is the identity, not yet scaled by a first curvature pair
+  Eigen::MatrixXd B(nf, nf);
   int since_restart = 0;  // iterations since B was last set to a multiple of the identity
-  if (hessian && hessian->rows() == n && hessian->cols() == n) {
+  const bool handed_in = hessian && hessian->rows() == n && hessian->cols() == n;
+  if (handed_in) {
     for (int a = 0; a < nf; ++a)
       for (int b = 0; b < nf; ++b) B(a, b) = (*hessian)(free[a], free[b]);
-    fresh = false;
     since_restart = kSettleIterations;  // a handed-in matrix has settled already
   }
 
@@ -104,13 +103,14 @@ SolveSummary solveActiveSetSqp(const NlpProblem& problem, const Eigen::VectorXd&
   auto restart = [&] {
     B.setIdentity();
     B *= std::max(1e-6, gf.lpNorm<Eigen::Infinity>() / kRestartStep);
-    fresh = false;
     since_restart = 0;
   };
   Eigen::MatrixXd Jd;
   denseJacobian(e, Jd);
   gf = freeGradient(e);
-  if (fresh) restart();  // (an unscaled identity took the office plan to a worse local minimum)
+  // Without a matrix handed in, the first is a restart too (an unscaled identity took the office
+  // plan to a worse local minimum).
+  if (!handed_in) restart();
   Eigen::VectorXd viol;
   violations(e.g, viol);
   Eigen::VectorXd mu = Eigen::VectorXd::Zero(m);  // penalty weights of the L1 merit function
@@ -242,10 +242,6 @@ SolveSummary solveActiveSetSqp(const NlpProblem& problem, const Eigen::VectorXd&
     const Eigen::VectorXd step = alpha * d;
     Eigen::VectorXd yv = (gft - Jdt.transpose() * r.y) - (gf - Jd.transpose() * r.y);
     double sy = step.dot(yv);
-    if (fresh && sy > 0.0) {
-      B *= yv.squaredNorm() / sy;  // Shanno–Phua scaling of the first matrix
-      fresh = false;
-    }
     const Eigen::VectorXd Bs = B * step;
     const double sBs = step.dot(Bs);
     if (sy < 0.2 * sBs) {

@@ -93,25 +93,40 @@ TEST(ScenarioPlan, RotationManeuverPlanKeepsItsManeuvers) {
   EXPECT_GE(m["min_obstacle_distance"].get<double>(), 0.2);
 }
 
+// `vleader plan` of the 6.1 course with α optimised and `planner_keys` (YAML lines under
+// `planner:`); its metrics.json, or null after a reported failure.
+nlohmann::json planRotationCourse(const fs::path& dir, const std::string& name,
+                                  const std::string& planner_keys) {
+  std::string text = readText(scenario("rotation_maneuver"));
+  const std::string key = "  optimize_maneuvers: false";
+  const size_t at = text.find(key);
+  if (at == std::string::npos) {
+    ADD_FAILURE() << "rotation_maneuver.yaml has no '" << key << "'";
+    return nullptr;
+  }
+  text.replace(at, key.size(), "  optimize_maneuvers: true\n" + planner_keys);
+  const std::string file = (dir / (name + ".yaml")).string();
+  std::ofstream(file) << text;
+  const std::string out = (dir / ("out_" + name)).string();
+  const int rc = runVleader("plan " + file + " -o " + out + " --no-figures");
+  if (rc != 0) {
+    ADD_FAILURE() << "vleader plan " << file << " exited " << rc;
+    return nullptr;
+  }
+  return readJson(out + "/metrics.json");
+}
+
 TEST(ScenarioPlan, RaisingTheRotationWeightReplacesManeuversByCurves) {
   // Thesis 5.3 / 6.6: on the 6.1 course, with α optimised, weight 0 keeps the initial trajectory's
   // two maneuvers and weight 1000 replaces them by curves (the channel is wide enough for arcs).
   const fs::path dir = fs::temp_directory_path() / ("vleader_it_weights_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const std::string base = readText(scenario("rotation_maneuver"));
-  const std::string key = "  optimize_maneuvers: false";
-  ASSERT_NE(base.find(key), std::string::npos);
   int maneuvers[2] = {0, 0};
   const int weights[2] = {0, 1000};
   for (int k = 0; k < 2; ++k) {
-    std::string text = base;
-    text.replace(text.find(key), key.size(),
-                 "  optimize_maneuvers: true\n  weights: {rotation: " + std::to_string(weights[k]) + "}");
-    const std::string file = (dir / ("w" + std::to_string(weights[k]) + ".yaml")).string();
-    std::ofstream(file) << text;
-    const std::string out = (dir / ("out" + std::to_string(k))).string();
-    ASSERT_EQ(runVleader("plan " + file + " -o " + out + " --no-figures"), 0);
-    const auto m = readJson(out + "/metrics.json");
+    const std::string w = std::to_string(weights[k]);
+    const auto m = planRotationCourse(dir, "w" + w, "  weights: {rotation: " + w + "}");
+    ASSERT_FALSE(m.is_null());
     maneuvers[k] = m["rotation_maneuvers"].get<int>();
     EXPECT_GE(m["min_obstacle_distance"].get<double>(), 0.2);
   }
@@ -124,21 +139,12 @@ TEST(ScenarioPlan, TryArcForManeuverKeepsTheCheaperOfManeuverAndArc) {
   // each as an arc finds the cheaper plan (no hover time), and the summary says so.
   const fs::path dir = fs::temp_directory_path() / ("vleader_it_arc_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const std::string base = readText(scenario("rotation_maneuver"));
-  const std::string key = "  optimize_maneuvers: false";
-  ASSERT_NE(base.find(key), std::string::npos);
   nlohmann::json m[2];
   for (int k = 0; k < 2; ++k) {
-    std::string text = base;
-    text.replace(
-        text.find(key), key.size(),
-        std::string("  optimize_maneuvers: true\n  weights: {rotation: 0}\n  try_arc_for_maneuver: ") +
-            (k ? "true" : "false"));
-    const std::string file = (dir / ("arc" + std::to_string(k) + ".yaml")).string();
-    std::ofstream(file) << text;
-    const std::string out = (dir / ("out" + std::to_string(k))).string();
-    ASSERT_EQ(runVleader("plan " + file + " -o " + out + " --no-figures"), 0);
-    m[k] = readJson(out + "/metrics.json");
+    m[k] = planRotationCourse(
+        dir, "arc" + std::to_string(k),
+        std::string("  weights: {rotation: 0}\n  try_arc_for_maneuver: ") + (k ? "true" : "false"));
+    ASSERT_FALSE(m[k].is_null());
     EXPECT_TRUE(m[k]["feasible"].get<bool>());
     EXPECT_GE(m[k]["min_obstacle_distance"].get<double>(), 0.2);
   }

@@ -80,16 +80,22 @@ TEST(DenseQp, RandomFeasibleProblemsMeetTheirKktConditions) {
   EXPECT_GT(active_total, 100);  // the problems do exercise the active set
 }
 
-TEST(DenseQp, HandWorkedProjectionOntoAHalfPlane) {
-  // min ½|x − (2, 2)|² s.t. x₁ + x₂ ≤ 2: the projection (1, 1), multiplier −2 on the upper side.
+// min ½|x|² + gᵀx over two unbounded variables; the tests add their rows.
+DenseQp twoVariables(const Eigen::Vector2d& g) {
   DenseQp qp;
   qp.H = Eigen::Matrix2d::Identity();
-  qp.g = Eigen::Vector2d(-2, -2);
+  qp.g = g;
+  qp.x_l = Eigen::Vector2d::Constant(-kInf);
+  qp.x_u = Eigen::Vector2d::Constant(kInf);
+  return qp;
+}
+
+TEST(DenseQp, HandWorkedProjectionOntoAHalfPlane) {
+  // min ½|x − (2, 2)|² s.t. x₁ + x₂ ≤ 2: the projection (1, 1), multiplier −2 on the upper side.
+  DenseQp qp = twoVariables(Eigen::Vector2d(-2, -2));
   qp.C = Eigen::RowVector2d(1, 1);
   qp.c_l = Eigen::VectorXd::Constant(1, -kInf);
   qp.c_u = Eigen::VectorXd::Constant(1, 2.0);
-  qp.x_l = Eigen::Vector2d::Constant(-kInf);
-  qp.x_u = Eigen::Vector2d::Constant(kInf);
   const DenseQpResult r = solveDenseQp(qp);
   ASSERT_EQ(r.status, DenseQpStatus::Optimal);
   EXPECT_NEAR(r.x[0], 1.0, 1e-12);
@@ -100,9 +106,7 @@ TEST(DenseQp, HandWorkedProjectionOntoAHalfPlane) {
 TEST(DenseQp, DegenerateActiveSetsAndRedundantEqualities) {
   // Three constraints through the optimum of a 2-variable problem (one is redundant), and an
   // equality given twice: the solver must not stall or call it infeasible.
-  DenseQp qp;
-  qp.H = Eigen::Matrix2d::Identity();
-  qp.g = Eigen::Vector2d(-3, -3);
+  DenseQp qp = twoVariables(Eigen::Vector2d(-3, -3));
   qp.C.resize(5, 2);
   qp.C << 1, 0, 0, 1, 1, 1, 1, -1, 2, -2;
   qp.c_l = Eigen::VectorXd::Constant(5, -kInf);
@@ -110,8 +114,6 @@ TEST(DenseQp, DegenerateActiveSetsAndRedundantEqualities) {
   qp.c_u << 1, 1, 2, kInf, kInf;
   qp.c_l[3] = qp.c_u[3] = 0.0;  // x₁ = x₂ ...
   qp.c_l[4] = qp.c_u[4] = 0.0;  // ... twice
-  qp.x_l = Eigen::Vector2d::Constant(-kInf);
-  qp.x_u = Eigen::Vector2d::Constant(kInf);
   const DenseQpResult r = solveDenseQp(qp);
   ASSERT_EQ(r.status, DenseQpStatus::Optimal);
   EXPECT_NEAR(r.x[0], 1.0, 1e-12);
@@ -120,15 +122,11 @@ TEST(DenseQp, DegenerateActiveSetsAndRedundantEqualities) {
 }
 
 TEST(DenseQp, InfeasibleConstraintsAndANonConvexHessianAreReported) {
-  DenseQp qp;
-  qp.H = Eigen::Matrix2d::Identity();
-  qp.g = Eigen::Vector2d::Zero();
+  DenseQp qp = twoVariables(Eigen::Vector2d::Zero());
   qp.C.resize(2, 2);
   qp.C << 1, 1, 1, 1;
   qp.c_l = Eigen::Vector2d(1.0, -kInf);
   qp.c_u = Eigen::Vector2d(kInf, 0.0);  // x₁ + x₂ ≥ 1 and ≤ 0
-  qp.x_l = Eigen::Vector2d::Constant(-kInf);
-  qp.x_u = Eigen::Vector2d::Constant(kInf);
   EXPECT_EQ(solveDenseQp(qp).status, DenseQpStatus::Infeasible);
   qp.c_u[1] = kInf;
   qp.x_u = Eigen::Vector2d(0.2, 0.2);  // the bounds make x₁ + x₂ ≥ 1 impossible
