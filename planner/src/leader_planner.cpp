@@ -110,6 +110,9 @@ LeaderPlan LeaderPlanner::solve(const LeaderProblemSetup& setup, const std::vect
   // iterates 1e-5 m outside the rows for a hundred iterations.
   o.constraint_tolerance = 1e-4;
   o.warm_start = warm;
+  // A warm MPC step starts from the shifted plan, near-optimal already: a feasible plateau ends
+  // it (status `stalled`); a global plan goes on to a KKT point or its iteration cap.
+  o.stop_on_stall = warm;
   std::vector<ControlElement> result = guess;
   Eigen::MatrixXd hessian;
   if (warm)

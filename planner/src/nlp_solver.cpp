@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <string>
 
 #include "nlp_backends.hpp"
@@ -26,6 +25,8 @@ const char* toString(SolveStatus s) {
       return "max_iterations";
     case SolveStatus::MaxTime:
       return "max_time";
+    case SolveStatus::Stalled:
+      return "stalled";
     case SolveStatus::NumericalFailure:
       return "numerical_failure";
     case SolveStatus::InvalidProblem:
@@ -201,9 +202,7 @@ struct NlpSolver::Impl {
 NlpSolver::NlpSolver(NlpSolverOptions options) : impl_(std::make_unique<Impl>()) {
   impl_->app = IpoptApplicationFactory();
   auto o = impl_->app->Options();
-  // VLEADER_IPOPT_PRINT=5 shows Ipopt's iteration log (debugging only; the library stays quiet).
-  const char* pl = std::getenv("VLEADER_IPOPT_PRINT");
-  o->SetIntegerValue("print_level", pl ? std::atoi(pl) : 0);
+  o->SetIntegerValue("print_level", 0);  // the library stays quiet
   o->SetStringValue("sb", "yes");  // no banner
   o->SetStringValue("hessian_approximation", "limited-memory");
   o->SetIntegerValue("limited_memory_max_history", 20);
@@ -224,38 +223,14 @@ void NlpSolver::setOptions(const NlpSolverOptions& options) {
   auto o = impl_->app->Options();
   o->SetIntegerValue("max_iter", options.max_iterations);
   o->SetNumericValue("tol", options.tolerance);
-  o->SetNumericValue("acceptable_tol", std::max(options.acceptable_tolerance, 1.0));
+  // `acceptable` is a KKT level (Ipopt's scaled NLP error), never mere stagnation.
+  o->SetNumericValue("acceptable_tol", options.acceptable_tolerance);
   o->SetIntegerValue("acceptable_iter", 5);
-  // Stagnation counts as convergence: with a limited-memory Hessian the dual infeasibility of
-  // these non-convex problems stalls around 1e-2..1 long after the objective stopped changing.
-  o->SetNumericValue("acceptable_obj_change_tol", 1e-4);
   o->SetNumericValue("constr_viol_tol", options.constraint_tolerance);
   o->SetNumericValue("acceptable_constr_viol_tol", options.constraint_tolerance);
   o->SetNumericValue("max_cpu_time", options.max_cpu_time);
   o->SetNumericValue("bound_relax_factor", options.bound_relax);
   o->SetStringValue("derivative_test", options.check_derivatives ? "first-order" : "none");
-  // VLEADER_IPOPT_OPTIONS="name=value,name=value" overrides Ipopt options (experiments only).
-  if (const char* extra = std::getenv("VLEADER_IPOPT_OPTIONS")) {
-    std::string all(extra);
-    size_t pos = 0;
-    while (pos < all.size()) {
-      const size_t end = std::min(all.find(',', pos), all.size());
-      const std::string kv = all.substr(pos, end - pos);
-      const size_t eq = kv.find('=');
-      if (eq != std::string::npos) {
-        const std::string k = kv.substr(0, eq), v = kv.substr(eq + 1);
-        char* stop = nullptr;
-        const double num = std::strtod(v.c_str(), &stop);
-        if (stop && *stop == 0 && v.find('.') == std::string::npos && v.find('e') == std::string::npos)
-          o->SetIntegerValue(k, static_cast<int>(num));
-        else if (stop && *stop == 0)
-          o->SetNumericValue(k, num);
-        else
-          o->SetStringValue(k, v);
-      }
-      pos = end + 1;
-    }
-  }
   if (options.warm_start) {
     o->SetNumericValue("bound_push", 1e-6);
     o->SetNumericValue("bound_frac", 1e-6);
@@ -268,14 +243,7 @@ void NlpSolver::setOptions(const NlpSolverOptions& options) {
 }
 
 SolveSummary NlpSolver::solve(const NlpProblem& problem, const Eigen::VectorXd& x0) {
-  NlpAlgorithm algorithm = options_.algorithm;
-  // VLEADER_NLP=ipopt|slsqp|sqp overrides the algorithm (experiments only).
-  if (const char* a = std::getenv("VLEADER_NLP")) {
-    const std::string v(a);
-    if (v == "ipopt") algorithm = NlpAlgorithm::InteriorPoint;
-    if (v == "slsqp") algorithm = NlpAlgorithm::Slsqp;
-    if (v == "sqp") algorithm = NlpAlgorithm::Sqp;
-  }
+  const NlpAlgorithm algorithm = options_.algorithm;
   last_hessian_.resize(0, 0);
   if (algorithm == NlpAlgorithm::InteriorPoint) return solveInteriorPoint(problem, x0);
   SolveSummary s;
@@ -287,10 +255,12 @@ SolveSummary NlpSolver::solve(const NlpProblem& problem, const Eigen::VectorXd& 
   } else {
     s = solveSlsqp(problem, x0, options_);
   }
-  // An iteration cap on a feasible point is a result (the best feasible iterate); anything else
-  // that is not usable is retried with Ipopt from the best point found (its time counts too).
+  // An iteration cap or a stall on a feasible point is a result (the best feasible iterate),
+  // reported as such; anything else that is not usable is retried with Ipopt from the best point
+  // found (its time counts too).
   const bool capped_feasible =
-      s.status == SolveStatus::MaxIterations && s.max_violation <= 10 * options_.constraint_tolerance;
+      (s.status == SolveStatus::MaxIterations || s.status == SolveStatus::Stalled) &&
+      s.max_violation <= 10 * options_.constraint_tolerance;
   if (usable(s.status) || capped_feasible || !options_.sqp_retry) return s;
   SolveSummary ip = solveInteriorPoint(problem, s.max_violation <= 1e-6 ? s.x : x0);
   ip.solve_ms += s.solve_ms;

@@ -151,11 +151,8 @@ SolveSummary solveSlsqp(const NlpProblem& problem, const Eigen::VectorXd& x0,
   // SLSQP stops when a step changes f or x by less than these (relative) amounts.
   // Only the relative change of f ends a solve: a step-size test stopped the leader early, on
   // short steps of the first BFGS iterations (corridor: 38 s instead of 20 s time of flight).
-  double ftol = options.tolerance, xtol = 0.0;
-  if (const char* e = std::getenv("VLEADER_SQP_FTOL")) ftol = std::atof(e);
-  if (const char* e = std::getenv("VLEADER_SQP_XTOL")) xtol = std::atof(e);
-  nlopt_set_ftol_rel(opt, ftol);
-  nlopt_set_xtol_rel(opt, xtol);
+  nlopt_set_ftol_rel(opt, options.tolerance);
+  nlopt_set_xtol_rel(opt, 0.0);
   // One SQP iteration takes one evaluation, plus one per line-search backtrack.
   nlopt_set_maxeval(opt, 2 * options.max_iterations);
   nlopt_set_maxtime(opt, options.max_cpu_time);

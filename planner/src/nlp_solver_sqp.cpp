@@ -4,15 +4,25 @@
 // merit function with Powell's per-constraint penalty weights (floored). Two things set it apart from
 // SLSQP for our MPC problems: the quasi-Newton matrix can be handed in and taken out (the
 // receding horizon shifts it to the next step instead of relearning the curvature from the
-// identity), and variables fixed by their bounds (α of elements without a maneuver, Δt of the
-// fixed elements) leave the QP altogether.
+// identity), and variables fixed by their bounds (Δt of the fixed elements) leave the QP.
+//
+// Stopping test: the scaled KKT conditions at the current iterate with the QP's multipliers
+// (y for the rows, z for the bounds). The QP's own optimality gives ∇f − Jᵀy − z = B d, so the
+// stationarity residual is the size of the quasi-Newton step measured by B — small only at a
+// stationary point, whatever B's scale (a test on the predicted decrease |∇fᵀd| passed at
+// non-stationary points when B was large). Measures (docs/performance.md):
+//   stationarity    |∇f − Jᵀy − z|∞ / max(1, |∇f|∞, |Jᵀy + z|∞)   (relative: a difference of terms)
+//   complementarity max_i |y_i| · slack_i / max(1, |f|)            (objective units)
+//   feasibility     max violation of rows and bounds (absolute)
+// `success`: all three at `tolerance` (feasibility at `constraint_tolerance`); `acceptable`: all
+// three at `acceptable_tolerance` when progress has stalled (a plateau of the best feasible
+// objective, or a line search that cannot improve the merit).
 
 #include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "dense_qp.hpp"
@@ -25,285 +35,366 @@ namespace {
 constexpr double kInfinite = 1e19;
 constexpr double kArmijo = 1e-4;
 constexpr int kMaxBacktracks = 10;
-constexpr int kStallIterations = 3;  // feasible and the merit unchanged this often: converged
+constexpr int kStallIterations = 3;  // the merit unchanged this often: progress has stalled
 constexpr size_t kAcceptableWindow = 5;
 constexpr double kAcceptableChange = 1e-4;  // as the Ipopt backend's acceptable_obj_change_tol
-constexpr double kAcceptableViolation = 1e-3;
 constexpr double kPenaltyFloor = 0.1;
 // The quasi-Newton matrix restarts from the (scaled) identity this often. Single shooting makes
 // the curvature change a lot along the path (a maneuver's α crossing the rotation penalty's
 // funnel, obstacles coming into the detection distance); without restarts the corridor plan crawled
 // for 180 iterations on curvature learnt early (|d| ~ 1e-3), with a restart every 20 iterations
-// — the memory of Ipopt's limited-memory BFGS here — it converged in 76 (26.86 vs 27.5 at 200).
-// (With today's stopping rules: 144 iterations for both candidate rounds, cost 26.87.)
-constexpr int kRestartPeriod = 20;
+// it converged in 76. With the KKT stopping test (which the plateau no longer passes) a period of
+// 40 reached lower costs in fewer iterations than 10, 20 or none on the shipped scenarios.
+constexpr int kRestartPeriod = 40;
 constexpr double kRestartStep = 0.5;  // [variable units: rad, m/s, rad/s, s]
-// No convergence test in the first iterations after a restart: the matrix does not know the
-// problem yet, and its steps (and so the test) are scaled arbitrarily.
-constexpr int kSettleIterations = 2;
 
+double maxOf(const Eigen::VectorXd& v) { return v.size() > 0 ? v.maxCoeff() : 0.0; }
 double rowViolation(double g, double gl, double gu) { return std::max({0.0, gl - g, g - gu}); }
+bool finiteBound(double b) { return std::abs(b) < kInfinite; }
 
 }  // namespace
 
-SolveSummary solveActiveSetSqp(const NlpProblem& problem, const Eigen::VectorXd& x0,
-                               const NlpSolverOptions& options, Eigen::MatrixXd* hessian) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const int n = problem.numVariables(), m = problem.numConstraints();
-  Eigen::VectorXd xl, xu, gl, gu;
-  problem.bounds(xl, xu, gl, gu);
-  std::vector<int> free;
-  for (int i = 0; i < n; ++i)
-    if (xu[i] - xl[i] > 0.0) free.push_back(i);
-  const int nf = static_cast<int>(free.size());
-  const auto& structure = problem.jacobianStructure();
-  const double ctol = options.constraint_tolerance;
+/// One solve: the state of the iteration and its steps, each a short function.
+class ActiveSetSqp {
+ public:
+  ActiveSetSqp(const NlpProblem& problem, const NlpSolverOptions& options, Eigen::MatrixXd* hessian)
+      : p_(problem), o_(options), hessian_(hessian) {}
+  SolveSummary solve(const Eigen::VectorXd& x0);
 
-  Eigen::VectorXd x = x0.cwiseMax(xl).cwiseMin(xu);
-  NlpEvaluation e, et;
-  problem.evaluate(x, true, e);
-  int evaluations = 1;
-  BestFeasible best;
-  best.tolerance = std::max(ctol, 1e-6);
-  best.offer(x, e, xl, xu, gl, gu);
-
-  // Dense Jacobian over the free columns.
-  std::vector<int> column(n, -1);
-  for (int k = 0; k < nf; ++k) column[free[k]] = k;
-  auto denseJacobian = [&](const NlpEvaluation& ev, Eigen::MatrixXd& Jd) {
-    Jd.setZero(m, nf);
-    for (size_t k = 0; k < structure.size(); ++k) {
-      const int c = column[structure[k].second];
-      if (c >= 0) Jd(structure[k].first, c) += ev.jac_values[k];
-    }
+ private:
+  struct Iterate {
+    Eigen::VectorXd x, gf, viol;  // gf: gradient over the free variables; viol: per row
+    Eigen::MatrixXd J;            // Jacobian over the free columns
+    NlpEvaluation e;
   };
-  auto freeGradient = [&](const NlpEvaluation& ev) {
-    Eigen::VectorXd gf(nf);
-    for (int k = 0; k < nf; ++k) gf[k] = ev.grad[free[k]];
-    return gf;
-  };
-  auto violations = [&](const Eigen::VectorXd& g, Eigen::VectorXd& v) {
-    v.resize(m);
-    for (int i = 0; i < m; ++i) v[i] = rowViolation(g[i], gl[i], gu[i]);
-  };
-
-  Eigen::MatrixXd B(nf, nf);
-  int since_restart = 0;  // iterations since B was last set to a multiple of the identity
-  const bool handed_in = hessian && hessian->rows() == n && hessian->cols() == n;
-  if (handed_in) {
-    for (int a = 0; a < nf; ++a)
-      for (int b = 0; b < nf; ++b) B(a, b) = (*hessian)(free[a], free[b]);
-    since_restart = kSettleIterations;  // a handed-in matrix has settled already
+  void setUp(const Eigen::VectorXd& x0);
+  void evaluate(Iterate& it, bool derivatives);
+  void restart();
+  bool solveSubproblem(DenseQpResult& r, double& sigma);
+  KktResidual kkt(const DenseQpResult& r) const;
+  bool kktMet(const KktResidual& k, double tol) const {
+    return k.stationarity <= tol && k.complementarity <= tol && k.feasibility <= o_.constraint_tolerance;
   }
+  void updatePenalties(const DenseQpResult& r);
+  bool lineSearch(const Eigen::VectorXd& d, double sigma, double& step);
+  void updateHessian(const Eigen::VectorXd& step, const Eigen::VectorXd& y);
+  bool plateau(bool merit_small);
+  bool keepsRows(const Iterate& it) const;
+  SolveSummary finish(SolveStatus status, const char* stopped_by, int iterations);
 
-  // Restarts scale the identity so that the first step's steepest-descent part is at most
-  // kRestartStep long: the last pair's yᵀy/sᵀy measures the stiffest direction and made restart
-  // steps so short that the convergence test passed on a plateau (corridor: 32.9 instead of 26.8).
-  Eigen::VectorXd gf;
-  auto restart = [&] {
-    B.setIdentity();
-    B *= std::max(1e-6, gf.lpNorm<Eigen::Infinity>() / kRestartStep);
-    since_restart = 0;
-  };
-  Eigen::MatrixXd Jd;
-  denseJacobian(e, Jd);
-  gf = freeGradient(e);
-  // Without a matrix handed in, the first is a restart too (an unscaled identity took the office
-  // plan to a worse local minimum).
-  if (!handed_in) restart();
-  Eigen::VectorXd viol;
-  violations(e.g, viol);
-  Eigen::VectorXd mu = Eigen::VectorXd::Zero(m);  // penalty weights of the L1 merit function
+  const NlpProblem& p_;
+  const NlpSolverOptions& o_;
+  Eigen::MatrixXd* hessian_;
+  std::chrono::steady_clock::time_point t0_;
+  int n_ = 0, m_ = 0, evaluations_ = 0;
+  Eigen::VectorXd xl_, xu_, gl_, gu_;
+  std::vector<int> free_, column_;
+  std::vector<char> kept_;  // feasible-iterate mode: rows met once, kept met
+  Eigen::MatrixXd B_;       // damped-BFGS model of the Lagrangian's Hessian (free variables)
+  int since_restart_ = 0;
+  Eigen::VectorXd mu_;  // penalty weights of the L1 merit function
+  Iterate cur_, trial_;
+  DenseQp qp_;
+  std::vector<char> real_lower_, real_upper_;  // the QP's variable bound is the problem's
+  BestFeasible best_;
+  std::vector<double> best_history_;  // best feasible objective after each iteration
+  int stalled_ = 0;
+  KktResidual last_kkt_;
+  bool trial_derivatives_ = false;  // trial_ was evaluated with derivatives
+};
 
-  // VLEADER_SQP_TRACE=1 prints one line per iteration on stderr (debugging only).
-  const bool trace = std::getenv("VLEADER_SQP_TRACE") != nullptr;
+void ActiveSetSqp::evaluate(Iterate& it, bool derivatives) {
+  p_.evaluate(it.x, derivatives, it.e);
+  ++evaluations_;
+  it.viol.resize(m_);
+  for (int i = 0; i < m_; ++i) it.viol[i] = rowViolation(it.e.g[i], gl_[i], gu_[i]);
+  best_.offer(it.x, it.e, xl_, xu_, gl_, gu_);
+  if (!derivatives) return;
+  const int nf = static_cast<int>(free_.size());
+  it.gf.resize(nf);
+  for (int k = 0; k < nf; ++k) it.gf[k] = it.e.grad[free_[k]];
+  it.J.setZero(m_, nf);
+  const auto& structure = p_.jacobianStructure();
+  for (size_t k = 0; k < structure.size(); ++k) {
+    const int c = column_[structure[k].second];
+    if (c >= 0) it.J(structure[k].first, c) += it.e.jac_values[k];
+  }
+}
+
+// Restarts scale the identity so that the first step's steepest-descent part is at most
+// kRestartStep long: the last pair's yᵀy/sᵀy measures the stiffest direction and made restart
+// steps so short that progress stalled on a plateau (corridor: 32.9 instead of 26.8).
+void ActiveSetSqp::restart() {
+  const int nf = static_cast<int>(free_.size());
+  B_.setIdentity(nf, nf);
+  B_ *= std::max(1e-6, cur_.gf.lpNorm<Eigen::Infinity>() / kRestartStep);
+  since_restart_ = 0;
+}
+
+void ActiveSetSqp::setUp(const Eigen::VectorXd& x0) {
+  t0_ = std::chrono::steady_clock::now();
+  n_ = p_.numVariables();
+  m_ = p_.numConstraints();
+  p_.bounds(xl_, xu_, gl_, gu_);
+  column_.assign(n_, -1);
+  for (int i = 0; i < n_; ++i)
+    if (xu_[i] - xl_[i] > 0.0) {
+      column_[i] = static_cast<int>(free_.size());
+      free_.push_back(i);
+    }
+  const int nf = static_cast<int>(free_.size());
+  best_.tolerance = std::max(o_.constraint_tolerance, 1e-6);
+  cur_.x = x0.cwiseMax(xl_).cwiseMin(xu_);
+  evaluate(cur_, true);
+  mu_.setZero(m_);
+  kept_.assign(m_, 0);
+  if (o_.feasible_iterates)
+    for (int i = 0; i < m_; ++i) kept_[i] = gl_[i] < gu_[i] && cur_.viol[i] <= o_.constraint_tolerance;
+  // A handed-in matrix has learnt the problem already; without one the first is a restart (an
+  // unscaled identity took the office plan to a worse local minimum).
+  if (hessian_ && hessian_->rows() == n_ && hessian_->cols() == n_) {
+    B_.resize(nf, nf);
+    for (int a = 0; a < nf; ++a)
+      for (int b = 0; b < nf; ++b) B_(a, b) = (*hessian_)(free_[a], free_[b]);
+  } else {
+    restart();
+  }
+}
+
+// The QP at the current iterate; when its linearised rows have no solution, the elastic QP moves
+// the rows' bounds towards their current values by σ ∈ [0, 1] (σ = 1 admits d = 0) at a high price
+// per unit of σ. The price must not grow with the penalty weights: those follow the elastic
+// multipliers, which follow the price (a feedback that blew the merit up to 1e30 on the office map).
+bool ActiveSetSqp::solveSubproblem(DenseQpResult& r, double& sigma) {
+  const int nf = static_cast<int>(free_.size());
+  qp_.H = B_;
+  qp_.g = cur_.gf;
+  qp_.C = cur_.J;
+  qp_.c_l.resize(m_);
+  qp_.c_u.resize(m_);
+  for (int i = 0; i < m_; ++i) {
+    qp_.c_l[i] = finiteBound(gl_[i]) ? gl_[i] - cur_.e.g[i] : -2 * kInfinite;
+    qp_.c_u[i] = finiteBound(gu_[i]) ? gu_[i] - cur_.e.g[i] : 2 * kInfinite;
+  }
+  qp_.x_l.resize(nf);
+  qp_.x_u.resize(nf);
+  real_lower_.assign(nf, 1);
+  real_upper_.assign(nf, 1);
+  for (int k = 0; k < nf; ++k) {
+    const int i = free_[k];
+    qp_.x_l[k] = finiteBound(xl_[i]) ? xl_[i] - cur_.x[i] : -2 * kInfinite;
+    qp_.x_u[k] = finiteBound(xu_[i]) ? xu_[i] - cur_.x[i] : 2 * kInfinite;
+    const double cap = i < o_.max_step.size() ? o_.max_step[i] : 0.0;
+    if (cap > 0.0 && -cap > qp_.x_l[k]) qp_.x_l[k] = -cap, real_lower_[k] = 0;
+    if (cap > 0.0 && cap < qp_.x_u[k]) qp_.x_u[k] = cap, real_upper_[k] = 0;
+  }
+  sigma = 0.0;
+  r = solveDenseQp(qp_);
+  if (r.status == DenseQpStatus::Optimal || r.status == DenseQpStatus::NotConvex) return true;
+  const double price = 1e3 * std::max(1.0, cur_.gf.lpNorm<Eigen::Infinity>());
+  DenseQp el;
+  el.H.setZero(nf + 1, nf + 1);
+  el.H.topLeftCorner(nf, nf) = B_;
+  el.H(nf, nf) = 1.0;
+  el.g.resize(nf + 1);
+  el.g << cur_.gf, price;
+  el.C.resize(m_, nf + 1);
+  el.C.leftCols(nf) = cur_.J;
+  for (int i = 0; i < m_; ++i)
+    el.C(i, nf) = qp_.c_l[i] > 0.0 ? qp_.c_l[i] : (qp_.c_u[i] < 0.0 ? qp_.c_u[i] : 0.0);
+  el.c_l = qp_.c_l;
+  el.c_u = qp_.c_u;
+  el.x_l.resize(nf + 1);
+  el.x_u.resize(nf + 1);
+  el.x_l << qp_.x_l, 0.0;
+  el.x_u << qp_.x_u, 1.0;
+  r = solveDenseQp(el);
+  if (r.status != DenseQpStatus::Optimal || !r.x.allFinite()) return false;
+  sigma = r.x[nf];
+  r.x.conservativeResize(nf);
+  r.z.conservativeResize(nf);
+  return true;
+}
+
+KktResidual ActiveSetSqp::kkt(const DenseQpResult& r) const {
+  KktResidual k;
+  k.feasibility = maxOf(cur_.viol);
+  Eigen::VectorXd z = r.z;  // only the problem's own bounds carry multipliers (not max_step's)
+  for (int j = 0; j < z.size(); ++j)
+    if ((z[j] > 0.0 && !real_lower_[j]) || (z[j] < 0.0 && !real_upper_[j])) z[j] = 0.0;
+  const Eigen::VectorXd balance = cur_.J.transpose() * r.y + z;
+  const double scale_d = std::max({1.0, cur_.gf.lpNorm<Eigen::Infinity>(), balance.lpNorm<Eigen::Infinity>()});
+  k.stationarity = (cur_.gf - balance).lpNorm<Eigen::Infinity>() / scale_d;
+  double comp = 0.0;
+  for (int i = 0; i < m_; ++i) {
+    const double g = cur_.e.g[i];
+    if (r.y[i] > 0.0) comp = std::max(comp, r.y[i] * std::abs(g - gl_[i]));
+    if (r.y[i] < 0.0) comp = std::max(comp, -r.y[i] * std::abs(gu_[i] - g));
+  }
+  for (int j = 0; j < z.size(); ++j) {
+    const int i = free_[j];
+    if (z[j] > 0.0) comp = std::max(comp, z[j] * std::abs(cur_.x[i] - xl_[i]));
+    if (z[j] < 0.0) comp = std::max(comp, -z[j] * std::abs(xu_[i] - cur_.x[i]));
+  }
+  k.complementarity = comp / std::max(1.0, std::abs(cur_.e.f));
+  return k;
+}
+
+// Powell's penalty weights (at least |y_i|, decreasing slowly), with a floor of a tenth of the
+// largest: rows whose multiplier is 0 could otherwise be violated for free (a re-solve with new
+// obstacle rows went from 0.2 m to 3.8 m of violation that way), while one weight for all rows
+// made the line search ten times slower on the office map.
+void ActiveSetSqp::updatePenalties(const DenseQpResult& r) {
+  for (int i = 0; i < m_; ++i) mu_[i] = std::max(std::abs(r.y[i]), 0.5 * (mu_[i] + std::abs(r.y[i])));
+  if (m_ > 0) mu_ = mu_.cwiseMax(kPenaltyFloor * mu_.maxCoeff());
+}
+
+bool ActiveSetSqp::keepsRows(const Iterate& it) const {
+  for (int i = 0; i < m_; ++i)
+    if (kept_[i] && it.viol[i] > o_.constraint_tolerance) return false;
+  return true;
+}
+
+// Backtracking on the L1 merit φ = f + Σ μ_i viol_i with the Armijo condition; trial points are
+// evaluated without derivatives. In feasible-iterate mode a trial point that leaves a kept row is
+// rejected like one that does not decrease φ. On success trial_ holds the new iterate. The full
+// step is evaluated with derivatives (it is usually accepted, and on the leader's problems an
+// evaluation without them costs 75 % of one with them: the distance queries dominate both),
+// backtracks without.
+bool ActiveSetSqp::lineSearch(const Eigen::VectorXd& d, double sigma, double& step) {
+  const double phi0 = cur_.e.f + mu_.dot(cur_.viol);
+  double D = cur_.gf.dot(d) - (1.0 - sigma) * mu_.dot(cur_.viol);
+  D = std::min(D, -1e-14 * std::max(1.0, std::abs(phi0)));
+  step = 1.0;
+  for (int ls = 0; ls <= kMaxBacktracks; ++ls) {
+    trial_.x = cur_.x;
+    for (size_t k = 0; k < free_.size(); ++k) trial_.x[free_[k]] += step * d[k];
+    trial_.x = trial_.x.cwiseMax(xl_).cwiseMin(xu_);
+    trial_derivatives_ = ls == 0;
+    evaluate(trial_, trial_derivatives_);
+    const double phit = trial_.e.f + mu_.dot(trial_.viol);
+    const bool finite = std::isfinite(phit) && trial_.e.g.allFinite();
+    if (finite && phit <= phi0 + kArmijo * step * D && keepsRows(trial_)) {
+      stalled_ = std::abs(phit - phi0) <= o_.tolerance * std::max(1.0, std::abs(phi0)) ? stalled_ + 1 : 0;
+      return true;
+    }
+    // Minimiser of the quadratic through φ(0), φ'(0) and φ(α), kept in [0.1α, 0.5α].
+    double next = 0.5 * step;
+    if (finite) {
+      const double den = 2.0 * (phit - phi0 - D * step);
+      if (den > 0.0) next = -D * step * step / den;
+    }
+    step = std::clamp(next, 0.1 * step, 0.5 * step);
+  }
+  return false;
+}
+
+// Damped BFGS update of the Lagrangian's Hessian (Powell 1978) with the QP's multipliers y;
+// trial_ holds the accepted point with its derivatives.
+void ActiveSetSqp::updateHessian(const Eigen::VectorXd& step, const Eigen::VectorXd& y) {
+  Eigen::VectorXd yv = (trial_.gf - trial_.J.transpose() * y) - (cur_.gf - cur_.J.transpose() * y);
+  double sy = step.dot(yv);
+  const Eigen::VectorXd Bs = B_ * step;
+  const double sBs = step.dot(Bs);
+  if (sy < 0.2 * sBs) {
+    const double theta = 0.8 * sBs / (sBs - sy);
+    yv = theta * yv + (1.0 - theta) * Bs;
+    sy = step.dot(yv);
+  }
+  if (sBs > 0.0 && sy > 0.0) {
+    B_.noalias() += yv * yv.transpose() / sy;
+    B_.noalias() -= Bs * Bs.transpose() / sBs;
+  }
+}
+
+// Progress has stalled: the merit unchanged kStallIterations times, or the best feasible objective
+// fell by less than kAcceptableChange (relative) over kAcceptableWindow iterations while the
+// iterates are no better than it (else a better feasible point may be near). Merit values alone are
+// no measure: their penalty weights change.
+bool ActiveSetSqp::plateau(bool merit_small) {
+  best_history_.push_back(best_.f);
+  if (merit_small) return true;
+  const size_t w = best_history_.size();
+  const double change = kAcceptableChange * std::max(1.0, std::abs(best_.f));
+  return w > kAcceptableWindow && std::isfinite(best_.f) && cur_.e.f >= best_.f - change &&
+         best_history_[w - 1 - kAcceptableWindow] - best_.f <= change;
+}
+
+SolveSummary ActiveSetSqp::finish(SolveStatus status, const char* stopped_by, int iterations) {
+  if (hessian_) {
+    hessian_->setIdentity(n_, n_);
+    for (size_t a = 0; a < free_.size(); ++a)
+      for (size_t b = 0; b < free_.size(); ++b) (*hessian_)(free_[a], free_[b]) = B_(a, b);
+  }
   SolveSummary s;
-  s.status = SolveStatus::MaxIterations;
-  int iterations = 0, stalled = 0;
-  std::vector<double> best_history;  // best feasible objective after each iteration
-  DenseQp qp;
-  for (; iterations < options.max_iterations; ++iterations) {
-    if (iterations > 0 && iterations % kRestartPeriod == 0) restart();
-    ++since_restart;
-    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > options.max_cpu_time) {
-      s.status = SolveStatus::MaxTime;
-      break;
-    }
-    qp.H = B;
-    qp.g = gf;
-    qp.C = Jd;
-    qp.c_l.resize(m);
-    qp.c_u.resize(m);
-    for (int i = 0; i < m; ++i) {
-      qp.c_l[i] = gl[i] > -kInfinite ? gl[i] - e.g[i] : -2 * kInfinite;
-      qp.c_u[i] = gu[i] < kInfinite ? gu[i] - e.g[i] : 2 * kInfinite;
-    }
-    qp.x_l.resize(nf);
-    qp.x_u.resize(nf);
-    for (int k = 0; k < nf; ++k) {
-      qp.x_l[k] = xl[free[k]] > -kInfinite ? xl[free[k]] - x[free[k]] : -2 * kInfinite;
-      qp.x_u[k] = xu[free[k]] < kInfinite ? xu[free[k]] - x[free[k]] : 2 * kInfinite;
-    }
-    DenseQpResult r = solveDenseQp(qp);
+  s.status = status;
+  s.stopped_by = stopped_by;
+  s.kkt = last_kkt_;
+  s.iterations = iterations;
+  // A KKT stop returns the point it measured; otherwise the best feasible point wins.
+  s.x = usable(status) ? cur_.x : best_.choose(p_, cur_.x);
+  NlpEvaluation fin;
+  p_.evaluate(s.x, false, fin);
+  s.evaluations = evaluations_ + 1;
+  s.cost = fin.f;
+  s.max_violation = maxViolation(p_, s.x);
+  if (usable(s.status) && s.max_violation > 10 * best_.tolerance) s.status = SolveStatus::Infeasible;
+  s.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0_).count();
+  s.message = std::string("active-set sqp: ") + toString(s.status) + " (" + stopped_by + ") after " +
+              std::to_string(iterations) + " iterations (" + std::to_string(s.evaluations) +
+              " evaluations), max violation " + std::to_string(s.max_violation) + ", kkt " +
+              std::to_string(last_kkt_.stationarity) + " / " + std::to_string(last_kkt_.complementarity);
+  return s;
+}
+
+SolveSummary ActiveSetSqp::solve(const Eigen::VectorXd& x0) {
+  setUp(x0);
+  const double acceptable = std::max(o_.tolerance, o_.acceptable_tolerance);
+  DenseQpResult r;
+  bool stalled = false;
+  int it = 0;
+  for (; it < o_.max_iterations; ++it) {
+    if (it > 0 && it % kRestartPeriod == 0) restart();
+    ++since_restart_;
+    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count() > o_.max_cpu_time)
+      return finish(SolveStatus::MaxTime, "time cap", it);
+    double sigma = 0.0;
+    if (!solveSubproblem(r, sigma)) return finish(SolveStatus::NumericalFailure, "qp failed", it);
     if (r.status == DenseQpStatus::NotConvex) {  // round-off in the updates
       restart();
       continue;
     }
-    double sigma = 0.0;
-    if (r.status != DenseQpStatus::Optimal) {
-      // Linearisation without a feasible step: the elastic QP moves the rows' bounds towards
-      // their current values by σ ∈ [0, 1] (σ = 1 admits d = 0) at a high price per unit of σ.
-      // The price must not grow with the penalty weights: those follow the elastic multipliers,
-      // which follow the price (a feedback that blew the merit function up to 1e30 on the office map).
-      const double price = 1e3 * std::max(1.0, gf.lpNorm<Eigen::Infinity>());
-      DenseQp el;
-      el.H.setZero(nf + 1, nf + 1);
-      el.H.topLeftCorner(nf, nf) = B;
-      el.H(nf, nf) = 1.0;
-      el.g.resize(nf + 1);
-      el.g << gf, price;
-      el.C.resize(m, nf + 1);
-      el.C.leftCols(nf) = Jd;
-      for (int i = 0; i < m; ++i)
-        el.C(i, nf) = qp.c_l[i] > 0.0 ? qp.c_l[i] : (qp.c_u[i] < 0.0 ? qp.c_u[i] : 0.0);
-      el.c_l = qp.c_l;
-      el.c_u = qp.c_u;
-      el.x_l.resize(nf + 1);
-      el.x_u.resize(nf + 1);
-      el.x_l << qp.x_l, 0.0;
-      el.x_u << qp.x_u, 1.0;
-      r = solveDenseQp(el);
-      if (r.status != DenseQpStatus::Optimal) {
-        s.status = SolveStatus::NumericalFailure;
-        break;
-      }
-      sigma = r.x[nf];
-      r.x.conservativeResize(nf);
-    }
-    const Eigen::VectorXd& d = r.x;
-    if (!d.allFinite()) {
-      s.status = SolveStatus::NumericalFailure;
-      break;
-    }
-    const double pred = gf.dot(d);
-    // At least one step, and kSettleIterations after a restart.
-    if (iterations > 0 && since_restart > kSettleIterations && sigma == 0.0 && viol.maxCoeff() <= ctol &&
-        std::abs(pred) <= options.tolerance * std::max(1.0, std::abs(e.f))) {
-      s.status = SolveStatus::Success;
-      break;
-    }
-    // Powell's penalty weights (at least |y_i|, decreasing slowly), with a floor of a tenth of the
-    // largest: rows whose multiplier is 0 could otherwise be violated for free (a re-solve with new
-    // obstacle rows went from 0.2 m to 3.8 m of violation that way), while one weight for all rows
-    // made the line search ten times slower on the office map.
-    for (int i = 0; i < m; ++i) mu[i] = std::max(std::abs(r.y[i]), 0.5 * (mu[i] + std::abs(r.y[i])));
-    if (m > 0) mu = mu.cwiseMax(kPenaltyFloor * mu.maxCoeff());
-    const double phi0 = e.f + mu.dot(viol);
-    double D = pred - (1.0 - sigma) * mu.dot(viol);
-    D = std::min(D, -1e-14 * std::max(1.0, std::abs(phi0)));
-
-    double alpha = 1.0, phit = 0.0;
-    bool accepted = false;
-    Eigen::VectorXd xt, violt;
-    for (int ls = 0; ls <= kMaxBacktracks; ++ls) {
-      xt = x;
-      for (int k = 0; k < nf; ++k) xt[free[k]] += alpha * d[k];
-      xt = xt.cwiseMax(xl).cwiseMin(xu);
-      problem.evaluate(xt, true, et);
-      ++evaluations;
-      best.offer(xt, et, xl, xu, gl, gu);
-      violations(et.g, violt);
-      phit = et.f + mu.dot(violt);
-      if (std::isfinite(phit) && phit <= phi0 + kArmijo * alpha * D) {
-        accepted = true;
-        break;
-      }
-      // Minimiser of the quadratic through φ(0), φ'(0) and φ(α), kept in [0.1α, 0.5α].
-      double next = 0.5 * alpha;
-      if (std::isfinite(phit)) {
-        const double den = 2.0 * (phit - phi0 - D * alpha);
-        if (den > 0.0) next = -D * alpha * alpha / den;
-      }
-      alpha = std::clamp(next, 0.1 * alpha, 0.5 * alpha);
-    }
-    if (!accepted) {
-      if (since_restart > 1) {  // a stale quasi-Newton matrix: start its learning again
+    last_kkt_ = sigma == 0.0 ? kkt(r) : KktResidual{};
+    if (kktMet(last_kkt_, o_.tolerance)) return finish(SolveStatus::Success, "kkt", it);
+    const bool near_kkt = kktMet(last_kkt_, acceptable);
+    // The acceptable stop is judged here, at the point whose KKT residual was just measured.
+    if (stalled && near_kkt) return finish(SolveStatus::AcceptableLevel, "acceptable kkt, progress stalled", it);
+    if (stalled && o_.stop_on_stall && last_kkt_.feasibility <= o_.constraint_tolerance)
+      return finish(SolveStatus::Stalled, "feasible plateau", it);
+    updatePenalties(r);
+    double step = 0.0;
+    if (!lineSearch(r.x, sigma, step)) {
+      if (since_restart_ > 1) {  // a stale quasi-Newton matrix: start its learning again
         restart();
         continue;
       }
-      s.status = viol.maxCoeff() <= ctol ? SolveStatus::AcceptableLevel : SolveStatus::NumericalFailure;
-      break;
+      return near_kkt ? finish(SolveStatus::AcceptableLevel, "acceptable kkt, no merit decrease", it)
+                      : finish(SolveStatus::NumericalFailure, "no merit decrease", it);
     }
-
-    // Damped BFGS update of the Lagrangian's Hessian (Powell 1978), multipliers of the QP.
-    Eigen::MatrixXd Jdt;
-    denseJacobian(et, Jdt);
-    const Eigen::VectorXd gft = freeGradient(et);
-    const Eigen::VectorXd step = alpha * d;
-    Eigen::VectorXd yv = (gft - Jdt.transpose() * r.y) - (gf - Jd.transpose() * r.y);
-    double sy = step.dot(yv);
-    const Eigen::VectorXd Bs = B * step;
-    const double sBs = step.dot(Bs);
-    if (sy < 0.2 * sBs) {
-      const double theta = 0.8 * sBs / (sBs - sy);
-      yv = theta * yv + (1.0 - theta) * Bs;
-      sy = step.dot(yv);
-    }
-    if (sBs > 0.0 && sy > 0.0) {
-      B.noalias() += yv * yv.transpose() / sy;
-      B.noalias() -= Bs * Bs.transpose() / sBs;
-    }
-
-    if (trace)
-      std::fprintf(stderr,
-                   "sqp %3d f %.6g viol %.3g merit %.6g alpha %.3g sigma %.3g qp %d pred %.3g |d| %.3g\n",
-                   iterations, et.f, violt.maxCoeff(), phit, alpha, sigma, r.iterations, pred,
-                   d.lpNorm<Eigen::Infinity>());
-    const bool small = std::abs(phit - phi0) <= options.tolerance * std::max(1.0, std::abs(phi0));
-    x = xt;
-    std::swap(e, et);
-    Jd.swap(Jdt);
-    gf = gft;
-    viol = violt;
-    stalled = small ? stalled + 1 : 0;
-    if (stalled >= kStallIterations && viol.maxCoeff() <= ctol) {
-      s.status = SolveStatus::AcceptableLevel;
-      ++iterations;
-      break;
-    }
-    // Acceptable: the iterates are nearly feasible and the best feasible objective fell by less
-    // than kAcceptableChange (relative) over the last kAcceptableWindow iterations, and the
-    // iterates are no better than it (else a better feasible point may be near) — single
-    // shooting's slow tail, where the sampled obstacle rows keep the iterates ~1e-4 m outside the
-    // strict tolerance. (Merit values are no measure here: their penalty weights change.)
-    best_history.push_back(best.f);
-    const size_t w = best_history.size();
-    const double change = kAcceptableChange * std::max(1.0, std::abs(best.f));
-    if (w > kAcceptableWindow && std::isfinite(best.f) && viol.maxCoeff() <= kAcceptableViolation &&
-        e.f >= best.f - change && best_history[w - 1 - kAcceptableWindow] - best.f <= change) {
-      s.status = SolveStatus::AcceptableLevel;
-      ++iterations;
-      break;
-    }
+    if (!trial_derivatives_) evaluate(trial_, true);
+    updateHessian(step * r.x, r.y);
+    std::swap(cur_, trial_);
+    if (o_.feasible_iterates)
+      for (int i = 0; i < m_; ++i) kept_[i] = kept_[i] || (gl_[i] < gu_[i] && cur_.viol[i] <= o_.constraint_tolerance);
+    if (o_.on_iterate) o_.on_iterate(it, cur_.x, cur_.e);
+    stalled = plateau(stalled_ >= kStallIterations);
   }
+  return finish(SolveStatus::MaxIterations, "iteration cap", it);
+}
 
-  if (hessian) {
-    hessian->setIdentity(n, n);
-    for (int a = 0; a < nf; ++a)
-      for (int b = 0; b < nf; ++b) (*hessian)(free[a], free[b]) = B(a, b);
-  }
-  s.iterations = iterations;
-  s.x = best.choose(problem, x);
-  NlpEvaluation fin;
-  problem.evaluate(s.x, false, fin);
-  s.cost = fin.f;
-  s.max_violation = maxViolation(problem, s.x);
-  if (usable(s.status) && s.max_violation > 10 * best.tolerance) s.status = SolveStatus::Infeasible;
-  s.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  s.message = std::string("active-set sqp: ") + toString(s.status) + " after " + std::to_string(iterations) +
-              " iterations (" + std::to_string(evaluations) + " evaluations), max violation " +
-              std::to_string(s.max_violation);
-  return s;
+SolveSummary solveActiveSetSqp(const NlpProblem& problem, const Eigen::VectorXd& x0,
+                               const NlpSolverOptions& options, Eigen::MatrixXd* hessian) {
+  return ActiveSetSqp(problem, options, hessian).solve(x0);
 }
 
 }  // namespace vleader

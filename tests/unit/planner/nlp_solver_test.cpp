@@ -71,6 +71,106 @@ class NoFeasiblePoint : public NlpProblem {
   std::vector<std::pair<int, int>> structure_{{0, 0}};
 };
 
+// Rosenbrock's function, bounded below in x1 so that the bound is active at the optimum:
+// min 100 (x2 − x1²)² + (1 − x1)²  s.t.  x1 ≤ 0.5 — no constraint rows (m = 0). At the optimum
+// x1 = 0.5, x2 = 0.25 (x2 free, so x2 = x1²), f* = 0.25, with the bound's multiplier
+// −∂f/∂x1 = −(−400 x1 (x2 − x1²) − 2 (1 − x1)) = −1 (upper bound active).
+class BoundedRosenbrock : public NlpProblem {
+ public:
+  int numVariables() const override { return 2; }
+  int numConstraints() const override { return 0; }
+  void bounds(Eigen::VectorXd& xl, Eigen::VectorXd& xu, Eigen::VectorXd& gl,
+              Eigen::VectorXd& gu) const override {
+    xl.setConstant(2, -2e19);
+    xu.setConstant(2, 2e19);
+    xu[0] = 0.5;
+    gl.resize(0);
+    gu.resize(0);
+  }
+  const std::vector<std::pair<int, int>>& jacobianStructure() const override { return structure_; }
+  void evaluate(const Eigen::VectorXd& x, bool deriv, NlpEvaluation& o) const override {
+    const double a = x[1] - x[0] * x[0], b = 1.0 - x[0];
+    o.f = 100.0 * a * a + b * b;
+    o.g.resize(0);
+    if (!deriv) return;
+    o.grad.resize(2);
+    o.grad << -400.0 * x[0] * a - 2.0 * b, 200.0 * a;
+    o.jac_values.resize(0);
+  }
+
+ private:
+  std::vector<std::pair<int, int>> structure_;
+};
+
+// f = ½ Σ c_i x_i² with c = (1, 100): unconstrained, stationary only at 0, badly scaled.
+class IllScaledQuadratic : public NlpProblem {
+ public:
+  int numVariables() const override { return 2; }
+  int numConstraints() const override { return 0; }
+  void bounds(Eigen::VectorXd& xl, Eigen::VectorXd& xu, Eigen::VectorXd& gl,
+              Eigen::VectorXd& gu) const override {
+    xl.setConstant(2, -2e19);
+    xu.setConstant(2, 2e19);
+    gl.resize(0);
+    gu.resize(0);
+  }
+  const std::vector<std::pair<int, int>>& jacobianStructure() const override { return structure_; }
+  void evaluate(const Eigen::VectorXd& x, bool deriv, NlpEvaluation& o) const override {
+    o.f = 0.5 * (x[0] * x[0] + 100.0 * x[1] * x[1]);
+    o.g.resize(0);
+    if (!deriv) return;
+    o.grad.resize(2);
+    o.grad << x[0], 100.0 * x[1];
+    o.jac_values.resize(0);
+  }
+
+ private:
+  std::vector<std::pair<int, int>> structure_;
+};
+
+TEST(SqpKktTest, AStationaryStartIsSuccessAtOnce) {
+  NlpSolverOptions o;
+  o.algorithm = NlpAlgorithm::Sqp;
+  NlpSolver solver(o);
+  const BoundedRosenbrock p;
+  const SolveSummary s = solver.solve(p, Eigen::Vector2d(0.5, 0.25));
+  EXPECT_EQ(s.status, SolveStatus::Success) << s.message;
+  EXPECT_EQ(s.iterations, 0);
+  EXPECT_EQ(s.stopped_by, "kkt");
+  EXPECT_LE(s.kkt.stationarity, 1e-12);  // exact: ∇f = (−1, 0) balanced by the bound alone
+}
+
+// A quasi-Newton matrix 10⁸ times too stiff makes the steps (and the predicted decrease |∇fᵀd|,
+// the old stopping test) tiny far from the optimum; the KKT test measures ∇f − Jᵀy − z = B d and
+// must not call such a point a solution.
+TEST(SqpKktTest, ATinyStepFarFromTheOptimumIsNotSuccess) {
+  NlpSolverOptions o;
+  o.algorithm = NlpAlgorithm::Sqp;
+  o.max_iterations = 2;
+  o.sqp_retry = false;
+  NlpSolver solver(o);
+  solver.setHessianGuess(1e8 * Eigen::Matrix2d::Identity());
+  const IllScaledQuadratic p;
+  const SolveSummary s = solver.solve(p, Eigen::Vector2d(3.0, 1.0));
+  EXPECT_FALSE(usable(s.status)) << s.message;
+  EXPECT_GT(s.kkt.stationarity, 0.5);  // |∇f − 0| / |∇f| = 1 at any non-stationary point
+  EXPECT_EQ(s.stopped_by, "iteration cap");
+}
+
+TEST(SqpKktTest, SuccessMeansTheResidualsAreWithinTolerance) {
+  NlpSolverOptions o;
+  o.algorithm = NlpAlgorithm::Sqp;
+  o.tolerance = 1e-8;
+  NlpSolver solver(o);
+  const Hs071 p;
+  const SolveSummary s = solver.solve(p, Eigen::Vector4d(1.0, 5.0, 5.0, 1.0));
+  ASSERT_EQ(s.status, SolveStatus::Success) << s.message;
+  EXPECT_LE(s.kkt.stationarity, 1e-8);
+  EXPECT_LE(s.kkt.complementarity, 1e-8);
+  EXPECT_LE(s.kkt.feasibility, o.constraint_tolerance);
+  EXPECT_NEAR(s.cost, 17.0140173, 1e-6);
+}
+
 class EverySolver : public ::testing::TestWithParam<NlpAlgorithm> {};
 
 TEST_P(EverySolver, SolveHockSchittkowski71ToItsKnownOptimum) {
@@ -98,6 +198,20 @@ TEST_P(EverySolver, AProblemWithoutAFeasiblePointIsAReportedFailure) {
   EXPECT_FALSE(usable(s.status)) << s.message;
   EXPECT_GT(s.max_violation, 1.0);  // the closest points are 2 away from each other
   EXPECT_FALSE(s.message.empty());
+}
+
+// m = 0: only bounds (once crashed vleader's SQP on an empty violation vector).
+TEST_P(EverySolver, SolveAProblemWithoutConstraintRows) {
+  NlpSolverOptions o;
+  o.algorithm = GetParam();
+  o.tolerance = 1e-10;
+  NlpSolver solver(o);
+  const BoundedRosenbrock p;
+  const SolveSummary s = solver.solve(p, Eigen::Vector2d(-1.2, 1.0));  // the classic start
+  ASSERT_TRUE(usable(s.status)) << s.message;
+  EXPECT_NEAR(s.cost, 0.25, 1e-6);
+  EXPECT_NEAR(s.x[0], 0.5, 1e-5);
+  EXPECT_NEAR(s.x[1], 0.25, 1e-4);  // f is flat in x2 to first order: 100 (x2 − ¼)² ~ 1e-6
 }
 
 std::string algorithmName(const ::testing::TestParamInfo<NlpAlgorithm>& p) {

@@ -4,6 +4,8 @@
 // apart). Ipopt stays behind nlp_solver.cpp.
 
 #include <Eigen/Core>
+#include <cmath>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -38,18 +40,34 @@ enum class SolveStatus {
   Infeasible,       ///< converged to a point of local infeasibility
   MaxIterations,
   MaxTime,
+  /// vleader's SQP with `stop_on_stall`: the best feasible objective stopped improving before a
+  /// KKT point was reached (a result, not a solution: not `usable`).
+  Stalled,
   NumericalFailure,
   InvalidProblem,
   Other
 };
 
 const char* toString(SolveStatus s);
-/// A usable result: success or acceptable level.
+/// A usable result: success or acceptable level (for vleader's SQP: a KKT point at the tolerance
+/// or at the acceptable tolerance).
 inline bool usable(SolveStatus s) { return s == SolveStatus::Success || s == SolveStatus::AcceptableLevel; }
+
+/// First-order optimality at a point with multiplier estimates, each measure scaled (vleader's
+/// SQP; nlp_solver_sqp.cpp says how): a KKT point has all three at 0.
+struct KktResidual {
+  double stationarity = INFINITY;     ///< |∇f − Jᵀy − z|∞ / max(1, |∇f|∞, |Jᵀy + z|∞)
+  double complementarity = INFINITY;  ///< max |multiplier · slack| / max(1, |f|)
+  double feasibility = INFINITY;      ///< largest row or bound violation (absolute)
+};
 
 struct SolveSummary {
   SolveStatus status = SolveStatus::Other;
+  /// Which test ended the solve, in words ("kkt", "acceptable kkt", "iteration cap", ...).
+  std::string stopped_by;
+  KktResidual kkt;  ///< at the last iterate the solver measured it (vleader's SQP only)
   int iterations = 0;
+  int evaluations = 0;
   double cost = 0.0;
   double max_violation = 0.0;  ///< largest constraint violation at x
   double solve_ms = 0.0;
@@ -82,6 +100,18 @@ struct NlpSolverOptions {
   bool check_derivatives = false;  ///< Ipopt's first-order derivative test (debugging)
   /// Ipopt's bound_relax_factor (its default 1e-8 lets bounds be exceeded by that).
   double bound_relax = 1e-10;
+  /// Sqp only (thesis 4.2, CFSQP's property): every accepted iterate keeps the inequality rows
+  /// it has met once (from a feasible start: all of them); trial points that leave one are
+  /// rejected by the line search.
+  bool feasible_iterates = false;
+  /// Sqp only: per variable, the largest change of one iteration (≤ 0 or empty: unbounded).
+  Eigen::VectorXd max_step;
+  /// Sqp only: end a solve that stalls on a feasible plateau (status Stalled) instead of going on
+  /// to a KKT point or the iteration cap — for warm MPC steps, where the shifted plan is already
+  /// near-optimal and each step's time counts.
+  bool stop_on_stall = false;
+  /// Sqp only: called after every accepted iterate (traces, tests that check the iterates).
+  std::function<void(int iteration, const Eigen::VectorXd& x, const NlpEvaluation& e)> on_iterate;
   std::string validate() const;  ///< empty when valid
 };
 

@@ -1,0 +1,56 @@
+// The leader's global plan of every shipped scenario with each solver backend (vleader's SQP,
+// Ipopt, SLSQP): time per plan, and as counters the cost, iterations and feasibility, so
+// docs/performance.md can show what each backend costs and reaches on the same problems.
+
+#include <benchmark/benchmark.h>
+
+#include <string>
+#include <vector>
+
+#include "vleader/planner/leader_planner.hpp"
+#include "vleader/planner/leader_problem.hpp"
+#include "vleader/scenarios/scenario_loader.hpp"
+#include "vleader/scenarios/scenario_setup.hpp"
+
+namespace {
+
+using namespace vleader;
+
+const std::vector<std::string> kScenarios = {"rotation_maneuver", "obstacle_avoidance", "corridor",
+                                             "slalom",            "large_formation",    "office"};
+
+void BM_GlobalPlan(benchmark::State& state, const std::string& name, NlpAlgorithm algorithm) {
+  const Scenario s = loadScenario(std::string(VLEADER_SCENARIOS_DIR) + "/" + name + ".yaml");
+  const DistanceField field(s.obstacles);
+  const FormationGeometry formation = scenarioFormation(s);
+  int M = 0;
+  const std::vector<ControlElement> initial = scenarioInitialTrajectory(s, formation, field, &M);
+  LeaderProblemSetup setup = scenarioLeaderSetup(s, formation, field, M);
+  setup.settings.algorithm = algorithm;
+  LeaderPlanner planner;
+  for (auto _ : state) {
+    const LeaderPlan p = planner.solve(setup, initial, false);
+    benchmark::DoNotOptimize(p.terms.total);
+    state.counters["cost"] = p.terms.total;
+    state.counters["iterations"] = p.summary.iterations;
+    state.counters["feasible"] = p.feasible;
+    int maneuvers = 0;
+    for (const auto& e : p.elements) maneuvers += std::abs(e.alpha) > 0.05;
+    state.counters["maneuvers"] = maneuvers;
+  }
+}
+
+const int kRegistered = [] {
+  const std::vector<std::pair<std::string, NlpAlgorithm>> backends = {
+      {"sqp", NlpAlgorithm::Sqp}, {"ipopt", NlpAlgorithm::InteriorPoint}, {"slsqp", NlpAlgorithm::Slsqp}};
+  for (const auto& name : kScenarios)
+    for (const auto& [label, algorithm] : backends)
+      benchmark::RegisterBenchmark(("BM_GlobalPlan/" + name + "/" + label).c_str(), BM_GlobalPlan, name, algorithm)
+          ->Unit(benchmark::kMillisecond)
+          ->Iterations(1);
+  return 0;
+}();
+
+}  // namespace
+
+BENCHMARK_MAIN();
