@@ -20,6 +20,12 @@ constexpr double kPenaltyCap = 4.0;     // u = (D−c)/(D−s) capped: deep insi
 constexpr double kAbsEps =
     0.1;  // smoothing of |ω| [rad/s]: quadratic below ~0.1 rad/s, so ω = 0 is no stiff kink
 constexpr double kSpeedEps = 1e-3;  // smoothing of the speed norm [m/s]
+// Formation rows: entries farther than this beyond the safety distance leave the soft-min, which
+// always holds this value too (so a row without near obstacles is a constant, inactive row).
+constexpr double kFormationReach = 1.0;  // [m]
+// A formation row already violated on the reference in the fixed horizon (the formation deformed
+// now, near an obstacle) is bounded by its reference value less this: no worse than now.
+constexpr double kFormationSlack = 0.02;  // [m]
 
 double smoothAbs(double v, double eps, double* d) {
   const double r = std::sqrt(v * v + eps * eps);
@@ -218,9 +224,32 @@ LeaderProblem::LeaderProblem(LeaderProblemSetup setup, const std::vector<Control
     for (int r = 0; r < 6; ++r)
       for (int c = first; c < last; ++c) structure_.emplace_back(goal_row + 3 + 6 * j + r, c);
   }
+  setUpFormationRows(reference);
 }
 
-int LeaderProblem::numConstraints() const { return num_obstacle_rows_ + 3 + 6 * numElements(); }
+// One row per (element, follower): the soft-min clearance of the follower's desired position over
+// the element's samples and the obstacles near them, ≥ safety − formation_deformation (thesis 6.2:
+// the formation may deform, by at most that much, where a gap is narrower than it).
+void LeaderProblem::setUpFormationRows(const std::vector<ControlElement>& reference) {
+  const int E = numElements(), F = static_cast<int>(setup_.formation.offsets.size());
+  if (!setup_.settings.formation_rows || F == 0) return;
+  num_formation_rows_ = E * F;
+  const int first_row = formationConstraintIndex();
+  for (int j = 0; j < E; ++j)
+    for (int i = 0; i < F; ++i)
+      for (int c = 0; c < kElementVars * (j + 1); ++c) structure_.emplace_back(first_row + j * F + i, c);
+  const double nominal = setup_.safety_distance - setup_.settings.formation_deformation;
+  formation_lower_.assign(num_formation_rows_, nominal);
+  if (static_cast<int>(reference.size()) != E) return;
+  NlpEvaluation ref;
+  evaluate(packElements(reference), false, ref);
+  for (int r = 0; r < setup_.fixed_elements * F && r < num_formation_rows_; ++r)
+    formation_lower_[r] = std::min(nominal, ref.g[first_row + r] - kFormationSlack);
+}
+
+int LeaderProblem::numConstraints() const {
+  return num_obstacle_rows_ + 3 + 6 * numElements() + num_formation_rows_;
+}
 
 void LeaderProblem::bounds(Eigen::VectorXd& xl, Eigen::VectorXd& xu, Eigen::VectorXd& gl,
                            Eigen::VectorXd& gu) const {
@@ -242,6 +271,7 @@ void LeaderProblem::bounds(Eigen::VectorXd& xl, Eigen::VectorXd& xu, Eigen::Vect
   const int m = numConstraints();
   gl.setZero(m);
   gu.setConstant(m, 2e19);  // Ipopt's +infinity
+  for (int r = 0; r < num_formation_rows_; ++r) gl[formationConstraintIndex() + r] = formation_lower_[r];
   // Per axis within tol/√3: the box lies inside the tolerance ball.
   const double h = setup_.goal_tolerance / std::sqrt(3.0);
   for (int r = 0; r < 3; ++r) {
@@ -341,6 +371,51 @@ void LeaderProblem::sampleLeader(const std::vector<ControlElement>& elements, bo
   }
 }
 
+// Row value −(1/k) ln(e^{−k cap} + Σ_e e^{−k d_e}) ≤ min(cap, min d_e): conservative like the
+// obstacle rows, continuous as entries come within reach (they enter at d ≈ cap). Entries come
+// from element j's samples, so the Jacobian factors through Jpost(j), plus every α up to j (Σα
+// turns the offsets, thesis 5.2.3).
+void LeaderProblem::formationRows(NlpEvaluation& out, bool deriv, size_t& jv) const {
+  Scratch& sc = scratch_;
+  const int F = static_cast<int>(setup_.formation.offsets.size()), K = setup_.settings.samples_per_element;
+  const double cap = setup_.safety_distance + kFormationReach;
+  const int first_row = formationConstraintIndex();
+  for (int r = 0; r < num_formation_rows_; ++r) {
+    const int j = r / F, cols = kElementVars * (j + 1);
+    auto& en = sc.formation_entries[r];
+    double dmin = cap;
+    for (const auto& e : en) dmin = std::min(dmin, e.distance);
+    double sum = std::exp(-kSoftMinK * (cap - dmin));
+    for (const auto& e : en) sum += std::exp(-kSoftMinK * (e.distance - dmin));
+    out.g[first_row + r] = dmin - std::log(sum) / kSoftMinK;
+    if (!deriv) continue;
+    double* row = out.jac_values.data() + jv;
+    std::fill(row, row + cols, 0.0);
+    jv += cols;
+    double u[4] = {0.0, 0.0, 0.0, 0.0}, alpha = 0.0;
+    for (const auto& e : en) {
+      const double w = std::exp(-kSoftMinK * (e.distance - dmin)) / sum;
+      const double lam[4] = {w * e.lam[0], w * e.lam[1], w * e.lam[2], w * e.lam[3]};
+      // covector's own columns of the sample's element (j), its J4ᵀλ into u.
+      const double* jp = sc.jp.data() + 32 * e.sample;
+      auto dot = [&](int i) {
+        return jp[4 * i] * lam[0] + jp[4 * i + 1] * lam[1] + jp[4 * i + 2] * lam[2] + jp[4 * i + 3] * lam[3];
+      };
+      for (int i = 0; i < 4; ++i) u[i] += dot(i);
+      const double frac = static_cast<double>((e.sample - 1) % K + 1) / K;
+      double* own = row + kElementVars * j;
+      own[kVt] += dot(4);
+      own[kVn] += dot(5);
+      own[kOmega] += dot(6);
+      own[kDt] += dot(7) * frac;
+      alpha += w * e.dA;
+    }
+    const double* P = sc.jac_post.data() + postOffset(j);
+    for (int k = 0; k <= kElementVars * j; ++k, P += 4) row[k] += u[0] * P[0] + u[1] * P[1] + u[2] * P[2] + u[3] * P[3];
+    for (int i = 0; i <= j; ++i) row[kElementVars * i + kAlpha] += alpha;
+  }
+}
+
 void LeaderProblem::evaluateImpl(const Eigen::VectorXd& x, bool deriv, NlpEvaluation& out,
                                  LeaderTerms* terms) const {
   const int E = numElements(), n = kElementVars * E;
@@ -408,7 +483,14 @@ void LeaderProblem::evaluateImpl(const Eigen::VectorXd& x, bool deriv, NlpEvalua
   };
 
   const auto& offsets = setup_.formation.offsets;
+  const int F = static_cast<int>(offsets.size());
   const Eigen::Vector2d c = setup_.formation.migration.center_offset;
+  const bool rows_f = num_formation_rows_ > 0;
+  const double fcap = safety + kFormationReach;
+  if (rows_f) {
+    sc.formation_entries.resize(num_formation_rows_);
+    for (auto& fe : sc.formation_entries) fe.clear();
+  }
   // Per (element, obstacle): soft-min over the element's samples (its start and its K samples),
   // −(1/k) ln Σ e^{−k d_s} ≤ min d_s, so the constraint is conservative by at most ln(K+1)/k.
   for (int s = 0; s < ns; ++s) {
@@ -432,7 +514,7 @@ void LeaderProblem::evaluateImpl(const Eigen::VectorXd& x, bool deriv, NlpEvalua
         sc.row_dmin[r] = std::min(sc.row_dmin[r], dr.distance);
       }
     }
-    if (!S.include_followers) continue;
+    if (!S.include_followers && !rows_f) continue;
     // Followers' desired positions, straight-formation approximation (thesis 5.2.3) with the
     // offsets rotated by the maneuvers so far: D = P + R(θ−A)(d − c) + R(θ)c + r ẑ.
     const double A = sc.alpha_sum[s];  // Σ α of elements 0..element(s)
@@ -440,10 +522,11 @@ void LeaderProblem::evaluateImpl(const Eigen::VectorXd& x, bool deriv, NlpEvalua
     const int j = sample_cols_[s] / kElementVars - 1;  // the sample's element
     const Eigen::Matrix2d R_rel = rot2(th - A);
     // Box distance b ≥ D + r > 0 implies clearance ≥ D; inside a box (b = 0) it implies nothing.
-    const double reach = D + setup_.robot_radius;
+    const double reach = std::max(S.include_followers ? D : 0.0, rows_f ? fcap : 0.0) + setup_.robot_radius;
     const double reach2 = reach > 0.0 ? reach * reach : std::numeric_limits<double>::infinity();
     const Eigen::Vector2d Rc = rot2(th) * c;
-    for (const auto& o : offsets) {
+    for (int fi = 0; fi < F; ++fi) {
+      const CurvilinearOffset& o = offsets[fi];
       const Eigen::Vector2d e = Eigen::Vector2d(-o.p, o.q) - c;
       Eigen::Vector3d Dp;
       Dp.head<2>() = P.position.head<2>() + R_rel * e + Rc;
@@ -456,10 +539,13 @@ void LeaderProblem::evaluateImpl(const Eigen::VectorXd& x, bool deriv, NlpEvalua
         const Eigen::Vector3d outside = (box_min_[oi] - Dp).cwiseMax(Dp - box_max_[oi]).cwiseMax(0.0);
         if (outside.squaredNorm() >= reach2) continue;
         const DistanceResult fr = setup_.field->queryOne(oi, Dp, setup_.robot_radius);
-        if (fr.distance >= D) continue;
+        const Eigen::Vector2d g2 = fr.gradient.head<2>();
+        if (rows_f && s > 0 && fr.distance < fcap)  // sample 0 is the current state: no row
+          sc.formation_entries[j * F + fi].push_back(
+              {{fr.gradient[0], fr.gradient[1], fr.gradient[2], g2.dot(dth)}, g2.dot(dA), fr.distance, s});
+        if (!S.include_followers || fr.distance >= D) continue;
         const double f = addPenaltyPoint(fr.distance);
         if (!deriv || f == 0.0) continue;
-        const Eigen::Vector2d g2 = fr.gradient.head<2>();
         for (int a = 0; a < 3; ++a) ws[a] += f * fr.gradient[a];
         ws[3] += f * g2.dot(dth);
         sc.alpha_weight[j] += f * g2.dot(dA);  // D depends on every α up to element j
@@ -580,6 +666,8 @@ void LeaderProblem::evaluateImpl(const Eigen::VectorXd& x, bool deriv, NlpEvalua
       }
     }
   }
+
+  if (num_formation_rows_ > 0) formationRows(out, deriv, jv);
 
   // --- Curvature, length, time of flight, rotation penalty ---
   double curvature = 0, length = 0, time = 0, rotation = 0;

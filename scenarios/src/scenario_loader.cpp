@@ -540,7 +540,8 @@ void readLeader(const Value& v, LeaderSettings& p, double safety_distance) {
   const Mapping m(v, {"horizon_fixed", "horizon_variable", "dt", "dt_min", "dt_max", "samples_per_element",
                       "detection_distance", "weights", "rotation_penalty", "migration_time",
                       "include_followers", "try_arc_for_maneuver", "optimize_maneuvers", "solver",
-                      "max_iterations", "tolerance", "max_cpu_time"});
+                      "max_iterations", "tolerance", "max_cpu_time", "insert_maneuvers",
+                      "feasible_iterates", "max_alpha_step", "formation_rows", "formation_deformation"});
   m.integer("horizon_fixed", p.horizon_fixed, 1, 1000);
   m.integer("horizon_variable", p.horizon_variable, 1, 1000);
   m.number("dt", p.dt).number("dt_min", p.dt_min).number("dt_max", p.dt_max);
@@ -583,6 +584,13 @@ void readLeader(const Value& v, LeaderSettings& p, double safety_distance) {
   m.boolean("include_followers", p.include_followers);
   m.boolean("try_arc_for_maneuver", p.try_arc_for_maneuver);
   m.boolean("optimize_maneuvers", p.optimize_maneuvers);
+  m.boolean("insert_maneuvers", p.insert_maneuvers);
+  m.boolean("feasible_iterates", p.feasible_iterates);
+  m.number("max_alpha_step", p.max_alpha_step);
+  m.range("max_alpha_step", p.max_alpha_step, 1e-3, kPi);
+  m.boolean("formation_rows", p.formation_rows);
+  m.number("formation_deformation", p.formation_deformation);
+  m.nonNegative("formation_deformation", p.formation_deformation);
   readSolver(m, p.algorithm);
   m.integer("max_iterations", p.max_iterations, 1, 1000000);
   m.number("tolerance", p.tolerance).number("max_cpu_time", p.max_cpu_time);

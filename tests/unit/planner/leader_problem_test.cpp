@@ -68,6 +68,10 @@ TEST(LeaderProblem, ConstraintJacobianMatchesFiniteDifferences) {
   const auto& s = p.jacobianStructure();
   ASSERT_EQ(static_cast<size_t>(e.jac_values.size()), s.size());
   for (size_t k = 0; k < s.size(); ++k) J(s[k].first, s[k].second) += e.jac_values[k];
+  // The formation rows (one per element and follower) must see an obstacle at this point, or
+  // the comparison would not exercise them: below safety + reach (1.2 m) the row is not constant.
+  ASSERT_EQ(p.numFormationConstraints(), 6 * 4);
+  EXPECT_LT(e.g.segment(p.formationConstraintIndex(), p.numFormationConstraints()).minCoeff(), 1.0);
   auto g = [&](const Eigen::VectorXd& v) {
     NlpEvaluation q;
     p.evaluate(v, false, q);

@@ -74,19 +74,28 @@ class LeaderProblem : public NlpProblem {
   /// Hover time of a maneuver between speeds v_before and v_after (DESIGN §2).
   double hoverTime(double v_before, double v_after) const;
 
-  /// Constraint index ranges (for diagnostics and tests).
+  /// Constraint index ranges (for diagnostics and tests): obstacle rows, 3 goal rows, 6
+  /// acceleration rows per element, then (settings.formation_rows) one formation row per
+  /// (element, follower).
   int numObstacleConstraints() const { return num_obstacle_rows_; }
   int goalConstraintIndex() const { return num_obstacle_rows_; }
+  int formationConstraintIndex() const { return num_obstacle_rows_ + 3 + 6 * numElements(); }
+  int numFormationConstraints() const { return num_formation_rows_; }
   int numSamples() const { return num_samples_; }
 
  private:
   void evaluateImpl(const Eigen::VectorXd& x, bool derivatives, NlpEvaluation& out, LeaderTerms* terms) const;
   /// sampleTrajectory's samples into scratch_: poses, Σα and the Jacobian's factors.
   void sampleLeader(const std::vector<ControlElement>& elements, bool jacobian) const;
+  void setUpFormationRows(const std::vector<ControlElement>& reference);
+  /// Formation rows from the entries the follower loop collected (rows, then Jacobian values).
+  void formationRows(NlpEvaluation& out, bool deriv, size_t& jv) const;
 
   LeaderProblemSetup setup_;
   int num_samples_ = 0;
   int num_obstacle_rows_ = 0;
+  int num_formation_rows_ = 0;
+  std::vector<double> formation_lower_;  ///< per formation row: its lower bound
   std::vector<std::vector<int>> candidates_;  ///< per sample: obstacles queried there
   std::vector<std::vector<char>> penalized_;  ///< per sample and candidate: in the penalty term
   std::vector<int> all_obstacles_;            ///< penalty candidates for followers' positions per sample
@@ -125,6 +134,15 @@ class LeaderProblem : public NlpProblem {
     /// chained with the sample's Jacobian once at the end, when the smooth maximum's Σ is known.
     std::vector<double> sample_weight;
     std::vector<double> alpha_weight;  ///< same for the followers' Σα dependence, per element
+    /// Formation rows' soft-min entries: a follower's desired position near one obstacle at one
+    /// sample; λ = d clearance / d(x, y, z, yaw) of the sample, dA = d clearance / d Σα.
+    struct FormationEntry {
+      double lam[4];
+      double dA;
+      double distance;
+      int sample;
+    };
+    std::vector<std::vector<FormationEntry>> formation_entries;  ///< per formation row
   };
   mutable Scratch scratch_;
 };

@@ -55,8 +55,20 @@ struct LeaderSettings {
   bool include_followers = true;      ///< obstacle term at the followers' desired positions too
   bool try_arc_for_maneuver = false;  ///< also try each maneuver replaced by an arc (DESIGN §2)
   /// false: the initial trajectory's maneuvers are flown with their α as given (everything else
-  /// is optimised); true: α is a decision variable where the guess has a maneuver.
+  /// is optimised); true: α is a decision variable in every element (thesis 5.2, figure 8).
   bool optimize_maneuvers = true;
+  /// Global plans and re-plans after a discovery: where the plan turns by α_min or more, a rotation
+  /// maneuver in place of the turn is tried too, and the cheaper feasible plan wins (the rotation
+  /// penalty's funnel at α = 0 keeps a gradient method from creating a maneuver by itself).
+  bool insert_maneuvers = true;
+  /// vleader's SQP keeps every accepted iterate feasible for the inequality rows it has met once
+  /// (thesis 4.2: CFSQP's property), with α moving at most `max_alpha_step` per iteration.
+  bool feasible_iterates = false;
+  double max_alpha_step = 0.25;  ///< [rad]
+  /// The followers' desired positions get obstacle rows too: the formation may deform (thesis 6.2)
+  /// but no desired position comes more than `formation_deformation` inside the safety distance.
+  bool formation_rows = true;
+  double formation_deformation = 0.3;  ///< [m]
   /// The leader's solver (docs/scenario-format.md `planner.solver`): vleader's SQP, 20–80× faster
   /// than Ipopt on the thesis scenarios at equal or lower cost (docs/performance.md).
   NlpAlgorithm algorithm = NlpAlgorithm::Sqp;
