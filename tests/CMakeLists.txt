@@ -37,6 +37,13 @@ vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/unit/scene test_scene vleader::s
 vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/unit/planner test_planner vleader::planner)
 # The QP solver of the SQP backend is private to planner/ and tested on its own.
 target_include_directories(test_planner PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
+# Hock & Schittkowski's problems 1–60 and an independent KKT check: the outside test set of
+# the solver backends.
+add_library(vleader_test_hs STATIC support/hock_schittkowski.cpp support/kkt_check.cpp)
+target_include_directories(vleader_test_hs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(vleader_test_hs PUBLIC vleader::planner Eigen3::Eigen)
+vleader_warnings(vleader_test_hs)
+target_link_libraries(test_planner PRIVATE vleader_test_hs)
 vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/unit/scenarios test_scenarios vleader::scenarios)
 vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/unit/render test_render vleader::render)
 vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/unit/importers test_importers vleader::importers)

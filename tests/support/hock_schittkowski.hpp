@@ -1,0 +1,70 @@
+#pragma once
+// Problems 1–60 of Hock & Schittkowski (1981), "Test Examples for Nonlinear Programming Codes",
+// as vleader::NlpProblem: an outside test set for the solver backends with published starting
+// points, bounds, optimal values and optimal points.
+//
+// The collection's conventions carry over: inequalities are g(x) ≥ 0 (g_l = 0, g_u = +∞),
+// equalities h(x) = 0 (g_l = g_u = 0); rows appear in the order of the book. Absent bounds are
+// ±1e20, which every backend reads as infinite (Ipopt from 1e19 on, the SQP and SLSQP likewise).
+
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "vleader/planner/nlp.hpp"
+
+namespace vleader::test {
+
+inline constexpr double kHsInfinity = 1e20;
+
+/// Fills f, ∇f (n), g (m) and the dense Jacobian ∂g/∂x (m × n) at x; the outputs come in zeroed
+/// and sized, so a problem sets only its non-zero entries.
+using HsEvaluator = std::function<void(const Eigen::VectorXd& x, double& f, Eigen::VectorXd& df,
+                                       Eigen::VectorXd& g, Eigen::MatrixXd& dg)>;
+
+/// One problem of the collection. Its Jacobian structure is dense (row-major, all m × n entries):
+/// the problems are tiny and a dense structure leaves no sparsity pattern to get wrong.
+class HockSchittkowskiProblem : public NlpProblem {
+ public:
+  /// Problem `number` with n variables and m rows, all of them g(x) ≥ 0 until equality() says
+  /// otherwise; no variable bounds.
+  HockSchittkowskiProblem(int number, int n, int m);
+
+  int numVariables() const override { return n_; }
+  int numConstraints() const override { return m_; }
+  void bounds(Eigen::VectorXd& x_l, Eigen::VectorXd& x_u, Eigen::VectorXd& g_l,
+              Eigen::VectorXd& g_u) const override;
+  const std::vector<std::pair<int, int>>& jacobianStructure() const override { return structure_; }
+  void evaluate(const Eigen::VectorXd& x, bool derivatives, NlpEvaluation& out) const override;
+
+  /// Makes row i an equality h_i(x) = 0.
+  void equality(int i) { gu[i] = 0.0; }
+
+  int number;
+  Eigen::VectorXd x0, xl, xu, gl, gu;
+  double f_star = 0.0;     ///< published optimal value
+  Eigen::VectorXd x_star;  ///< published optimal point
+  /// Relative accuracy of the published f* and x*: 1e-12 where they are exact expressions,
+  /// else set from the number of digits the book gives.
+  double star_tolerance = 1e-12;
+  /// Where the published x* sits off an active row by more than its digits suggest: how far
+  /// (absolute). Rows that near count as active when x* is checked for a KKT point.
+  double x_star_slack = 0.0;
+  /// False where the optimum is no KKT point (a constraint qualification fails there).
+  bool kkt_at_star = true;
+  /// True where a backend's result may lie below f* without a porting error: the book's x* is no
+  /// minimum (47), or a violation too small to count buys a visible decrease (13).
+  bool lower_values_possible = false;
+  std::string note;  ///< why a problem is special, for the result tables
+  HsEvaluator eval;
+
+ private:
+  int n_, m_;
+  std::vector<std::pair<int, int>> structure_;
+};
+
+/// Problems 1 to 60, in order (built once).
+const std::vector<HockSchittkowskiProblem>& hockSchittkowskiProblems();
+
+}  // namespace vleader::test

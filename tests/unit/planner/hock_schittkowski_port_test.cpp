@@ -1,0 +1,139 @@
+// Hock & Schittkowski (1981), problems 1–60 (tests/support/hock_schittkowski.hpp): checks of the
+// port itself — derivatives against central differences, the published optimum — and of the KKT
+// check the solver tests rely on (hock_schittkowski_solve_test.cpp).
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "hock_schittkowski.hpp"
+#include "kkt_check.hpp"
+#include "vleader/planner/nlp.hpp"
+
+namespace {
+
+using namespace vleader;
+using vleader::test::checkKkt;
+using vleader::test::hockSchittkowskiProblems;
+using vleader::test::HockSchittkowskiProblem;
+
+// Central differences with h = ε^(1/3) · max(1, |x_j|) err by about ε^(2/3) ≈ 4e-11 times the
+// scale of f and its third derivatives. 1e-6 (relative to max(1, |derivative|)) leaves room for
+// the steep ones here (degree-6 terms in 46 and 49, exp in 25 and 57, x of order 1e8 in 54),
+// while a wrong coefficient or index in a derivative is off by far more: the book's coefficients
+// have 3–6 significant digits, so even a slip in the last digit is a relative error ≥ 1e-5.
+constexpr double kDerivativeTolerance = 1e-6;
+
+struct Values {
+  double f;
+  Eigen::VectorXd g;
+};
+
+Values valuesAt(const NlpProblem& p, const Eigen::VectorXd& x) {
+  NlpEvaluation e;
+  p.evaluate(x, false, e);
+  return {e.f, e.g};
+}
+
+// Expects ∇f and the Jacobian at x to match central differences of f and g.
+void expectDerivativesMatch(const HockSchittkowskiProblem& p, const Eigen::VectorXd& x, const char* where) {
+  const int n = p.numVariables(), m = p.numConstraints();
+  NlpEvaluation e;
+  p.evaluate(x, true, e);
+  Eigen::MatrixXd jac(m, n);
+  for (int r = 0; r < m; ++r)
+    for (int c = 0; c < n; ++c) jac(r, c) = e.jac_values[r * n + c];
+  for (int j = 0; j < n; ++j) {
+    const double h = std::cbrt(2.2e-16) * std::max(1.0, std::abs(x[j]));
+    Eigen::VectorXd xp = x, xm = x;
+    xp[j] += h;
+    xm[j] -= h;
+    const Values vp = valuesAt(p, xp), vm = valuesAt(p, xm);
+    const double fd = (vp.f - vm.f) / (2 * h);
+    EXPECT_LE(std::abs(e.grad[j] - fd), kDerivativeTolerance * std::max(1.0, std::abs(e.grad[j])))
+        << "HS" << p.number << " df/dx" << j + 1 << " at " << where << ": " << e.grad[j] << " vs " << fd;
+    for (int r = 0; r < m; ++r) {
+      const double gd = (vp.g[r] - vm.g[r]) / (2 * h);
+      EXPECT_LE(std::abs(jac(r, j) - gd), kDerivativeTolerance * std::max(1.0, std::abs(jac(r, j))))
+          << "HS" << p.number << " dg" << r + 1 << "/dx" << j + 1 << " at " << where << ": " << jac(r, j)
+          << " vs " << gd;
+    }
+  }
+}
+
+TEST(HockSchittkowski, PortHasProblemsOneToSixtyWithConsistentSizes) {
+  const auto& all = hockSchittkowskiProblems();
+  ASSERT_EQ(all.size(), 60u);
+  for (size_t i = 0; i < all.size(); ++i) {
+    const HockSchittkowskiProblem& p = all[i];
+    EXPECT_EQ(p.number, static_cast<int>(i) + 1);
+    const int n = p.numVariables(), m = p.numConstraints();
+    EXPECT_EQ(p.x0.size(), n) << "HS" << p.number;
+    EXPECT_EQ(p.x_star.size(), n) << "HS" << p.number;
+    EXPECT_EQ(p.xl.size(), n) << "HS" << p.number;
+    EXPECT_EQ(p.xu.size(), n) << "HS" << p.number;
+    EXPECT_EQ(p.gl.size(), m) << "HS" << p.number;
+    EXPECT_EQ(p.gu.size(), m) << "HS" << p.number;
+    EXPECT_EQ(p.jacobianStructure().size(), static_cast<size_t>(n * m)) << "HS" << p.number;
+    EXPECT_TRUE((p.xl.array() <= p.xu.array()).all()) << "HS" << p.number;
+    EXPECT_TRUE((p.gl.array() <= p.gu.array()).all()) << "HS" << p.number;
+  }
+}
+
+// A second point away from x0 and x*, irregular in every coordinate so that a derivative
+// written into the wrong index cannot agree by symmetry.
+Eigen::VectorXd secondPoint(const HockSchittkowskiProblem& p) {
+  const Eigen::VectorXd x0 = p.x0.cwiseMax(p.xl).cwiseMin(p.xu);
+  Eigen::VectorXd x = 0.5 * (x0 + p.x_star);
+  for (int j = 0; j < x.size(); ++j) x[j] += 0.013 * (1 + 0.37 * j) * std::max(1.0, std::abs(x[j]));
+  return x;
+}
+
+TEST(HockSchittkowski, PortDerivativesMatchCentralDifferences) {
+  for (const HockSchittkowskiProblem& p : hockSchittkowskiProblems()) {
+    expectDerivativesMatch(p, p.x0, "x0");
+    expectDerivativesMatch(p, secondPoint(p), "a second point");
+  }
+}
+
+// At the published x*: f = f* and x* feasible to the digits published (star_tolerance), and x*
+// a KKT point. The KKT residual of a point given to d digits is about the Hessian's scale times
+// 10^-d, hence 1e3 · star_tolerance (at least 1e-9 for the exact ones, for round-off).
+TEST(HockSchittkowski, PortOptimalPointsGiveThePublishedValuesAndAreFeasibleKktPoints) {
+  for (const HockSchittkowskiProblem& p : hockSchittkowskiProblems()) {
+    const double tol = p.star_tolerance;
+    const Values v = valuesAt(p, p.x_star);
+    EXPECT_LE(std::abs(v.f - p.f_star), tol * std::max(1.0, std::abs(p.f_star)))
+        << "HS" << p.number << ": f(x*) = " << v.f << ", published f* = " << p.f_star;
+    EXPECT_LE(maxViolation(p, p.x_star), tol * std::max(1.0, p.x_star.lpNorm<Eigen::Infinity>()))
+        << "HS" << p.number;
+    // Activity within the digits of x* (an active row is off its bound by up to that much).
+    const double kkt = checkKkt(p, p.x_star, std::max({1e-9, 10 * tol, p.x_star_slack})).stationarity;
+    if (p.kkt_at_star) {
+      EXPECT_LE(kkt, std::max(1e-9, 1e3 * tol)) << "HS" << p.number << ": x* is no KKT point";
+    } else {
+      EXPECT_GT(kkt, 0.1) << "HS" << p.number << ": expected to fail the KKT test at x*";
+    }
+  }
+}
+
+// The KKT check itself can fail: a gradient the active constraints cannot explain, and one
+// they explain only with the wrong sign.
+TEST(HockSchittkowski, KktCheckRejectsNonStationaryPoints) {
+  const HockSchittkowskiProblem& hs1 = hockSchittkowskiProblems()[0];
+  EXPECT_GT(checkKkt(hs1, hs1.x0).stationarity, 0.5);
+  EXPECT_LT(checkKkt(hs1, hs1.x_star).stationarity, 1e-12);
+  // HS4 at x* = (1, 0), both bounds active, ∇f = (4, 1) pushing into them: stationary; at
+  // (4, 0) only the bound on x2 is active, ∇f1 = 25 unexplained.
+  const HockSchittkowskiProblem& hs4 = hockSchittkowskiProblems()[3];
+  EXPECT_LT(checkKkt(hs4, hs4.x_star).stationarity, 1e-12);
+  EXPECT_GT(checkKkt(hs4, Eigen::Vector2d(4.0, 0.0)).stationarity, 0.5);
+  // HS21 at (2, 0) with the bound x1 ≥ 2 active is optimal; at (50, 0), x1 at its upper bound,
+  // the multiplier would need the wrong sign.
+  const HockSchittkowskiProblem& hs21 = hockSchittkowskiProblems()[20];
+  EXPECT_LT(checkKkt(hs21, hs21.x_star).stationarity, 1e-12);
+  EXPECT_GT(checkKkt(hs21, Eigen::Vector2d(50.0, 0.0)).stationarity, 0.5);
+}
+
+}  // namespace
