@@ -90,11 +90,12 @@ std::string markdown(const BackendRun& run) {
   char line[256];
   std::snprintf(line, sizeof line, "### %s: %d of %zu solved to 1e-4, %d iterations, %.1f ms\n\n",
                 run.backend.c_str(), run.solved, run.rows.size(), run.iterations, run.ms);
-  s << line << "| HS | status | iter | f | rel. error | violation | KKT | solved |\n"
-    << "|---:|---|---:|---:|---:|---:|---:|---|\n";
+  s << line << "| HS | status | iter | f | f* | rel. error | violation | KKT | solved |\n"
+    << "|---:|---|---:|---:|---:|---:|---:|---:|---|\n";
   for (const RunRow& r : run.rows) {
-    std::snprintf(line, sizeof line, "| %d | %s | %d | %.10g | %.1e | %.1e | %.1e | %s |\n", r.number,
-                  toString(r.status), r.iterations, r.f, r.error, r.violation, r.stationarity,
+    const double f_star = hockSchittkowskiProblems()[r.number - 1].f_star;
+    std::snprintf(line, sizeof line, "| %d | %s | %d | %.10g | %.10g | %.1e | %.1e | %.1e | %s |\n", r.number,
+                  toString(r.status), r.iterations, r.f, f_star, r.error, r.violation, r.stationarity,
                   r.solved ? "yes" : (r.lower ? "no (lower f)" : "no"));
     s << line;
   }
