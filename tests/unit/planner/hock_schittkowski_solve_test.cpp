@@ -53,6 +53,7 @@ RunRow runOne(NlpSolver& solver, const HockSchittkowskiProblem& p) {
   r.error = std::abs(s.cost - p.f_star) / std::max(1.0, std::abs(p.f_star));
   r.stationarity = s.x.size() == p.numVariables() ? checkKkt(p, s.x).stationarity : INFINITY;
   r.solved = usable(s.status) && r.error <= kSolvedTolerance && r.violation <= kSolvedTolerance;
+  // Feasible to the backends' constraint tolerance (1e-6) and below f* by more than "solved" allows.
   r.lower = r.violation <= 1e-6 && s.cost < p.f_star - kSolvedTolerance * std::max(1.0, std::abs(p.f_star));
   return r;
 }
@@ -76,6 +77,7 @@ BackendRun solveAll(NlpAlgorithm algorithm, const std::string& name, Include inc
   for (const HockSchittkowskiProblem& p : hockSchittkowskiProblems()) {
     if (!include(p)) continue;
     RunRow r;
+    r.number = p.number;  // kept if the solve throws
     EXPECT_NO_THROW(r = runOne(solver, p)) << name << " HS" << p.number;
     run.rows.push_back(r);
     run.solved += r.solved;
