@@ -140,7 +140,6 @@ void expectMostSolved(const BackendRun& run) {
 }
 
 bool anyProblem(const HockSchittkowskiProblem&) { return true; }
-bool hasGeneralConstraints(const HockSchittkowskiProblem& p) { return p.numConstraints() > 0; }
 
 TEST(HockSchittkowski, SolveIpopt) {
   const BackendRun run = solveAll(NlpAlgorithm::InteriorPoint, "ipopt", anyProblem);
@@ -149,22 +148,11 @@ TEST(HockSchittkowski, SolveIpopt) {
   expectMostSolved(run);
 }
 
-// TEMPORARY: the SQP backend dereferences the largest entry of an empty vector when a problem has
-// no general constraints (m = 0: HS1–5, 25, 38, 45) and crashes; the fix is under way on main.
-// Until it is merged, SolveSqp runs the problems with constraints and the others are skipped.
-constexpr bool kSqpCrashesWithoutConstraints = true;
-
 TEST(HockSchittkowski, SolveSqp) {
-  const BackendRun run = kSqpCrashesWithoutConstraints ? solveAll(NlpAlgorithm::Sqp, "sqp", hasGeneralConstraints)
-                                                : solveAll(NlpAlgorithm::Sqp, "sqp", anyProblem);
+  const BackendRun run = solveAll(NlpAlgorithm::Sqp, "sqp", anyProblem);
   report(run);
   expectHonest(run);
   expectMostSolved(run);
-}
-
-TEST(HockSchittkowski, SolveSqpWithoutGeneralConstraints) {
-  if (kSqpCrashesWithoutConstraints)
-    GTEST_SKIP() << "TEMPORARY: the SQP backend crashes on problems without general constraints (m = 0)";
 }
 
 // SLSQP's count is reported; 90 % is not asserted for it (it solved 49 of 60 when this was
