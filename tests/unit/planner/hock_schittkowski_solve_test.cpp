@@ -136,7 +136,11 @@ void expectHonest(const BackendRun& run) {
 // At least 90 % solved (54 of 60).
 void expectMostSolved(const BackendRun& run) {
   const int needed = static_cast<int>(std::ceil(0.9 * static_cast<double>(run.rows.size())));
-  EXPECT_GE(run.solved, needed) << run.backend << " solves " << run.solved << " of " << run.rows.size();
+  std::ostringstream unsolved;
+  for (const RunRow& r : run.rows)
+    if (!r.solved) unsolved << " HS" << r.number << " (" << toString(r.status) << ", f " << r.f << ")";
+  EXPECT_GE(run.solved, needed) << run.backend << " solves " << run.solved << " of " << run.rows.size()
+                                << "; not solved:" << unsolved.str();
 }
 
 bool anyProblem(const HockSchittkowskiProblem&) { return true; }
