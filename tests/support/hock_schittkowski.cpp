@@ -1162,8 +1162,8 @@ P hs58() {
   p.xu[0] = 0.5;
   // The book prints x* = (−0.7864151542, 0.6176983125), f* = 3.190389950, but f there is 3.19134
   // and the point is no KKT point. The minimum is where rows 2 and 3 are both active:
-  // x2 = x1² and x1² + x2² = 1, so x2 = (√5 − 1)/2 and f* = (1 − x1)² (3.1903335, as in later
-  // reprints of the collection).
+  // x2 = x1² and x1² + x2² = 1, so x2 = (√5 − 1)/2, x1 = −√x2 and f* = (1 − x1)² = 3.190336744
+  // (the Rosenbrock term vanishes there); every backend finds this point.
   const double x2 = (std::sqrt(5.0) - 1) / 2, x1 = -std::sqrt(x2);
   p.f_star = (1 - x1) * (1 - x1);
   p.x_star = vec({x1, x2});
