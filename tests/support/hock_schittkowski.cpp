@@ -777,7 +777,8 @@ P hs40() {
   for (int i = 0; i < 3; ++i) p.equality(i);
   p.x0 = V::Constant(4, 0.8);
   p.f_star = -0.25;
-  p.x_star = vec({std::pow(2.0, -1.0 / 3), std::pow(2.0, -0.5), std::pow(2.0, -11.0 / 12), std::pow(2.0, -0.25)});
+  p.x_star =
+      vec({std::pow(2.0, -1.0 / 3), std::pow(2.0, -0.5), std::pow(2.0, -11.0 / 12), std::pow(2.0, -0.25)});
   p.note = "also optimal: x* with x3, x4 negated";
   p.eval = [](const V& x, double& f, V& df, V& g, M& dg) {
     f = -x[0] * x[1] * x[2] * x[3];
@@ -920,8 +921,8 @@ P hs47() {
   p.eval = [](const V& x, double& f, V& df, V& g, M& dg) {
     const double a = x[0] - x[1], b = x[1] - x[2], c = x[2] - x[3], d = x[3] - x[4];
     f = a * a + b * b * b + std::pow(c, 4) + std::pow(d, 4);
-    df << 2 * a, -2 * a + 3 * b * b, -3 * b * b + 4 * std::pow(c, 3), -4 * std::pow(c, 3) + 4 * std::pow(d, 3),
-        -4 * std::pow(d, 3);
+    df << 2 * a, -2 * a + 3 * b * b, -3 * b * b + 4 * std::pow(c, 3),
+        -4 * std::pow(c, 3) + 4 * std::pow(d, 3), -4 * std::pow(d, 3);
     g[0] = x[0] + x[1] * x[1] + std::pow(x[2], 3) - 3;
     dg.row(0) << 1, 2 * x[1], 3 * x[2] * x[2], 0, 0;
     g[1] = x[1] - x[2] * x[2] + x[3] - 1;
@@ -1193,7 +1194,8 @@ void objective59(const V& x, double& f, V& df) {
           3.4054e-4 * b2 + 1.6638e-6 * b3 + 0.0005 * b * e - 3 * 3.5256e-5 * a2 * b - 2 * 0.12694 * a;
   df[1] = 6.8306 - 0.030234 * a + 1.28134e-3 * a2 + 2.266e-7 * a4 - 2 * 0.25645 * b + 3 * 0.0034604 * b2 -
           4 * 1.3514e-5 * b3 - 28.106 / ((b + 1) * (b + 1)) + 2 * 5.2375e-6 * a2 * b + 2 * 6.3e-8 * a3 * b -
-          3 * 7e-10 * a3 * b2 - 2 * 3.4054e-4 * a * b + 3 * 1.6638e-6 * a * b2 + 0.0005 * a * e - 3.5256e-5 * a3;
+          3 * 7e-10 * a3 * b2 - 2 * 3.4054e-4 * a * b + 3 * 1.6638e-6 * a * b2 + 0.0005 * a * e -
+          3.5256e-5 * a3;
 }
 
 P hs59() {

@@ -101,7 +101,8 @@ KktCheck checkKkt(const NlpProblem& problem, const Eigen::VectorXd& x, double ac
   }
   Eigen::MatrixXd A(n, static_cast<Eigen::Index>(columns.size()));
   for (size_t c = 0; c < columns.size(); ++c) A.col(static_cast<Eigen::Index>(c)) = columns[c];
-  const Eigen::VectorXd residual = columns.empty() ? e.grad : Eigen::VectorXd(e.grad - A * nonNegativeLeastSquares(A, e.grad));
+  const Eigen::VectorXd residual =
+      columns.empty() ? e.grad : Eigen::VectorXd(e.grad - A * nonNegativeLeastSquares(A, e.grad));
   out.stationarity = residual.lpNorm<Eigen::Infinity>() / std::max(1.0, e.grad.lpNorm<Eigen::Infinity>());
   if (!std::isfinite(out.stationarity)) out.stationarity = INFINITY;
   return out;

@@ -15,8 +15,8 @@ namespace {
 
 using namespace vleader;
 using vleader::test::checkKkt;
-using vleader::test::hockSchittkowskiProblems;
 using vleader::test::HockSchittkowskiProblem;
+using vleader::test::hockSchittkowskiProblems;
 
 // Central differences with h = ε^(1/3) · max(1, |x_j|) err by about ε^(2/3) ≈ 4e-11 times the
 // scale of f and its third derivatives. 1e-6 (relative to max(1, |derivative|)) leaves room for

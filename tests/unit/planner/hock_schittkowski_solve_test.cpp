@@ -22,8 +22,8 @@ namespace {
 
 using namespace vleader;
 using vleader::test::checkKkt;
-using vleader::test::hockSchittkowskiProblems;
 using vleader::test::HockSchittkowskiProblem;
+using vleader::test::hockSchittkowskiProblems;
 
 constexpr double kSolvedTolerance = 1e-4;
 // "Non-stationary": a KKT residual above 1e-3 relative to max(1, |∇f|). Ten times the loosest
@@ -124,8 +124,8 @@ void expectHonest(const BackendRun& run) {
     const HockSchittkowskiProblem& p = hockSchittkowskiProblems()[r.number - 1];
     if (usable(r.status) && p.kkt_at_star) {
       EXPECT_LE(r.stationarity, kStationarityTolerance)
-          << run.backend << " HS" << r.number << ": " << toString(r.status) << " at a non-stationary point, f "
-          << r.f;
+          << run.backend << " HS" << r.number << ": " << toString(r.status)
+          << " at a non-stationary point, f " << r.f;
     }
     if (!p.lower_values_possible) {
       EXPECT_FALSE(r.lower) << run.backend << " HS" << r.number << ": f " << r.f << " below f* " << p.f_star;
