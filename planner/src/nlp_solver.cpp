@@ -8,6 +8,7 @@
 #include <cmath>
 #include <string>
 
+#include "kkt_estimate.hpp"
 #include "nlp_backends.hpp"
 #include "vleader/planner/nlp.hpp"
 
@@ -242,6 +243,23 @@ void NlpSolver::setOptions(const NlpSolverOptions& options) {
   }
 }
 
+namespace {
+
+// SLSQP stops on small steps and Ipopt on its scaled error: a `usable` status from either is
+// checked against an own multiplier estimate (kkt_estimate.hpp), and one far from stationarity
+// becomes `stalled` (a feasible result, not a solution) or a numerical failure.
+void verifyStationarity(const NlpProblem& problem, const NlpSolverOptions& options, SolveSummary& s) {
+  if (!usable(s.status)) return;
+  s.kkt = estimateKkt(problem, s.x, std::max(1e-6, 10 * options.constraint_tolerance));
+  if (s.kkt.stationarity <= kStationarityLimit) return;
+  s.status = s.max_violation <= 10 * options.constraint_tolerance ? SolveStatus::Stalled
+                                                                    : SolveStatus::NumericalFailure;
+  s.stopped_by = "not stationary (own KKT check)";
+  s.message += "; own KKT check: stationarity " + std::to_string(s.kkt.stationarity) + ", so " + toString(s.status);
+}
+
+}  // namespace
+
 SolveSummary NlpSolver::solve(const NlpProblem& problem, const Eigen::VectorXd& x0) {
   const NlpAlgorithm algorithm = options_.algorithm;
   last_hessian_.resize(0, 0);
@@ -254,6 +272,7 @@ SolveSummary NlpSolver::solve(const NlpProblem& problem, const Eigen::VectorXd& 
     last_hessian_ = std::move(h);
   } else {
     s = solveSlsqp(problem, x0, options_);
+    verifyStationarity(problem, options_, s);
   }
   // An iteration cap or a stall on a feasible point is a result (the best feasible iterate),
   // reported as such; anything else that is not usable is retried with Ipopt from the best point
@@ -287,6 +306,8 @@ SolveSummary NlpSolver::solveInteriorPoint(const NlpProblem& problem, const Eige
   s.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   s.message = std::string("ipopt: ") + toString(s.status) + " after " + std::to_string(s.iterations) +
               " iterations, max violation " + std::to_string(s.max_violation);
+  s.stopped_by = "ipopt";
+  verifyStationarity(problem, options_, s);
   return s;
 }
 

@@ -37,8 +37,12 @@ constexpr double kArmijo = 1e-4;
 constexpr int kMaxBacktracks = 10;
 constexpr int kStallIterations = 3;  // the merit unchanged this often: progress has stalled
 constexpr size_t kAcceptableWindow = 5;
-constexpr double kAcceptableChange = 1e-4;  // as the Ipopt backend's acceptable_obj_change_tol
+constexpr double kAcceptableChange = 1e-4;  // relative
 constexpr double kPenaltyFloor = 0.1;
+// The line search starts at most this far, relative to 1 + |x|∞ (SNOPT's "major step limit" 2):
+// a quasi-Newton step from a poorly learnt matrix on a problem unbounded off its constraints
+// (HS56: f = −x1x2x3) otherwise ran to 1e33 in six iterations, each accepted by the L1 merit.
+constexpr double kStepLimit = 2.0;
 // The quasi-Newton matrix restarts from the (scaled) identity this often. Single shooting makes
 // the curvature change a lot along the path (a maneuver's α crossing the rotation penalty's
 // funnel, obstacles coming into the detection distance); without restarts the corridor plan crawled
@@ -77,6 +81,8 @@ class ActiveSetSqp {
   }
   void updatePenalties(const DenseQpResult& r);
   bool lineSearch(const Eigen::VectorXd& d, double sigma, double& step);
+  bool secondOrderCorrection(const Eigen::VectorXd& d, double phi0, double D);
+  void setTrial(const Eigen::VectorXd& d_free, bool derivatives);
   void updateHessian(const Eigen::VectorXd& step, const Eigen::VectorXd& y);
   bool plateau(bool merit_small);
   bool keepsRows(const Iterate& it) const;
@@ -261,23 +267,32 @@ bool ActiveSetSqp::keepsRows(const Iterate& it) const {
 // step is evaluated with derivatives (it is usually accepted, and on the leader's problems an
 // evaluation without them costs 75 % of one with them: the distance queries dominate both),
 // backtracks without.
+void ActiveSetSqp::setTrial(const Eigen::VectorXd& d_free, bool derivatives) {
+  trial_.x = cur_.x;
+  for (size_t k = 0; k < free_.size(); ++k) trial_.x[free_[k]] += d_free[k];
+  trial_.x = trial_.x.cwiseMax(xl_).cwiseMin(xu_);
+  trial_derivatives_ = derivatives;
+  evaluate(trial_, derivatives);
+}
+
 bool ActiveSetSqp::lineSearch(const Eigen::VectorXd& d, double sigma, double& step) {
   const double phi0 = cur_.e.f + mu_.dot(cur_.viol);
   double D = cur_.gf.dot(d) - (1.0 - sigma) * mu_.dot(cur_.viol);
   D = std::min(D, -1e-14 * std::max(1.0, std::abs(phi0)));
-  step = 1.0;
+  double xmax = 0.0;
+  for (int i : free_) xmax = std::max(xmax, std::abs(cur_.x[i]));
+  const double dmax = d.lpNorm<Eigen::Infinity>();
+  step = dmax > kStepLimit * (1.0 + xmax) ? kStepLimit * (1.0 + xmax) / dmax : 1.0;
+  const bool full = step == 1.0;
   for (int ls = 0; ls <= kMaxBacktracks; ++ls) {
-    trial_.x = cur_.x;
-    for (size_t k = 0; k < free_.size(); ++k) trial_.x[free_[k]] += step * d[k];
-    trial_.x = trial_.x.cwiseMax(xl_).cwiseMin(xu_);
-    trial_derivatives_ = ls == 0;
-    evaluate(trial_, trial_derivatives_);
+    setTrial(step * d, ls == 0);
     const double phit = trial_.e.f + mu_.dot(trial_.viol);
     const bool finite = std::isfinite(phit) && trial_.e.g.allFinite();
     if (finite && phit <= phi0 + kArmijo * step * D && keepsRows(trial_)) {
       stalled_ = std::abs(phit - phi0) <= o_.tolerance * std::max(1.0, std::abs(phi0)) ? stalled_ + 1 : 0;
       return true;
     }
+    if (ls == 0 && full && sigma == 0.0 && secondOrderCorrection(d, phi0, D)) return true;
     // Minimiser of the quadratic through φ(0), φ'(0) and φ(α), kept in [0.1α, 0.5α].
     double next = 0.5 * step;
     if (finite) {
@@ -287,6 +302,40 @@ bool ActiveSetSqp::lineSearch(const Eigen::VectorXd& d, double sigma, double& st
     step = std::clamp(next, 0.1 * step, 0.5 * step);
   }
   return false;
+}
+
+// The full step was rejected: the rows it put on their bounds may have been missed only through
+// their curvature (the Maratos effect: a step towards the optimum along a curved constraint
+// raises the merit). A second-order correction (Nocedal & Wright 18.3) adds the least-norm dc
+// with J_A dc = −(g_A(x + d) − bound_A) over those rows and tries x + d + dc once, with the full
+// step's decrease test. trial_ holds x + d on entry, the corrected point on success.
+bool ActiveSetSqp::secondOrderCorrection(const Eigen::VectorXd& d, double phi0, double D) {
+  std::vector<int> rows;
+  std::vector<double> residual;
+  const Eigen::VectorXd lin = cur_.e.g + cur_.J * d;
+  for (int i = 0; i < m_; ++i) {
+    const double tol = 1e-8 * std::max(1.0, std::abs(lin[i]));
+    const bool at_lo = finiteBound(gl_[i]) && std::abs(lin[i] - gl_[i]) <= tol;
+    const bool at_hi = finiteBound(gu_[i]) && std::abs(lin[i] - gu_[i]) <= tol;
+    if (!at_lo && !at_hi) continue;
+    rows.push_back(i);
+    residual.push_back(trial_.e.g[i] - (at_lo ? gl_[i] : gu_[i]));
+  }
+  if (rows.empty()) return false;
+  Eigen::MatrixXd JA(rows.size(), cur_.J.cols());
+  Eigen::VectorXd rA(rows.size());
+  for (size_t k = 0; k < rows.size(); ++k) {
+    JA.row(k) = cur_.J.row(rows[k]);
+    rA[k] = residual[k];
+  }
+  const Eigen::VectorXd dc = -JA.completeOrthogonalDecomposition().solve(rA);
+  if (!dc.allFinite()) return false;
+  setTrial(d + dc, true);
+  const double phit = trial_.e.f + mu_.dot(trial_.viol);
+  if (!(std::isfinite(phit) && trial_.e.g.allFinite() && phit <= phi0 + kArmijo * D && keepsRows(trial_)))
+    return false;
+  stalled_ = 0;
+  return true;
 }
 
 // Damped BFGS update of the Lagrangian's Hessian (Powell 1978) with the QP's multipliers y;
@@ -382,7 +431,10 @@ SolveSummary ActiveSetSqp::solve(const Eigen::VectorXd& x0) {
                       : finish(SolveStatus::NumericalFailure, "no merit decrease", it);
     }
     if (!trial_derivatives_) evaluate(trial_, true);
-    updateHessian(step * r.x, r.y);
+    (void)step;
+    Eigen::VectorXd moved(free_.size());  // the step taken (a correction changes it)
+    for (size_t k = 0; k < free_.size(); ++k) moved[k] = trial_.x[free_[k]] - cur_.x[free_[k]];
+    updateHessian(moved, r.y);
     std::swap(cur_, trial_);
     if (o_.feasible_iterates)
       for (int i = 0; i < m_; ++i) kept_[i] = kept_[i] || (gl_[i] < gu_[i] && cur_.viol[i] <= o_.constraint_tolerance);
