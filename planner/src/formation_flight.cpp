@@ -153,13 +153,14 @@ FlightResult flyFormation(const FlightSetup& S) {
   double t = 0.0;
   int step = 0;
   bool force_replan = false;
+  bool discovered = false;  // the next re-plan answers a discovery (and may insert a maneuver)
   double hover_started = -1.0;
   double hover_settled_at = -1.0;
   bool at_goal = false;
   double at_goal_since = -1.0;
 
   while (t < S.max_time - 1e-9) {
-    if (refreshKnown(t) && t > 0.0) force_replan = true;
+    if (refreshKnown(t) && t > 0.0) force_replan = discovered = true;
 
     // --- Goal: leader within tolerance, then wait for the followers to settle ---
     if (!at_goal && (leader.position - S.goal).norm() <= S.goal_tolerance) {
@@ -231,11 +232,15 @@ FlightResult flyFormation(const FlightSetup& S) {
         ls.field = field.get();
         ls.formation = formation;
         ls.settings = S.leader;
-        ls.settings.max_iterations = S.leader_mpc_iterations;
+        // The first solve optimises the whole initial trajectory (thesis 4.4: a global plan, as
+        // `vleader plan` does); later ones are warm MPC steps with a smaller iteration cap.
+        const bool global = step == 0;
+        if (!global) ls.settings.max_iterations = S.leader_mpc_iterations;
         ls.limits = S.limits;
         ls.robot_radius = S.robot_radius;
         ls.safety_distance = S.safety_distance;
-        const LeaderPlan lp = leader_planner.solve(ls, plan, true);
+        const LeaderPlan lp = leader_planner.solve(ls, plan, !global, discovered);
+        discovered = false;
         R.leader_solve_ms.push_back(lp.summary.solve_ms);
         const LeaderPlan current = LeaderPlanner::judge(ls, plan);
         if (lp.feasible && (!current.feasible || lp.terms.total <= current.terms.total + 1e-9)) {

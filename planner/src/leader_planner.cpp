@@ -4,12 +4,17 @@
 #include <cmath>
 
 #include "hessian_shift.hpp"
+#include "maneuver_search.hpp"
 #include "vleader/scene/distance_field.hpp"
 
 namespace vleader {
 
 namespace {
-constexpr double kManeuverThreshold = 0.05;  // [rad] issue 3: maneuvers are |α| > 0.05
+constexpr double kManeuverThreshold = 0.05;  // [rad] maneuvers are |α| > 0.05 (docs/outputs.md)
+constexpr double kNegligibleAlpha = 1e-3;    // [rad]
+// insert_maneuvers: turns are runs of elements with |ω| above this, at most this many tried.
+constexpr double kTurnRate = 0.1;  // [rad/s]
+constexpr int kMaxManeuverTries = 4;
 
 // Candidate obstacles come from a reference trajectory (leader_problem.hpp): first the guess, then
 // the result, until the result meets the constraints of the problem built around itself (a result
@@ -88,23 +93,26 @@ LeaderPlan LeaderPlanner::judge(const LeaderProblemSetup& setup,
   return plan;
 }
 
-LeaderPlan LeaderPlanner::solve(const LeaderProblemSetup& setup, const std::vector<ControlElement>& guess,
-                                bool warm) {
+namespace {
+
+// α is a decision variable in every element (thesis 5.2, figure 8); with optimize_maneuvers
+// false the guess' α are flown as given.
+LeaderProblemSetup withAlphaVariables(const LeaderProblemSetup& setup, const std::vector<ControlElement>& guess) {
   LeaderProblemSetup st = setup;
-  if (st.alpha_free.empty()) {
-    st.alpha_free.resize(guess.size());
-    st.alpha_fixed.assign(guess.size(), 0.0);
-    for (size_t j = 0; j < guess.size(); ++j) {
-      const bool maneuver = std::abs(guess[j].alpha) > kManeuverThreshold;
-      st.alpha_free[j] = maneuver && st.settings.optimize_maneuvers;
-      if (maneuver && !st.settings.optimize_maneuvers) st.alpha_fixed[j] = guess[j].alpha;
-    }
-  }
+  if (!st.alpha_free.empty()) return st;
+  st.alpha_free.assign(guess.size(), st.settings.optimize_maneuvers);
+  st.alpha_fixed.assign(guess.size(), 0.0);
+  if (!st.settings.optimize_maneuvers)
+    for (size_t j = 0; j < guess.size(); ++j) st.alpha_fixed[j] = guess[j].alpha;
+  return st;
+}
+
+NlpSolverOptions solverOptions(const LeaderSettings& settings, bool warm) {
   NlpSolverOptions o;
-  o.algorithm = setup.settings.algorithm;
-  o.max_iterations = setup.settings.max_iterations;
-  o.tolerance = setup.settings.tolerance;
-  o.max_cpu_time = setup.settings.max_cpu_time;
+  o.algorithm = settings.algorithm;
+  o.max_iterations = settings.max_iterations;
+  o.tolerance = settings.tolerance;
+  o.max_cpu_time = settings.max_cpu_time;
   // 0.1 mm: the obstacle rows already hold kSampleMargin (3 cm) and a conservative soft minimum,
   // and the plan is judged with 1 mm of slack; a tighter tolerance only made the SQP polish
   // iterates 1e-5 m outside the rows for a hundred iterations.
@@ -113,28 +121,54 @@ LeaderPlan LeaderPlanner::solve(const LeaderProblemSetup& setup, const std::vect
   // A warm MPC step starts from the shifted plan, near-optimal already: a feasible plateau ends
   // it (status `stalled`); a global plan goes on to a KKT point or its iteration cap.
   o.stop_on_stall = warm;
+  o.feasible_iterates = settings.feasible_iterates;
+  return o;
+}
+
+// In feasible-iterate mode α moves at most max_alpha_step per SQP iteration (thesis 4.2: the
+// iterates stay feasible, so a maneuver shrinks or grows only as far as the path allows).
+void limitAlphaSteps(const LeaderProblemSetup& st, NlpSolverOptions& o) {
+  if (!st.settings.feasible_iterates) return;
+  o.max_step.setZero(kElementVars * (st.fixed_elements + st.variable_elements));
+  for (int j = 0; j * kElementVars < o.max_step.size(); ++j) o.max_step[kElementVars * j + kAlpha] = st.settings.max_alpha_step;
+}
+
+}  // namespace
+
+SolveSummary LeaderPlanner::solveAndSnap(LeaderProblemSetup& st, NlpSolverOptions o,
+                                         std::vector<ControlElement>& result, Eigen::MatrixXd& hessian) {
+  limitAlphaSteps(st, o);
+  SolveSummary summary = solveAround(*solver_, st, o, result, hessian);
+  // A maneuver the solver shrank below the counting threshold is removed: α = 0 exactly, and a
+  // short warm re-solve repairs what the snap changed. (An α of at most kNegligibleAlpha moves
+  // the leader by r·α ≤ 0.5 mm: set to 0 without a re-solve; the funnel keeps most α at 0 to
+  // round-off.)
+  bool snapped = false;
+  for (size_t j = 0; j < result.size(); ++j)
+    if (st.alpha_free[j] && std::abs(result[j].alpha) <= kManeuverThreshold) {
+      snapped = snapped || std::abs(result[j].alpha) > kNegligibleAlpha;
+      result[j].alpha = 0.0;
+      st.alpha_free[j] = false;
+    }
+  if (!snapped) return summary;
+  o.warm_start = true;
+  const double ms = summary.solve_ms;
+  const int its = summary.iterations;
+  summary = solveAround(*solver_, st, o, result, hessian);
+  summary.solve_ms += ms;
+  summary.iterations += its;
+  return summary;
+}
+
+LeaderPlan LeaderPlanner::solve(const LeaderProblemSetup& setup, const std::vector<ControlElement>& guess, bool warm,
+                                bool search_maneuvers) {
+  LeaderProblemSetup st = withAlphaVariables(setup, guess);
+  const NlpSolverOptions o = solverOptions(setup.settings, warm);
   std::vector<ControlElement> result = guess;
   Eigen::MatrixXd hessian;
   if (warm)
     hessian = shiftedHessian(hessian_, hessian_fixed_, static_cast<int>(guess.size()), st.fixed_elements);
-  SolveSummary summary = solveAround(*solver_, st, o, result, hessian);
-  // A maneuver the solver shrank below the counting threshold is removed: α = 0 exactly, and a
-  // short warm re-solve repairs what the snap changed.
-  bool snapped = false;
-  for (size_t j = 0; j < result.size(); ++j)
-    if (st.alpha_free[j] && std::abs(result[j].alpha) <= kManeuverThreshold) {
-      result[j].alpha = 0.0;
-      st.alpha_free[j] = false;
-      snapped = true;
-    }
-  if (snapped) {
-    o.warm_start = true;
-    const double ms = summary.solve_ms;
-    const int its = summary.iterations;
-    summary = solveAround(*solver_, st, o, result, hessian);
-    summary.solve_ms += ms;
-    summary.iterations += its;
-  }
+  const SolveSummary summary = solveAndSnap(st, o, result, hessian);
   hessian_ = std::move(hessian);
   hessian_fixed_ = st.fixed_elements;
   LeaderPlan plan = judge(st, result);
@@ -150,13 +184,55 @@ LeaderPlan LeaderPlanner::solve(const LeaderProblemSetup& setup, const std::vect
       kept.summary.x = packElements(guess);
       kept.summary.message += "; the optimised plan is not feasible (min clearance " +
                               std::to_string(plan.clearance.min_clearance) + " m): the guess is kept";
-      return kept;
+      plan = std::move(kept);
     }
   }
+  const auto& S = st.settings;
+  if ((!warm || search_maneuvers) && S.insert_maneuvers && S.optimize_maneuvers) tryManeuvers(st, o, guess, plan);
   // (Not with optimize_maneuvers false: the user asked for the guess' maneuvers as given.)
-  if (!warm && st.settings.try_arc_for_maneuver && st.settings.optimize_maneuvers && plan.feasible)
-    tryArcs(st, o, plan);
+  // (Not with optimize_maneuvers false: the user asked for the guess' maneuvers as given.)
+  if (!warm && S.try_arc_for_maneuver && S.optimize_maneuvers && plan.feasible) tryArcs(st, o, plan);
   return plan;
+}
+
+void LeaderPlanner::tryManeuvers(const LeaderProblemSetup& st, NlpSolverOptions o,
+                                 const std::vector<ControlElement>& guess, LeaderPlan& plan) {
+  // Turns of the plan, and of the guess when the plan is not feasible (its arcs may be what is
+  // infeasible): each flown as a maneuver instead (maneuver_search.hpp), re-solved warm; the
+  // cheaper feasible plan (or any feasible one, when the plan is not) wins.
+  const double amin = st.settings.rotation_penalty.alpha_min;
+  std::vector<std::vector<ControlElement>> sources{plan.elements};
+  if (!plan.feasible) sources.push_back(guess);
+  // A candidate needs to be judged, not polished: it stops on a feasible plateau, at half the cap.
+  o.warm_start = true;
+  o.stop_on_stall = true;
+  o.max_iterations = std::max(1, o.max_iterations / 2);
+  int tried = 0, inserted = 0;
+  for (const auto& source : sources)
+    for (const Turn& turn : findTurns(source, kTurnRate, amin)) {
+      if (tried == kMaxManeuverTries) break;
+      ++tried;
+      std::vector<ControlElement> candidate = turnAsManeuver(source, turn);
+      LeaderProblemSetup sc = st;
+      sc.alpha_free.assign(candidate.size(), true);
+      Eigen::MatrixXd hessian;
+      const SolveSummary s = solveAndSnap(sc, o, candidate, hessian);
+      plan.summary.solve_ms += s.solve_ms;
+      plan.summary.iterations += s.iterations;
+      LeaderPlan c = judge(sc, candidate);
+      c.feasible = c.feasible && s.max_violation < 1e-3;
+      if (!c.feasible || (plan.feasible && c.terms.total >= plan.terms.total)) continue;
+      c.summary = s;
+      c.summary.solve_ms = plan.summary.solve_ms;
+      c.summary.iterations = plan.summary.iterations;
+      c.summary.message = plan.summary.message;
+      plan = std::move(c);
+      hessian_ = std::move(hessian);
+      ++inserted;
+    }
+  if (tried > 0)
+    plan.summary.message += "; insert_maneuvers: " + std::to_string(inserted) + " of " + std::to_string(tried) +
+                            " turns flown as maneuvers";
 }
 
 void LeaderPlanner::tryArcs(LeaderProblemSetup st, NlpSolverOptions o, LeaderPlan& plan) {
@@ -169,9 +245,15 @@ void LeaderPlanner::tryArcs(LeaderProblemSetup st, NlpSolverOptions o, LeaderPla
     if (std::abs(plan.elements[j].alpha) <= kManeuverThreshold) continue;
     ++tried;
     std::vector<ControlElement> arc = plan.elements;
+    // The turn flown by this element and, where ω_max does not allow it in one, the next ones.
     const double w = st.limits.omega_max;
-    arc[j].omega = std::clamp(arc[j].omega + arc[j].alpha / arc[j].dt, -w, w);
+    double rest = arc[j].alpha;
     arc[j].alpha = 0.0;
+    for (size_t k = j; k < arc.size() && std::abs(rest) > 1e-9; ++k) {
+      const double omega = std::clamp(arc[k].omega + rest / arc[k].dt, -w, w);
+      rest -= (omega - arc[k].omega) * arc[k].dt;
+      arc[k].omega = omega;
+    }
     LeaderProblemSetup sa = st;
     sa.alpha_free[j] = false;
     sa.alpha_fixed[j] = 0.0;

@@ -74,6 +74,7 @@ class ActiveSetSqp {
   void setUp(const Eigen::VectorXd& x0);
   void evaluate(Iterate& it, bool derivatives);
   void restart();
+  void applyCurvatureHint();
   bool solveSubproblem(DenseQpResult& r, double& sigma);
   KktResidual kkt(const DenseQpResult& r) const;
   bool kktMet(const KktResidual& k, double tol) const {
@@ -134,7 +135,22 @@ void ActiveSetSqp::restart() {
   const int nf = static_cast<int>(free_.size());
   B_.setIdentity(nf, nf);
   B_ *= std::max(1e-6, cur_.gf.lpNorm<Eigen::Infinity>() / kRestartStep);
+  applyCurvatureHint();
   since_restart_ = 0;
+}
+
+// The problem's known curvature (NlpProblem::curvatureHint) raises B's diagonal: the rotation
+// penalty's funnel at α = 0 has curvature w·b² ~ 10⁷, which a scaled identity does not know, so
+// its first steps threw α out of the funnel and the line search spent its backtracks on them.
+// Each diagonal entry becomes the larger of the two: a positive semidefinite change, so a learnt
+// matrix stays positive definite.
+void ActiveSetSqp::applyCurvatureHint() {
+  Eigen::VectorXd hint;
+  if (!p_.curvatureHint(cur_.x, hint) || hint.size() != n_) return;
+  for (size_t k = 0; k < free_.size(); ++k) {
+    const double h = hint[free_[k]];
+    if (h > B_(k, k)) B_(k, k) = h;
+  }
 }
 
 void ActiveSetSqp::setUp(const Eigen::VectorXd& x0) {
@@ -162,6 +178,7 @@ void ActiveSetSqp::setUp(const Eigen::VectorXd& x0) {
     B_.resize(nf, nf);
     for (int a = 0; a < nf; ++a)
       for (int b = 0; b < nf; ++b) B_(a, b) = (*hessian_)(free_[a], free_[b]);
+    applyCurvatureHint();
   } else {
     restart();
   }

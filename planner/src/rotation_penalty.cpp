@@ -1,5 +1,6 @@
 #include "vleader/planner/rotation_penalty.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace vleader {
@@ -23,6 +24,12 @@ double rotationPenaltySmooth(double alpha, const RotationPenaltyParams& p, doubl
   const double e = std::exp(-u / kDecay);
   if (derivative) *derivative = sgn * (1.0 / p.c + (s0 - 1.0 / p.c) * e);
   return 0.5 * std::log1p(b2 * p.alpha_min * p.alpha_min) + u / p.c + (s0 - 1.0 / p.c) * kDecay * (1.0 - e);
+}
+
+double rotationPenaltyConvexCurvature(double alpha, const RotationPenaltyParams& p) {
+  if (std::abs(alpha) >= p.alpha_min) return 0.0;
+  const double b2 = p.b * p.b, u = b2 * alpha * alpha;
+  return std::max(0.0, b2 * (1.0 - u) / ((1.0 + u) * (1.0 + u)));
 }
 
 }  // namespace vleader

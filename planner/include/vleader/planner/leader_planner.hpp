@@ -29,11 +29,20 @@ class LeaderPlanner {
   ~LeaderPlanner();
   /// `warm`: the guess is the previous solution after shiftExtendedVector (MPC step); the SQP
   /// backend then also starts from the previous solve's quasi-Newton matrix, shifted likewise.
-  LeaderPlan solve(const LeaderProblemSetup& setup, const std::vector<ControlElement>& guess, bool warm);
+  /// `search_maneuvers`: an MPC step also tries the plan's sharp turns as rotation maneuvers
+  /// (planner.insert_maneuvers; a global plan always does) — after a discovery, say.
+  LeaderPlan solve(const LeaderProblemSetup& setup, const std::vector<ControlElement>& guess, bool warm,
+                   bool search_maneuvers = false);
   /// Judges a given trajectory as `solve` judges its result (used for initial trajectories and fallbacks).
   static LeaderPlan judge(const LeaderProblemSetup& setup, const std::vector<ControlElement>& elements);
 
  private:
+  /// One solve, then maneuvers shrunk below the counting threshold removed (and re-solved).
+  SolveSummary solveAndSnap(LeaderProblemSetup& st, NlpSolverOptions o, std::vector<ControlElement>& result,
+                            Eigen::MatrixXd& hessian);
+  /// planner.insert_maneuvers: sharp turns also tried as rotation maneuvers.
+  void tryManeuvers(const LeaderProblemSetup& st, NlpSolverOptions o, const std::vector<ControlElement>& guess,
+                    LeaderPlan& plan);
   /// planner.try_arc_for_maneuver: each maneuver of a global plan also tried as an arc.
   void tryArcs(LeaderProblemSetup setup, NlpSolverOptions options, LeaderPlan& plan);
 

@@ -32,6 +32,14 @@ class NlpProblem {
   virtual const std::vector<std::pair<int, int>>& jacobianStructure() const = 0;
   /// Fills `out` at x; `derivatives` false may skip grad and jac_values.
   virtual void evaluate(const Eigen::VectorXd& x, bool derivatives, NlpEvaluation& out) const = 0;
+  /// Optional second-order information for quasi-Newton methods: a diagonal the Hessian of the
+  /// Lagrangian is known to have at least (convex separable terms, e.g. a penalty's funnel),
+  /// n entries ≥ 0. vleader's SQP starts its matrix from it. false: none.
+  virtual bool curvatureHint(const Eigen::VectorXd& x, Eigen::VectorXd& diagonal) const {
+    (void)x;
+    (void)diagonal;
+    return false;
+  }
 };
 
 enum class SolveStatus {

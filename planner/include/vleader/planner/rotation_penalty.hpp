@@ -15,4 +15,8 @@ double rotationPenalty(double alpha, const RotationPenaltyParams& params);
 /// value, `derivative` gets dpen/dα.
 double rotationPenaltySmooth(double alpha, const RotationPenaltyParams& params, double* derivative = nullptr);
 
+/// The convex part of rotationPenaltySmooth's curvature: max(0, d²pen/dα²) — b² at α = 0, falling
+/// to 0 at |bα| = 1 (the logarithm is concave beyond), 0 outside (−α_min, α_min).
+double rotationPenaltyConvexCurvature(double alpha, const RotationPenaltyParams& params);
+
 }  // namespace vleader
