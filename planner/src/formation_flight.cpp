@@ -27,7 +27,7 @@ const char* toString(FlightStatus s) {
 
 namespace {
 
-constexpr double kManeuver = 0.05;  // [rad] |α| above this is a maneuver (issue 3)
+constexpr double kManeuver = 0.05;  // [rad] |α| above this is a maneuver
 
 struct Follower {
   Pose pose;
@@ -40,6 +40,8 @@ std::vector<ControlElement> hoverPlan(int n, double dt) {
   for (auto& e : p) e.dt = dt;
   return p;
 }
+
+ControlElement hoverElement(double dt) { return ControlElement{0, 0, 0, 0, dt}; }
 
 std::vector<Eigen::Vector3d> predict(const Pose& start, const std::vector<ControlElement>& plan, int n) {
   std::vector<Eigen::Vector3d> out;
@@ -67,342 +69,419 @@ Eigen::Vector2d rotate(double a, const Eigen::Vector2d& v) {
   return {std::cos(a) * v.x() - std::sin(a) * v.y(), std::sin(a) * v.x() + std::cos(a) * v.y()};
 }
 
-}  // namespace
+FlightEvent event(const char* type, double t, int robot, std::string message) {
+  FlightEvent e;
+  e.type = type;
+  e.t = t;
+  e.robot = robot;
+  e.message = std::move(message);
+  return e;
+}
 
-FlightResult flyFormation(const FlightSetup& S) {
+NlpSolverOptions followerSolverOptions(const FollowerSettings& f) {
+  NlpSolverOptions o;
+  o.algorithm = f.algorithm;
+  // A failed follower step flies the shifted last plan (solveFollower). An Ipopt retry of an
+  // SLSQP failure costs ~30–100 ms, and the steps that fail are infeasible ones (the desired
+  // positions out of reach after a maneuver or a replan), where Ipopt fails too.
+  o.sqp_retry = false;
+  o.max_iterations = f.max_iterations;
+  o.warm_start = true;
+  o.tolerance = 1e-5;
+  return o;
+}
+
+// The closed loop of thesis 4.1 (figure 2) as named steps over one state: each MPC step discovers
+// obstacles, checks the goal, moves the leader (or hovers and migrates it, 5.2.1–5.2.4), solves
+// the followers in order 1..n and applies the first elements.
+class ClosedLoop {
+ public:
+  explicit ClosedLoop(const FlightSetup& setup);
+  FlightResult run();
+
+ private:
+  std::vector<Eigen::Vector3d> positions() const;
+  bool refreshKnown();
+  bool goalReached();
+  bool leaderStep();
+  bool hoverForManeuver();
+  void migrateLeader(bool timed_out);
+  void replanLeader();
+  void predictLeader(bool hovering);
+  void solveFollowers(bool hovering);
+  std::vector<ControlElement> solveFollower(int i, const std::vector<Eigen::Vector3d>& desired,
+                                            const std::vector<std::vector<Eigen::Vector3d>>& predicted,
+                                            bool hovering);
+  FollowerProblemSetup followerSetup(int i, const std::vector<Eigen::Vector3d>& desired,
+                                     const std::vector<std::vector<Eigen::Vector3d>>& predicted) const;
+  void apply(bool hovering);
+  void log();
+
+  const FlightSetup& S;
+  const double dt;
+  const int n, Nf, n_obs;
   FlightResult R;
-  const double dt = S.leader.dt;
-  const int n = static_cast<int>(S.formation.offsets.size());
-  const int Nf = S.follower.horizon;
-  const int n_obs = static_cast<int>(S.obstacles.size());
-  R.discovered_at.assign(n_obs, INFINITY);
 
-  // State.
-  Pose leader = S.start;
+  Pose leader;
   ControlElement leader_control;
-  std::vector<ControlElement> plan = S.initial;
-  int M = S.variable_elements;
-  std::vector<CurvilinearOffset> offsets = S.formation.offsets;
-  LeaderPath path(leader);
-  std::vector<Follower> followers(n);
-  for (int i = 0; i < n; ++i) {
-    followers[i].pose.position = path.desiredPosition(offsets[i]);
-    followers[i].pose.yaw = leader.yaw;
-    followers[i].plan = hoverPlan(Nf, dt);
-  }
-  FormationGeometry formation = S.formation;
+  std::vector<ControlElement> plan;  // the leader's extended vector
+  int M;                             // its variable elements (the shift removes them)
+  FormationGeometry formation;       // offsets change at every migration (thesis 5.2.3)
+  LeaderPath path;
+  std::vector<Follower> followers;
+  std::vector<Pose> lead_pred;            // the leader at t + kΔt, k = 1..Nf
+  std::vector<ControlElement> lead_ctrl;  // its controls over those steps
 
   // What the planners know.
-  std::vector<bool> known(n_obs, false);
-  std::vector<Obstacle> known_list;
+  std::vector<bool> known;
   std::unique_ptr<DistanceField> field;
-  const DistanceField all_field(S.obstacles);
-  auto positions = [&]() {
-    std::vector<Eigen::Vector3d> p{leader.position};
-    for (const auto& f : followers) p.push_back(f.pose.position);
-    return p;
-  };
-  auto refreshKnown = [&](double t) {
-    const std::vector<bool> before = known;
-    updateDiscoveries(S.obstacles, t, positions(), known);
-    bool changed = !field;
-    for (int i = 0; i < n_obs; ++i)
-      if (known[i] && !before[i]) {
-        changed = true;
-        R.discovered_at[i] = t;
-        if (!S.obstacles[i].knownFromStart() && t > 0.0) {
-          FlightEvent e;
-          e.type = "discovery";
-          e.t = t;
-          e.obstacle = S.obstacles[i].name;
-          e.message = "obstacle '" + S.obstacles[i].name + "' discovered";
-          R.events.push_back(e);
-        }
-      }
-    if (changed) {
-      known_list.clear();
-      for (int i = 0; i < n_obs; ++i)
-        if (known[i]) known_list.push_back(S.obstacles[i]);
-      field = std::make_unique<DistanceField>(known_list);
-    }
-    return changed;
-  };
+  const DistanceField all_field;
 
   LeaderPlanner leader_planner;
-  NlpSolverOptions fopt;
-  fopt.algorithm = S.follower.algorithm;
-  // A failed follower step flies the shifted last plan (below). An Ipopt retry of an SLSQP failure
-  // costs ~30–100 ms, and the steps that fail are infeasible ones (the desired positions out of
-  // reach after a maneuver or a replan), where Ipopt fails too.
-  fopt.sqp_retry = false;
-  fopt.max_iterations = S.follower.max_iterations;
-  fopt.warm_start = true;
-  fopt.tolerance = 1e-5;
-  NlpSolver follower_solver(fopt);
+  NlpSolver follower_solver;
 
-  auto log = [&](double t) {
-    R.rows.push_back({t, 0, leader, leader_control.vt, leader_control.vn, leader_control.omega});
-    for (int i = 0; i < n; ++i) {
-      const auto& f = followers[i];
-      R.rows.push_back({t, i + 1, f.pose, f.control.vt, f.control.vn, f.control.omega});
-    }
-  };
-
-  refreshKnown(0.0);
-  log(0.0);
   double t = 0.0;
   int step = 0;
   bool force_replan = false;
-  double hover_started = -1.0;
-  double hover_settled_at = -1.0;
+  double hover_started = -1.0, hover_settled_at = -1.0;
   bool at_goal = false;
   double at_goal_since = -1.0;
+};
 
+ClosedLoop::ClosedLoop(const FlightSetup& setup)
+    : S(setup),
+      dt(setup.leader.dt),
+      n(static_cast<int>(setup.formation.offsets.size())),
+      Nf(setup.follower.horizon),
+      n_obs(static_cast<int>(setup.obstacles.size())),
+      leader(setup.start),
+      plan(setup.initial),
+      M(setup.variable_elements),
+      formation(setup.formation),
+      path(setup.start),
+      followers(n),
+      known(n_obs, false),
+      all_field(setup.obstacles),
+      follower_solver(followerSolverOptions(setup.follower)) {
+  R.discovered_at.assign(n_obs, INFINITY);
+  for (int i = 0; i < n; ++i) {
+    followers[i].pose.position = path.desiredPosition(formation.offsets[i]);
+    followers[i].pose.yaw = leader.yaw;
+    followers[i].plan = hoverPlan(Nf, dt);
+  }
+}
+
+std::vector<Eigen::Vector3d> ClosedLoop::positions() const {
+  std::vector<Eigen::Vector3d> p{leader.position};
+  for (const auto& f : followers) p.push_back(f.pose.position);
+  return p;
+}
+
+// Obstacles become known by time or proximity (DESIGN §2); true when the known set changed.
+bool ClosedLoop::refreshKnown() {
+  const std::vector<bool> before = known;
+  updateDiscoveries(S.obstacles, t, positions(), known);
+  bool changed = !field;
+  for (int i = 0; i < n_obs; ++i)
+    if (known[i] && !before[i]) {
+      changed = true;
+      R.discovered_at[i] = t;
+      if (!S.obstacles[i].knownFromStart() && t > 0.0) {
+        FlightEvent e = event("discovery", t, 0, "obstacle '" + S.obstacles[i].name + "' discovered");
+        e.obstacle = S.obstacles[i].name;
+        R.events.push_back(e);
+      }
+    }
+  if (changed) {
+    std::vector<Obstacle> known_list;
+    for (int i = 0; i < n_obs; ++i)
+      if (known[i]) known_list.push_back(S.obstacles[i]);
+    field = std::make_unique<DistanceField>(known_list);
+  }
+  return changed;
+}
+
+// Leader within tolerance (thesis 4.4), then the followers settle in place.
+bool ClosedLoop::goalReached() {
+  if (!at_goal && (leader.position - S.goal).norm() <= S.goal_tolerance) {
+    at_goal = true;
+    at_goal_since = t;
+  }
+  if (!at_goal) return false;
+  bool settled = true;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d d = path.desiredPosition(formation.offsets[i]);
+    settled = settled && speed(followers[i].control) <= S.settle_speed &&
+              (followers[i].pose.position - d).norm() <= S.follower.max_deviation;
+  }
+  return settled || t - at_goal_since > 10.0;
+}
+
+// The leader's move of this step (thesis 4.4, 5.2); true while the formation hovers.
+bool ClosedLoop::leaderStep() {
+  bool hovering = false;
+  if (at_goal) {
+    leader_control = hoverElement(dt);
+    hovering = true;
+  } else if (!plan.empty() && std::abs(plan[0].alpha) > kManeuver) {
+    hovering = hoverForManeuver();
+  }
+  if (!hovering) {
+    if (force_replan || step % std::max(1, S.leader_replan_every) == 0) replanLeader();
+    leader_control = plan[0];
+    leader_control.alpha = 0.0;
+    plan = shiftExtendedVector(plan, S.leader.horizon_fixed, M, S.leader);
+  }
+  return hovering;
+}
+
+// 5.2.1: bring the formation to a hover before the element with α is used; migrate once it has
+// settled for the migration time (or the hover timed out). True while still hovering.
+bool ClosedLoop::hoverForManeuver() {
+  leader_control = hoverElement(dt);
+  if (hover_started < 0) hover_started = t;
+  bool settled = true;
+  for (const auto& f : followers) settled = settled && speed(f.control) <= S.settle_speed;
+  if (settled && hover_settled_at < 0) hover_settled_at = t;
+  const bool timed_out = t - hover_started >= S.max_hover_time;
+  if ((hover_settled_at >= 0 && t - hover_settled_at >= S.leader.migration_time - 1e-9) || timed_out) {
+    migrateLeader(timed_out);
+    return false;
+  }
+  return true;
+}
+
+// 5.2.2: migrate on the circle; 5.2.3: offsets from the desired positions.
+void ClosedLoop::migrateLeader(bool timed_out) {
+  FlightEvent e = event("rotation_maneuver", t, 0, "");
+  e.alpha = plan[0].alpha;
+  const Eigen::Vector2d c2 = rotate(leader.yaw, formation.migration.center_offset);
+  e.center = leader.position + Eigen::Vector3d(c2.x(), c2.y(), 0.0);
+  e.radius = formation.migration.center_offset.norm();
+  e.leader_before = leader.position;
+  leader = migrate(leader, plan[0].alpha, formation.migration);
+  e.leader_after = leader.position;
+  e.hover_time = t - hover_started;
+  if (timed_out && hover_settled_at < 0) e.message = "hover did not settle within max_hover_time";
+  formation.offsets = rotateOffsets(formation.offsets, formation.migration, plan[0].alpha);
+  path.restart(leader);
+  for (auto& f : followers) f.pose.yaw = rotatedHeading(f.pose.yaw, plan[0].alpha);
+  plan[0].alpha = 0.0;
+  R.events.push_back(e);
+  ++R.rotation_maneuvers;
+  hover_started = hover_settled_at = -1.0;
+  force_replan = true;
+}
+
+// The receding-horizon leader solve (thesis 4.1, 4.4), warm-started from the shifted plan; the
+// new plan replaces the current one only when it is feasible and no worse.
+void ClosedLoop::replanLeader() {
+  LeaderProblemSetup ls;
+  ls.start = leader;
+  ls.current = leader_control;
+  ls.goal = S.goal;
+  ls.goal_tolerance = S.goal_tolerance;
+  ls.fixed_elements = S.leader.horizon_fixed;
+  ls.variable_elements = M;
+  ls.field = field.get();
+  ls.formation = formation;
+  ls.settings = S.leader;
+  ls.settings.max_iterations = S.leader_mpc_iterations;
+  ls.limits = S.limits;
+  ls.robot_radius = S.robot_radius;
+  ls.safety_distance = S.safety_distance;
+  const LeaderPlan lp = leader_planner.solve(ls, plan, true);
+  R.leader_solve_ms.push_back(lp.summary.solve_ms);
+  const LeaderPlan current = LeaderPlanner::judge(ls, plan);
+  if (lp.feasible && (!current.feasible || lp.terms.total <= current.terms.total + 1e-9)) {
+    if (force_replan)
+      R.events.push_back(
+          event("replan", t, 0, std::string("leader re-planned: ") + toString(lp.summary.status)));
+    plan = lp.elements;
+  } else if (!current.feasible && current.clearance.min_clearance < S.safety_distance) {
+    R.events.push_back(event(
+        "fallback", t, 0, "leader plan infeasible and re-plan failed (" + lp.summary.message + "): hover"));
+    ++R.leader_fallbacks;
+    // Hover: stop here and try again next step.
+    plan.insert(plan.begin(), hoverElement(dt));
+    if (static_cast<int>(plan.size()) > S.leader.horizon_fixed + M)
+      plan.erase(plan.begin() + S.leader.horizon_fixed);
+  }
+  force_replan = false;
+}
+
+// Predicted leader poses at t + kΔt (k = 1..Nf) along its plan, and its controls on the way.
+void ClosedLoop::predictLeader(bool hovering) {
+  lead_pred.clear();
+  lead_ctrl.clear();
+  Pose p = leader;
+  const ControlElement c = leader_control;
+  lead_pred.push_back(hovering ? leader : propagate(p, c.vt, c.vn, c.omega, dt));
+  lead_ctrl.push_back(hovering ? hoverElement(dt) : c);
+  p = lead_pred.back();
+  double tau = 0.0;
+  size_t j = 0;
+  for (int k = 1; k < Nf; ++k) {
+    ControlElement cur{};
+    if (!hovering && j < plan.size() && std::abs(plan[j].alpha) <= kManeuver) cur = plan[j];
+    p = propagate(p, cur.vt, cur.vn, cur.omega, dt);
+    lead_pred.push_back(p);
+    cur.dt = dt;
+    lead_ctrl.push_back(cur);
+    tau += dt;
+    while (j < plan.size() && tau >= plan[j].dt - 1e-9) {
+      tau -= plan[j].dt;
+      ++j;
+    }
+  }
+}
+
+// Followers, in order 1..n (thesis 4.5): each sees the earlier ones' new plans and the later
+// ones' shifted previous plans.
+void ClosedLoop::solveFollowers(bool hovering) {
+  std::vector<std::vector<Eigen::Vector3d>> predicted(n);
+  for (int i = 0; i < n; ++i) predicted[i] = predict(followers[i].pose, shifted(followers[i].plan, dt), Nf);
+  LeaderPath future = path;
+  std::vector<std::vector<Eigen::Vector3d>> desired(n, std::vector<Eigen::Vector3d>(Nf));
+  for (int k = 0; k < Nf; ++k) {
+    future.append(lead_pred[k]);
+    for (int i = 0; i < n; ++i) desired[i][k] = future.desiredPosition(formation.offsets[i]);
+  }
+  for (int i = 0; i < n; ++i) {
+    followers[i].plan = solveFollower(i, desired[i], predicted, hovering);
+    predicted[i] = predict(followers[i].pose, followers[i].plan, Nf);
+  }
+}
+
+FollowerProblemSetup ClosedLoop::followerSetup(
+    int i, const std::vector<Eigen::Vector3d>& desired,
+    const std::vector<std::vector<Eigen::Vector3d>>& predicted) const {
+  const Follower& f = followers[i];
+  FollowerProblemSetup fs;
+  fs.start = f.pose;
+  fs.current = f.control;
+  fs.horizon = Nf;
+  fs.dt = dt;
+  fs.desired = desired;
+  for (int k = 0; k < Nf; ++k) {
+    ControlElement r = lead_ctrl[k];
+    // On a curve of curvature κ = ω/v_t the follower at offset q flies v_t(1 − qκ) (thesis 4.5).
+    if (std::abs(r.vt) > 1e-3) r.vt = r.vt - formation.offsets[i].q * r.omega;
+    fs.reference.push_back(r);
+  }
+  fs.field = field.get();
+  for (int o = 0; o < n; ++o)
+    if (o != i) fs.others.push_back(predicted[o]);
+  fs.settings = S.follower;
+  fs.limits = S.limits;
+  fs.robot_radius = S.robot_radius;
+  fs.safety_distance =
+      S.safety_distance + 0.03;  // between its 2 samples per element a follower may pass closer
+  fs.min_separation = S.min_separation + 0.04;  // separation is constrained at element ends only
+  return fs;
+}
+
+// One follower's MPC step; returns the plan it flies (solved, shifted previous, or best effort).
+std::vector<ControlElement> ClosedLoop::solveFollower(
+    int i, const std::vector<Eigen::Vector3d>& desired,
+    const std::vector<std::vector<Eigen::Vector3d>>& predicted, bool hovering) {
+  Follower& f = followers[i];
+  FollowerProblemSetup fs = followerSetup(i, desired, predicted);
+  const std::vector<ControlElement> guess = shifted(f.plan, dt);
+  auto problem = std::make_unique<const FollowerProblem>(fs);
+  SolveSummary sum = follower_solver.solve(*problem, problem->pack(guess));
+  double solve_ms = sum.solve_ms;
+  // The deviation bound is what lets the formation deform (thesis 5.5, 6.2), not a safety
+  // rule: when a desired position comes near an obstacle the bound and the clearance rows can
+  // exclude each other, so one retry doubles it before the follower falls back.
+  if (!usable(sum.status) && sum.max_violation >= 1e-4) {
+    fs.settings.max_deviation *= 2.0;
+    problem = std::make_unique<const FollowerProblem>(fs);
+    sum = follower_solver.solve(*problem, problem->pack(guess));
+    solve_ms += sum.solve_ms;
+  }
+  const FollowerProblem& fp = *problem;
+  R.follower_solve_ms.push_back(solve_ms);
+  std::vector<ControlElement> next;
+  if (usable(sum.status) || sum.max_violation < 1e-4) {
+    next = fp.elements(sum.x);
+  } else if (maxViolation(fp, fp.pack(guess)) < 1e-4) {
+    next = guess;
+    ++R.follower_fallbacks;
+    R.events.push_back(
+        event("fallback", t, i + 1,
+              "follower solve " + std::string(toString(sum.status)) + ": shifted previous plan"));
+  } else {
+    // Best effort: the solver's point if it is closer to feasible than the guess, else brake.
+    next = sum.max_violation < maxViolation(fp, fp.pack(guess)) ? fp.elements(sum.x) : guess;
+    ++R.follower_fallbacks;
+    R.events.push_back(event("solver_failure", t, i + 1,
+                             "follower solve " + std::string(toString(sum.status)) + ", violation " +
+                                 std::to_string(sum.max_violation)));
+  }
+  const FollowerTerms ft = fp.terms(fp.pack(next));
+  const double dev = (f.pose.position - path.desiredPosition(formation.offsets[i])).norm();
+  if (!hovering && !at_goal) R.max_deviation = std::max(R.max_deviation, dev);
+  R.objectives.push_back({t, i + 1, ft.total, ft.obstacle, ft.formation, ft.curvature, ft.control, dev});
+  return next;
+}
+
+// Apply the first elements; measure clearance and separation on the way (every Δt/10).
+void ClosedLoop::apply(bool hovering) {
+  const Pose leader_before = leader;
+  const ControlElement lc = hovering ? hoverElement(dt) : leader_control;
+  std::vector<Pose> fbefore(n);
+  for (int i = 0; i < n; ++i) fbefore[i] = followers[i].pose;
+  for (int sub = 1; sub <= 10; ++sub) {
+    const double tau = dt * sub / 10.0;
+    const Pose lp = propagate(leader_before, lc.vt, lc.vn, lc.omega, tau);
+    R.min_leader_obstacle_distance =
+        std::min(R.min_leader_obstacle_distance, all_field.query(lp.position, S.robot_radius).distance);
+    std::vector<Eigen::Vector3d> fp(n);
+    for (int i = 0; i < n; ++i) {
+      const ControlElement& c = followers[i].plan[0];
+      fp[i] = propagate(fbefore[i], c.vt, c.vn, c.omega, tau).position;
+      R.min_obstacle_distance =
+          std::min(R.min_obstacle_distance, all_field.query(fp[i], S.robot_radius).distance);
+    }
+    for (int a = 0; a < n; ++a)
+      for (int b = a + 1; b < n; ++b)
+        R.min_inter_robot_distance = std::min(R.min_inter_robot_distance, (fp[a] - fp[b]).norm());
+  }
+  leader = propagate(leader_before, lc.vt, lc.vn, lc.omega, dt);
+  R.curvature += std::abs(lc.omega) * dt;
+  path.append(leader);
+  for (int i = 0; i < n; ++i) {
+    Follower& f = followers[i];
+    f.control = f.plan[0];
+    f.pose = propagate(f.pose, f.control.vt, f.control.vn, f.control.omega, dt);
+  }
+}
+
+void ClosedLoop::log() {
+  R.rows.push_back({t, 0, leader, leader_control.vt, leader_control.vn, leader_control.omega});
+  for (int i = 0; i < n; ++i) {
+    const auto& f = followers[i];
+    R.rows.push_back({t, i + 1, f.pose, f.control.vt, f.control.vn, f.control.omega});
+  }
+}
+
+FlightResult ClosedLoop::run() {
+  refreshKnown();
+  log();
   while (t < S.max_time - 1e-9) {
-    if (refreshKnown(t) && t > 0.0) force_replan = true;
-
-    // --- Goal: leader within tolerance, then wait for the followers to settle ---
-    if (!at_goal && (leader.position - S.goal).norm() <= S.goal_tolerance) {
-      at_goal = true;
-      at_goal_since = t;
+    if (refreshKnown() && t > 0.0) force_replan = true;
+    if (goalReached()) {
+      R.status = FlightStatus::ReachedGoal;
+      break;
     }
-    if (at_goal) {
-      bool settled = true;
-      for (int i = 0; i < n; ++i) {
-        const Eigen::Vector3d d = path.desiredPosition(offsets[i]);
-        settled = settled && speed(followers[i].control) <= S.settle_speed &&
-                  (followers[i].pose.position - d).norm() <= S.follower.max_deviation;
-      }
-      if (settled || t - at_goal_since > 10.0) {
-        R.status = FlightStatus::ReachedGoal;
-        break;
-      }
-    }
-
-    // --- Leader (thesis 4.4, 5.2) ---
-    bool hovering = false;
-    if (at_goal) {
-      leader_control = ControlElement{0, 0, 0, 0, dt};
-      hovering = true;
-    } else if (!plan.empty() && std::abs(plan[0].alpha) > kManeuver) {
-      // 5.2.1: bring the formation to a hover before the element with α is used.
-      hovering = true;
-      leader_control = ControlElement{0, 0, 0, 0, dt};
-      if (hover_started < 0) hover_started = t;
-      bool settled = true;
-      for (const auto& f : followers) settled = settled && speed(f.control) <= S.settle_speed;
-      if (settled && hover_settled_at < 0) hover_settled_at = t;
-      const bool timed_out = t - hover_started >= S.max_hover_time;
-      if ((hover_settled_at >= 0 && t - hover_settled_at >= S.leader.migration_time - 1e-9) || timed_out) {
-        // 5.2.2: migrate on the circle; 5.2.3: offsets from the desired positions.
-        FlightEvent e;
-        e.type = "rotation_maneuver";
-        e.t = t;
-        e.alpha = plan[0].alpha;
-        const Eigen::Vector2d c2 = rotate(leader.yaw, formation.migration.center_offset);
-        e.center = leader.position + Eigen::Vector3d(c2.x(), c2.y(), 0.0);
-        e.radius = formation.migration.center_offset.norm();
-        e.leader_before = leader.position;
-        leader = migrate(leader, plan[0].alpha, formation.migration);
-        e.leader_after = leader.position;
-        e.hover_time = t - hover_started;
-        if (timed_out && hover_settled_at < 0) e.message = "hover did not settle within max_hover_time";
-        offsets = rotateOffsets(offsets, formation.migration, plan[0].alpha);
-        formation.offsets = offsets;
-        path.restart(leader);
-        for (auto& f : followers) f.pose.yaw = rotatedHeading(f.pose.yaw, plan[0].alpha);
-        plan[0].alpha = 0.0;
-        R.events.push_back(e);
-        ++R.rotation_maneuvers;
-        hover_started = hover_settled_at = -1.0;
-        force_replan = true;
-        hovering = false;
-      }
-    }
-    if (!hovering) {
-      if (force_replan || step % std::max(1, S.leader_replan_every) == 0) {
-        LeaderProblemSetup ls;
-        ls.start = leader;
-        ls.current = leader_control;
-        ls.goal = S.goal;
-        ls.goal_tolerance = S.goal_tolerance;
-        ls.fixed_elements = S.leader.horizon_fixed;
-        ls.variable_elements = M;
-        ls.field = field.get();
-        ls.formation = formation;
-        ls.settings = S.leader;
-        ls.settings.max_iterations = S.leader_mpc_iterations;
-        ls.limits = S.limits;
-        ls.robot_radius = S.robot_radius;
-        ls.safety_distance = S.safety_distance;
-        const LeaderPlan lp = leader_planner.solve(ls, plan, true);
-        R.leader_solve_ms.push_back(lp.summary.solve_ms);
-        const LeaderPlan current = LeaderPlanner::judge(ls, plan);
-        if (lp.feasible && (!current.feasible || lp.terms.total <= current.terms.total + 1e-9)) {
-          if (force_replan) {
-            FlightEvent e;
-            e.type = "replan";
-            e.t = t;
-            e.message = std::string("leader re-planned: ") + toString(lp.summary.status);
-            R.events.push_back(e);
-          }
-          plan = lp.elements;
-        } else if (!current.feasible && current.clearance.min_clearance < S.safety_distance) {
-          FlightEvent e;
-          e.type = "fallback";
-          e.t = t;
-          e.message = "leader plan infeasible and re-plan failed (" + lp.summary.message + "): hover";
-          R.events.push_back(e);
-          ++R.leader_fallbacks;
-          // Hover: stop here and try again next step.
-          plan.insert(plan.begin(), ControlElement{0, 0, 0, 0, dt});
-          if (static_cast<int>(plan.size()) > S.leader.horizon_fixed + M)
-            plan.erase(plan.begin() + S.leader.horizon_fixed);
-        }
-        force_replan = false;
-      }
-      leader_control = plan[0];
-      leader_control.alpha = 0.0;
-      plan = shiftExtendedVector(plan, S.leader.horizon_fixed, M, S.leader);
-    }
-
-    // Predicted leader poses at t + kΔt (k = 1..Nf) along its plan.
-    std::vector<Pose> lead_pred;
-    std::vector<ControlElement> lead_ctrl;
-    {
-      Pose p = leader;
-      ControlElement c = leader_control;
-      lead_pred.push_back(hovering ? leader : propagate(p, c.vt, c.vn, c.omega, dt));
-      lead_ctrl.push_back(hovering ? ControlElement{0, 0, 0, 0, dt} : c);
-      p = lead_pred.back();
-      double tau = 0.0;
-      size_t j = 0;
-      for (int k = 1; k < Nf; ++k) {
-        ControlElement cur{};
-        if (!hovering && j < plan.size() && std::abs(plan[j].alpha) <= kManeuver) cur = plan[j];
-        p = propagate(p, cur.vt, cur.vn, cur.omega, dt);
-        lead_pred.push_back(p);
-        cur.dt = dt;
-        lead_ctrl.push_back(cur);
-        tau += dt;
-        while (j < plan.size() && tau >= plan[j].dt - 1e-9) {
-          tau -= plan[j].dt;
-          ++j;
-        }
-      }
-    }
-
-    // --- Followers, in order 1..n (thesis 4.5) ---
-    std::vector<std::vector<Eigen::Vector3d>> predicted(n);
-    for (int i = 0; i < n; ++i) predicted[i] = predict(followers[i].pose, shifted(followers[i].plan, dt), Nf);
-    LeaderPath future = path;
-    std::vector<std::vector<Eigen::Vector3d>> desired(n, std::vector<Eigen::Vector3d>(Nf));
-    for (int k = 0; k < Nf; ++k) {
-      future.append(lead_pred[k]);
-      for (int i = 0; i < n; ++i) desired[i][k] = future.desiredPosition(offsets[i]);
-    }
-    for (int i = 0; i < n; ++i) {
-      Follower& f = followers[i];
-      FollowerProblemSetup fs;
-      fs.start = f.pose;
-      fs.current = f.control;
-      fs.horizon = Nf;
-      fs.dt = dt;
-      fs.desired = desired[i];
-      for (int k = 0; k < Nf; ++k) {
-        ControlElement r = lead_ctrl[k];
-        // On a curve of curvature κ = ω/v_t the follower at offset q flies v_t(1 − qκ) (thesis 4.5).
-        if (std::abs(r.vt) > 1e-3) r.vt = r.vt - offsets[i].q * r.omega;
-        fs.reference.push_back(r);
-      }
-      fs.field = field.get();
-      for (int o = 0; o < n; ++o)
-        if (o != i) fs.others.push_back(predicted[o]);
-      fs.settings = S.follower;
-      fs.limits = S.limits;
-      fs.robot_radius = S.robot_radius;
-      fs.safety_distance =
-          S.safety_distance + 0.03;  // between its 2 samples per element a follower may pass closer
-      fs.min_separation = S.min_separation + 0.04;  // separation is constrained at element ends only
-      const std::vector<ControlElement> guess = shifted(f.plan, dt);
-      auto problem = std::make_unique<const FollowerProblem>(fs);
-      SolveSummary sum = follower_solver.solve(*problem, problem->pack(guess));
-      double solve_ms = sum.solve_ms;
-      // The deviation bound is what lets the formation deform (thesis 5.5, 6.2), not a safety
-      // rule: when a desired position comes near an obstacle the bound and the clearance rows can
-      // exclude each other, so one retry doubles it before the follower falls back.
-      if (!usable(sum.status) && sum.max_violation >= 1e-4) {
-        fs.settings.max_deviation *= 2.0;
-        problem = std::make_unique<const FollowerProblem>(fs);
-        sum = follower_solver.solve(*problem, problem->pack(guess));
-        solve_ms += sum.solve_ms;
-      }
-      const FollowerProblem& fp = *problem;
-      R.follower_solve_ms.push_back(solve_ms);
-      std::vector<ControlElement> next;
-      if (usable(sum.status) || sum.max_violation < 1e-4) {
-        next = fp.elements(sum.x);
-      } else if (maxViolation(fp, fp.pack(guess)) < 1e-4) {
-        next = guess;
-        ++R.follower_fallbacks;
-        FlightEvent e;
-        e.type = "fallback";
-        e.t = t;
-        e.robot = i + 1;
-        e.message = "follower solve " + std::string(toString(sum.status)) + ": shifted previous plan";
-        R.events.push_back(e);
-      } else {
-        // Best effort: the solver's point if it is closer to feasible than the guess, else brake.
-        next = sum.max_violation < maxViolation(fp, fp.pack(guess)) ? fp.elements(sum.x) : guess;
-        ++R.follower_fallbacks;
-        FlightEvent e;
-        e.type = "solver_failure";
-        e.t = t;
-        e.robot = i + 1;
-        e.message = "follower solve " + std::string(toString(sum.status)) + ", violation " +
-                    std::to_string(sum.max_violation);
-        R.events.push_back(e);
-      }
-      f.plan = next;
-      predicted[i] = predict(f.pose, next, Nf);
-      const FollowerTerms ft = fp.terms(fp.pack(next));
-      const double dev = (f.pose.position - path.desiredPosition(offsets[i])).norm();
-      if (!hovering && !at_goal) R.max_deviation = std::max(R.max_deviation, dev);
-      R.objectives.push_back({t, i + 1, ft.total, ft.obstacle, ft.formation, ft.curvature, ft.control, dev});
-    }
-
-    // --- Apply the first elements; measure clearance and separation on the way (Δt/10) ---
-    const Pose leader_before = leader;
-    const ControlElement lc = hovering ? ControlElement{0, 0, 0, 0, dt} : leader_control;
-    std::vector<Pose> fbefore(n);
-    for (int i = 0; i < n; ++i) fbefore[i] = followers[i].pose;
-    for (int sub = 1; sub <= 10; ++sub) {
-      const double tau = dt * sub / 10.0;
-      const Pose lp = propagate(leader_before, lc.vt, lc.vn, lc.omega, tau);
-      R.min_leader_obstacle_distance =
-          std::min(R.min_leader_obstacle_distance, all_field.query(lp.position, S.robot_radius).distance);
-      std::vector<Eigen::Vector3d> fp(n);
-      for (int i = 0; i < n; ++i) {
-        const ControlElement& c = followers[i].plan[0];
-        fp[i] = propagate(fbefore[i], c.vt, c.vn, c.omega, tau).position;
-        R.min_obstacle_distance =
-            std::min(R.min_obstacle_distance, all_field.query(fp[i], S.robot_radius).distance);
-      }
-      for (int a = 0; a < n; ++a)
-        for (int b = a + 1; b < n; ++b)
-          R.min_inter_robot_distance = std::min(R.min_inter_robot_distance, (fp[a] - fp[b]).norm());
-    }
-    leader = propagate(leader_before, lc.vt, lc.vn, lc.omega, dt);
-    R.curvature += std::abs(lc.omega) * dt;
-    path.append(leader);
-    for (int i = 0; i < n; ++i) {
-      Follower& f = followers[i];
-      f.control = f.plan[0];
-      f.pose = propagate(f.pose, f.control.vt, f.control.vn, f.control.omega, dt);
-    }
+    const bool hovering = leaderStep();
+    predictLeader(hovering);
+    solveFollowers(hovering);
+    apply(hovering);
     t += dt;
     ++step;
-    log(t);
+    log();
   }
   R.steps = step;
   R.time_of_flight = t;
@@ -410,5 +489,9 @@ FlightResult flyFormation(const FlightSetup& S) {
     R.status = FlightStatus::Collision;
   return R;
 }
+
+}  // namespace
+
+FlightResult flyFormation(const FlightSetup& setup) { return ClosedLoop(setup).run(); }
 
 }  // namespace vleader
