@@ -293,6 +293,13 @@ FollowerTerms FollowerProblem::terms(const Eigen::VectorXd& x) const {
   return t;
 }
 
+double FollowerProblem::clearanceMargin(const Eigen::VectorXd& x) const {
+  NlpEvaluation e;
+  evaluateFollower(setup_, x, false, e, nullptr);
+  const Layout L = layoutOf(setup_);
+  return e.g.segment(L.obstacle, L.separation - L.obstacle).minCoeff();
+}
+
 std::vector<ControlElement> FollowerProblem::elements(const Eigen::VectorXd& x) const {
   return toElements(setup_, x);
 }

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <memory>
-#include <sstream>
 
 #include "vleader/planner/follower_problem.hpp"
 #include "vleader/planner/initial_trajectory.hpp"
@@ -21,18 +21,26 @@ const char* toString(FlightStatus s) {
       return "max_time";
     case FlightStatus::Collision:
       return "collision";
+    case FlightStatus::FormationBroken:
+      return "formation_broken";
+    case FlightStatus::NotSettled:
+      return "not_settled";
   }
   return "max_time";
 }
 
 namespace {
 
-constexpr double kManeuver = 0.05;  // [rad] |α| above this is a maneuver
+constexpr double kManeuver = 0.05;         // [rad] |α| above this is a maneuver
+constexpr double kNoDeviationBound = 1e3;  // [m] farther than any flight: the bound row never binds
 
 struct Follower {
   Pose pose;
   ControlElement control;
   std::vector<ControlElement> plan;  // N elements, warm start
+  double place_arc = 0.0;            // leader arc of where it is along its place's path (never back)
+  double far_since = -1.0;           // farther than the break distance since then
+  int deviation_event = -1;          // index of its open deviation event in FlightResult::events
 };
 
 std::vector<ControlElement> hoverPlan(int n, double dt) {
@@ -69,6 +77,42 @@ Eigen::Vector2d rotate(double a, const Eigen::Vector2d& v) {
   return {std::cos(a) * v.x() - std::sin(a) * v.y(), std::sin(a) * v.x() + std::cos(a) * v.y()};
 }
 
+// The controls of `current` brought to zero as fast as the acceleration limits allow (thesis
+// 5.2.1: "forces ... to a hover as soon as possible").
+std::vector<ControlElement> brakingPlan(const ControlElement& current, const MotionLimits& lim, int n,
+                                        double dt) {
+  auto toward0 = [](double v, double step) {
+    return v > 0 ? std::max(0.0, v - step) : std::min(0.0, v + step);
+  };
+  std::vector<ControlElement> p(n);
+  ControlElement c = current;
+  for (auto& e : p) {
+    c.vt = toward0(c.vt, lim.accel_max * dt);
+    c.vn = toward0(c.vn, lim.accel_max * dt);
+    c.omega = toward0(c.omega, lim.omega_accel_max * dt);
+    e = ControlElement{0.0, c.vt, c.vn, c.omega, dt};
+  }
+  return p;
+}
+
+// When no plan meets every constraint: the one that keeps clearance best (obstacles are the
+// hard rule, thesis 4.5), then the one closest to feasible.
+std::vector<ControlElement> bestEffort(const FollowerProblem& fp,
+                                       const std::vector<std::vector<ControlElement>>& plans) {
+  size_t best = 0;
+  double best_clear = -1e300, best_viol = 1e300;
+  for (size_t k = 0; k < plans.size(); ++k) {
+    const Eigen::VectorXd x = fp.pack(plans[k]);
+    const double clear = std::min(fp.clearanceMargin(x), 0.0), viol = maxViolation(fp, x);
+    if (clear > best_clear + 1e-9 || (clear > best_clear - 1e-9 && viol < best_viol)) {
+      best = k;
+      best_clear = clear;
+      best_viol = viol;
+    }
+  }
+  return plans[best];
+}
+
 FlightEvent event(const char* type, double t, int robot, std::string message) {
   FlightEvent e;
   e.type = type;
@@ -101,21 +145,24 @@ class ClosedLoop {
 
  private:
   std::vector<Eigen::Vector3d> positions() const;
+  double deviation(int i) const;
   bool refreshKnown();
+  bool measureFormation();
+  void trackDeviation(int i, double dev);
   bool goalReached();
   bool leaderStep();
   bool hoverForManeuver();
   void migrateLeader(bool timed_out);
   void replanLeader();
   void predictLeader(bool hovering);
-  void solveFollowers(bool hovering);
-  std::vector<ControlElement> solveFollower(int i, const std::vector<Eigen::Vector3d>& desired,
-                                            const std::vector<std::vector<Eigen::Vector3d>>& predicted,
-                                            bool hovering);
-  FollowerProblemSetup followerSetup(int i, const std::vector<Eigen::Vector3d>& desired,
+  void solveFollowers();
+  std::vector<ControlElement> solveFollower(int i, const FollowerReference& reference,
+                                            const std::vector<std::vector<Eigen::Vector3d>>& predicted);
+  FollowerProblemSetup followerSetup(int i, const FollowerReference& reference,
                                      const std::vector<std::vector<Eigen::Vector3d>>& predicted) const;
   void apply(bool hovering);
   void log();
+  void finish();
 
   const FlightSetup& S;
   const double dt;
@@ -129,8 +176,7 @@ class ClosedLoop {
   FormationGeometry formation;       // offsets change at every migration (thesis 5.2.3)
   LeaderPath path;
   std::vector<Follower> followers;
-  std::vector<Pose> lead_pred;            // the leader at t + kΔt, k = 1..Nf
-  std::vector<ControlElement> lead_ctrl;  // its controls over those steps
+  std::vector<Pose> lead_pred;  // the leader at t + kΔt, k = 1..Nf
 
   // What the planners know.
   std::vector<bool> known;
@@ -164,6 +210,7 @@ ClosedLoop::ClosedLoop(const FlightSetup& setup)
       all_field(setup.obstacles),
       follower_solver(followerSolverOptions(setup.follower)) {
   R.discovered_at.assign(n_obs, INFINITY);
+  R.follower_max_deviation.assign(n, 0.0);
   for (int i = 0; i < n; ++i) {
     followers[i].pose.position = path.desiredPosition(formation.offsets[i]);
     followers[i].pose.yaw = leader.yaw;
@@ -201,20 +248,87 @@ bool ClosedLoop::refreshKnown() {
   return changed;
 }
 
-// Leader within tolerance (thesis 4.4), then the followers settle in place.
+// The distance of follower i from its desired position (thesis 4.5): its place behind the leader.
+double ClosedLoop::deviation(int i) const {
+  return (followers[i].pose.position - path.desiredPosition(formation.offsets[i])).norm();
+}
+
+// Every follower's deviation now: the largest per follower, the soft deviation bound's violations
+// as events, and the break rule. True when the formation broke.
+bool ClosedLoop::measureFormation() {
+  for (int i = 0; i < n; ++i) {
+    Follower& f = followers[i];
+    const double dev = deviation(i);
+    R.follower_max_deviation[i] = std::max(R.follower_max_deviation[i], dev);
+    R.max_deviation = std::max(R.max_deviation, dev);
+    trackDeviation(i, dev);
+    if (dev <= S.break_distance) {
+      f.far_since = -1.0;
+      continue;
+    }
+    if (f.far_since < 0.0) f.far_since = t;
+    if (t - f.far_since < S.break_time - 1e-9) continue;
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "f%d farther than %.2f m from its desired position for %.2f s (now %.2f m)", i + 1,
+                  S.break_distance, t - f.far_since, dev);
+    FlightEvent e = event("formation_broken", t, i + 1, buf);
+    e.distance = dev;
+    e.bound = S.break_distance;
+    e.duration = t - f.far_since;
+    R.events.push_back(e);
+    R.status = FlightStatus::FormationBroken;
+    R.status_message = buf;
+    return true;
+  }
+  return false;
+}
+
+// The deviation bound is soft (FollowerSetup's retry doubles it; the formation deforms through
+// gaps, thesis 6.2): every episode beyond it is one event, with its largest distance and duration.
+void ClosedLoop::trackDeviation(int i, double dev) {
+  Follower& f = followers[i];
+  if (f.deviation_event >= 0) {
+    FlightEvent& e = R.events[f.deviation_event];
+    e.duration = t - e.t;
+    e.distance = std::max(e.distance, dev);
+  }
+  if (dev <= S.follower.max_deviation) {
+    f.deviation_event = -1;
+    return;
+  }
+  if (f.deviation_event >= 0) return;
+  f.deviation_event = static_cast<int>(R.events.size());
+  FlightEvent e = event("deviation", t, i + 1, "");
+  e.distance = dev;
+  e.bound = S.follower.max_deviation;
+  R.events.push_back(e);
+}
+
+// Leader within tolerance (thesis 4.4), then the followers settle in place within the settle
+// time; the leader alone at the goal is not the formation at the goal. True when the flight ends.
 bool ClosedLoop::goalReached() {
   if (!at_goal && (leader.position - S.goal).norm() <= S.goal_tolerance) {
     at_goal = true;
     at_goal_since = t;
   }
   if (!at_goal) return false;
-  bool settled = true;
+  bool settled = true, in_place = true;
   for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d d = path.desiredPosition(formation.offsets[i]);
-    settled = settled && speed(followers[i].control) <= S.settle_speed &&
-              (followers[i].pose.position - d).norm() <= S.follower.max_deviation;
+    settled = settled && speed(followers[i].control) <= S.settle_speed;
+    in_place = in_place && deviation(i) <= S.follower.max_deviation;
   }
-  return settled || t - at_goal_since > 10.0;
+  if (settled && in_place) {
+    R.status = FlightStatus::ReachedGoal;
+    return true;
+  }
+  if (t - at_goal_since <= S.settle_time) return false;
+  R.status = in_place ? FlightStatus::NotSettled : FlightStatus::FormationBroken;
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "the leader is at the goal but the followers %s within %.2f s",
+                in_place ? "are still moving" : "are not in place", S.settle_time);
+  R.status_message = buf;
+  return true;
 }
 
 // The leader's move of this step (thesis 4.4, 5.2); true while the formation hovers.
@@ -310,14 +424,12 @@ void ClosedLoop::replanLeader() {
   force_replan = false;
 }
 
-// Predicted leader poses at t + kΔt (k = 1..Nf) along its plan, and its controls on the way.
+// Predicted leader poses at t + kΔt (k = 1..Nf) along its plan.
 void ClosedLoop::predictLeader(bool hovering) {
   lead_pred.clear();
-  lead_ctrl.clear();
   Pose p = leader;
   const ControlElement c = leader_control;
   lead_pred.push_back(hovering ? leader : propagate(p, c.vt, c.vn, c.omega, dt));
-  lead_ctrl.push_back(hovering ? hoverElement(dt) : c);
   p = lead_pred.back();
   double tau = 0.0;
   size_t j = 0;
@@ -326,8 +438,6 @@ void ClosedLoop::predictLeader(bool hovering) {
     if (!hovering && j < plan.size() && std::abs(plan[j].alpha) <= kManeuver) cur = plan[j];
     p = propagate(p, cur.vt, cur.vn, cur.omega, dt);
     lead_pred.push_back(p);
-    cur.dt = dt;
-    lead_ctrl.push_back(cur);
     tau += dt;
     while (j < plan.size() && tau >= plan[j].dt - 1e-9) {
       tau -= plan[j].dt;
@@ -337,24 +447,32 @@ void ClosedLoop::predictLeader(bool hovering) {
 }
 
 // Followers, in order 1..n (thesis 4.5): each sees the earlier ones' new plans and the later
-// ones' shifted previous plans.
-void ClosedLoop::solveFollowers(bool hovering) {
+// ones' shifted previous plans. Each one's reference is its place along the leader's flown and
+// predicted path, re-timed when it fell behind (followerReference).
+void ClosedLoop::solveFollowers() {
   std::vector<std::vector<Eigen::Vector3d>> predicted(n);
   for (int i = 0; i < n; ++i) predicted[i] = predict(followers[i].pose, shifted(followers[i].plan, dt), Nf);
   LeaderPath future = path;
-  std::vector<std::vector<Eigen::Vector3d>> desired(n, std::vector<Eigen::Vector3d>(Nf));
+  std::vector<double> leader_arcs{path.length()};
   for (int k = 0; k < Nf; ++k) {
     future.append(lead_pred[k]);
-    for (int i = 0; i < n; ++i) desired[i][k] = future.desiredPosition(formation.offsets[i]);
+    leader_arcs.push_back(future.length());
   }
+  // A place that lags may run ahead of the follower's own top speed by no more than the deviation
+  // bound over the horizon: a follower on its re-timed place can still meet every desired position.
+  const double catch_up = S.limits.vt_max + S.follower.max_deviation / (Nf * dt);
   for (int i = 0; i < n; ++i) {
-    followers[i].plan = solveFollower(i, desired[i], predicted, hovering);
-    predicted[i] = predict(followers[i].pose, followers[i].plan, Nf);
+    Follower& f = followers[i];
+    const CurvilinearOffset& o = formation.offsets[i];
+    f.place_arc = path.nearestArc(f.pose.position, o, f.place_arc, path.length());
+    const FollowerReference ref = followerReference(future, leader_arcs, f.place_arc, o, dt, catch_up);
+    f.plan = solveFollower(i, ref, predicted);
+    predicted[i] = predict(f.pose, f.plan, Nf);
   }
 }
 
 FollowerProblemSetup ClosedLoop::followerSetup(
-    int i, const std::vector<Eigen::Vector3d>& desired,
+    int i, const FollowerReference& reference,
     const std::vector<std::vector<Eigen::Vector3d>>& predicted) const {
   const Follower& f = followers[i];
   FollowerProblemSetup fs;
@@ -362,13 +480,8 @@ FollowerProblemSetup ClosedLoop::followerSetup(
   fs.current = f.control;
   fs.horizon = Nf;
   fs.dt = dt;
-  fs.desired = desired;
-  for (int k = 0; k < Nf; ++k) {
-    ControlElement r = lead_ctrl[k];
-    // On a curve of curvature κ = ω/v_t the follower at offset q flies v_t(1 − qκ) (thesis 4.5).
-    if (std::abs(r.vt) > 1e-3) r.vt = r.vt - formation.offsets[i].q * r.omega;
-    fs.reference.push_back(r);
-  }
+  fs.desired = reference.desired;
+  fs.reference = reference.controls;
   fs.field = field.get();
   for (int o = 0; o < n; ++o)
     if (o != i) fs.others.push_back(predicted[o]);
@@ -383,19 +496,19 @@ FollowerProblemSetup ClosedLoop::followerSetup(
 
 // One follower's MPC step; returns the plan it flies (solved, shifted previous, or best effort).
 std::vector<ControlElement> ClosedLoop::solveFollower(
-    int i, const std::vector<Eigen::Vector3d>& desired,
-    const std::vector<std::vector<Eigen::Vector3d>>& predicted, bool hovering) {
+    int i, const FollowerReference& reference, const std::vector<std::vector<Eigen::Vector3d>>& predicted) {
   Follower& f = followers[i];
-  FollowerProblemSetup fs = followerSetup(i, desired, predicted);
+  FollowerProblemSetup fs = followerSetup(i, reference, predicted);
   const std::vector<ControlElement> guess = shifted(f.plan, dt);
   auto problem = std::make_unique<const FollowerProblem>(fs);
   SolveSummary sum = follower_solver.solve(*problem, problem->pack(guess));
   double solve_ms = sum.solve_ms;
   // The deviation bound is what lets the formation deform (thesis 5.5, 6.2), not a safety
   // rule: when a desired position comes near an obstacle the bound and the clearance rows can
-  // exclude each other, so one retry doubles it before the follower falls back.
+  // exclude each other, so one retry drops it (the formation term still pulls; measureFormation
+  // logs every violation) before the follower falls back.
   if (!usable(sum.status) && sum.max_violation >= 1e-4) {
-    fs.settings.max_deviation *= 2.0;
+    fs.settings.max_deviation = kNoDeviationBound;
     problem = std::make_unique<const FollowerProblem>(fs);
     sum = follower_solver.solve(*problem, problem->pack(guess));
     solve_ms += sum.solve_ms;
@@ -412,17 +525,16 @@ std::vector<ControlElement> ClosedLoop::solveFollower(
         event("fallback", t, i + 1,
               "follower solve " + std::string(toString(sum.status)) + ": shifted previous plan"));
   } else {
-    // Best effort: the solver's point if it is closer to feasible than the guess, else brake.
-    next = sum.max_violation < maxViolation(fp, fp.pack(guess)) ? fp.elements(sum.x) : guess;
+    next = bestEffort(fp, {fp.elements(sum.x), guess, brakingPlan(f.control, S.limits, Nf, dt)});
     ++R.follower_fallbacks;
+    ++R.follower_solver_failures;
     R.events.push_back(event("solver_failure", t, i + 1,
                              "follower solve " + std::string(toString(sum.status)) + ", violation " +
                                  std::to_string(sum.max_violation)));
   }
   const FollowerTerms ft = fp.terms(fp.pack(next));
-  const double dev = (f.pose.position - path.desiredPosition(formation.offsets[i])).norm();
-  if (!hovering && !at_goal) R.max_deviation = std::max(R.max_deviation, dev);
-  R.objectives.push_back({t, i + 1, ft.total, ft.obstacle, ft.formation, ft.curvature, ft.control, dev});
+  R.objectives.push_back(
+      {t, i + 1, ft.total, ft.obstacle, ft.formation, ft.curvature, ft.control, deviation(i)});
   return next;
 }
 
@@ -466,27 +578,38 @@ void ClosedLoop::log() {
   }
 }
 
+// The final distances to the goal (metrics.json).
+void ClosedLoop::finish() {
+  R.steps = step;
+  R.time_of_flight = t;
+  if (R.min_obstacle_distance < 0.0 || R.min_leader_obstacle_distance < 0.0)
+    R.status = FlightStatus::Collision;
+  const Eigen::Vector3d to_goal = S.goal - leader.position;
+  R.final_leader_goal_distance = to_goal.norm();
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d place = path.desiredPosition(formation.offsets[i]) + to_goal;
+    R.final_formation_goal_distance =
+        std::max(R.final_formation_goal_distance, (followers[i].pose.position - place).norm());
+  }
+  if (R.status == FlightStatus::MaxTime)
+    R.status_message = "the formation did not reach the goal within the maximum time";
+}
+
 FlightResult ClosedLoop::run() {
   refreshKnown();
   log();
-  while (t < S.max_time - 1e-9) {
+  for (;;) {
     if (refreshKnown() && t > 0.0) force_replan = true;
-    if (goalReached()) {
-      R.status = FlightStatus::ReachedGoal;
-      break;
-    }
+    if (measureFormation() || goalReached() || t >= S.max_time - 1e-9) break;
     const bool hovering = leaderStep();
     predictLeader(hovering);
-    solveFollowers(hovering);
+    solveFollowers();
     apply(hovering);
     t += dt;
     ++step;
     log();
   }
-  R.steps = step;
-  R.time_of_flight = t;
-  if (R.min_obstacle_distance < 0.0 || R.min_leader_obstacle_distance < 0.0)
-    R.status = FlightStatus::Collision;
+  finish();
   return R;
 }
 

@@ -61,6 +61,43 @@ Eigen::Vector3d LeaderPath::desiredPosition(const CurvilinearOffset& o) const {
   return desiredPositionAt(length(), o);
 }
 
+double LeaderPath::nearestArc(const Eigen::Vector3d& position, const CurvilinearOffset& o, double from,
+                              double to, double step) const {
+  double best = to, best_d = (desiredPositionAt(to, o) - position).squaredNorm();
+  const int n = from < to ? static_cast<int>(std::ceil((to - from) / step)) : 0;
+  for (int k = n - 1; k >= 0; --k) {  // from the leader's end backwards: later arcs win ties
+    const double s = from + k * step;
+    const double d = (desiredPositionAt(s, o) - position).squaredNorm();
+    if (d < best_d) {
+      best_d = d;
+      best = s;
+    }
+  }
+  return best;
+}
+
+FollowerReference followerReference(const LeaderPath& path, const std::vector<double>& leader_arcs,
+                                    double place_arc, const CurvilinearOffset& o, double dt,
+                                    double catch_up_speed) {
+  FollowerReference r;
+  const int N = static_cast<int>(leader_arcs.size()) - 1;
+  const double start = std::min(place_arc, leader_arcs[0]);
+  for (int k = 0; k <= N; ++k) r.arcs.push_back(std::min(leader_arcs[k], start + k * dt * catch_up_speed));
+  for (int k = 1; k <= N; ++k) r.desired.push_back(path.desiredPositionAt(r.arcs[k], o));
+  for (int k = 0; k < N; ++k) {
+    // The place's own path: the leader's path p behind the place's arc.
+    const Pose a = path.poseAtArc(r.arcs[k] - o.p), b = path.poseAtArc(r.arcs[k + 1] - o.p);
+    const double turn = std::remainder(b.yaw - a.yaw, 2 * M_PI);
+    ControlElement c;
+    c.vt = (r.arcs[k + 1] - r.arcs[k] - o.q * turn) / dt;
+    c.vn = (b.position.z() - a.position.z()) / dt;
+    c.omega = turn / dt;
+    c.dt = dt;
+    r.controls.push_back(c);
+  }
+  return r;
+}
+
 MigrationCircle migrationCircle(const std::vector<Eigen::Vector3d>& f, double safety_radius) {
   MigrationCircle c;
   double dmax = -1.0;
@@ -116,16 +153,27 @@ std::vector<Eigen::Vector3d> followerPointsAtOrigin(const std::vector<Curvilinea
   return pts;
 }
 
+// The circle is horizontal (thesis 5.2.2): the farthest pair by horizontal distance, in the leader
+// frame (forward, left).
+MigrationCircle planarCircle(const std::vector<CurvilinearOffset>& offsets) {
+  auto planar = followerPointsAtOrigin(offsets);
+  for (auto& p : planar) p.z() = 0.0;
+  return migrationCircle(planar, 0.0);
+}
+
+double boundingRadius(const std::vector<CurvilinearOffset>& offsets) {
+  double r = 0.0;
+  for (const auto& o : offsets) r = std::max(r, std::hypot(o.p, o.q, o.r));
+  return r;
+}
+
 }  // namespace
 
 FormationGeometry prepareFormation(const FormationSpec& spec) {
   if (spec.followers.empty()) throw std::invalid_argument("the formation needs at least one follower");
   FormationGeometry g;
   g.offsets = spec.followers;
-  // The circle is horizontal (thesis 5.2.2): farthest pair by horizontal distance.
-  auto planar = followerPointsAtOrigin(g.offsets);
-  for (auto& p : planar) p.z() = 0.0;
-  MigrationCircle circle = migrationCircle(planar, 0.0);
+  const MigrationCircle circle = planarCircle(g.offsets);
   const double half = circle.radius;  // d_max / 2
   Eigen::Vector2d c = circle.center.head<2>();
   if (spec.safety_radius >= 0.0) {
@@ -149,7 +197,19 @@ FormationGeometry prepareFormation(const FormationSpec& spec) {
   }
   g.circle_radius = c.norm();
   g.migration.center_offset = c;
-  for (const auto& o : g.offsets) g.bounding_radius = std::max(g.bounding_radius, std::hypot(o.p, o.q, o.r));
+  g.bounding_radius = boundingRadius(g.offsets);
+  return g;
+}
+
+FormationGeometry reshapeFormation(const FormationGeometry& formation,
+                                   std::vector<CurvilinearOffset> offsets) {
+  FormationGeometry g = formation;
+  g.offsets = std::move(offsets);
+  const MigrationCircle circle = planarCircle(g.offsets);
+  g.migration.center_offset = circle.center.head<2>();
+  g.circle_radius = g.migration.center_offset.norm();
+  g.safety_radius = g.circle_radius - circle.radius;
+  g.bounding_radius = boundingRadius(g.offsets);
   return g;
 }
 

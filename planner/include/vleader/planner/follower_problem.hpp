@@ -57,6 +57,8 @@ class FollowerProblem : public NlpProblem {
   const std::vector<std::pair<int, int>>& jacobianStructure() const override;
   void evaluate(const Eigen::VectorXd& x, bool derivatives, NlpEvaluation& out) const override;
   FollowerTerms terms(const Eigen::VectorXd& x) const;
+  /// The smallest obstacle clearance minus the safety distance over the samples (< 0: too close).
+  double clearanceMargin(const Eigen::VectorXd& x) const;
   const FollowerProblemSetup& setup() const { return setup_; }
 
   /// Elements (α = 0, Δt = setup.dt) from a decision vector, and back.

@@ -1,8 +1,10 @@
 #pragma once
 // The closed loop (DESIGN §2 "Closed loop", thesis 4.1 figure 2, 5.2.1–5.2.4): each MPC step
-// discovers obstacles, solves the leader then the followers (in follower order 1..n), applies
-// the first elements and logs. A rotation maneuver brings the formation to a hover, migrates the
-// virtual leader on its circle, rotates the headings and recomputes the offsets.
+// discovers obstacles, measures the formation, solves the leader then the followers (in follower
+// order 1..n), applies the first elements and logs. A rotation maneuver brings the formation to a
+// hover, migrates the virtual leader on the circle of the followers' actual positions, rotates the
+// headings and recomputes the offsets. A follower that stays far from its desired position ends
+// the flight as formation_broken.
 
 #include <Eigen/Core>
 #include <string>
@@ -31,6 +33,13 @@ struct FlightSetup {
   double min_separation = 0.3;
   double max_time = 120.0;
   double settle_speed = 0.05;  ///< hover / "settled" below this speed [m/s]
+  /// At the goal the followers must settle in place within this time, else the flight ends
+  /// not settled (or formation_broken when one is not in place) [s].
+  double settle_time = 10.0;
+  /// A follower farther than `break_distance` from its desired position for `break_time` or
+  /// longer breaks the formation: the flight ends as formation_broken [m], [s].
+  double break_distance = 1.0;
+  double break_time = 3.0;
   /// Re-solve the leader every this many steps (and at once after a discovery or a failed check).
   /// The virtual leader flies its plan exactly, so in between the shifted plan stays valid.
   int leader_replan_every = 4;
@@ -54,7 +63,8 @@ struct ObjectiveRow {
 };
 
 struct FlightEvent {
-  std::string type;  ///< rotation_maneuver, discovery, replan, solver_failure, fallback, hover
+  /// rotation_maneuver, discovery, replan, solver_failure, fallback, deviation, formation_broken
+  std::string type;
   double t = 0.0;
   int robot = 0;
   std::string message;
@@ -64,9 +74,16 @@ struct FlightEvent {
                   leader_after = Eigen::Vector3d::Zero();
   // discovery
   std::string obstacle;
+  // deviation (one per episode beyond the deviation bound: t its start, distance its largest
+  // deviation, duration until back within the bound), formation_broken (bound: the break distance)
+  double distance = 0.0, bound = 0.0, duration = 0.0;
 };
 
-enum class FlightStatus { ReachedGoal, MaxTime, Collision };
+/// How a flight ended. ReachedGoal: the leader within the goal tolerance and every follower
+/// settled in place. NotSettled: the leader at the goal but the followers still moving after the
+/// settle time. FormationBroken: a follower far from its place (FlightSetup::break_distance, or out
+/// of place when the settle time ran out).
+enum class FlightStatus { ReachedGoal, MaxTime, Collision, FormationBroken, NotSettled };
 const char* toString(FlightStatus s);
 
 struct FlightResult {
@@ -82,10 +99,17 @@ struct FlightResult {
   /// Measured on the executed trajectories every Δt/10, against all obstacles (known or not).
   double min_obstacle_distance = 1e300;  ///< robot surface to obstacle, followers [m]
   double min_leader_obstacle_distance = 1e300;
-  double min_inter_robot_distance = 1e300;  ///< centre distance between followers [m]
-  double curvature = 0.0;                   ///< leader: Σ|ω|Δt flown
-  double max_deviation = 0.0;               ///< largest follower deviation from its desired position [m]
+  double min_inter_robot_distance = 1e300;     ///< centre distance between followers [m]
+  double curvature = 0.0;                      ///< leader: Σ|ω|Δt flown
+  double max_deviation = 0.0;                  ///< largest follower deviation from its desired position [m]
+  std::vector<double> follower_max_deviation;  ///< the same per follower (index i − 1) [m]
+  double final_leader_goal_distance = 0.0;     ///< |leader − goal| at the end [m]
+  /// At the end: the largest distance of a follower from its place with the leader on the goal
+  /// (its desired position moved by goal − leader) [m].
+  double final_formation_goal_distance = 0.0;
+  std::string status_message;  ///< why the flight ended, when it did not reach the goal in formation
   int leader_fallbacks = 0, follower_fallbacks = 0;
+  int follower_solver_failures = 0;  ///< solver_failure events
 };
 
 FlightResult flyFormation(const FlightSetup& setup);

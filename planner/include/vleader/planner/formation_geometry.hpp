@@ -38,11 +38,35 @@ class LeaderPath {
   Eigen::Vector3d desiredPosition(const CurvilinearOffset& offset) const;
   /// The same for the leader at arc length s along the path.
   Eigen::Vector3d desiredPositionAt(double s, const CurvilinearOffset& offset) const;
+  /// Where a follower is along its place's path: the leader arc in [from, to] whose desired
+  /// position is nearest to `position` (sampled every `step`; the later arc on ties).
+  double nearestArc(const Eigen::Vector3d& position, const CurvilinearOffset& offset, double from, double to,
+                    double step = 0.02) const;
 
  private:
   std::vector<Pose> poses_;
   std::vector<double> arc_;
 };
+
+/// A follower's reference for one MPC step (thesis 4.5): where its place is along the leader's
+/// path and how the place moves.
+struct FollowerReference {
+  std::vector<double> arcs;              ///< leader arc of the place at t + kΔt, k = 0..N
+  std::vector<Eigen::Vector3d> desired;  ///< desired positions at t + kΔt, k = 1..N
+  std::vector<ControlElement> controls;  ///< reference controls of elements 0..N−1 (α = 0, Δt)
+};
+
+/// The reference of a follower whose place is at leader arc `place_arc` now, with the leader at
+/// `leader_arcs[k]` at t + kΔt (k = 0..N) along `path` (flown and predicted). The place keeps up
+/// with the leader but advances by at most `catch_up_speed`·Δt per element: a follower that fell
+/// behind is led back to its place along the path the leader flew (re-timed), not pulled straight
+/// at a place it cannot reach. Controls (thesis 4.5, "p_i and q_i have to be taken into
+/// account"): the path where the place is, p behind the leader's arc — the leader's motion of p/v
+/// earlier — flown at the place's speed: over an element the place's path turns by Δθ, climbs by
+/// Δz and advances by Δs, so v_t = (Δs − qΔθ)/Δt (on a curve v_t(1 − qκ)), v_n = Δz/Δt, ω = Δθ/Δt.
+FollowerReference followerReference(const LeaderPath& path, const std::vector<double>& leader_arcs,
+                                    double place_arc, const CurvilinearOffset& offset, double dt,
+                                    double catch_up_speed);
 
 /// The leader's migration circle (thesis 5.2.2): centre at the midpoint of the two followers
 /// farthest apart, radius r = d_max/2 + r_s.
@@ -82,6 +106,12 @@ struct FormationGeometry {
 /// formation, thesis 5.1). r_s ≥ 0: shift the offsets so the centre lies on the leader's axis at
 /// distance d_max/2 + r_s behind it. Throws std::invalid_argument when the leader would be inside.
 FormationGeometry prepareFormation(const FormationSpec& spec);
+
+/// The formation with new offsets (after a migration, thesis 5.2.3): the migration model's centre is
+/// the midpoint of the farthest pair of the new desired positions, in the new leader frame, and r_s
+/// the leader's distance from it beyond d_max/2.
+FormationGeometry reshapeFormation(const FormationGeometry& formation,
+                                   std::vector<CurvilinearOffset> offsets);
 
 /// Offsets after a migration by α expressed through the centre offset: the followers' desired
 /// positions stay fixed, so d' = R(−α)(d − c) + c with d = (−p, q) (equivalent to recomputeOffsets).
