@@ -73,10 +73,6 @@ std::vector<ControlElement> shifted(const std::vector<ControlElement>& plan, dou
 
 double speed(const ControlElement& c) { return std::hypot(c.vt, c.vn); }
 
-Eigen::Vector2d rotate(double a, const Eigen::Vector2d& v) {
-  return {std::cos(a) * v.x() - std::sin(a) * v.y(), std::sin(a) * v.x() + std::cos(a) * v.y()};
-}
-
 // The controls of `current` brought to zero as fast as the acceleration limits allow (thesis
 // 5.2.1: "forces ... to a hover as soon as possible").
 std::vector<ControlElement> brakingPlan(const ControlElement& current, const MotionLimits& lim, int n,
@@ -357,7 +353,11 @@ bool ClosedLoop::hoverForManeuver() {
   leader_control = hoverElement(dt);
   if (hover_started < 0) hover_started = t;
   bool settled = true;
-  for (const auto& f : followers) settled = settled && speed(f.control) <= S.settle_speed;
+  // A complete hover (5.2.1): every follower stopped at its place, since the migration circle is
+  // found from where the followers are (5.2.2).
+  for (int i = 0; i < n; ++i)
+    settled = settled && speed(followers[i].control) <= S.settle_speed &&
+              deviation(i) <= S.follower.max_deviation / 2;
   if (settled && hover_settled_at < 0) hover_settled_at = t;
   const bool timed_out = t - hover_started >= S.max_hover_time;
   if ((hover_settled_at >= 0 && t - hover_settled_at >= S.leader.migration_time - 1e-9) || timed_out) {
@@ -367,21 +367,41 @@ bool ClosedLoop::hoverForManeuver() {
   return true;
 }
 
-// 5.2.2: migrate on the circle; 5.2.3: offsets from the desired positions.
+// 5.2.2: migrate on the circle of the followers' actual positions at the hover (centre: the
+// midpoint of the two farthest apart, radius d_max/2 + r_s; horizontal, at the leader's height);
+// 5.2.3: the offsets from the desired positions, which stay where they were.
 void ClosedLoop::migrateLeader(bool timed_out) {
+  const double alpha = plan[0].alpha;
+  std::vector<Eigen::Vector3d> actual;
+  for (const auto& f : followers)
+    actual.emplace_back(f.pose.position.x(), f.pose.position.y(), leader.position.z());
+  MigrationCircle circle = migrationCircle(actual, formation.safety_radius);
+  // A formation squeezed at the hover (a narrow passage) must not pull the leader in: the radius is
+  // never below the formation's own d_max/2 + r_s, so the leader stays in front of it (thesis 5.1).
+  circle.radius = std::max(circle.radius, S.formation.circle_radius);
   FlightEvent e = event("rotation_maneuver", t, 0, "");
-  e.alpha = plan[0].alpha;
-  const Eigen::Vector2d c2 = rotate(leader.yaw, formation.migration.center_offset);
-  e.center = leader.position + Eigen::Vector3d(c2.x(), c2.y(), 0.0);
-  e.radius = formation.migration.center_offset.norm();
+  e.alpha = alpha;
+  e.center = circle.center;
+  e.radius = circle.radius;
   e.leader_before = leader.position;
-  leader = migrate(leader, plan[0].alpha, formation.migration);
+  leader = migratedLeader(leader, alpha, circle);
   e.leader_after = leader.position;
   e.hover_time = t - hover_started;
   if (timed_out && hover_settled_at < 0) e.message = "hover did not settle within max_hover_time";
-  formation.offsets = rotateOffsets(formation.offsets, formation.migration, plan[0].alpha);
+  // 5.2.3 from the desired positions the followers are tracking (on the leader's path, which may
+  // have curved before the hover); the planner's model of the next migrations is the circle of
+  // the new desired positions.
+  std::vector<Eigen::Vector3d> desired;
+  for (const auto& o : formation.offsets) desired.push_back(path.desiredPosition(o));
+  formation = reshapeFormation(formation, offsetsFromDesired(leader, desired, formation.offsets));
   path.restart(leader);
-  for (auto& f : followers) f.pose.yaw = rotatedHeading(f.pose.yaw, plan[0].alpha);
+  for (int i = 0; i < n; ++i) {
+    Follower& f = followers[i];
+    f.pose.yaw = rotatedHeading(f.pose.yaw, alpha);
+    // Where it is along the new path, which extends straight back from the leader: no farther
+    // behind than it is from its place.
+    f.place_arc = path.nearestArc(f.pose.position, formation.offsets[i], -deviation(i), 0.0);
+  }
   plan[0].alpha = 0.0;
   R.events.push_back(e);
   ++R.rotation_maneuvers;

@@ -129,17 +129,24 @@ Pose migratedLeader(const Pose& leader, double alpha, const MigrationCircle& cir
   return p;
 }
 
-std::vector<CurvilinearOffset> recomputeOffsets(const Pose& before, const Pose& after,
-                                                const std::vector<CurvilinearOffset>& offsets) {
+std::vector<CurvilinearOffset> offsetsFromDesired(const Pose& after,
+                                                  const std::vector<Eigen::Vector3d>& desired,
+                                                  const std::vector<CurvilinearOffset>& offsets) {
   std::vector<CurvilinearOffset> out;
   out.reserve(offsets.size());
   const double c1 = std::cos(after.yaw), s1 = std::sin(after.yaw);
-  for (const auto& o : offsets) {
-    const Eigen::Vector3d d = desiredPositionStraight(before, o);
-    const double dx = after.position.x() - d.x(), dy = after.position.y() - d.y();
-    out.push_back({dx * c1 + dy * s1, -dy * c1 + dx * s1, o.r});
+  for (size_t i = 0; i < offsets.size(); ++i) {
+    const double dx = after.position.x() - desired[i].x(), dy = after.position.y() - desired[i].y();
+    out.push_back({dx * c1 + dy * s1, -dy * c1 + dx * s1, offsets[i].r});
   }
   return out;
+}
+
+std::vector<CurvilinearOffset> recomputeOffsets(const Pose& before, const Pose& after,
+                                                const std::vector<CurvilinearOffset>& offsets) {
+  std::vector<Eigen::Vector3d> desired;
+  for (const auto& o : offsets) desired.push_back(desiredPositionStraight(before, o));
+  return offsetsFromDesired(after, desired, offsets);
 }
 
 double rotatedHeading(double yaw, double alpha) { return yaw + alpha; }

@@ -87,6 +87,12 @@ Pose migratedLeader(const Pose& leader, double alpha, const MigrationCircle& cir
 std::vector<CurvilinearOffset> recomputeOffsets(const Pose& leader_before, const Pose& leader_after,
                                                 const std::vector<CurvilinearOffset>& offsets);
 
+/// The same from given desired positions (thesis 5.2.3's second formula): the offsets that put
+/// every follower's desired position, behind the leader `after` on a straight line, at `desired[i]`.
+std::vector<CurvilinearOffset> offsetsFromDesired(const Pose& after,
+                                                  const std::vector<Eigen::Vector3d>& desired,
+                                                  const std::vector<CurvilinearOffset>& offsets);
+
 /// Heading of every robot rotated by α (thesis 5.2.2, R ← R·R_α; for yaw-only attitudes this adds α).
 double rotatedHeading(double yaw, double alpha);
 
