@@ -19,29 +19,23 @@ namespace {
 std::string robotName(int i) { return i == 0 ? "leader" : "f" + std::to_string(i); }
 nlohmann::json vec(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
 
-int runFlight(const std::string& scenario_path, const std::string& out_dir, bool figures,
-              const GlobalOptions& g) {
-  const Scenario s = loadScenario(scenario_path);
+// The closed loop's inputs from a checked scenario.
+FlightSetup flightSetup(const Scenario& s) {
   const DistanceField all(s.obstacles);
   checkStartAndGoal(s, all);
-  const FormationGeometry formation = scenarioFormation(s);
+  FlightSetup fs;
+  fs.formation = scenarioFormation(s);
   // The initial trajectory must avoid the obstacles known at the start.
   std::vector<Obstacle> known;
   for (const auto& o : s.obstacles)
     if (o.knownFromStart()) known.push_back(o);
   const DistanceField known_field(known);
-  int M = 0;
-  const auto initial = scenarioInitialTrajectory(s, formation, known_field, &M);
-  checkInitialTrajectory(s, formation, known_field, initial);
-
-  FlightSetup fs;
+  fs.initial = scenarioInitialTrajectory(s, fs.formation, known_field, &fs.variable_elements);
+  checkInitialTrajectory(s, fs.formation, known_field, fs.initial);
   fs.start = Pose{s.start.position, s.start.yaw};
   fs.goal = s.goal;
   fs.goal_tolerance = s.goal_tolerance;
   fs.obstacles = s.obstacles;
-  fs.formation = formation;
-  fs.initial = initial;
-  fs.variable_elements = M;
   fs.leader = s.planner;
   fs.follower = s.follower;
   fs.limits = s.limits;
@@ -50,17 +44,13 @@ int runFlight(const std::string& scenario_path, const std::string& out_dir, bool
   fs.min_separation = s.min_separation;
   fs.max_time = s.simulation.max_time;
   fs.settle_speed = s.simulation.goal_settle_speed;
-  const FlightResult r = flyFormation(fs);
+  fs.settle_time = s.simulation.goal_settle_time;
+  fs.break_distance = s.simulation.formation_break_distance;
+  fs.break_time = s.simulation.formation_break_time;
+  return fs;
+}
 
-  namespace fs_ = std::filesystem;
-  fs_::create_directories(out_dir);
-  std::vector<TrajectoryRow> rows;
-  rows.reserve(r.rows.size());
-  for (const auto& row : r.rows)
-    rows.push_back({row.t, robotName(row.robot), row.pose, row.vt, row.vn, row.omega});
-  writeTrajectoryCsv(out_dir + "/trajectory.csv", rows);
-  writeSceneJson(out_dir + "/scene.json", s, r.discovered_at);
-
+nlohmann::json eventsJson(const FlightResult& r) {
   nlohmann::json ev = nlohmann::json::array();
   for (const auto& e : r.events) {
     nlohmann::json j{{"type", e.type}, {"t", e.t}};
@@ -73,13 +63,20 @@ int runFlight(const std::string& scenario_path, const std::string& out_dir, bool
       j["hover_time"] = e.hover_time;
     }
     if (e.type == "discovery") j["obstacle"] = e.obstacle;
+    if (e.type == "deviation" || e.type == "formation_broken") {
+      j["distance"] = e.distance;
+      j["bound"] = e.bound;
+      j["duration"] = e.duration;
+    }
     if (e.robot > 0) j["robot"] = robotName(e.robot);
     if (!e.message.empty()) j["message"] = e.message;
     ev.push_back(j);
   }
-  writeJson(out_dir + "/events.json", nlohmann::json{{"events", ev}});
+  return nlohmann::json{{"events", ev}};
+}
 
-  writeFileAtomically(out_dir + "/objectives.csv", [&](std::ostream& o) {
+void writeObjectives(const std::string& path, const FlightResult& r) {
+  writeFileAtomically(path, [&](std::ostream& o) {
     o << "t,robot,total,obstacle,formation,curvature,control,deviation\n";
     char buf[256];
     for (const auto& x : r.objectives) {
@@ -89,12 +86,15 @@ int runFlight(const std::string& scenario_path, const std::string& out_dir, bool
       o << buf;
     }
   });
+}
 
+// metrics.json (docs/outputs.md); `status` is "success" only when the formation reached the goal
+// in place with clearance and separation kept.
+nlohmann::json metricsJson(const Scenario& s, const FlightResult& r) {
   const bool reached = r.status == FlightStatus::ReachedGoal;
   const bool clear = r.min_obstacle_distance >= s.safety_distance - 1e-3 &&
                      r.min_leader_obstacle_distance >= s.safety_distance - 1e-3;
   const bool separated = r.min_inter_robot_distance >= s.min_separation - 1e-3;
-  const bool success = reached && clear && separated;
   nlohmann::json m;
   m["reached_goal"] = reached;
   m["time_of_flight"] = r.time_of_flight;
@@ -104,31 +104,62 @@ int runFlight(const std::string& scenario_path, const std::string& out_dir, bool
   m["rotation_maneuvers"] = r.rotation_maneuvers;
   m["curvature"] = r.curvature;
   m["max_formation_deviation"] = r.max_deviation;
+  nlohmann::json per_follower = nlohmann::json::object();
+  for (size_t i = 0; i < r.follower_max_deviation.size(); ++i)
+    per_follower[robotName(static_cast<int>(i) + 1)] = r.follower_max_deviation[i];
+  m["max_deviation"] = per_follower;
+  m["deviation_bound"] = s.follower.max_deviation;
+  m["formation_break_distance"] = s.simulation.formation_break_distance;
+  m["formation_break_time"] = s.simulation.formation_break_time;
+  m["final_leader_goal_distance"] = r.final_leader_goal_distance;
+  m["final_formation_goal_distance"] = r.final_formation_goal_distance;
   m["leader_solve_ms"] = timeStats(r.leader_solve_ms);
   m["follower_solve_ms"] = timeStats(r.follower_solve_ms);
   m["leader_solves"] = r.leader_solve_ms.size();
   m["steps"] = r.steps;
   m["leader_fallbacks"] = r.leader_fallbacks;
   m["follower_fallbacks"] = r.follower_fallbacks;
-  m["status"] = success
+  m["follower_solver_failures"] = r.follower_solver_failures;
+  m["status"] = reached && clear && separated
                     ? "success"
                     : (reached ? (clear ? "separation_violated" : "clearance_violated") : toString(r.status));
+  if (!r.status_message.empty()) m["status_message"] = r.status_message;
   m["safety_distance"] = s.safety_distance;
   m["min_separation"] = s.min_separation;
+  return m;
+}
+
+int runFlight(const std::string& scenario_path, const std::string& out_dir, bool figures,
+              const GlobalOptions& g) {
+  const Scenario s = loadScenario(scenario_path);
+  const FlightResult r = flyFormation(flightSetup(s));
+
+  std::filesystem::create_directories(out_dir);
+  std::vector<TrajectoryRow> rows;
+  rows.reserve(r.rows.size());
+  for (const auto& row : r.rows)
+    rows.push_back({row.t, robotName(row.robot), row.pose, row.vt, row.vn, row.omega});
+  writeTrajectoryCsv(out_dir + "/trajectory.csv", rows);
+  writeSceneJson(out_dir + "/scene.json", s, r.discovered_at);
+  writeJson(out_dir + "/events.json", eventsJson(r));
+  writeObjectives(out_dir + "/objectives.csv", r);
+  const nlohmann::json m = metricsJson(s, r);
   writeJson(out_dir + "/metrics.json", m);
-  for (int i = 0; i <= static_cast<int>(formation.offsets.size()); ++i)
+  for (int i = 0; i <= static_cast<int>(r.follower_max_deviation.size()); ++i)
     writeMrsTrajectory(out_dir + "/mrs/" + robotName(i) + ".txt", rows, robotName(i));
   if (figures) renderFiguresFor(out_dir, s.render, g);
 
+  const std::string status = m["status"].get<std::string>();
   char buf[400];
   std::snprintf(
       buf, sizeof buf,
       "run: %s after %.1f s simulated (%d steps), %d maneuvers, min clearance %.3f m, min separation "
       "%.3f m; results in %s",
-      m["status"].get<std::string>().c_str(), r.time_of_flight, r.steps, r.rotation_maneuvers,
-      r.min_obstacle_distance, r.min_inter_robot_distance, out_dir.c_str());
+      status.c_str(), r.time_of_flight, r.steps, r.rotation_maneuvers, r.min_obstacle_distance,
+      r.min_inter_robot_distance, out_dir.c_str());
   info(g, buf);
-  return success ? kSuccess : kFlightFailed;
+  if (!r.status_message.empty()) info(g, "run: " + r.status_message);
+  return status == "success" ? kSuccess : kFlightFailed;
 }
 
 VLEADER_COMMAND("run", "Closed-loop MPC flight of the whole formation: logs, metrics, figures", 10,

@@ -677,14 +677,23 @@ void readInitial(const Value& v, Scenario& s) {
   m.nonNegative("margin", in.auto_margin);
 }
 
-void readSimulation(const Value& v, SimulationSpec& sim) {
-  const Mapping m(v, {"max_time", "seed", "position_noise", "goal_settle_speed"});
+void readSimulation(const Value& v, SimulationSpec& sim, double max_deviation) {
+  const Mapping m(v, {"max_time", "seed", "position_noise", "goal_settle_speed", "goal_settle_time",
+                      "formation_break_distance", "formation_break_time"});
   m.number("max_time", sim.max_time);
   m.positive("max_time", sim.max_time);
   m.integer("seed", sim.seed, 0, std::numeric_limits<unsigned>::max());
   m.number("position_noise", sim.position_noise).number("goal_settle_speed", sim.goal_settle_speed);
   m.nonNegative("position_noise", sim.position_noise);
   m.positive("goal_settle_speed", sim.goal_settle_speed);
+  m.number("goal_settle_time", sim.goal_settle_time).number("formation_break_time", sim.formation_break_time);
+  m.positive("goal_settle_time", sim.goal_settle_time);
+  m.positive("formation_break_time", sim.formation_break_time);
+  m.number("formation_break_distance", sim.formation_break_distance);
+  if (m.has("formation_break_distance") && !(sim.formation_break_distance > max_deviation))
+    m.failAt("formation_break_distance", "must be greater than follower.max_deviation " +
+                                             Fmt::fmt(max_deviation) + ", got " +
+                                             Fmt::fmt(sim.formation_break_distance));
 }
 
 void readRender(const Value& v, RenderSpec& r) {
@@ -867,7 +876,9 @@ Scenario readScenario(const YAML::Node& root, const Source& src, const std::stri
     s.initial.waypoints = {s.goal};
     if (s.initial.speed > s.limits.vt_max) s.initial.speed = s.limits.vt_max;
   }
-  if (auto v = top.get("simulation")) readSimulation(*v, s.simulation);
+  // A follower may deform to max_deviation on purpose (thesis 6.2); twice that is no formation.
+  s.simulation.formation_break_distance = 2.0 * s.follower.max_deviation;
+  if (auto v = top.get("simulation")) readSimulation(*v, s.simulation, s.follower.max_deviation);
   if (auto v = top.get("render")) readRender(*v, s.render);
   if (auto v = top.get("statistics")) {
     s.statistics.emplace();

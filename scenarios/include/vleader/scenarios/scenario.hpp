@@ -45,6 +45,14 @@ struct SimulationSpec {
   unsigned seed = 1;
   double position_noise = 0.0;  ///< std dev of additive position noise per step [m]
   double goal_settle_speed = 0.05;  ///< followers "settled" below this speed [m/s]
+  /// At the goal the followers must settle in place within this time [s] (else not_settled, or
+  /// formation_broken when one is out of place).
+  double goal_settle_time = 10.0;
+  /// A follower farther than formation_break_distance from its desired position (thesis 4.5) for
+  /// formation_break_time or longer breaks the formation [m], [s]. The loader's default distance
+  /// is 2 × follower.max_deviation.
+  double formation_break_distance = 1.0;
+  double formation_break_time = 3.0;
 };
 
 struct RenderSpec {
