@@ -196,7 +196,9 @@ TEST(ScenarioFlight, RotationManeuverHoversThenMigratesAndIsDeterministic) {
                                    before[1].get<double>() - c[1].get<double>());
       const double r1 = std::hypot(after[0].get<double>() - c[0].get<double>(),
                                    after[1].get<double>() - c[1].get<double>());
-      EXPECT_NEAR(r0, e["radius"].get<double>(), 1e-6);
+      // The circle is the followers' actual one at the hover (thesis 5.2.2); the leader before the
+      // migration is on their desired one, which the hover brings them within max_deviation/2 of.
+      EXPECT_NEAR(r0, e["radius"].get<double>(), 0.25);
       EXPECT_NEAR(r1, e["radius"].get<double>(), 1e-6);
     }
   EXPECT_GE(maneuvers, 1);
