@@ -282,7 +282,7 @@ bool ClosedLoop::measureFormation() {
   return false;
 }
 
-// The deviation bound is soft (FollowerSetup's retry doubles it; the formation deforms through
+// The deviation bound is soft (solveFollower retries without it; the formation deforms through
 // gaps, thesis 6.2): every episode beyond it is one event, with its largest distance and duration.
 void ClosedLoop::trackDeviation(int i, double dev) {
   Follower& f = followers[i];
@@ -544,7 +544,7 @@ std::vector<ControlElement> ClosedLoop::solveFollower(
   auto problem = std::make_unique<const FollowerProblem>(fs);
   SolveSummary sum = follower_solver.solve(*problem, problem->pack(guess));
   double solve_ms = sum.solve_ms;
-  // The deviation bound is what lets the formation deform (thesis 5.5, 6.2), not a safety
+  // The deviation bound is what lets the formation deform (thesis 6.2), not a safety
   // rule: when a desired position comes near an obstacle the bound and the clearance rows can
   // exclude each other, so one retry drops it (the formation term still pulls; measureFormation
   // logs every violation) before the follower falls back.

@@ -151,4 +151,35 @@ TEST(FormationBroken, AFollowerWhosePlaceIsBlockedBreaksTheFormation) {
   fs::remove_all(dir);
 }
 
+// The leader reaches the goal, but the follower's place there (q = 3 m to the left) lies inside a
+// block: it cannot settle in place, which is not the formation reaching the goal. The break
+// distance is set beyond the 1.35 m it stays away, so only the settle time ends the flight.
+const char* kPlaceInsideAtTheGoal = R"(name: place_inside_at_the_goal
+description: "the follower's place at the goal lies inside a block"
+map:
+  obstacles:
+    - {name: block, type: box, center: [6.25, 3.25, 1.5], size: [3.5, 2.5, 3.0]}
+start: {position: [0, 0, 1.5], yaw: 0}
+goal: {position: [6, 0, 1.5], tolerance: 0.3}
+formation:
+  followers:
+    - {p: 0.5, q: 3.0, r: 0}
+planner: {include_followers: false}
+simulation: {max_time: 40, goal_settle_time: 2, formation_break_distance: 3.0}
+)";
+
+TEST(FormationBroken, TheSettleTimeoutAtTheGoalIsNotReachingIt) {
+  const fs::path dir = scratch("settle");
+  std::ofstream(dir / "settle.yaml") << kPlaceInsideAtTheGoal;
+  EXPECT_EQ(flyScenario((dir / "settle.yaml").string(), dir / "out"), 1);
+  const auto m = loadJson(dir / "out" / "metrics.json");
+  EXPECT_EQ(m["status"], "formation_broken");
+  EXPECT_FALSE(m["reached_goal"].get<bool>());
+  // The leader is at the goal; the formation is not (its follower > the deviation bound off its place).
+  EXPECT_LE(m["final_leader_goal_distance"].get<double>(), 0.3);
+  EXPECT_GT(m["final_formation_goal_distance"].get<double>(), m["deviation_bound"].get<double>());
+  EXPECT_NE(m["status_message"].get<std::string>().find("not in place"), std::string::npos);
+  fs::remove_all(dir);
+}
+
 }  // namespace
