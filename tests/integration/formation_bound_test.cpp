@@ -125,13 +125,21 @@ planner: {include_followers: false}
 simulation: {max_time: 40}
 )";
 
-TEST(FormationBroken, AFollowerWhosePlaceIsBlockedBreaksTheFormation) {
-  const fs::path dir = scratch("blocked");
-  std::ofstream(dir / "blocked.yaml") << kBlockedPlace;
-  EXPECT_EQ(flyScenario((dir / "blocked.yaml").string(), dir / "out"), 1);
+// Flies `yaml` (written to DIR/NAME.yaml, outputs in DIR/out) and checks the common outcome of a
+// broken formation: exit code 1, status formation_broken, the goal not reached.
+fs::path flyBrokenFormation(const std::string& name, const std::string& yaml) {
+  const fs::path dir = scratch(name);
+  std::ofstream(dir / (name + ".yaml")) << yaml;
+  EXPECT_EQ(flyScenario((dir / (name + ".yaml")).string(), dir / "out"), 1);
   const auto m = loadJson(dir / "out" / "metrics.json");
   EXPECT_EQ(m["status"], "formation_broken");
   EXPECT_FALSE(m["reached_goal"].get<bool>());
+  return dir;
+}
+
+TEST(FormationBroken, AFollowerWhosePlaceIsBlockedBreaksTheFormation) {
+  const fs::path dir = flyBrokenFormation("blocked", kBlockedPlace);
+  const auto m = loadJson(dir / "out" / "metrics.json");
   EXPECT_GT(m["max_deviation"]["f1"].get<double>(), m["formation_break_distance"].get<double>());
   EXPECT_NE(m["status_message"].get<std::string>().find("f1"), std::string::npos);
   const auto events = loadJson(dir / "out" / "events.json")["events"];
@@ -161,20 +169,14 @@ map:
     - {name: block, type: box, center: [6.25, 3.25, 1.5], size: [3.5, 2.5, 3.0]}
 start: {position: [0, 0, 1.5], yaw: 0}
 goal: {position: [6, 0, 1.5], tolerance: 0.3}
-formation:
-  followers:
-    - {p: 0.5, q: 3.0, r: 0}
+formation: {followers: [{p: 0.5, q: 3.0}]}
 planner: {include_followers: false}
 simulation: {max_time: 40, goal_settle_time: 2, formation_break_distance: 3.0}
 )";
 
 TEST(FormationBroken, TheSettleTimeoutAtTheGoalIsNotReachingIt) {
-  const fs::path dir = scratch("settle");
-  std::ofstream(dir / "settle.yaml") << kPlaceInsideAtTheGoal;
-  EXPECT_EQ(flyScenario((dir / "settle.yaml").string(), dir / "out"), 1);
+  const fs::path dir = flyBrokenFormation("settle", kPlaceInsideAtTheGoal);
   const auto m = loadJson(dir / "out" / "metrics.json");
-  EXPECT_EQ(m["status"], "formation_broken");
-  EXPECT_FALSE(m["reached_goal"].get<bool>());
   // The leader is at the goal; the formation is not (its follower > the deviation bound off its place).
   EXPECT_LE(m["final_leader_goal_distance"].get<double>(), 0.3);
   EXPECT_GT(m["final_formation_goal_distance"].get<double>(), m["deviation_bound"].get<double>());
