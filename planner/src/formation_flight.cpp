@@ -152,8 +152,6 @@ class ClosedLoop {
   void replanLeader();
   void predictLeader(bool hovering);
   void solveFollowers();
-  void deformAroundObstacles(const LeaderPath& future, const CurvilinearOffset& o,
-                             FollowerReference& ref) const;
   std::vector<ControlElement> solveFollower(int i, const FollowerReference& reference,
                                             const std::vector<std::vector<Eigen::Vector3d>>& predicted);
   FollowerProblemSetup followerSetup(int i, const FollowerReference& reference,
@@ -488,27 +486,9 @@ void ClosedLoop::solveFollowers() {
     const CurvilinearOffset& o = formation.offsets[i];
     f.place_arc = path.nearestArc(f.pose.position, o, f.place_arc, path.length());
     FollowerReference ref = followerReference(future, leader_arcs, f.place_arc, o, dt, catch_up);
-    deformAroundObstacles(future, o, ref);
+    deformAroundObstacles(future, o, *field, S.safety_distance + S.robot_radius, ref);
     f.plan = solveFollower(i, ref, predicted);
     predicted[i] = predict(f.pose, f.plan, Nf);
-  }
-}
-
-// A desired position inside an obstacle's safety distance cannot be flown to; the formation
-// deforms (thesis 6.2): the place moves toward the leader's own path, which the leader planned
-// clear, by the smallest share of q that clears it (bisection, ~1 cm).
-void ClosedLoop::deformAroundObstacles(const LeaderPath& future, const CurvilinearOffset& o,
-                                       FollowerReference& ref) const {
-  const double clearance = S.safety_distance + S.robot_radius;
-  for (int k = 0; k < Nf; ++k) {
-    if (field->query(ref.desired[k]).distance >= clearance) continue;
-    double lo = 0.0, hi = 1.0;  // share of q: lo clears (or is the path itself), hi does not
-    for (int it = 0; it < 6; ++it) {
-      const double mid = 0.5 * (lo + hi);
-      const Eigen::Vector3d d = future.desiredPositionAt(ref.arcs[k + 1], {o.p, mid * o.q, o.r});
-      (field->query(d).distance >= clearance ? lo : hi) = mid;
-    }
-    ref.desired[k] = future.desiredPositionAt(ref.arcs[k + 1], {o.p, lo * o.q, o.r});
   }
 }
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "vleader/scene/distance_field.hpp"
+
 namespace vleader {
 
 Eigen::Vector2d heading(double yaw) { return {std::cos(yaw), std::sin(yaw)}; }
@@ -96,6 +98,20 @@ FollowerReference followerReference(const LeaderPath& path, const std::vector<do
     r.controls.push_back(c);
   }
   return r;
+}
+
+void deformAroundObstacles(const LeaderPath& path, const CurvilinearOffset& o, const DistanceField& field,
+                           double clearance, FollowerReference& ref) {
+  for (size_t k = 0; k < ref.desired.size(); ++k) {
+    if (field.query(ref.desired[k]).distance >= clearance) continue;
+    double lo = 0.0, hi = 1.0;  // share of q: lo clears (or is the path itself), hi does not
+    for (int it = 0; it < 6; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      const Eigen::Vector3d d = path.desiredPositionAt(ref.arcs[k + 1], {o.p, mid * o.q, o.r});
+      (field.query(d).distance >= clearance ? lo : hi) = mid;
+    }
+    ref.desired[k] = path.desiredPositionAt(ref.arcs[k + 1], {o.p, lo * o.q, o.r});
+  }
 }
 
 MigrationCircle migrationCircle(const std::vector<Eigen::Vector3d>& f, double safety_radius) {

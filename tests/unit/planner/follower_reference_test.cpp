@@ -7,6 +7,7 @@
 
 #include "compare.hpp"
 #include "vleader/planner/formation_geometry.hpp"
+#include "vleader/scene/distance_field.hpp"
 
 namespace vleader {
 namespace {
@@ -92,6 +93,35 @@ TEST(FollowerReference, ControlsAreTheLeadersOfPBehindWithTheOffsetOnTheCurve) {
   const FollowerReference on = followerReference(path, leaderArcs(2.75, 1.0, 1), 2.75, o, kDt, 1.0);
   EXPECT_NEAR(on.controls[0].omega, 1.0, 1e-4);
   EXPECT_NEAR(on.controls[0].vt, 1.0 * (1.0 - 0.2 * 1.0), 1e-4);
+}
+
+TEST(FollowerReference, PlacesInsideAnObstacleMoveTowardTheLeadersPath) {
+  const LeaderPath path = straightPath(6.0);
+  const CurvilinearOffset o{0.5, 0.8, 0.0};
+  FollowerReference r = followerReference(path, leaderArcs(2.0, 1.0, 6), 2.0, o, kDt, 1.0);
+  const FollowerReference before = r;
+  // A wall from x = 2.4 on, its face at y = 0.5: the places from x = 2.4 (leader arc 2.9) are in it.
+  const DistanceField field({makeBox("wall", {4.4, 1.5, 1.0}, {4.0, 2.0, 3.0})});
+  const double clearance = 0.35;  // robot radius + safety distance
+  deformAroundObstacles(path, o, field, clearance, r);
+  for (size_t k = 0; k < r.desired.size(); ++k) {
+    const bool blocked = field.query(before.desired[k]).distance < clearance;
+    if (!blocked) {
+      EXPECT_TRUE(compareMatrices(r.desired[k], before.desired[k], 0.0)) << k;
+      continue;
+    }
+    // Same place along the path, on its normal toward the path (−y here), just clear: 1/64 of q
+    // farther out it is not (the bisection's step).
+    EXPECT_DOUBLE_EQ(r.desired[k].x(), before.desired[k].x()) << k;
+    EXPECT_LT(r.desired[k].y(), before.desired[k].y()) << k;
+    EXPECT_GE(field.query(r.desired[k]).distance, clearance) << k;
+    EXPECT_LT(field.query(r.desired[k] + Eigen::Vector3d(0, 0.8 / 64, 0)).distance, clearance) << k;
+    // Beside the wall's face (past its end at x = 2.4): at most its clearance from the face.
+    if (r.desired[k].x() >= 2.4) {
+      EXPECT_LE(r.desired[k].y(), 0.5 - clearance + 1e-12) << k;
+    }
+  }
+  EXPECT_LT(field.query(before.desired.back()).distance, clearance);  // the test does reach the wall
 }
 
 TEST(FollowerReference, OffsetsFromDesiredPositionsPutThemThere) {

@@ -12,6 +12,8 @@
 
 namespace vleader {
 
+class DistanceField;
+
 /// Unit heading h(θ) = (cos θ, sin θ) and left normal n(θ) = (−sin θ, cos θ), in the plane.
 Eigen::Vector2d heading(double yaw);
 Eigen::Vector2d leftNormal(double yaw);
@@ -67,6 +69,13 @@ struct FollowerReference {
 FollowerReference followerReference(const LeaderPath& path, const std::vector<double>& leader_arcs,
                                     double place_arc, const CurvilinearOffset& offset, double dt,
                                     double catch_up_speed);
+
+/// A desired position closer than `clearance` (centre to obstacle) to a known obstacle cannot be
+/// flown to; the formation deforms (thesis 6.2): that place moves along its normal toward the
+/// leader's own path, which the leader planned clear, keeping the largest share of q that clears
+/// it (bisection to 1/64 of q; the path point itself when nothing clears).
+void deformAroundObstacles(const LeaderPath& path, const CurvilinearOffset& offset,
+                           const DistanceField& field, double clearance, FollowerReference& reference);
 
 /// The leader's migration circle (thesis 5.2.2): centre at the midpoint of the two followers
 /// farthest apart, radius r = d_max/2 + r_s.
