@@ -150,13 +150,17 @@ int runFlight(const std::string& scenario_path, const std::string& out_dir, bool
   if (figures) renderFiguresFor(out_dir, s.render, g);
 
   const std::string status = m["status"].get<std::string>();
+  char sep[32] = "none (one follower)";
+  if (r.follower_max_deviation.size() > 1)
+    std::snprintf(sep, sizeof sep, "%.3f m", r.min_inter_robot_distance);
+  const std::string separation = sep;
   char buf[400];
   std::snprintf(
       buf, sizeof buf,
       "run: %s after %.1f s simulated (%d steps), %d maneuvers, min clearance %.3f m, min separation "
-      "%.3f m; results in %s",
+      "%s; results in %s",
       status.c_str(), r.time_of_flight, r.steps, r.rotation_maneuvers, r.min_obstacle_distance,
-      r.min_inter_robot_distance, out_dir.c_str());
+      separation.c_str(), out_dir.c_str());
   info(g, buf);
   if (!r.status_message.empty()) info(g, "run: " + r.status_message);
   return status == "success" ? kSuccess : kFlightFailed;
