@@ -313,4 +313,36 @@ Eigen::VectorXd FollowerProblem::pack(const std::vector<ControlElement>& element
   return x;
 }
 
+std::vector<ControlElement> brakingPlan(const ControlElement& current, const MotionLimits& lim, int n,
+                                        double dt) {
+  auto toward0 = [](double v, double step) {
+    return v > 0 ? std::max(0.0, v - step) : std::min(0.0, v + step);
+  };
+  std::vector<ControlElement> p(n);
+  ControlElement c = current;
+  for (auto& e : p) {
+    c.vt = toward0(c.vt, lim.accel_max * dt);
+    c.vn = toward0(c.vn, lim.accel_max * dt);
+    c.omega = toward0(c.omega, lim.omega_accel_max * dt);
+    e = ControlElement{0.0, c.vt, c.vn, c.omega, dt};
+  }
+  return p;
+}
+
+std::vector<ControlElement> safestPlan(const FollowerProblem& fp,
+                                       const std::vector<std::vector<ControlElement>>& plans) {
+  size_t best = 0;
+  double best_clear = -1e300, best_viol = 1e300;
+  for (size_t k = 0; k < plans.size(); ++k) {
+    const Eigen::VectorXd x = fp.pack(plans[k]);
+    const double clear = std::min(fp.clearanceMargin(x), 0.0), viol = maxViolation(fp, x);
+    if (clear > best_clear + 1e-9 || (clear > best_clear - 1e-9 && viol < best_viol)) {
+      best = k;
+      best_clear = clear;
+      best_viol = viol;
+    }
+  }
+  return plans[best];
+}
+
 }  // namespace vleader

@@ -73,42 +73,6 @@ std::vector<ControlElement> shifted(const std::vector<ControlElement>& plan, dou
 
 double speed(const ControlElement& c) { return std::hypot(c.vt, c.vn); }
 
-// The controls of `current` brought to zero as fast as the acceleration limits allow (thesis
-// 5.2.1: "forces ... to a hover as soon as possible").
-std::vector<ControlElement> brakingPlan(const ControlElement& current, const MotionLimits& lim, int n,
-                                        double dt) {
-  auto toward0 = [](double v, double step) {
-    return v > 0 ? std::max(0.0, v - step) : std::min(0.0, v + step);
-  };
-  std::vector<ControlElement> p(n);
-  ControlElement c = current;
-  for (auto& e : p) {
-    c.vt = toward0(c.vt, lim.accel_max * dt);
-    c.vn = toward0(c.vn, lim.accel_max * dt);
-    c.omega = toward0(c.omega, lim.omega_accel_max * dt);
-    e = ControlElement{0.0, c.vt, c.vn, c.omega, dt};
-  }
-  return p;
-}
-
-// When no plan meets every constraint: the one that keeps clearance best (obstacles are the
-// hard rule, thesis 4.5), then the one closest to feasible.
-std::vector<ControlElement> bestEffort(const FollowerProblem& fp,
-                                       const std::vector<std::vector<ControlElement>>& plans) {
-  size_t best = 0;
-  double best_clear = -1e300, best_viol = 1e300;
-  for (size_t k = 0; k < plans.size(); ++k) {
-    const Eigen::VectorXd x = fp.pack(plans[k]);
-    const double clear = std::min(fp.clearanceMargin(x), 0.0), viol = maxViolation(fp, x);
-    if (clear > best_clear + 1e-9 || (clear > best_clear - 1e-9 && viol < best_viol)) {
-      best = k;
-      best_clear = clear;
-      best_viol = viol;
-    }
-  }
-  return plans[best];
-}
-
 FlightEvent event(const char* type, double t, int robot, std::string message) {
   FlightEvent e;
   e.type = type;
@@ -546,7 +510,7 @@ std::vector<ControlElement> ClosedLoop::solveFollower(
         event("fallback", t, i + 1,
               "follower solve " + std::string(toString(sum.status)) + ": shifted previous plan"));
   } else {
-    next = bestEffort(fp, {fp.elements(sum.x), guess, brakingPlan(f.control, S.limits, Nf, dt)});
+    next = safestPlan(fp, {fp.elements(sum.x), guess, brakingPlan(f.control, S.limits, Nf, dt)});
     ++R.follower_fallbacks;
     ++R.follower_solver_failures;
     R.events.push_back(event("solver_failure", t, i + 1,

@@ -70,4 +70,14 @@ class FollowerProblem : public NlpProblem {
   std::vector<std::pair<int, int>> structure_;
 };
 
+/// The controls of `current` brought to zero as fast as the acceleration limits allow, over n
+/// elements of Δt (thesis 5.2.1: "forces ... to a hover as soon as possible").
+std::vector<ControlElement> brakingPlan(const ControlElement& current, const MotionLimits& limits, int n,
+                                        double dt);
+
+/// When no plan meets every constraint: the one that keeps clearance best (obstacles are the hard
+/// rule, thesis 4.5), among those the one closest to feasible; the first of equals.
+std::vector<ControlElement> safestPlan(const FollowerProblem& problem,
+                                       const std::vector<std::vector<ControlElement>>& plans);
+
 }  // namespace vleader
