@@ -39,13 +39,19 @@ nlohmann::json planMetrics(const Scenario& s, const LeaderPlan& p) {
 int runPlan(const std::string& scenario_path, const std::string& out_dir, bool figures,
             const GlobalOptions& g) {
   const Scenario s = loadScenario(scenario_path);
-  // A global plan knows the whole map, including obstacles that a flight discovers later.
+  // A global plan knows the whole map, including obstacles that a flight discovers later; the
+  // initial trajectory (thesis 4.4: feasible) is built and checked as `run` builds it, against the
+  // obstacles known at the start — one found later is the optimiser's to avoid (thesis 6.2).
   const DistanceField field(s.obstacles);
   checkStartAndGoal(s, field);
   const FormationGeometry formation = scenarioFormation(s);
+  std::vector<Obstacle> known;
+  for (const auto& o : s.obstacles)
+    if (o.knownFromStart()) known.push_back(o);
+  const DistanceField known_field(known);
   int M = 0;
-  const auto initial = scenarioInitialTrajectory(s, formation, field, &M);
-  checkInitialTrajectory(s, formation, field, initial);
+  const auto initial = scenarioInitialTrajectory(s, formation, known_field, &M);
+  checkInitialTrajectory(s, formation, known_field, initial);
 
   const LeaderProblemSetup setup = scenarioLeaderSetup(s, formation, field, M);
   LeaderPlanner planner;

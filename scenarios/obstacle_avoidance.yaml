@@ -9,7 +9,9 @@ map:
   obstacles:
     - {name: gap_left, type: box, center: [3.0, 2.1, 1.5], size: [0.4, 3.0, 3.0]}
     - {name: gap_right, type: box, center: [3.0, -2.1, 1.5], size: [0.4, 3.0, 3.0]}
-    - {name: surprise, type: box, center: [5.3, 0.0, 1.5], size: [0.5, 0.5, 3.0], discovered_within: 2.0}
+    # Discovered in flight (within 2 m) on the diagonal the formation takes after the gap: the
+    # leader re-plans around it (thesis 6.2, figure 17).
+    - {name: surprise, type: box, center: [6.0, 2.3, 1.5], size: [0.5, 0.5, 3.0], discovered_within: 2.0}
 
 start: {position: [0, 0, 1.5], yaw: 0}
 goal: {position: [7.5, 4, 1.5], tolerance: 0.3}

@@ -226,13 +226,13 @@ void LeaderPlanner::tryManeuvers(const LeaderProblemSetup& st, NlpSolverOptions 
       c.summary.solve_ms = plan.summary.solve_ms;
       c.summary.iterations = plan.summary.iterations;
       c.summary.message = plan.summary.message;
+      inserted += countManeuvers(c.elements) > countManeuvers(plan.elements);
       plan = std::move(c);
       hessian_ = std::move(hessian);
-      ++inserted;
     }
   if (tried > 0)
     plan.summary.message += "; insert_maneuvers: " + std::to_string(inserted) + " of " + std::to_string(tried) +
-                            " turns flown as maneuvers";
+                            " turns kept as maneuvers";
 }
 
 void LeaderPlanner::tryArcs(LeaderProblemSetup st, NlpSolverOptions o, LeaderPlan& plan) {

@@ -116,6 +116,19 @@ nlohmann::json planRotationCourse(const fs::path& dir, const std::string& name,
   return readJson(out + "/metrics.json");
 }
 
+// A global plan knows the whole map: the obstacle a flight of 6.2 discovers later is no reason to
+// refuse the initial trajectory (built against the obstacles known at the start); the plan flies
+// around it.
+TEST(ScenarioPlan, ObstacleAvoidancePlansAroundTheObstacleAFlightDiscovers) {
+  const std::string dir = outDir("plan_oa");
+  std::string out;
+  ASSERT_EQ(runVleader("plan " + scenario("obstacle_avoidance") + " -o " + dir + " --no-figures", &out), 0)
+      << out;
+  const auto m = readJson(dir + "/metrics.json");
+  EXPECT_TRUE(m["feasible"].get<bool>());
+  EXPECT_GE(m["min_obstacle_distance"].get<double>(), 0.15);  // safety distance of obstacle_avoidance.yaml
+}
+
 TEST(ScenarioPlan, RaisingTheRotationWeightReplacesManeuversByCurves) {
   // Thesis 5.3 / 6.6: on the 6.1 course, with α optimised, weight 0 keeps the initial trajectory's
   // two maneuvers and weight 1000 replaces them by curves (the channel is wide enough for arcs).
@@ -251,6 +264,20 @@ TEST(ScenarioFlight, ObstacleAvoidanceDeformsThroughTheGapAndReplansOnDiscovery)
       if (std::abs(track[k][0] - 3.0) < 0.5) worst_in_gap = std::max(worst_in_gap, dev[k].second);
   }
   EXPECT_GT(worst_in_gap, 0.1);
+  // The reaction: the same flight without the discovered obstacle keeps the diagonal; with it the
+  // leader's path moves by more than the obstacle's half width (0.25 m) plus the safety distance.
+  std::ifstream in(scenario("obstacle_avoidance"));
+  std::ostringstream without;
+  for (std::string line; std::getline(in, line);)
+    if (line.find("surprise") == std::string::npos) without << line << "\n";
+  const std::string plain = outDir("run_oa_plain");
+  std::ofstream(plain + ".yaml") << without.str();
+  ASSERT_EQ(runVleader("run " + plain + ".yaml -o " + plain + " --no-figures", &out), 0) << out;
+  const auto a = leaderTrack(dir, "leader"), b = leaderTrack(plain, "leader");
+  double moved = 0.0;
+  for (size_t k = 0; k < std::min(a.size(), b.size()); ++k)
+    moved = std::max(moved, std::hypot(a[k][0] - b[k][0], a[k][1] - b[k][1]));
+  EXPECT_GT(moved, 0.4);
 }
 
 TEST(ScenarioFlight, SlalomFliesAHighlyCurvedPathWithAManeuver) {
