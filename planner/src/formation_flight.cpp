@@ -394,7 +394,8 @@ void ClosedLoop::replanLeader() {
   discovered = false;
   R.leader_solve_ms.push_back(lp.summary.solve_ms);
   const LeaderPlan current = LeaderPlanner::judge(ls, plan);
-  if (lp.feasible && (!current.feasible || lp.terms.total <= current.terms.total + 1e-9)) {
+  const bool adopted = lp.feasible && (!current.feasible || lp.terms.total <= current.terms.total + 1e-9);
+  if (adopted) {
     if (force_replan)
       R.events.push_back(
           event("replan", t, 0, std::string("leader re-planned: ") + toString(lp.summary.status)));
@@ -409,6 +410,9 @@ void ClosedLoop::replanLeader() {
       plan.erase(plan.begin() + S.leader.horizon_fixed);
   }
   force_replan = false;
+  // The objective of the plan the leader flies on, at every re-plan (thesis figure 21).
+  const LeaderTerms& lt = adopted ? lp.terms : current.terms;
+  R.objectives.push_back({t, 0, lt.total, lt.obstacle, 0.0, lt.curvature, 0.0, 0.0});
 }
 
 // Predicted leader poses at t + kΔt (k = 1..Nf) along its plan.
