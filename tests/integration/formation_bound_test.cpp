@@ -53,7 +53,8 @@ std::vector<DeviationRow> deviationRows(const fs::path& dir) {
     std::vector<std::string> cells;
     std::stringstream ss(line);
     for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
-    if (cells.size() == 8) out.push_back({std::stod(cells[0]), cells[1], std::stod(cells[7])});
+    // The leader's rows (its objective at each re-plan) have no deviation.
+    if (cells.size() == 8 && cells[1] != "leader") out.push_back({std::stod(cells[0]), cells[1], std::stod(cells[7])});
   }
   return out;
 }
