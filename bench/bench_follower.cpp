@@ -55,7 +55,8 @@ void BM_FollowerMpcStep(benchmark::State& state) {
   const ControlElement current0{0.0, kSpeed, 0.0, 0.0, 0.25};
   const FollowerProblem first(stepSetup(field, start0, current0, 0));
   const SolveSummary r0 = solver.solve(first, first.pack(first.setup().reference));
-  if (!usable(r0.status)) {
+  // The closed loop flies any feasible result (a `stalled` SLSQP stop too), as here.
+  if (!usable(r0.status) && r0.max_violation >= 1e-4) {
     state.SkipWithError(r0.message.c_str());
     return;
   }
@@ -74,7 +75,7 @@ void BM_FollowerMpcStep(benchmark::State& state) {
     const SolveSummary r = solver.solve(problem, x0);
     iterations = r.iterations;
     cost = r.cost;
-    if (!usable(r.status)) ++failures;
+    if (!usable(r.status) && r.max_violation >= 1e-4) ++failures;
     benchmark::DoNotOptimize(r.x.data());
   }
   state.counters["iterations"] = iterations;

@@ -5,6 +5,7 @@
 
 #include "hessian_shift.hpp"
 #include "maneuver_search.hpp"
+#include "vleader/planner/rotation_penalty.hpp"
 #include "vleader/scene/distance_field.hpp"
 
 namespace vleader {
@@ -200,7 +201,14 @@ void LeaderPlanner::tryManeuvers(const LeaderProblemSetup& st, NlpSolverOptions 
   // Turns of the plan, and of the guess when the plan is not feasible (its arcs may be what is
   // infeasible): each flown as a maneuver instead (maneuver_search.hpp), re-solved warm; the
   // cheaper feasible plan (or any feasible one, when the plan is not) wins.
-  const double amin = st.settings.rotation_penalty.alpha_min;
+  // Every term of the objective is ≥ 0, and a plan with a maneuver pays at least its rotation
+  // penalty at the counting threshold and the migration's hover: a feasible plan cheaper than that
+  // cannot be beaten by a maneuver (corridor, weight 75: 26.9 against 295), so nothing is tried.
+  const auto& S = st.settings;
+  const double floor = S.weights.rotation * rotationPenalty(kManeuverThreshold, S.rotation_penalty) +
+                       S.weights.time * S.migration_time;
+  if (plan.feasible && plan.terms.total <= floor) return;
+  const double amin = S.rotation_penalty.alpha_min;
   std::vector<std::vector<ControlElement>> sources{plan.elements};
   if (!plan.feasible) sources.push_back(guess);
   // A candidate needs to be judged, not polished: it stops on a feasible plateau, at half the cap.

@@ -31,6 +31,7 @@ struct Fixture {
     s.settings.detection_distance = 1.5;
     s.settings.weights.curvature = 0.7;
     s.settings.weights.length = 0.3;
+    s.settings.formation_rows = true;  // exercised by the derivative tests
     return s;
   }
 };

@@ -53,6 +53,7 @@ struct LCorner {
     setup.formation = prepareFormation({{{0.3, 0.25, 0}, {0.3, -0.25, 0}}, 0.2});
     setup.limits = limits;
     setup.settings.dt = 0.25;
+    setup.settings.formation_rows = true;  // the formation must fit the corner, not the leader alone
   }
   std::vector<ControlElement> guess(CornerStyle corners) {
     WaypointOptions w;

@@ -67,7 +67,9 @@ struct LeaderSettings {
   double max_alpha_step = 0.25;  ///< [rad]
   /// The followers' desired positions get obstacle rows too: the formation may deform (thesis 6.2)
   /// but no desired position comes more than `formation_deformation` inside the safety distance.
-  bool formation_rows = true;
+  /// Off by default: the rows make global plans 4–7× slower, and the followers' own problems hold
+  /// the shipped flights' formations as well without them (docs/performance.md).
+  bool formation_rows = false;
   double formation_deformation = 0.3;  ///< [m]
   /// The leader's solver (docs/scenario-format.md `planner.solver`): vleader's SQP, 20–80× faster
   /// than Ipopt on the thesis scenarios at equal or lower cost (docs/performance.md).
