@@ -725,10 +725,26 @@ void readMinMax(const Value& v, Eigen::Vector3d& lo, Eigen::Vector3d& hi, bool p
 }
 
 void readStatistics(const Value& v, StatisticsSpec& st) {
-  const Mapping m(v, {"obstacles_per_run", "region", "size", "min_clearance", "weights", "runs"});
+  const Mapping m(v, {"obstacles_per_run", "region", "size", "near", "near_distance", "min_clearance", "weights",
+                      "runs"});
   m.integer("obstacles_per_run", st.obstacles_per_run, 1, 1000);
   readMinMax(m.require("region"), st.region_min, st.region_max, false);
   if (auto sz = m.get("size")) readMinMax(*sz, st.size_min, st.size_max, true);
+  if (auto near = m.get("near")) {
+    for (const auto& item : near->list()) {
+      const std::string w = item.word({"initial_path", "straight_line", "maneuvers"});
+      st.near.push_back(w == "initial_path"    ? StatsNear::InitialPath
+                        : w == "straight_line" ? StatsNear::StraightLine
+                                               : StatsNear::Maneuvers);
+    }
+  }
+  if (auto d = m.get("near_distance")) {
+    const Mapping dm(*d, {"min", "max"});
+    dm.number("min", st.near_min);
+    dm.number("max", st.near_max);
+    dm.nonNegative("min", st.near_min);
+    if (!(st.near_max >= st.near_min)) dm.failAt("max", "must be >= min " + Fmt::fmt(st.near_min));
+  }
   m.number("min_clearance", st.min_clearance);
   m.nonNegative("min_clearance", st.min_clearance);
   if (auto w = m.get("weights")) {

@@ -12,6 +12,7 @@
 
 #include "vleader/common/input_error.hpp"
 #include "vleader/planner/initial_trajectory.hpp"
+#include "vleader/planner/kinematics.hpp"
 #include "vleader/planner/leader_planner.hpp"
 #include "vleader/scenarios/scenario_setup.hpp"
 #include "vleader/scene/distance_field.hpp"
@@ -46,6 +47,37 @@ double uniform(std::mt19937_64& g, double lo, double hi) { return lo + (hi - lo)
 double pointBoxDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& center,
                         const Eigen::Vector3d& half) {
   return ((p - center).cwiseAbs() - half).cwiseMax(0.0).norm();
+}
+
+/// Horizontal distance from a point to a box's footprint (0 above or below it).
+double footprintDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& center, const Eigen::Vector3d& half) {
+  return ((p - center).head<2>().cwiseAbs() - half.head<2>()).cwiseMax(0.0).norm();
+}
+
+/// Points every ~4 cm from a to b, both included.
+std::vector<Eigen::Vector3d> segmentPoints(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.04)));
+  std::vector<Eigen::Vector3d> pts;
+  for (int k = 0; k <= n; ++k) pts.push_back(a + (b - a) * (static_cast<double>(k) / n));
+  return pts;
+}
+
+/// The formation centre where each maneuver of `elements` starts (the corner the formation turns
+/// about, 5.2.2).
+std::vector<Eigen::Vector3d> maneuverCentres(const Pose& start, const std::vector<ControlElement>& elements,
+                                             const MigrationModel& m) {
+  std::vector<Eigen::Vector3d> out;
+  for (std::size_t j = 0; j < elements.size(); ++j) {
+    if (std::abs(elements[j].alpha) <= 0.05) continue;  // the maneuver threshold (leader_planner)
+    const std::vector<ControlElement> before(elements.begin(), elements.begin() + static_cast<long>(j));
+    const Pose p = endPose(start, before, m);
+    const double c = std::cos(p.yaw), sn = std::sin(p.yaw);
+    const Eigen::Vector2d& o = m.center_offset;
+    Eigen::Vector3d centre = p.position;
+    centre.head<2>() += Eigen::Vector2d(c * o.x() - sn * o.y(), sn * o.x() + c * o.y());
+    out.push_back(centre);
+  }
+  return out;
 }
 
 bool boxesOverlap(const Eigen::Vector3d& ca, const Eigen::Vector3d& ha, const Eigen::Vector3d& cb,
@@ -140,11 +172,55 @@ StatsProblem prepareStatistics(const Scenario& s) {
     p.initial_path.push_back(t.pose.position);
   p.initial_path.push_back(s.start.position);
   p.initial_path.push_back(s.goal);
+  p.straight_line = segmentPoints(s.start.position, s.goal);
+  p.maneuvers = maneuverCentres(start, p.initial, p.formation.migration);
+  if (p.maneuvers.empty() && std::count(spec.near.begin(), spec.near.end(), StatsNear::Maneuvers) > 0)
+    throw InputError(at, "near: maneuvers, but the initial trajectory has no maneuver");
+  for (const auto& o : s.obstacles) {
+    const Aabb b = bounds(o);
+    p.fixed_bounds.emplace_back(b.min, b.max);
+  }
   return p;
 }
 
-RandomObstacles randomObstacles(const StatisticsSpec& spec, const std::vector<Eigen::Vector3d>& keep_clear,
-                                double robot_radius, std::uint64_t run_seed, int max_tries) {
+const std::vector<Eigen::Vector3d>& StatsProblem::nearPoints(StatsNear n) const {
+  switch (n) {
+    case StatsNear::InitialPath:
+      return initial_path;
+    case StatsNear::StraightLine:
+      return straight_line;
+    case StatsNear::Maneuvers:
+      break;
+  }
+  return maneuvers;
+}
+
+namespace {
+
+/// Whether a candidate box (centre, half size) is acceptable as box i (randomObstacles' rules).
+bool acceptable(const StatisticsSpec& spec, const StatsProblem& problem, double need, std::size_t i,
+                const Eigen::Vector3d& center, const Eigen::Vector3d& half,
+                const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& placed) {
+  const auto& clear = problem.initial_path;
+  if (!std::all_of(clear.begin(), clear.end(),
+                   [&](const Eigen::Vector3d& p) { return pointBoxDistance(p, center, half) >= need; }))
+    return false;
+  if (std::any_of(placed.begin(), placed.end(),
+                  [&](const auto& b) { return boxesOverlap(center, half, b.first, b.second); }))
+    return false;
+  for (const auto& [lo, hi] : problem.fixed_bounds)
+    if (boxesOverlap(center, half, 0.5 * (lo + hi), 0.5 * (hi - lo))) return false;
+  if (spec.near.empty()) return true;
+  double d = std::numeric_limits<double>::infinity();
+  for (const auto& p : problem.nearPoints(spec.near[i % spec.near.size()]))
+    d = std::min(d, footprintDistance(p, center, half));
+  return d >= spec.near_min && d <= spec.near_max;
+}
+
+}  // namespace
+
+RandomObstacles randomObstacles(const StatisticsSpec& spec, const StatsProblem& problem, double robot_radius,
+                                std::uint64_t run_seed, int max_tries) {
   RandomObstacles out;
   std::mt19937_64 g(run_seed);
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> placed;  // centre, half size
@@ -157,10 +233,7 @@ RandomObstacles randomObstacles(const StatisticsSpec& spec, const std::vector<Ei
       for (int a = 0; a < 3; ++a) size[a] = uniform(g, spec.size_min[a], spec.size_max[a]);
       for (int a = 0; a < 3; ++a) center[a] = uniform(g, spec.region_min[a], spec.region_max[a]);
       const Eigen::Vector3d half = 0.5 * size;
-      ok = std::all_of(keep_clear.begin(), keep_clear.end(),
-                       [&](const Eigen::Vector3d& p) { return pointBoxDistance(p, center, half) >= need; }) &&
-           std::none_of(placed.begin(), placed.end(),
-                        [&](const auto& b) { return boxesOverlap(center, half, b.first, b.second); });
+      ok = acceptable(spec, problem, need, static_cast<std::size_t>(i), center, half, placed);
       if (ok) placed.emplace_back(center, half);
     }
     if (!ok) return out;
@@ -178,7 +251,7 @@ StatsRunDetail solveStatsRun(const Scenario& s, const StatsProblem& problem, Lea
   r.run = run;
   r.weight = weight;
   r.seed = statsRunSeed(seed, run);
-  const RandomObstacles boxes = randomObstacles(*s.statistics, problem.initial_path, s.robot_radius, r.seed);
+  const RandomObstacles boxes = randomObstacles(*s.statistics, problem, s.robot_radius, r.seed);
   d.obstacles = s.obstacles;
   d.obstacles.insert(d.obstacles.end(), boxes.boxes.begin(), boxes.boxes.end());
   if (!boxes.complete) {

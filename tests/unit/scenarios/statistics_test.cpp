@@ -42,8 +42,8 @@ class StatsGenerator : public ::testing::Test {
 TEST_F(StatsGenerator, SameSeedAndRunGiveSameBoxes) {
   const auto& spec = *scenario.statistics;
   for (int run = 0; run < 5; ++run) {
-    const auto a = randomObstacles(spec, problem.initial_path, scenario.robot_radius, statsRunSeed(1, run));
-    const auto b = randomObstacles(spec, problem.initial_path, scenario.robot_radius, statsRunSeed(1, run));
+    const auto a = randomObstacles(spec, problem, scenario.robot_radius, statsRunSeed(1, run));
+    const auto b = randomObstacles(spec, problem, scenario.robot_radius, statsRunSeed(1, run));
     ASSERT_TRUE(a.complete);
     ASSERT_EQ(a.boxes.size(), b.boxes.size());
     EXPECT_EQ(a.tries, b.tries);
@@ -53,8 +53,8 @@ TEST_F(StatsGenerator, SameSeedAndRunGiveSameBoxes) {
 
 TEST_F(StatsGenerator, DifferentRunsGiveDifferentBoxes) {
   const auto& spec = *scenario.statistics;
-  const auto a = randomObstacles(spec, problem.initial_path, scenario.robot_radius, statsRunSeed(1, 0));
-  const auto b = randomObstacles(spec, problem.initial_path, scenario.robot_radius, statsRunSeed(1, 1));
+  const auto a = randomObstacles(spec, problem, scenario.robot_radius, statsRunSeed(1, 0));
+  const auto b = randomObstacles(spec, problem, scenario.robot_radius, statsRunSeed(1, 1));
   ASSERT_TRUE(a.complete && b.complete);
   EXPECT_NE(corners(a.boxes[0]), corners(b.boxes[0]));
 }
@@ -63,7 +63,7 @@ TEST_F(StatsGenerator, BoxesKeepTheInitialTrajectoryClearAndStayInRange) {
   const auto& spec = *scenario.statistics;
   const Pose start{scenario.start.position, scenario.start.yaw};
   for (int run = 0; run < 40; ++run) {
-    const auto r = randomObstacles(spec, problem.initial_path, scenario.robot_radius, statsRunSeed(3, run));
+    const auto r = randomObstacles(spec, problem, scenario.robot_radius, statsRunSeed(3, run));
     ASSERT_TRUE(r.complete) << "run " << run;
     ASSERT_EQ(static_cast<int>(r.boxes.size()), spec.obstacles_per_run);
     for (const auto& box : r.boxes) {
@@ -93,7 +93,9 @@ TEST(StatsGeneratorLimits, ReportsWhenBoxesCannotBePlaced) {
   spec.region_max = Eigen::Vector3d(1, 1, 1);
   spec.size_min = spec.size_max = Eigen::Vector3d::Constant(1.0);
   spec.min_clearance = 5.0;  // nowhere in the region is 5 m from the origin's point
-  const auto r = randomObstacles(spec, {Eigen::Vector3d::Zero()}, 0.1, 42, 100);
+  StatsProblem origin;
+  origin.initial_path = {Eigen::Vector3d::Zero()};
+  const auto r = randomObstacles(spec, origin, 0.1, 42, 100);
   EXPECT_FALSE(r.complete);
   EXPECT_EQ(r.tries, 100);
 }

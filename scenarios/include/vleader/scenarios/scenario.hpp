@@ -54,9 +54,19 @@ struct RenderSpec {
   double snapshot_interval = 0.0;  ///< robot glyphs every N s (0: automatic)
 };
 
+/// What a random obstacle of the statistical analysis is placed near (thesis 6.6: where it can
+/// matter): the leader's initial path, the straight segment start -> goal (where the optimiser goes
+/// when it drops maneuvers), or the formation centre at each maneuver of the initial trajectory.
+enum class StatsNear { InitialPath, StraightLine, Maneuvers };
+
 /// The random obstacles of the statistical analysis (thesis 6.6).
 struct StatisticsSpec {
   int obstacles_per_run = 2;
+  /// Box i is placed near near[i % near.size()]: its footprint within [near_min, near_max] of the
+  /// reference, horizontally. Empty: anywhere in the region.
+  std::vector<StatsNear> near;
+  double near_min = 0.0;  ///< [m]
+  double near_max = 1.0;  ///< [m]
   Eigen::Vector3d region_min = Eigen::Vector3d::Zero();
   Eigen::Vector3d region_max = Eigen::Vector3d::Zero();
   Eigen::Vector3d size_min = Eigen::Vector3d::Constant(0.5);

@@ -42,6 +42,12 @@ struct StatsProblem {
   std::vector<ControlElement> initial;
   int variable_elements = 0;
   std::vector<Eigen::Vector3d> initial_path;  ///< leader positions every ~4 cm, start and end included
+  /// The references of `statistics.near`, as points: the initial path; the segment start -> goal
+  /// every ~4 cm; the formation centre at each maneuver of the initial trajectory.
+  std::vector<Eigen::Vector3d> straight_line, maneuvers;
+  /// Bounds of the scenario's own obstacles: random boxes go in free space only.
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> fixed_bounds;  ///< min, max
+  const std::vector<Eigen::Vector3d>& nearPoints(StatsNear n) const;
 };
 
 /// Checks the scenario has a `statistics` block, builds and checks the initial trajectory against
@@ -57,13 +63,15 @@ struct RandomObstacles {
 
 /// Places spec.obstacles_per_run boxes uniformly in the region (centres inside it, sizes uniform in
 /// [size_min, size_max]) by rejection sampling with at most `max_tries` candidates per box: a box is
-/// rejected when any point of `keep_clear` is closer than robot_radius + min_clearance to it (the
-/// distance of the robot's surface, as the planner measures clearance) or when it overlaps one
-/// already placed. Pure function of its arguments: draws come from std::mt19937_64 seeded with
-/// `run_seed`, mapped to [0, 1) by this file (not std::uniform_real_distribution, whose output
-/// differs between standard libraries).
-RandomObstacles randomObstacles(const StatisticsSpec& spec, const std::vector<Eigen::Vector3d>& keep_clear,
-                                double robot_radius, std::uint64_t run_seed, int max_tries = 10000);
+/// rejected when any point of problem.initial_path is closer than robot_radius + min_clearance to it
+/// (the distance of the robot's surface, as the planner measures clearance, so the initial
+/// trajectory stays feasible: thesis 6.6), when it overlaps a box already placed or one of the
+/// scenario's obstacles, or when spec.near is given and box i's footprint is not within
+/// [near_min, near_max] of reference near[i % near.size()]. Pure function of its arguments: draws
+/// come from std::mt19937_64 seeded with `run_seed`, mapped to [0, 1) by this file (not
+/// std::uniform_real_distribution, whose output differs between standard libraries).
+RandomObstacles randomObstacles(const StatisticsSpec& spec, const StatsProblem& problem, double robot_radius,
+                                std::uint64_t run_seed, int max_tries = 10000);
 
 /// One optimisation of a batch.
 struct StatsRunResult {
