@@ -1,23 +1,23 @@
 name: statistics
 description: "Thesis 6.6 (table 6): fixed start, goal and initial trajectory with two maneuvers; two random obstacles per run"
 
-# The 6.1 course (table 1 formation) with two random boxes per run inside the channel. In open
-# space our optimiser bends the two legs into a diagonal even at weight 0 (unlike the thesis'
-# CFSQP runs), so the course is walled: curves must fit the channel to replace a maneuver.
-# Two tall blocks leave a Z-shaped channel, at least 1 m wide on every leg: east along y = 0,
-# north along x = 4, east along y = 4. The straight line start -> goal crosses both blocks.
+# A Z-shaped course of the thesis' length (east 8 m, north 8 m, east 8 m; 20-30 s of flight) with
+# the table 1 formation. docs/statistics.md explains every choice; in short:
+# - Three blocks leave a Z corridor 3.2 m wide (1.6 m either side of the legs). Without them the
+#   shortest way to the goal is the straight line, and at weight 0 no run kept both maneuvers
+#   (20 runs, none with two, 15 with none): the rotation penalty would have nothing to act on.
+#   Each turn faces a block (block_b ahead of the first leg, block_c ahead of the second) and the
+#   other block keeps the formation from turning early, so a maneuver is the natural way round a
+#   corner, a curve the alternative (thesis 5.3, 6.3).
+# - Two random boxes per run near the corners, where they change what a curve costs (statistics).
 map:
   obstacles:
-    - {name: block_a, type: box, center: [1.5, 3.25, 1.5], size: [3.0, 3.5, 3.0]}
-    - {name: block_b, type: box, center: [7.0, 0.75, 1.5], size: [4.0, 3.5, 3.0]}
-    # Boundary walls close the channel, so the Z is the only way.
-    - {name: wall_south, type: box, center: [4.0, -1.1, 1.5], size: [11.0, 0.2, 3.0]}
-    - {name: wall_north, type: box, center: [5.0, 5.1, 1.5], size: [11.0, 0.2, 3.0]}
-    - {name: wall_west, type: box, center: [-1.6, 0.25, 1.5], size: [0.2, 2.5, 3.0]}
-    - {name: wall_east, type: box, center: [10.1, 3.75, 1.5], size: [0.2, 2.5, 3.0]}
+    - {name: block_a, type: box, center: [1.7, 5.6, 1.5], size: [9.4, 8.0, 3.0]}
+    - {name: block_b, type: box, center: [14.3, 0.9, 1.5], size: [9.4, 11.0, 3.0]}
+    - {name: block_c, type: box, center: [8.0, 10.85, 1.5], size: [22.0, 2.5, 3.0]}
 
 start: {position: [0, 0, 1.5], yaw: 0}
-goal: {position: [8, 4, 1.5], tolerance: 0.3}
+goal: {position: [16, 8, 1.5], tolerance: 0.3}
 
 formation:
   followers:  # table 1
@@ -33,24 +33,38 @@ min_separation: 0.3
 limits: {vt_min: 0.0, vt_max: 1.0, vn_max: 0.5, omega_max: 1.0, accel_max: 1.0, omega_accel_max: 2.0}
 
 planner:
-  # 6.1 tests the maneuver itself: the initial trajectory's two maneuvers are flown as given
-  # (with weight 75 the optimiser would replace them by arcs, thesis 6.6).
   horizon_fixed: 6
-  horizon_variable: 10
+  horizon_variable: 14  # 14 elements of at most 2.5 s: the 24 m initial trajectory at 0.8 m/s
   dt: 0.25
+  dt_max: 2.5
+  # The thesis gives the rotation weights of table 6 but not the other weights. These are the
+  # defaults x 40 (obstacle x 200, curvature x 80), so that the penalty's plateau
+  # w (|α|/c + ln(b α_min + 1)) meets the other terms between the table's weights 25 and 1000:
+  # - curvature 1 per rad against time 1 per s: a curve round a corner (≥ π/2 rad) costs about
+  #   as much as a maneuver's hover (≈ 2.5 s), so at weight 0 the maneuvers are kept (thesis 5.3:
+  #   a maneuver "much longer and more complex" than a curve is not used, a cheaper one is);
+  # - obstacle 5 x time: the corridor's penalty keeps the plan off the walls, so a curve that
+  #   cuts a corner pays for it (thesis 6.6: the min obstacle distance falls with the weight).
+  weights: {obstacle: 200, curvature: 40, length: 4, time: 40, goal: 400, smoothness: 2}
 
 initial:
   type: waypoints
-  waypoints: [[4, 0, 1.5], [4, 4, 1.5], [8, 4, 1.5]]
+  waypoints: [[8, 0, 1.5], [8, 8, 1.5], [16, 8, 1.5]]
   corners: maneuver
   speed: 0.8
 
-simulation: {max_time: 60, seed: 1}
+simulation: {max_time: 80, seed: 1}
 
 statistics:
   obstacles_per_run: 2
-  region: {min: [-1.0, -0.9, 1.0], max: [9.8, 4.9, 2.0]}
-  size: {min: [0.2, 0.2, 0.5], max: [0.5, 0.5, 1.5]}
-  min_clearance: 0.5
+  # Centres at flight level (z = 1.5), heights 1-2 m: every box spans the flight level.
+  region: {min: [-2.0, -3.6, 1.5], max: [18.0, 10.6, 1.5]}
+  size: {min: [0.3, 0.3, 1.0], max: [1.6, 1.6, 2.0]}
+  # Both boxes within 1.5 m of a corner of the initial trajectory (the formation centre where a
+  # maneuver starts): in free space (never inside a block) and where they change what the curve
+  # replacing a maneuver costs, so the weight at which a run gives its maneuvers up varies.
+  near: [maneuvers]
+  near_distance: {min: 0.0, max: 1.5}
+  min_clearance: 0.3  # the initial trajectory stays feasible (thesis 6.6)
   weights: [0, 25, 50, 75, 150, 300, 1000]
   runs: 300

@@ -1,6 +1,7 @@
 // `vleader stats` / `stats-merge` through the real binary on a reduced batch (6 runs x weights
 // {0, 1000}): merged shards equal the unsharded batch byte for byte, --jobs does not change the
-// result, an interrupted batch resumes, the thesis' trends (6.6) hold, bad arguments exit 2.
+// result, an interrupted batch resumes, bad arguments exit 2; and on 24 runs x the seven weights,
+// the shape of the thesis' Table 6 (6.6).
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -8,7 +9,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
+#include <vector>
 
 #include "vleader/scenarios/statistics.hpp"
 
@@ -111,39 +114,46 @@ TEST_F(StatsBatch, InterruptedBatchResumesWithoutRecomputing) {
   EXPECT_FALSE(fs::exists(dir("resumed") + "/runs.partial.csv"));
 }
 
-TEST_F(StatsBatch, FollowsTheThesisTrends) {
-  // Thesis 6.6: a higher rotation weight keeps fewer maneuvers, replacing them by curves.
-  const auto runs = parseRunsCsv(slurp(dir("all") + "/runs.csv"), "runs.csv");
-  const auto t = statsTable(runs, {0, 1000});
-  int maneuvers_0 = 0, maneuvers_1000 = 0;
-  for (const auto& r : runs) (r.weight == 0 ? maneuvers_0 : maneuvers_1000) += r.rotation_maneuvers;
-  EXPECT_LE(maneuvers_1000, maneuvers_0);
-  EXPECT_LE(t[1].maneuvers_2, t[0].maneuvers_2);
-  EXPECT_GE(t[1].avg_curvature, t[0].avg_curvature) << slurp(dir("all") + "/table.md");
-}
-
 TEST_F(StatsBatch, EveryRunIsFeasible) {
   for (const auto& r : parseRunsCsv(slurp(dir("all") + "/runs.csv"), "runs.csv"))
     EXPECT_TRUE(r.feasible) << "run " << r.run << " weight " << r.weight << ": " << r.status;
 }
 
-// Runs 39 (weight 75), 121 (50) and 138 (300) of the default batch once ended infeasible: a
-// result that went through an obstacle outside its candidate rows, a repair that stalled inside
-// it, a plan whose sampled rows missed what the fine clearance check found. 420 plans of the
-// full batch around them, every one feasible, with the thesis' trend between them.
-TEST(StatsFullBatch, TheOnceInfeasibleRunsAreFeasible) {
-  const fs::path out = fs::temp_directory_path() / ("vleader_stats_hard_" + std::to_string(::getpid()));
+// Thesis 6.6, Table 6, on a reduced batch of the shipped course (24 runs, all seven weights): the
+// higher the rotation weight, the fewer maneuvers, replaced by curves that come closer to the
+// obstacles. Not an exact table (runs are local optima), so the checks allow noise where said.
+TEST(StatsTrend, FollowsTheShapeOfTable6) {
+  constexpr int kRuns = 24;
+  const std::vector<double> weights = {0, 25, 50, 75, 150, 300, 1000};
+  const fs::path out = fs::temp_directory_path() / ("vleader_stats_trend_" + std::to_string(::getpid()));
   fs::remove_all(out);
-  ASSERT_EQ(vleader("stats " + kScenario + " -o " + out.string() +
-                    " --runs 140 --weights 50,75,300 --jobs 2 --no-figures"),
-            0);
+  ASSERT_EQ(vleader("stats " + kScenario + " -o " + out.string() + " --runs " + std::to_string(kRuns) +
+                    " --jobs 2 --no-figures"),
+            0)
+      << "exit 0: every run feasible";
   const auto runs = parseRunsCsv(slurp((out / "runs.csv").string()), "runs.csv");
-  ASSERT_EQ(runs.size(), 420u);
-  for (const auto& r : runs)
-    EXPECT_TRUE(r.feasible) << "run " << r.run << " weight " << r.weight << ": " << r.status;
-  const auto t = statsTable(runs, {50, 75, 300});
-  // At these weights a kept maneuver costs ≥ 330 against seconds of flight: most runs drop both.
-  for (const auto& row : t) EXPECT_LT(row.maneuvers_2, 140 / 5);
+  ASSERT_EQ(runs.size(), kRuns * weights.size());
+  const auto t = statsTable(runs, weights);
+  const std::string table = slurp((out / "table.md").string());
+  std::set<int> distinct;
+  bool one_maneuver = false;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    EXPECT_EQ(t[k].feasible, kRuns) << table;
+    distinct.insert(t[k].maneuvers_2);
+    one_maneuver = one_maneuver || t[k].maneuvers_1 > 0;
+    // Monotone within noise: a run may keep at a higher weight a maneuver it gave up at a lower
+    // one (each weight is its own local optimum), one run in 24 of slack.
+    if (k > 0) EXPECT_LE(t[k].maneuvers_2, t[k - 1].maneuvers_2 + 1) << table;
+    if (k > 0) EXPECT_GE(t[k].avg_curvature, t[k - 1].avg_curvature - 0.05) << table;
+  }
+  // Thesis: 299 of 300 keep both at weight 0, 38 at 1000; here ≥ 95 % and ≤ 40 %.
+  EXPECT_GE(t.front().maneuvers_2, kRuns * 95 / 100) << table;
+  EXPECT_LE(t.back().maneuvers_2, kRuns * 40 / 100) << table;
+  EXPECT_GE(distinct.size(), 4u) << "a gradual fall, not a step\n" << table;
+  EXPECT_TRUE(one_maneuver) << "some runs give up one maneuver only\n" << table;
+  // Curves replace maneuvers (≥ π/2 rad each) and cut the corners closer to the obstacles.
+  EXPECT_GT(t.back().avg_curvature, t.front().avg_curvature + 1.0) << table;
+  EXPECT_LT(t.back().avg_min_obstacle_distance, t.front().avg_min_obstacle_distance) << table;
   fs::remove_all(out);
 }
 

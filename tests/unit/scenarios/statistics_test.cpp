@@ -87,6 +87,85 @@ TEST_F(StatsGenerator, BoxesKeepTheInitialTrajectoryClearAndStayInRange) {
   }
 }
 
+TEST_F(StatsGenerator, BoxesLieNearTheManeuversInFreeSpaceAtFlightLevel) {
+  // The shipped course (thesis 6.6): boxes near the initial trajectory's corners, never inside
+  // or touching a block, spanning the flight level.
+  const auto& spec = *scenario.statistics;
+  ASSERT_EQ(spec.near, std::vector<StatsNear>{StatsNear::Maneuvers});
+  ASSERT_EQ(problem.maneuvers.size(), 2u);
+  // The corners are the formation centre's waypoints (corners: maneuver).
+  EXPECT_LT((problem.maneuvers[0] - scenario.initial.waypoints[0]).norm(), 1e-6);
+  EXPECT_LT((problem.maneuvers[1] - scenario.initial.waypoints[1]).norm(), 1e-6);
+  for (int run = 0; run < 40; ++run) {
+    const auto r = randomObstacles(spec, problem, scenario.robot_radius, statsRunSeed(5, run));
+    ASSERT_TRUE(r.complete) << "run " << run;
+    for (const auto& box : r.boxes) {
+      const Aabb bb = bounds(box);
+      double near = 1e9;  // horizontal distance of the footprint to the nearest corner
+      for (const auto& c : problem.maneuvers)
+        near = std::min(near, (c.head<2>() - c.head<2>().cwiseMax(bb.min.head<2>()).cwiseMin(bb.max.head<2>()))
+                                  .norm());
+      EXPECT_LE(near, spec.near_max + 1e-9) << "run " << run;
+      EXPECT_LE(bb.min.z(), scenario.start.position.z());
+      EXPECT_GE(bb.max.z(), scenario.start.position.z());
+      for (const auto& block : scenario.obstacles) {
+        const Aabb o = bounds(block);
+        const bool overlap = (bb.min.array() < o.max.array()).all() && (o.min.array() < bb.max.array()).all();
+        EXPECT_FALSE(overlap) << "run " << run << ": a box inside " << block.name;
+      }
+    }
+  }
+}
+
+TEST(StatsGeneratorNear, EachBoxGoesNearItsOwnReference) {
+  // near: [straight_line, maneuvers] within 0.5-1 m: box 0 by the line start -> goal, box 1 by the
+  // corner (10, 0), 7 m from the line, so each box can only be near its own reference.
+  const Scenario s = loadScenarioFromString(
+      "name: t\nstart: {position: [0, 0, 1.5]}\ngoal: {position: [10, 10, 1.5]}\n"
+      "formation:\n  followers:\n    - {p: 0.3, q: 0.3}\n    - {p: 0.3, q: -0.3}\n    - {p: 0.8, q: 0.3}\n    - {p: 0.8, q: -0.3}\n"
+      "initial: {type: waypoints, waypoints: [[10, 0, 1.5], [10, 10, 1.5]], corners: maneuver}\n"
+      "statistics: {region: {min: [-2, -2, 1.5], max: [12, 12, 1.5]}, size: {min: [0.3, 0.3, 1], max: [0.5, 0.5, 1]},"
+      " near: [straight_line, maneuvers], near_distance: {min: 0.5, max: 1.0}}\n",
+      "test.yaml");
+  const StatsProblem p = prepareStatistics(s);
+  ASSERT_EQ(p.maneuvers.size(), 1u);
+  for (int run = 0; run < 10; ++run) {
+    const auto r = randomObstacles(*s.statistics, p, s.robot_radius, statsRunSeed(1, run));
+    ASSERT_TRUE(r.complete);
+    const Aabb b0 = bounds(r.boxes[0]), b1 = bounds(r.boxes[1]);
+    const Eigen::Vector2d c0 = 0.5 * (b0.min + b0.max).head<2>(), c1 = 0.5 * (b1.min + b1.max).head<2>();
+    // A centre is within 1 m + half the box's diagonal (≤ 0.36 m) of its reference.
+    EXPECT_LT(std::abs(c0.x() - c0.y()) / std::sqrt(2.0), 1.0 + 0.36) << "run " << run;
+    EXPECT_LT((c1 - p.maneuvers[0].head<2>()).norm(), 1.0 + 0.36) << "run " << run;
+  }
+}
+
+TEST(StatsGeneratorNear, LoaderRejectsBadNearKeys) {
+  const std::string head =
+      "name: t\nstart: {position: [0, 0, 1.5]}\ngoal: {position: [5, 0, 1.5]}\n"
+      "formation:\n  followers:\n    - {p: 0.3, q: 0.3}\n    - {p: 0.3, q: -0.3}\n    - {p: 0.8, q: 0.3}\n    - {p: 0.8, q: -0.3}\n"
+      "statistics: {region: {min: [0, 0, 0], max: [5, 5, 3]}, ";
+  auto message = [&](const std::string& tail) {
+    try {
+      loadScenarioFromString(head + tail + "}\n", "test.yaml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("near: [corners]").find("statistics.near"), std::string::npos);
+  EXPECT_NE(message("near_distance: {min: 1, max: 0.5}").find("statistics.near_distance.max"), std::string::npos);
+  EXPECT_NE(message("near_distance: {min: -1}").find("statistics.near_distance.min"), std::string::npos);
+  // A straight initial trajectory has no maneuver to be near.
+  const Scenario s = loadScenarioFromString(head + "near: [maneuvers]}\n", "test.yaml");
+  try {
+    prepareStatistics(s);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no maneuver"), std::string::npos) << e.what();
+  }
+}
+
 TEST(StatsGeneratorLimits, ReportsWhenBoxesCannotBePlaced) {
   StatisticsSpec spec;
   spec.region_min = Eigen::Vector3d(-1, -1, -1);
