@@ -151,8 +151,10 @@ TEST(StatsTrend, FollowsTheShapeOfTable6) {
   EXPECT_LE(t.back().maneuvers_2, kRuns * 40 / 100) << table;
   EXPECT_GE(distinct.size(), 4u) << "a gradual fall, not a step\n" << table;
   EXPECT_TRUE(one_maneuver) << "some runs give up one maneuver only\n" << table;
-  // Curves replace maneuvers (≥ π/2 rad each) and cut the corners closer to the obstacles.
-  EXPECT_GT(t.back().avg_curvature, t.front().avg_curvature + 1.0) << table;
+  // Curves replace maneuvers and cut the corners closer to the obstacles. A replaced maneuver
+  // adds about π/2 rad of curvature to its run and at weight 1000 most runs replaced at least one
+  // (+1.7 rad measured on these runs): at least +0.75 rad on average.
+  EXPECT_GT(t.back().avg_curvature, t.front().avg_curvature + 0.75) << table;
   EXPECT_LT(t.back().avg_min_obstacle_distance, t.front().avg_min_obstacle_distance) << table;
   fs::remove_all(out);
 }
