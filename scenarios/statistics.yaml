@@ -38,6 +38,9 @@ planner:
   horizon_variable: 14  # 14 elements of at most 2.5 s: the 24 m initial trajectory at 0.8 m/s
   dt: 0.25
   dt_max: 2.5
+  # Every accepted SQP iterate keeps the obstacle and formation rows, as the thesis' CFSQP does
+  # (thesis 4.2): the table it gives is the one beside the thesis' (docs/statistics.md).
+  feasible_iterates: true
   # The thesis gives the rotation weights of table 6 but not the other weights. These are the
   # defaults x 150 (obstacle x 450, curvature x 300), so that the penalty's plateau
   # w (|α|/c + ln(b α_min + 1)) meets the other terms between the table's weights 25 and 1000:
