@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <memory>
-#include <sstream>
 
 #include "vleader/planner/follower_problem.hpp"
 #include "vleader/planner/initial_trajectory.hpp"
@@ -21,18 +21,26 @@ const char* toString(FlightStatus s) {
       return "max_time";
     case FlightStatus::Collision:
       return "collision";
+    case FlightStatus::FormationBroken:
+      return "formation_broken";
+    case FlightStatus::NotSettled:
+      return "not_settled";
   }
   return "max_time";
 }
 
 namespace {
 
-constexpr double kManeuver = 0.05;  // [rad] |α| above this is a maneuver (issue 3)
+constexpr double kManeuver = 0.05;         // [rad] |α| above this is a maneuver
+constexpr double kNoDeviationBound = 1e3;  // [m] farther than any flight: the bound row never binds
 
 struct Follower {
   Pose pose;
   ControlElement control;
   std::vector<ControlElement> plan;  // N elements, warm start
+  double place_arc = 0.0;            // leader arc of where it is along its place's path (never back)
+  double far_since = -1.0;           // farther than the break distance since then
+  int deviation_event = -1;          // index of its open deviation event in FlightResult::events
 };
 
 std::vector<ControlElement> hoverPlan(int n, double dt) {
@@ -40,6 +48,8 @@ std::vector<ControlElement> hoverPlan(int n, double dt) {
   for (auto& e : p) e.dt = dt;
   return p;
 }
+
+ControlElement hoverElement(double dt) { return ControlElement{0, 0, 0, 0, dt}; }
 
 std::vector<Eigen::Vector3d> predict(const Pose& start, const std::vector<ControlElement>& plan, int n) {
   std::vector<Eigen::Vector3d> out;
@@ -63,357 +73,540 @@ std::vector<ControlElement> shifted(const std::vector<ControlElement>& plan, dou
 
 double speed(const ControlElement& c) { return std::hypot(c.vt, c.vn); }
 
-Eigen::Vector2d rotate(double a, const Eigen::Vector2d& v) {
-  return {std::cos(a) * v.x() - std::sin(a) * v.y(), std::sin(a) * v.x() + std::cos(a) * v.y()};
+FlightEvent event(const char* type, double t, int robot, std::string message) {
+  FlightEvent e;
+  e.type = type;
+  e.t = t;
+  e.robot = robot;
+  e.message = std::move(message);
+  return e;
 }
 
-}  // namespace
+NlpSolverOptions followerSolverOptions(const FollowerSettings& f) {
+  NlpSolverOptions o;
+  o.algorithm = f.algorithm;
+  // A failed follower step flies the shifted last plan (solveFollower). An Ipopt retry of an
+  // SLSQP failure costs ~30–100 ms, and the steps that fail are infeasible ones (the desired
+  // positions out of reach after a maneuver or a replan), where Ipopt fails too.
+  o.sqp_retry = false;
+  o.max_iterations = f.max_iterations;
+  o.warm_start = true;
+  o.tolerance = 1e-5;
+  return o;
+}
 
-FlightResult flyFormation(const FlightSetup& S) {
+// The closed loop of thesis 4.1 (figure 2) as named steps over one state: each MPC step discovers
+// obstacles, checks the goal, moves the leader (or hovers and migrates it, 5.2.1–5.2.4), solves
+// the followers in order 1..n and applies the first elements.
+class ClosedLoop {
+ public:
+  explicit ClosedLoop(const FlightSetup& setup);
+  FlightResult run();
+
+ private:
+  std::vector<Eigen::Vector3d> positions() const;
+  double deviation(int i) const;
+  bool refreshKnown();
+  bool measureFormation();
+  void trackDeviation(int i, double dev);
+  bool goalReached();
+  bool leaderStep();
+  bool hoverForManeuver();
+  void migrateLeader(bool timed_out);
+  void replanLeader();
+  void predictLeader(bool hovering);
+  void solveFollowers();
+  std::vector<ControlElement> solveFollower(int i, const FollowerReference& reference,
+                                            const std::vector<std::vector<Eigen::Vector3d>>& predicted);
+  FollowerProblemSetup followerSetup(int i, const FollowerReference& reference,
+                                     const std::vector<std::vector<Eigen::Vector3d>>& predicted) const;
+  void apply(bool hovering);
+  void log();
+  void finish();
+
+  const FlightSetup& S;
+  const double dt;
+  const int n, Nf, n_obs;
   FlightResult R;
-  const double dt = S.leader.dt;
-  const int n = static_cast<int>(S.formation.offsets.size());
-  const int Nf = S.follower.horizon;
-  const int n_obs = static_cast<int>(S.obstacles.size());
-  R.discovered_at.assign(n_obs, INFINITY);
 
-  // State.
-  Pose leader = S.start;
+  Pose leader;
   ControlElement leader_control;
-  std::vector<ControlElement> plan = S.initial;
-  int M = S.variable_elements;
-  std::vector<CurvilinearOffset> offsets = S.formation.offsets;
-  LeaderPath path(leader);
-  std::vector<Follower> followers(n);
-  for (int i = 0; i < n; ++i) {
-    followers[i].pose.position = path.desiredPosition(offsets[i]);
-    followers[i].pose.yaw = leader.yaw;
-    followers[i].plan = hoverPlan(Nf, dt);
-  }
-  FormationGeometry formation = S.formation;
+  std::vector<ControlElement> plan;  // the leader's extended vector
+  int M;                             // its variable elements (the shift removes them)
+  FormationGeometry formation;       // offsets change at every migration (thesis 5.2.3)
+  LeaderPath path;
+  std::vector<Follower> followers;
+  std::vector<Pose> lead_pred;  // the leader at t + kΔt, k = 1..Nf
 
   // What the planners know.
-  std::vector<bool> known(n_obs, false);
-  std::vector<Obstacle> known_list;
+  std::vector<bool> known;
   std::unique_ptr<DistanceField> field;
-  const DistanceField all_field(S.obstacles);
-  auto positions = [&]() {
-    std::vector<Eigen::Vector3d> p{leader.position};
-    for (const auto& f : followers) p.push_back(f.pose.position);
-    return p;
-  };
-  auto refreshKnown = [&](double t) {
-    const std::vector<bool> before = known;
-    updateDiscoveries(S.obstacles, t, positions(), known);
-    bool changed = !field;
-    for (int i = 0; i < n_obs; ++i)
-      if (known[i] && !before[i]) {
-        changed = true;
-        R.discovered_at[i] = t;
-        if (!S.obstacles[i].knownFromStart() && t > 0.0) {
-          FlightEvent e;
-          e.type = "discovery";
-          e.t = t;
-          e.obstacle = S.obstacles[i].name;
-          e.message = "obstacle '" + S.obstacles[i].name + "' discovered";
-          R.events.push_back(e);
-        }
-      }
-    if (changed) {
-      known_list.clear();
-      for (int i = 0; i < n_obs; ++i)
-        if (known[i]) known_list.push_back(S.obstacles[i]);
-      field = std::make_unique<DistanceField>(known_list);
-    }
-    return changed;
-  };
+  const DistanceField all_field;
 
   LeaderPlanner leader_planner;
-  NlpSolverOptions fopt;
-  fopt.algorithm = S.follower.algorithm;
-  // A failed follower step flies the shifted last plan (below). An Ipopt retry of an SLSQP failure
-  // costs ~30–100 ms, and the steps that fail are infeasible ones (the desired positions out of
-  // reach after a maneuver or a replan), where Ipopt fails too.
-  fopt.sqp_retry = false;
-  fopt.max_iterations = S.follower.max_iterations;
-  fopt.warm_start = true;
-  fopt.tolerance = 1e-5;
-  NlpSolver follower_solver(fopt);
+  NlpSolver follower_solver;
 
-  auto log = [&](double t) {
-    R.rows.push_back({t, 0, leader, leader_control.vt, leader_control.vn, leader_control.omega});
-    for (int i = 0; i < n; ++i) {
-      const auto& f = followers[i];
-      R.rows.push_back({t, i + 1, f.pose, f.control.vt, f.control.vn, f.control.omega});
-    }
-  };
-
-  refreshKnown(0.0);
-  log(0.0);
   double t = 0.0;
   int step = 0;
   bool force_replan = false;
-  bool discovered = false;  // the next re-plan answers a discovery (and may insert a maneuver)
-  double hover_started = -1.0;
-  double hover_settled_at = -1.0;
+  bool discovered = false;  ///< the next re-plan answers a discovery (and may insert a maneuver)
+  double hover_started = -1.0, hover_settled_at = -1.0;
   bool at_goal = false;
   double at_goal_since = -1.0;
+};
 
-  while (t < S.max_time - 1e-9) {
-    if (refreshKnown(t) && t > 0.0) force_replan = discovered = true;
-
-    // --- Goal: leader within tolerance, then wait for the followers to settle ---
-    if (!at_goal && (leader.position - S.goal).norm() <= S.goal_tolerance) {
-      at_goal = true;
-      at_goal_since = t;
-    }
-    if (at_goal) {
-      bool settled = true;
-      for (int i = 0; i < n; ++i) {
-        const Eigen::Vector3d d = path.desiredPosition(offsets[i]);
-        settled = settled && speed(followers[i].control) <= S.settle_speed &&
-                  (followers[i].pose.position - d).norm() <= S.follower.max_deviation;
-      }
-      if (settled || t - at_goal_since > 10.0) {
-        R.status = FlightStatus::ReachedGoal;
-        break;
-      }
-    }
-
-    // --- Leader (thesis 4.4, 5.2) ---
-    bool hovering = false;
-    if (at_goal) {
-      leader_control = ControlElement{0, 0, 0, 0, dt};
-      hovering = true;
-    } else if (!plan.empty() && std::abs(plan[0].alpha) > kManeuver) {
-      // 5.2.1: bring the formation to a hover before the element with α is used.
-      hovering = true;
-      leader_control = ControlElement{0, 0, 0, 0, dt};
-      if (hover_started < 0) hover_started = t;
-      bool settled = true;
-      for (const auto& f : followers) settled = settled && speed(f.control) <= S.settle_speed;
-      if (settled && hover_settled_at < 0) hover_settled_at = t;
-      const bool timed_out = t - hover_started >= S.max_hover_time;
-      if ((hover_settled_at >= 0 && t - hover_settled_at >= S.leader.migration_time - 1e-9) || timed_out) {
-        // 5.2.2: migrate on the circle; 5.2.3: offsets from the desired positions.
-        FlightEvent e;
-        e.type = "rotation_maneuver";
-        e.t = t;
-        e.alpha = plan[0].alpha;
-        const Eigen::Vector2d c2 = rotate(leader.yaw, formation.migration.center_offset);
-        e.center = leader.position + Eigen::Vector3d(c2.x(), c2.y(), 0.0);
-        e.radius = formation.migration.center_offset.norm();
-        e.leader_before = leader.position;
-        leader = migrate(leader, plan[0].alpha, formation.migration);
-        e.leader_after = leader.position;
-        e.hover_time = t - hover_started;
-        if (timed_out && hover_settled_at < 0) e.message = "hover did not settle within max_hover_time";
-        offsets = rotateOffsets(offsets, formation.migration, plan[0].alpha);
-        formation.offsets = offsets;
-        path.restart(leader);
-        for (auto& f : followers) f.pose.yaw = rotatedHeading(f.pose.yaw, plan[0].alpha);
-        plan[0].alpha = 0.0;
-        R.events.push_back(e);
-        ++R.rotation_maneuvers;
-        hover_started = hover_settled_at = -1.0;
-        force_replan = true;
-        hovering = false;
-      }
-    }
-    if (!hovering) {
-      if (force_replan || step % std::max(1, S.leader_replan_every) == 0) {
-        LeaderProblemSetup ls;
-        ls.start = leader;
-        ls.current = leader_control;
-        ls.goal = S.goal;
-        ls.goal_tolerance = S.goal_tolerance;
-        ls.fixed_elements = S.leader.horizon_fixed;
-        ls.variable_elements = M;
-        ls.field = field.get();
-        ls.formation = formation;
-        ls.settings = S.leader;
-        // The first solve optimises the whole initial trajectory (thesis 4.4: a global plan, as
-        // `vleader plan` does); later ones are warm MPC steps with a smaller iteration cap.
-        const bool global = step == 0;
-        if (!global) ls.settings.max_iterations = S.leader_mpc_iterations;
-        ls.limits = S.limits;
-        ls.robot_radius = S.robot_radius;
-        ls.safety_distance = S.safety_distance;
-        const LeaderPlan lp = leader_planner.solve(ls, plan, !global, discovered);
-        discovered = false;
-        R.leader_solve_ms.push_back(lp.summary.solve_ms);
-        const LeaderPlan current = LeaderPlanner::judge(ls, plan);
-        if (lp.feasible && (!current.feasible || lp.terms.total <= current.terms.total + 1e-9)) {
-          if (force_replan) {
-            FlightEvent e;
-            e.type = "replan";
-            e.t = t;
-            e.message = std::string("leader re-planned: ") + toString(lp.summary.status);
-            R.events.push_back(e);
-          }
-          plan = lp.elements;
-        } else if (!current.feasible && current.clearance.min_clearance < S.safety_distance) {
-          FlightEvent e;
-          e.type = "fallback";
-          e.t = t;
-          e.message = "leader plan infeasible and re-plan failed (" + lp.summary.message + "): hover";
-          R.events.push_back(e);
-          ++R.leader_fallbacks;
-          // Hover: stop here and try again next step.
-          plan.insert(plan.begin(), ControlElement{0, 0, 0, 0, dt});
-          if (static_cast<int>(plan.size()) > S.leader.horizon_fixed + M)
-            plan.erase(plan.begin() + S.leader.horizon_fixed);
-        }
-        force_replan = false;
-      }
-      leader_control = plan[0];
-      leader_control.alpha = 0.0;
-      plan = shiftExtendedVector(plan, S.leader.horizon_fixed, M, S.leader);
-    }
-
-    // Predicted leader poses at t + kΔt (k = 1..Nf) along its plan.
-    std::vector<Pose> lead_pred;
-    std::vector<ControlElement> lead_ctrl;
-    {
-      Pose p = leader;
-      ControlElement c = leader_control;
-      lead_pred.push_back(hovering ? leader : propagate(p, c.vt, c.vn, c.omega, dt));
-      lead_ctrl.push_back(hovering ? ControlElement{0, 0, 0, 0, dt} : c);
-      p = lead_pred.back();
-      double tau = 0.0;
-      size_t j = 0;
-      for (int k = 1; k < Nf; ++k) {
-        ControlElement cur{};
-        if (!hovering && j < plan.size() && std::abs(plan[j].alpha) <= kManeuver) cur = plan[j];
-        p = propagate(p, cur.vt, cur.vn, cur.omega, dt);
-        lead_pred.push_back(p);
-        cur.dt = dt;
-        lead_ctrl.push_back(cur);
-        tau += dt;
-        while (j < plan.size() && tau >= plan[j].dt - 1e-9) {
-          tau -= plan[j].dt;
-          ++j;
-        }
-      }
-    }
-
-    // --- Followers, in order 1..n (thesis 4.5) ---
-    std::vector<std::vector<Eigen::Vector3d>> predicted(n);
-    for (int i = 0; i < n; ++i) predicted[i] = predict(followers[i].pose, shifted(followers[i].plan, dt), Nf);
-    LeaderPath future = path;
-    std::vector<std::vector<Eigen::Vector3d>> desired(n, std::vector<Eigen::Vector3d>(Nf));
-    for (int k = 0; k < Nf; ++k) {
-      future.append(lead_pred[k]);
-      for (int i = 0; i < n; ++i) desired[i][k] = future.desiredPosition(offsets[i]);
-    }
-    for (int i = 0; i < n; ++i) {
-      Follower& f = followers[i];
-      FollowerProblemSetup fs;
-      fs.start = f.pose;
-      fs.current = f.control;
-      fs.horizon = Nf;
-      fs.dt = dt;
-      fs.desired = desired[i];
-      for (int k = 0; k < Nf; ++k) {
-        ControlElement r = lead_ctrl[k];
-        // On a curve of curvature κ = ω/v_t the follower at offset q flies v_t(1 − qκ) (thesis 4.5).
-        if (std::abs(r.vt) > 1e-3) r.vt = r.vt - offsets[i].q * r.omega;
-        fs.reference.push_back(r);
-      }
-      fs.field = field.get();
-      for (int o = 0; o < n; ++o)
-        if (o != i) fs.others.push_back(predicted[o]);
-      fs.settings = S.follower;
-      fs.limits = S.limits;
-      fs.robot_radius = S.robot_radius;
-      fs.safety_distance =
-          S.safety_distance + 0.03;  // between its 2 samples per element a follower may pass closer
-      fs.min_separation = S.min_separation + 0.04;  // separation is constrained at element ends only
-      const std::vector<ControlElement> guess = shifted(f.plan, dt);
-      auto problem = std::make_unique<const FollowerProblem>(fs);
-      SolveSummary sum = follower_solver.solve(*problem, problem->pack(guess));
-      double solve_ms = sum.solve_ms;
-      // The deviation bound is what lets the formation deform (thesis 5.5, 6.2), not a safety
-      // rule: when a desired position comes near an obstacle the bound and the clearance rows can
-      // exclude each other, so one retry doubles it before the follower falls back.
-      if (!usable(sum.status) && sum.max_violation >= 1e-4) {
-        fs.settings.max_deviation *= 2.0;
-        problem = std::make_unique<const FollowerProblem>(fs);
-        sum = follower_solver.solve(*problem, problem->pack(guess));
-        solve_ms += sum.solve_ms;
-      }
-      const FollowerProblem& fp = *problem;
-      R.follower_solve_ms.push_back(solve_ms);
-      std::vector<ControlElement> next;
-      if (usable(sum.status) || sum.max_violation < 1e-4) {
-        next = fp.elements(sum.x);
-      } else if (maxViolation(fp, fp.pack(guess)) < 1e-4) {
-        next = guess;
-        ++R.follower_fallbacks;
-        FlightEvent e;
-        e.type = "fallback";
-        e.t = t;
-        e.robot = i + 1;
-        e.message = "follower solve " + std::string(toString(sum.status)) + ": shifted previous plan";
-        R.events.push_back(e);
-      } else {
-        // Best effort: the solver's point if it is closer to feasible than the guess, else brake.
-        next = sum.max_violation < maxViolation(fp, fp.pack(guess)) ? fp.elements(sum.x) : guess;
-        ++R.follower_fallbacks;
-        FlightEvent e;
-        e.type = "solver_failure";
-        e.t = t;
-        e.robot = i + 1;
-        e.message = "follower solve " + std::string(toString(sum.status)) + ", violation " +
-                    std::to_string(sum.max_violation);
-        R.events.push_back(e);
-      }
-      f.plan = next;
-      predicted[i] = predict(f.pose, next, Nf);
-      const FollowerTerms ft = fp.terms(fp.pack(next));
-      const double dev = (f.pose.position - path.desiredPosition(offsets[i])).norm();
-      if (!hovering && !at_goal) R.max_deviation = std::max(R.max_deviation, dev);
-      R.objectives.push_back({t, i + 1, ft.total, ft.obstacle, ft.formation, ft.curvature, ft.control, dev});
-    }
-
-    // --- Apply the first elements; measure clearance and separation on the way (Δt/10) ---
-    const Pose leader_before = leader;
-    const ControlElement lc = hovering ? ControlElement{0, 0, 0, 0, dt} : leader_control;
-    std::vector<Pose> fbefore(n);
-    for (int i = 0; i < n; ++i) fbefore[i] = followers[i].pose;
-    for (int sub = 1; sub <= 10; ++sub) {
-      const double tau = dt * sub / 10.0;
-      const Pose lp = propagate(leader_before, lc.vt, lc.vn, lc.omega, tau);
-      R.min_leader_obstacle_distance =
-          std::min(R.min_leader_obstacle_distance, all_field.query(lp.position, S.robot_radius).distance);
-      std::vector<Eigen::Vector3d> fp(n);
-      for (int i = 0; i < n; ++i) {
-        const ControlElement& c = followers[i].plan[0];
-        fp[i] = propagate(fbefore[i], c.vt, c.vn, c.omega, tau).position;
-        R.min_obstacle_distance =
-            std::min(R.min_obstacle_distance, all_field.query(fp[i], S.robot_radius).distance);
-      }
-      for (int a = 0; a < n; ++a)
-        for (int b = a + 1; b < n; ++b)
-          R.min_inter_robot_distance = std::min(R.min_inter_robot_distance, (fp[a] - fp[b]).norm());
-    }
-    leader = propagate(leader_before, lc.vt, lc.vn, lc.omega, dt);
-    R.curvature += std::abs(lc.omega) * dt;
-    path.append(leader);
-    for (int i = 0; i < n; ++i) {
-      Follower& f = followers[i];
-      f.control = f.plan[0];
-      f.pose = propagate(f.pose, f.control.vt, f.control.vn, f.control.omega, dt);
-    }
-    t += dt;
-    ++step;
-    log(t);
+ClosedLoop::ClosedLoop(const FlightSetup& setup)
+    : S(setup),
+      dt(setup.leader.dt),
+      n(static_cast<int>(setup.formation.offsets.size())),
+      Nf(setup.follower.horizon),
+      n_obs(static_cast<int>(setup.obstacles.size())),
+      leader(setup.start),
+      plan(setup.initial),
+      M(setup.variable_elements),
+      formation(setup.formation),
+      path(setup.start),
+      followers(n),
+      known(n_obs, false),
+      all_field(setup.obstacles),
+      follower_solver(followerSolverOptions(setup.follower)) {
+  R.discovered_at.assign(n_obs, INFINITY);
+  R.follower_max_deviation.assign(n, 0.0);
+  for (int i = 0; i < n; ++i) {
+    followers[i].pose.position = path.desiredPosition(formation.offsets[i]);
+    followers[i].pose.yaw = leader.yaw;
+    followers[i].plan = hoverPlan(Nf, dt);
   }
+}
+
+std::vector<Eigen::Vector3d> ClosedLoop::positions() const {
+  std::vector<Eigen::Vector3d> p{leader.position};
+  for (const auto& f : followers) p.push_back(f.pose.position);
+  return p;
+}
+
+// Obstacles become known by time or proximity (DESIGN §2); true when the known set changed.
+bool ClosedLoop::refreshKnown() {
+  const std::vector<bool> before = known;
+  updateDiscoveries(S.obstacles, t, positions(), known);
+  bool changed = !field;
+  for (int i = 0; i < n_obs; ++i)
+    if (known[i] && !before[i]) {
+      changed = true;
+      R.discovered_at[i] = t;
+      if (!S.obstacles[i].knownFromStart() && t > 0.0) {
+        FlightEvent e = event("discovery", t, 0, "obstacle '" + S.obstacles[i].name + "' discovered");
+        e.obstacle = S.obstacles[i].name;
+        R.events.push_back(e);
+      }
+    }
+  if (changed) {
+    std::vector<Obstacle> known_list;
+    for (int i = 0; i < n_obs; ++i)
+      if (known[i]) known_list.push_back(S.obstacles[i]);
+    field = std::make_unique<DistanceField>(known_list);
+  }
+  return changed;
+}
+
+// The distance of follower i from its desired position (thesis 4.5): its place behind the leader.
+double ClosedLoop::deviation(int i) const {
+  return (followers[i].pose.position - path.desiredPosition(formation.offsets[i])).norm();
+}
+
+// Every follower's deviation now: the largest per follower, the soft deviation bound's violations
+// as events, and the break rule. True when the formation broke.
+bool ClosedLoop::measureFormation() {
+  for (int i = 0; i < n; ++i) {
+    Follower& f = followers[i];
+    const double dev = deviation(i);
+    R.follower_max_deviation[i] = std::max(R.follower_max_deviation[i], dev);
+    R.max_deviation = std::max(R.max_deviation, dev);
+    trackDeviation(i, dev);
+    if (dev <= S.break_distance) {
+      f.far_since = -1.0;
+      continue;
+    }
+    if (f.far_since < 0.0) f.far_since = t;
+    if (t - f.far_since < S.break_time - 1e-9) continue;
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "f%d farther than %.2f m from its desired position for %.2f s (now %.2f m)", i + 1,
+                  S.break_distance, t - f.far_since, dev);
+    FlightEvent e = event("formation_broken", t, i + 1, buf);
+    e.distance = dev;
+    e.bound = S.break_distance;
+    e.duration = t - f.far_since;
+    R.events.push_back(e);
+    R.status = FlightStatus::FormationBroken;
+    R.status_message = buf;
+    return true;
+  }
+  return false;
+}
+
+// The deviation bound is soft (solveFollower retries without it; the formation deforms through
+// gaps, thesis 6.2): every episode beyond it is one event, with its largest distance and duration.
+void ClosedLoop::trackDeviation(int i, double dev) {
+  Follower& f = followers[i];
+  if (f.deviation_event >= 0) {
+    FlightEvent& e = R.events[f.deviation_event];
+    e.duration = t - e.t;
+    e.distance = std::max(e.distance, dev);
+  }
+  if (dev <= S.follower.max_deviation) {
+    f.deviation_event = -1;
+    return;
+  }
+  if (f.deviation_event >= 0) return;
+  f.deviation_event = static_cast<int>(R.events.size());
+  FlightEvent e = event("deviation", t, i + 1, "");
+  e.distance = dev;
+  e.bound = S.follower.max_deviation;
+  R.events.push_back(e);
+}
+
+// Leader within tolerance (thesis 4.4), then the followers settle in place within the settle
+// time; the leader alone at the goal is not the formation at the goal. True when the flight ends.
+bool ClosedLoop::goalReached() {
+  if (!at_goal && (leader.position - S.goal).norm() <= S.goal_tolerance) {
+    at_goal = true;
+    at_goal_since = t;
+  }
+  if (!at_goal) return false;
+  bool settled = true, in_place = true;
+  for (int i = 0; i < n; ++i) {
+    settled = settled && speed(followers[i].control) <= S.settle_speed;
+    in_place = in_place && deviation(i) <= S.follower.max_deviation;
+  }
+  if (settled && in_place) {
+    R.status = FlightStatus::ReachedGoal;
+    return true;
+  }
+  if (t - at_goal_since <= S.settle_time) return false;
+  R.status = in_place ? FlightStatus::NotSettled : FlightStatus::FormationBroken;
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "the leader is at the goal but the followers %s within %.2f s",
+                in_place ? "are still moving" : "are not in place", S.settle_time);
+  R.status_message = buf;
+  return true;
+}
+
+// The leader's move of this step (thesis 4.4, 5.2); true while the formation hovers.
+bool ClosedLoop::leaderStep() {
+  bool hovering = false;
+  if (at_goal) {
+    leader_control = hoverElement(dt);
+    hovering = true;
+  } else if (!plan.empty() && std::abs(plan[0].alpha) > kManeuver) {
+    hovering = hoverForManeuver();
+  }
+  if (!hovering) {
+    if (force_replan || step % std::max(1, S.leader_replan_every) == 0) replanLeader();
+    leader_control = plan[0];
+    leader_control.alpha = 0.0;
+    plan = shiftExtendedVector(plan, S.leader.horizon_fixed, M, S.leader);
+  }
+  return hovering;
+}
+
+// 5.2.1: bring the formation to a hover before the element with α is used; migrate once it has
+// settled for the migration time (or the hover timed out). True while still hovering.
+bool ClosedLoop::hoverForManeuver() {
+  leader_control = hoverElement(dt);
+  if (hover_started < 0) hover_started = t;
+  bool settled = true;
+  // A complete hover (5.2.1): every follower stopped at its place, since the migration circle is
+  // found from where the followers are (5.2.2).
+  for (int i = 0; i < n; ++i)
+    settled = settled && speed(followers[i].control) <= S.settle_speed &&
+              deviation(i) <= S.follower.max_deviation / 2;
+  if (settled && hover_settled_at < 0) hover_settled_at = t;
+  const bool timed_out = t - hover_started >= S.max_hover_time;
+  if ((hover_settled_at >= 0 && t - hover_settled_at >= S.leader.migration_time - 1e-9) || timed_out) {
+    migrateLeader(timed_out);
+    return false;
+  }
+  return true;
+}
+
+// 5.2.2: migrate on the circle of the followers' actual positions at the hover (centre: the
+// midpoint of the two farthest apart, radius d_max/2 + r_s; horizontal, at the leader's height);
+// 5.2.3: the offsets from the desired positions, which stay where they were.
+void ClosedLoop::migrateLeader(bool timed_out) {
+  const double alpha = plan[0].alpha;
+  std::vector<Eigen::Vector3d> actual;
+  for (const auto& f : followers)
+    actual.emplace_back(f.pose.position.x(), f.pose.position.y(), leader.position.z());
+  MigrationCircle circle = migrationCircle(actual, formation.safety_radius);
+  // A formation squeezed at the hover (a narrow passage) must not pull the leader in: the radius is
+  // never below the formation's own d_max/2 + r_s, so the leader stays in front of it (thesis 5.1).
+  circle.radius = std::max(circle.radius, S.formation.circle_radius);
+  FlightEvent e = event("rotation_maneuver", t, 0, "");
+  e.alpha = alpha;
+  e.center = circle.center;
+  e.radius = circle.radius;
+  e.leader_before = leader.position;
+  leader = migratedLeader(leader, alpha, circle);
+  e.leader_after = leader.position;
+  e.hover_time = t - hover_started;
+  if (timed_out && hover_settled_at < 0) e.message = "hover did not settle within max_hover_time";
+  // 5.2.3 from the desired positions the followers are tracking (on the leader's path, which may
+  // have curved before the hover); the planner's model of the next migrations is the circle of
+  // the new desired positions.
+  std::vector<Eigen::Vector3d> desired;
+  for (const auto& o : formation.offsets) desired.push_back(path.desiredPosition(o));
+  formation = reshapeFormation(formation, offsetsFromDesired(leader, desired, formation.offsets));
+  path.restart(leader);
+  for (int i = 0; i < n; ++i) {
+    Follower& f = followers[i];
+    f.pose.yaw = rotatedHeading(f.pose.yaw, alpha);
+    // Where it is along the new path, which extends straight back from the leader: no farther
+    // behind than it is from its place.
+    f.place_arc = path.nearestArc(f.pose.position, formation.offsets[i], -deviation(i), 0.0);
+  }
+  plan[0].alpha = 0.0;
+  R.events.push_back(e);
+  ++R.rotation_maneuvers;
+  hover_started = hover_settled_at = -1.0;
+  force_replan = true;
+}
+
+// The receding-horizon leader solve (thesis 4.1, 4.4), warm-started from the shifted plan; the
+// new plan replaces the current one only when it is feasible and no worse. A re-plan after a
+// discovery also tries the plan's sharp turns as maneuvers (planner.insert_maneuvers).
+void ClosedLoop::replanLeader() {
+  LeaderProblemSetup ls;
+  ls.start = leader;
+  ls.current = leader_control;
+  ls.goal = S.goal;
+  ls.goal_tolerance = S.goal_tolerance;
+  ls.fixed_elements = S.leader.horizon_fixed;
+  ls.variable_elements = M;
+  ls.field = field.get();
+  ls.formation = formation;
+  ls.settings = S.leader;
+  ls.settings.max_iterations = S.leader_mpc_iterations;
+  ls.limits = S.limits;
+  ls.robot_radius = S.robot_radius;
+  ls.safety_distance = S.safety_distance;
+  const LeaderPlan lp = leader_planner.solve(ls, plan, true, discovered);
+  discovered = false;
+  R.leader_solve_ms.push_back(lp.summary.solve_ms);
+  const LeaderPlan current = LeaderPlanner::judge(ls, plan);
+  const bool adopted = lp.feasible && (!current.feasible || lp.terms.total <= current.terms.total + 1e-9);
+  if (adopted) {
+    if (force_replan)
+      R.events.push_back(
+          event("replan", t, 0, std::string("leader re-planned: ") + toString(lp.summary.status)));
+    plan = lp.elements;
+  } else if (!current.feasible && current.clearance.min_clearance < S.safety_distance) {
+    R.events.push_back(event(
+        "fallback", t, 0, "leader plan infeasible and re-plan failed (" + lp.summary.message + "): hover"));
+    ++R.leader_fallbacks;
+    // Hover: stop here and try again next step.
+    plan.insert(plan.begin(), hoverElement(dt));
+    if (static_cast<int>(plan.size()) > S.leader.horizon_fixed + M)
+      plan.erase(plan.begin() + S.leader.horizon_fixed);
+  }
+  force_replan = false;
+  // The objective of the plan the leader flies on, at every re-plan (thesis figure 21).
+  const LeaderTerms& lt = adopted ? lp.terms : current.terms;
+  R.objectives.push_back({t, 0, lt.total, lt.obstacle, 0.0, lt.curvature, 0.0, 0.0});
+}
+
+// Predicted leader poses at t + kΔt (k = 1..Nf) along its plan.
+void ClosedLoop::predictLeader(bool hovering) {
+  lead_pred.clear();
+  Pose p = leader;
+  const ControlElement c = leader_control;
+  lead_pred.push_back(hovering ? leader : propagate(p, c.vt, c.vn, c.omega, dt));
+  p = lead_pred.back();
+  double tau = 0.0;
+  size_t j = 0;
+  for (int k = 1; k < Nf; ++k) {
+    ControlElement cur{};
+    if (!hovering && j < plan.size() && std::abs(plan[j].alpha) <= kManeuver) cur = plan[j];
+    p = propagate(p, cur.vt, cur.vn, cur.omega, dt);
+    lead_pred.push_back(p);
+    tau += dt;
+    while (j < plan.size() && tau >= plan[j].dt - 1e-9) {
+      tau -= plan[j].dt;
+      ++j;
+    }
+  }
+}
+
+// Followers, in order 1..n (thesis 4.5): each sees the earlier ones' new plans and the later
+// ones' shifted previous plans. Each one's reference is its place along the leader's flown and
+// predicted path, re-timed when it fell behind (followerReference).
+void ClosedLoop::solveFollowers() {
+  std::vector<std::vector<Eigen::Vector3d>> predicted(n);
+  for (int i = 0; i < n; ++i) predicted[i] = predict(followers[i].pose, shifted(followers[i].plan, dt), Nf);
+  LeaderPath future = path;
+  std::vector<double> leader_arcs{path.length()};
+  for (int k = 0; k < Nf; ++k) {
+    future.append(lead_pred[k]);
+    leader_arcs.push_back(future.length());
+  }
+  // A place that lags may run ahead of the follower's own top speed by no more than the deviation
+  // bound over the horizon: a follower on its re-timed place can still meet every desired position.
+  const double catch_up = S.limits.vt_max + S.follower.max_deviation / (Nf * dt);
+  for (int i = 0; i < n; ++i) {
+    Follower& f = followers[i];
+    const CurvilinearOffset& o = formation.offsets[i];
+    f.place_arc = path.nearestArc(f.pose.position, o, f.place_arc, path.length());
+    FollowerReference ref = followerReference(future, leader_arcs, f.place_arc, o, dt, catch_up);
+    deformAroundObstacles(future, o, *field, S.safety_distance + S.robot_radius, ref);
+    f.plan = solveFollower(i, ref, predicted);
+    predicted[i] = predict(f.pose, f.plan, Nf);
+  }
+}
+
+FollowerProblemSetup ClosedLoop::followerSetup(
+    int i, const FollowerReference& reference,
+    const std::vector<std::vector<Eigen::Vector3d>>& predicted) const {
+  const Follower& f = followers[i];
+  FollowerProblemSetup fs;
+  fs.start = f.pose;
+  fs.current = f.control;
+  fs.horizon = Nf;
+  fs.dt = dt;
+  fs.desired = reference.desired;
+  fs.reference = reference.controls;
+  fs.field = field.get();
+  for (int o = 0; o < n; ++o)
+    if (o != i) fs.others.push_back(predicted[o]);
+  fs.settings = S.follower;
+  fs.limits = S.limits;
+  fs.robot_radius = S.robot_radius;
+  fs.safety_distance =
+      S.safety_distance + 0.03;  // between its 2 samples per element a follower may pass closer
+  fs.min_separation = S.min_separation + 0.04;  // separation is constrained at element ends only
+  return fs;
+}
+
+// One follower's MPC step; returns the plan it flies (solved, shifted previous, or best effort).
+std::vector<ControlElement> ClosedLoop::solveFollower(
+    int i, const FollowerReference& reference, const std::vector<std::vector<Eigen::Vector3d>>& predicted) {
+  Follower& f = followers[i];
+  FollowerProblemSetup fs = followerSetup(i, reference, predicted);
+  const std::vector<ControlElement> guess = shifted(f.plan, dt);
+  auto problem = std::make_unique<const FollowerProblem>(fs);
+  SolveSummary sum = follower_solver.solve(*problem, problem->pack(guess));
+  double solve_ms = sum.solve_ms;
+  // The deviation bound is what lets the formation deform (thesis 6.2), not a safety
+  // rule: when a desired position comes near an obstacle the bound and the clearance rows can
+  // exclude each other, so one retry drops it (the formation term still pulls; measureFormation
+  // logs every violation) before the follower falls back.
+  if (!usable(sum.status) && sum.max_violation >= 1e-4) {
+    fs.settings.max_deviation = kNoDeviationBound;
+    problem = std::make_unique<const FollowerProblem>(fs);
+    sum = follower_solver.solve(*problem, problem->pack(guess));
+    solve_ms += sum.solve_ms;
+  }
+  const FollowerProblem& fp = *problem;
+  R.follower_solve_ms.push_back(solve_ms);
+  std::vector<ControlElement> next;
+  if (usable(sum.status) || sum.max_violation < 1e-4) {
+    next = fp.elements(sum.x);
+  } else if (maxViolation(fp, fp.pack(guess)) < 1e-4) {
+    next = guess;
+    ++R.follower_fallbacks;
+    R.events.push_back(
+        event("fallback", t, i + 1,
+              "follower solve " + std::string(toString(sum.status)) + ": shifted previous plan"));
+  } else {
+    next = safestPlan(fp, {fp.elements(sum.x), guess, brakingPlan(f.control, S.limits, Nf, dt)});
+    ++R.follower_fallbacks;
+    ++R.follower_solver_failures;
+    R.events.push_back(event("solver_failure", t, i + 1,
+                             "follower solve " + std::string(toString(sum.status)) + ", violation " +
+                                 std::to_string(sum.max_violation)));
+  }
+  const FollowerTerms ft = fp.terms(fp.pack(next));
+  R.objectives.push_back(
+      {t, i + 1, ft.total, ft.obstacle, ft.formation, ft.curvature, ft.control, deviation(i)});
+  return next;
+}
+
+// Apply the first elements; measure clearance and separation on the way (every Δt/10).
+void ClosedLoop::apply(bool hovering) {
+  const Pose leader_before = leader;
+  const ControlElement lc = hovering ? hoverElement(dt) : leader_control;
+  std::vector<Pose> fbefore(n);
+  for (int i = 0; i < n; ++i) fbefore[i] = followers[i].pose;
+  for (int sub = 1; sub <= 10; ++sub) {
+    const double tau = dt * sub / 10.0;
+    const Pose lp = propagate(leader_before, lc.vt, lc.vn, lc.omega, tau);
+    R.min_leader_obstacle_distance =
+        std::min(R.min_leader_obstacle_distance, all_field.query(lp.position, S.robot_radius).distance);
+    std::vector<Eigen::Vector3d> fp(n);
+    for (int i = 0; i < n; ++i) {
+      const ControlElement& c = followers[i].plan[0];
+      fp[i] = propagate(fbefore[i], c.vt, c.vn, c.omega, tau).position;
+      R.min_obstacle_distance =
+          std::min(R.min_obstacle_distance, all_field.query(fp[i], S.robot_radius).distance);
+    }
+    for (int a = 0; a < n; ++a)
+      for (int b = a + 1; b < n; ++b)
+        R.min_inter_robot_distance = std::min(R.min_inter_robot_distance, (fp[a] - fp[b]).norm());
+  }
+  leader = propagate(leader_before, lc.vt, lc.vn, lc.omega, dt);
+  R.curvature += std::abs(lc.omega) * dt;
+  path.append(leader);
+  for (int i = 0; i < n; ++i) {
+    Follower& f = followers[i];
+    f.control = f.plan[0];
+    f.pose = propagate(f.pose, f.control.vt, f.control.vn, f.control.omega, dt);
+  }
+}
+
+void ClosedLoop::log() {
+  R.rows.push_back({t, 0, leader, leader_control.vt, leader_control.vn, leader_control.omega});
+  for (int i = 0; i < n; ++i) {
+    const auto& f = followers[i];
+    R.rows.push_back({t, i + 1, f.pose, f.control.vt, f.control.vn, f.control.omega});
+  }
+}
+
+// The final distances to the goal (metrics.json).
+void ClosedLoop::finish() {
   R.steps = step;
   R.time_of_flight = t;
   if (R.min_obstacle_distance < 0.0 || R.min_leader_obstacle_distance < 0.0)
     R.status = FlightStatus::Collision;
+  const Eigen::Vector3d to_goal = S.goal - leader.position;
+  R.final_leader_goal_distance = to_goal.norm();
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d place = path.desiredPosition(formation.offsets[i]) + to_goal;
+    R.final_formation_goal_distance =
+        std::max(R.final_formation_goal_distance, (followers[i].pose.position - place).norm());
+  }
+  if (R.status == FlightStatus::MaxTime)
+    R.status_message = "the formation did not reach the goal within the maximum time";
+}
+
+FlightResult ClosedLoop::run() {
+  refreshKnown();
+  log();
+  for (;;) {
+    if (refreshKnown() && t > 0.0) force_replan = discovered = true;
+    if (measureFormation() || goalReached() || t >= S.max_time - 1e-9) break;
+    const bool hovering = leaderStep();
+    predictLeader(hovering);
+    solveFollowers();
+    apply(hovering);
+    t += dt;
+    ++step;
+    log();
+  }
+  finish();
   return R;
 }
+
+}  // namespace
+
+FlightResult flyFormation(const FlightSetup& setup) { return ClosedLoop(setup).run(); }
 
 }  // namespace vleader

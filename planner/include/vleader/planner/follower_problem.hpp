@@ -57,6 +57,8 @@ class FollowerProblem : public NlpProblem {
   const std::vector<std::pair<int, int>>& jacobianStructure() const override;
   void evaluate(const Eigen::VectorXd& x, bool derivatives, NlpEvaluation& out) const override;
   FollowerTerms terms(const Eigen::VectorXd& x) const;
+  /// The smallest obstacle clearance minus the safety distance over the samples (< 0: too close).
+  double clearanceMargin(const Eigen::VectorXd& x) const;
   const FollowerProblemSetup& setup() const { return setup_; }
 
   /// Elements (α = 0, Δt = setup.dt) from a decision vector, and back.
@@ -67,5 +69,15 @@ class FollowerProblem : public NlpProblem {
   FollowerProblemSetup setup_;
   std::vector<std::pair<int, int>> structure_;
 };
+
+/// The controls of `current` brought to zero as fast as the acceleration limits allow, over n
+/// elements of Δt (thesis 5.2.1: "forces ... to a hover as soon as possible").
+std::vector<ControlElement> brakingPlan(const ControlElement& current, const MotionLimits& limits, int n,
+                                        double dt);
+
+/// When no plan meets every constraint: the one that keeps clearance best (obstacles are the hard
+/// rule, thesis 4.5), among those the one closest to feasible; the first of equals.
+std::vector<ControlElement> safestPlan(const FollowerProblem& problem,
+                                       const std::vector<std::vector<ControlElement>>& plans);
 
 }  // namespace vleader

@@ -12,6 +12,8 @@
 
 namespace vleader {
 
+class DistanceField;
+
 /// Unit heading h(θ) = (cos θ, sin θ) and left normal n(θ) = (−sin θ, cos θ), in the plane.
 Eigen::Vector2d heading(double yaw);
 Eigen::Vector2d leftNormal(double yaw);
@@ -38,11 +40,42 @@ class LeaderPath {
   Eigen::Vector3d desiredPosition(const CurvilinearOffset& offset) const;
   /// The same for the leader at arc length s along the path.
   Eigen::Vector3d desiredPositionAt(double s, const CurvilinearOffset& offset) const;
+  /// Where a follower is along its place's path: the leader arc in [from, to] whose desired
+  /// position is nearest to `position` (sampled every `step`; the later arc on ties).
+  double nearestArc(const Eigen::Vector3d& position, const CurvilinearOffset& offset, double from, double to,
+                    double step = 0.02) const;
 
  private:
   std::vector<Pose> poses_;
   std::vector<double> arc_;
 };
+
+/// A follower's reference for one MPC step (thesis 4.5): where its place is along the leader's
+/// path and how the place moves.
+struct FollowerReference {
+  std::vector<double> arcs;              ///< leader arc of the place at t + kΔt, k = 0..N
+  std::vector<Eigen::Vector3d> desired;  ///< desired positions at t + kΔt, k = 1..N
+  std::vector<ControlElement> controls;  ///< reference controls of elements 0..N−1 (α = 0, Δt)
+};
+
+/// The reference of a follower whose place is at leader arc `place_arc` now, with the leader at
+/// `leader_arcs[k]` at t + kΔt (k = 0..N) along `path` (flown and predicted). The place keeps up
+/// with the leader but advances by at most `catch_up_speed`·Δt per element: a follower that fell
+/// behind is led back to its place along the path the leader flew (re-timed), not pulled straight
+/// at a place it cannot reach. Controls (thesis 4.5, "p_i and q_i have to be taken into
+/// account"): the path where the place is, p behind the leader's arc — the leader's motion of p/v
+/// earlier — flown at the place's speed: over an element the place's path turns by Δθ, climbs by
+/// Δz and advances by Δs, so v_t = (Δs − qΔθ)/Δt (on a curve v_t(1 − qκ)), v_n = Δz/Δt, ω = Δθ/Δt.
+FollowerReference followerReference(const LeaderPath& path, const std::vector<double>& leader_arcs,
+                                    double place_arc, const CurvilinearOffset& offset, double dt,
+                                    double catch_up_speed);
+
+/// A desired position closer than `clearance` (centre to obstacle) to a known obstacle cannot be
+/// flown to; the formation deforms (thesis 6.2): that place moves along its normal toward the
+/// leader's own path, which the leader planned clear, keeping the largest share of q that clears
+/// it (bisection to 1/64 of q; the path point itself when nothing clears).
+void deformAroundObstacles(const LeaderPath& path, const CurvilinearOffset& offset,
+                           const DistanceField& field, double clearance, FollowerReference& reference);
 
 /// The leader's migration circle (thesis 5.2.2): centre at the midpoint of the two followers
 /// farthest apart, radius r = d_max/2 + r_s.
@@ -63,6 +96,12 @@ Pose migratedLeader(const Pose& leader, double alpha, const MigrationCircle& cir
 std::vector<CurvilinearOffset> recomputeOffsets(const Pose& leader_before, const Pose& leader_after,
                                                 const std::vector<CurvilinearOffset>& offsets);
 
+/// The same from given desired positions (thesis 5.2.3's second formula): the offsets that put
+/// every follower's desired position, behind the leader `after` on a straight line, at `desired[i]`.
+std::vector<CurvilinearOffset> offsetsFromDesired(const Pose& after,
+                                                  const std::vector<Eigen::Vector3d>& desired,
+                                                  const std::vector<CurvilinearOffset>& offsets);
+
 /// Heading of every robot rotated by α (thesis 5.2.2, R ← R·R_α; for yaw-only attitudes this adds α).
 double rotatedHeading(double yaw, double alpha);
 
@@ -82,6 +121,12 @@ struct FormationGeometry {
 /// formation, thesis 5.1). r_s ≥ 0: shift the offsets so the centre lies on the leader's axis at
 /// distance d_max/2 + r_s behind it. Throws std::invalid_argument when the leader would be inside.
 FormationGeometry prepareFormation(const FormationSpec& spec);
+
+/// The formation with new offsets (after a migration, thesis 5.2.3): the migration model's centre is
+/// the midpoint of the farthest pair of the new desired positions, in the new leader frame, and r_s
+/// the leader's distance from it beyond d_max/2.
+FormationGeometry reshapeFormation(const FormationGeometry& formation,
+                                   std::vector<CurvilinearOffset> offsets);
 
 /// Offsets after a migration by α expressed through the centre offset: the followers' desired
 /// positions stay fixed, so d' = R(−α)(d − c) + c with d = (−p, q) (equivalent to recomputeOffsets).
