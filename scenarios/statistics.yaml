@@ -4,13 +4,13 @@ description: "Thesis 6.6 (table 6): fixed start, goal and initial trajectory wit
 # A Z-shaped course of the thesis' length (east 8 m, north 8 m, east 8 m; 20-30 s of flight) with
 # the table 1 formation. docs/statistics.md explains every choice; in short:
 # - Three blocks leave a Z corridor 4.8 m wide (2.4 m either side of the legs). Without them the
-#   shortest way to the goal is nearly the straight line, and at weight 0 no run kept both
-#   maneuvers (20 runs: 12 kept one, 8 none): the rotation penalty would have nothing to act on.
+#   shortest way to the goal is nearly the straight line, and at weight 0 2 runs of 20 kept both
+#   maneuvers (10 kept one, 8 none): the rotation penalty would have nothing to act on.
 #   Each turn faces a block (block_b ahead of the first leg, block_c ahead of the second) and the
 #   other block keeps the formation from turning early, so a maneuver is the natural way round a
 #   corner, a curve the alternative (thesis 5.3, 6.3).
 # - Two random boxes per run near the corners, where they change what a curve costs (statistics).
-# At weight 0 both maneuvers stay at |α| 0.7-1.4 rad, on the penalty's plateau (|α| ≥ α_min).
+# At weight 0 both maneuvers stay at |α| 0.75-1.4 rad, on the penalty's plateau (|α| ≥ α_min).
 map:
   obstacles:
     - {name: block_a, type: box, center: [1.3, 6.4, 1.5], size: [8.6, 8.0, 3.0]}
