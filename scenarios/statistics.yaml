@@ -41,6 +41,8 @@ planner:
   # Every accepted SQP iterate keeps the obstacle and formation rows, as the thesis' CFSQP does
   # (thesis 4.2): the table it gives is the one beside the thesis' (docs/statistics.md).
   feasible_iterates: true
+  # The followers' desired positions are constrained too: the formation must fit past the boxes.
+  formation_rows: true
   # The thesis gives the rotation weights of table 6 but not the other weights. These are the
   # defaults x 150 (obstacle x 450, curvature x 300), so that the penalty's plateau
   # w (|α|/c + ln(b α_min + 1)) meets the other terms between the table's weights 25 and 1000:
