@@ -6,6 +6,7 @@
 #include "command.hpp"
 #include "figures_hook.hpp"
 #include "result_files.hpp"
+#include "solver_option.hpp"
 #include "vleader/planner/leader_planner.hpp"
 #include "vleader/scenarios/scenario_loader.hpp"
 #include "vleader/scenarios/scenario_setup.hpp"
@@ -37,8 +38,9 @@ nlohmann::json planMetrics(const Scenario& s, const LeaderPlan& p) {
 }
 
 int runPlan(const std::string& scenario_path, const std::string& out_dir, bool figures,
-            const GlobalOptions& g) {
-  const Scenario s = loadScenario(scenario_path);
+            const GlobalOptions& g, const std::string& solver) {
+  Scenario s = loadScenario(scenario_path);
+  applySolverOption(solver, s);
   // A global plan knows the whole map, including obstacles that a flight discovers later; the
   // initial trajectory (thesis 4.4: feasible) is built and checked as `run` builds it, against the
   // obstacles known at the start — one found later is the optimiser's to avoid (thesis 6.2).
@@ -96,7 +98,8 @@ VLEADER_COMMAND("plan", "One global leader optimisation from the initial traject
                   sub.add_option("-o,--output", *out, "Output directory")->required();
                   auto no_fig = std::make_shared<bool>(false);
                   sub.add_flag("--no-figures", *no_fig, "Do not render figures");
-                  return [=, &g]() { return runPlan(*scenario, *out, !*no_fig, g); };
+                  auto solver = addSolverOption(sub);
+                  return [=, &g]() { return runPlan(*scenario, *out, !*no_fig, g, *solver); };
                 });
 
 }  // namespace

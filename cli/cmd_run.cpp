@@ -7,6 +7,7 @@
 #include "command.hpp"
 #include "figures_hook.hpp"
 #include "result_files.hpp"
+#include "solver_option.hpp"
 #include "vleader/common/atomic_file.hpp"
 #include "vleader/planner/formation_flight.hpp"
 #include "vleader/planner/leader_planner.hpp"
@@ -130,8 +131,9 @@ nlohmann::json metricsJson(const Scenario& s, const FlightResult& r) {
 }
 
 int runFlight(const std::string& scenario_path, const std::string& out_dir, bool figures,
-              const GlobalOptions& g) {
-  const Scenario s = loadScenario(scenario_path);
+              const GlobalOptions& g, const std::string& solver) {
+  Scenario s = loadScenario(scenario_path);
+  applySolverOption(solver, s);
   const FlightResult r = flyFormation(flightSetup(s));
 
   std::filesystem::create_directories(out_dir);
@@ -174,7 +176,8 @@ VLEADER_COMMAND("run", "Closed-loop MPC flight of the whole formation: logs, met
                   sub.add_option("scenario", *scenario, "Scenario file")->required();
                   sub.add_option("-o,--output", *out, "Output directory")->required();
                   sub.add_flag("--no-figures", *no_fig, "Do not render figures");
-                  return [=, &g]() { return runFlight(*scenario, *out, !*no_fig, g); };
+                  auto solver = addSolverOption(sub);
+                  return [=, &g]() { return runFlight(*scenario, *out, !*no_fig, g, *solver); };
                 });
 
 }  // namespace

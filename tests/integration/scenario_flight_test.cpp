@@ -129,6 +129,19 @@ TEST(ScenarioPlan, ObstacleAvoidancePlansAroundTheObstacleAFlightDiscovers) {
   EXPECT_GE(m["min_obstacle_distance"].get<double>(), 0.15);  // safety distance of obstacle_avoidance.yaml
 }
 
+// `--solver` chooses the leader's backend over the scenario's planner.solver; anything else is bad
+// input (exit 2).
+TEST(ScenarioPlan, SolverOptionChoosesTheLeadersBackend) {
+  const std::string dir = outDir("plan_solver");
+  std::string out;
+  ASSERT_EQ(runVleader("plan " + scenario("rotation_maneuver") + " -o " + dir + " --no-figures --solver slsqp", &out),
+            0)
+      << out;
+  const auto m = readJson(dir + "/metrics.json");
+  EXPECT_EQ(m["message"].get<std::string>().rfind("slsqp:", 0), 0u) << m["message"];
+  EXPECT_EQ(runVleader("plan " + scenario("rotation_maneuver") + " -o " + dir + "_bad --solver newton", &out), 2);
+}
+
 TEST(ScenarioPlan, RaisingTheRotationWeightReplacesManeuversByCurves) {
   // Thesis 5.3 / 6.6: on the 6.1 course, with α optimised, weight 0 keeps the initial trajectory's
   // two maneuvers and weight 1000 replaces them by curves (the channel is wide enough for arcs).
