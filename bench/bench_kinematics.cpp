@@ -1,4 +1,4 @@
-// Sampling a 30-element trajectory with the exact derivatives of every sample (issue 2).
+// Sampling a 30-element trajectory with the exact derivatives of every sample.
 
 #include <benchmark/benchmark.h>
 

@@ -1,5 +1,5 @@
 // The only translation unit with Nef-polyhedron code: it takes ~1 min and ~2 GB to compile
-// (DEPENDENCIES.md), so nothing else may include these headers.
+// (docs/dependencies.md), so nothing else may include these headers.
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Nef_polyhedron_3.h>

@@ -22,7 +22,7 @@ struct NefDecomposition {
 
 /// Exact convex decomposition (CGAL Nef_polyhedron_3 + convex_decomposition_3) of a closed
 /// piece. Never throws: CGAL failures are reported in `error`. All Nef code lives in
-/// nef_decomposition.cpp, the one translation unit that pays its compile cost (DEPENDENCIES.md).
+/// nef_decomposition.cpp, the one translation unit that pays its compile cost (docs/dependencies.md).
 NefDecomposition decomposeClosedPiece(const TriangleSoup& piece);
 
 }  // namespace vleader::importers_detail

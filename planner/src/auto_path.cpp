@@ -1,4 +1,4 @@
-// OMPL behind findFormationPath (the only file that includes OMPL, DEPENDENCIES.md).
+// OMPL behind findFormationPath (the only file that includes OMPL, docs/dependencies.md).
 //
 // Determinism: OMPL's global seed only helps for the first planner of a process, and its GNAT
 // nearest-neighbour structure draws its own random numbers. So states are drawn by our own

@@ -12,7 +12,7 @@ namespace vleader {
 
 namespace {
 
-constexpr double kManeuverEps = 0.05;   // [rad] α below this is "no maneuver" (issue 3: 0.05 rad)
+constexpr double kManeuverEps = 0.05;   // [rad] α below this is "no maneuver" (docs/outputs.md)
 constexpr double kSmoothMaxK = 3.0;     // sharpness of the smooth maximum of obstacle penalties
 constexpr double kSampleMargin = 0.03;  // [m] between samples a path may pass closer than at them
 constexpr double kSoftMinK = 40.0;      // soft-min of distances: conservative by at most ln(K+1)/40 m

@@ -1,6 +1,6 @@
 // OSMesa (llvmpipe) offscreen rasterisation of a Canvas. GL entry points come straight from
 // libOSMesa's exported symbols (GL_GLEXT_PROTOTYPES); libGL/libOpenGL must not be linked next to
-// it, or the glvnd dispatcher takes the calls and they fail silently (DEPENDENCIES.md).
+// it, or the glvnd dispatcher takes the calls and they fail silently (docs/dependencies.md).
 
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>

@@ -1,5 +1,5 @@
 // Scenario and map loader (DESIGN §5, §10). yaml-cpp stays in this file: it does not keep key
-// paths and reports no position for a missing key (DEPENDENCIES.md), so every value is read
+// paths and reports no position for a missing key (docs/dependencies.md), so every value is read
 // through `Value`/`Mapping`, which carry the full key path and the nearest known position into
 // each error.
 

@@ -7,7 +7,7 @@
 //    of imported maps); for larger hulls FCL GJK (libccd) against a probe sphere of negligible radius;
 //  - convex hull, query point inside: the least-penetrated face plane, which is exact for a point
 //    in a convex polytope and avoids EPA (slow, ~1e-3 m error at FCL's default tolerance, and the
-//    Debian libfcl assert trap on overlap, DEPENDENCIES.md).
+//    Debian libfcl assert trap on overlap, docs/dependencies.md).
 // A sphere of radius r is the point's Minkowski sum with a ball, so its signed surface distance is
 // the centre's signed distance minus r, with the same witness and gradient.
 
@@ -41,7 +41,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kProbeRadius = 1e-9;
 
 // GJK stopping tolerance: FCL's default 1e-6 gives sphere-convex errors up to ~1e-3 m with
-// libccd, 1e-9 gives ~1e-6 m for ~30 % more time (DEPENDENCIES.md).
+// libccd, 1e-9 gives ~1e-6 m for ~30 % more time (docs/dependencies.md).
 constexpr double kGjkTolerance = 1e-9;
 
 // Hulls with at most this many triangles are measured face by face (exact); larger ones by GJK,

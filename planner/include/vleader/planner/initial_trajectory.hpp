@@ -64,7 +64,7 @@ ClearanceReport checkClearance(const Pose& start, const std::vector<ControlEleme
                                const MigrationModel& migration, const DistanceField& field,
                                double robot_radius, double spacing);
 
-/// Count of elements with |α| > threshold (issue 3: 0.05 rad).
+/// Count of elements with |α| > threshold (0.05 rad: the maneuver threshold of docs/outputs.md).
 int countManeuvers(const std::vector<ControlElement>& elements, double threshold = 0.05);
 /// Σ |ω_j| Δt_j (thesis 6.6).
 double trajectoryCurvature(const std::vector<ControlElement>& elements);

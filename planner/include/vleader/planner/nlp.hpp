@@ -124,7 +124,7 @@ struct NlpSolverOptions {
 };
 
 /// Ipopt with a limited-memory Hessian, vleader's SQP or SLSQP (options.algorithm); the Ipopt application is
-/// created once and reused across solves (DEPENDENCIES.md: ~5 ms fixed overhead otherwise). Not thread-safe:
+/// created once and reused across solves (docs/dependencies.md: ~5 ms fixed overhead otherwise). Not thread-safe:
 /// one solver per thread.
 class NlpSolver {
  public:
