@@ -14,11 +14,6 @@ int pixelDelta(const std::uint8_t* a, const std::uint8_t* b) {
   return d;
 }
 
-bool updateRequested() {
-  const char* env = std::getenv("VLEADER_UPDATE_GOLDEN");
-  return env && *env && std::string(env) != "0";
-}
-
 }  // namespace
 
 CompareResult compareImages(const Image& actual, const Image& expected, const CompareThresholds& thresholds) {
@@ -70,9 +65,9 @@ Image diffImage(const Image& actual, const Image& expected) {
 }
 
 CompareResult compareWithGolden(const Image& actual, const std::string& golden_path,
-                                const std::string& failure_dir, const CompareThresholds& thresholds) {
+                                const std::string& failure_dir, const CompareThresholds& thresholds, bool update) {
   namespace fs = std::filesystem;
-  if (updateRequested()) {
+  if (update) {
     writePng(actual, golden_path);
     CompareResult r;
     r.passed = true;
@@ -86,7 +81,7 @@ CompareResult compareWithGolden(const Image& actual, const std::string& golden_p
   if (!fs::exists(golden_path)) {
     writePng(actual, actual_path);
     r.message = "golden image " + golden_path + " missing; actual written to " + actual_path +
-                " (set VLEADER_UPDATE_GOLDEN=1 to create it)";
+                " (update the golden files to create it)";
     return r;
   }
   // The golden file went through PNG (RGB): compare against the same round trip of `actual`.

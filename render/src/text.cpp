@@ -63,7 +63,7 @@ class Font {
     const std::string path = fontPath();
     if (!std::filesystem::exists(path))
       throw std::runtime_error("render: font not found: " + path +
-                               " (install fonts-dejavu-core or set VLEADER_FONT)");
+                               " (install fonts-dejavu-core)");
     if (FT_Init_FreeType(&lib_)) throw std::runtime_error("render: FreeType initialisation failed");
     if (FT_New_Face(lib_, path.c_str(), 0, &face_)) {
       face_ = nullptr;
@@ -114,10 +114,7 @@ int pixelSize(double size_px) { return std::max(6, int(std::lround(size_px))); }
 
 }  // namespace
 
-std::string fontPath() {
-  if (const char* env = std::getenv("VLEADER_FONT"); env && *env) return env;
-  return "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
-}
+std::string fontPath() { return "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"; }
 
 TextExtent measureText(const std::string& text, double size_px) {
   auto& font = Font::instance();

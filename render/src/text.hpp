@@ -20,7 +20,8 @@ TextExtent measureText(const std::string& text, double size_px);
 /// Alpha-blends the text onto the image.
 void drawText(Image& image, const TextItem& item);
 
-/// The font file used: $VLEADER_FONT or /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf.
+/// The font file used: /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf (fonts-dejavu-core): one
+/// font, so figures are the same on every machine.
 std::string fontPath();
 
 }  // namespace vleader::render::detail

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -19,6 +21,13 @@ namespace vr = vleader::render;
 namespace fs = std::filesystem;
 
 namespace {
+
+// VLEADER_UPDATE_GOLDEN=1 rewrites the golden files instead of comparing (the test reads it; the
+// render library reads no environment).
+bool updateGolden() {
+  const char* env = std::getenv("VLEADER_UPDATE_GOLDEN");
+  return env && *env && std::string(env) != "0";
+}
 
 const fs::path kGolden = VLEADER_GOLDEN_DIR;
 
@@ -58,7 +67,8 @@ void compareAll(const std::string& fixture, const std::vector<std::string>& expe
     const std::string golden =
         (kGolden / "expected" / (fixture + "_" + fs::path(f).filename().string())).string();
     const auto r = vr::compareWithGolden(vr::readPng(f), golden,
-                                         (fs::current_path() / "golden_failures").string(), kThresholds);
+                                         (fs::current_path() / "golden_failures").string(), kThresholds,
+                                         updateGolden());
     EXPECT_TRUE(r.passed) << r.message;
   }
   fs::remove_all(out);
@@ -83,7 +93,8 @@ TEST(GoldenFigures, MapPreview) {
   vr::renderMapPreview(data.scene.obstacles, (out / "preview.png").string(), po);
   const auto r = vr::compareWithGolden(vr::readPng((out / "preview.png").string()),
                                        (kGolden / "expected" / "map_preview.png").string(),
-                                       (fs::current_path() / "golden_failures").string(), kThresholds);
+                                       (fs::current_path() / "golden_failures").string(), kThresholds,
+                                       updateGolden());
   EXPECT_TRUE(r.passed) << r.message;
   fs::remove_all(out);
 }

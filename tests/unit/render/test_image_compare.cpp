@@ -90,7 +90,7 @@ TEST(ImageCompare, GoldenWorkflowWritesActualAndDiff) {
   EXPECT_NE(bad.message.find("g.diff.png"), std::string::npos) << bad.message;
   const auto missing = vr::compareWithGolden(a, (dir / "none.png").string(), (dir / "fail").string(), {0, 0});
   EXPECT_FALSE(missing.passed);
-  EXPECT_NE(missing.message.find("VLEADER_UPDATE_GOLDEN"), std::string::npos);
+  EXPECT_NE(missing.message.find("update the golden files"), std::string::npos);
   fs::remove_all(dir);
 }
 

@@ -28,12 +28,13 @@ CompareResult compareImages(const Image& actual, const Image& expected, const Co
 /// The difference image: black where equal, brighter red where the delta is larger.
 Image diffImage(const Image& actual, const Image& expected);
 
-/// Compares `actual` with the golden PNG at `golden_path`. When the environment variable
-/// VLEADER_UPDATE_GOLDEN is set to a non-empty value other than "0", the golden file is
-/// (re)written instead and the result passes with message "updated". On failure (including a
+/// Compares `actual` with the golden PNG at `golden_path`. With `update`, the golden file is
+/// (re)written instead and the result passes with message "updated" (the caller decides: the
+/// golden test takes it from its environment, the library reads none). On failure (including a
 /// missing golden file) writes `<name>.actual.png` and `<name>.diff.png` into `failure_dir`
 /// and names them in the message.
 CompareResult compareWithGolden(const Image& actual, const std::string& golden_path,
-                                const std::string& failure_dir, const CompareThresholds& thresholds);
+                                const std::string& failure_dir, const CompareThresholds& thresholds,
+                                bool update = false);
 
 }  // namespace vleader::render
