@@ -47,10 +47,7 @@ int runPlan(const std::string& scenario_path, const std::string& out_dir, bool f
   const DistanceField field(s.obstacles);
   checkStartAndGoal(s, field);
   const FormationGeometry formation = scenarioFormation(s);
-  std::vector<Obstacle> known;
-  for (const auto& o : s.obstacles)
-    if (o.knownFromStart()) known.push_back(o);
-  const DistanceField known_field(known);
+  const DistanceField known_field(obstaclesKnownAtStart(s));
   int M = 0;
   const auto initial = scenarioInitialTrajectory(s, formation, known_field, &M);
   checkInitialTrajectory(s, formation, known_field, initial);

@@ -27,10 +27,7 @@ FlightSetup flightSetup(const Scenario& s) {
   FlightSetup fs;
   fs.formation = scenarioFormation(s);
   // The initial trajectory must avoid the obstacles known at the start.
-  std::vector<Obstacle> known;
-  for (const auto& o : s.obstacles)
-    if (o.knownFromStart()) known.push_back(o);
-  const DistanceField known_field(known);
+  const DistanceField known_field(obstaclesKnownAtStart(s));
   fs.initial = scenarioInitialTrajectory(s, fs.formation, known_field, &fs.variable_elements);
   checkInitialTrajectory(s, fs.formation, known_field, fs.initial);
   fs.start = Pose{s.start.position, s.start.yaw};

@@ -145,7 +145,8 @@ void writeExamples(const std::string& path, const Scenario& s, const Batch& b, c
     const StatsRunDetail d = solveStatsRun(s, problem, planner, b.seed, run, weight);
     render::MapView v;
     v.title =
-        "run " + std::to_string(run) + ": " + std::to_string(d.result.rotation_maneuvers) + " maneuvers";
+        "run " + std::to_string(run) + ": " + std::to_string(d.result.rotation_maneuvers) +
+        (d.result.rotation_maneuvers == 1 ? " maneuver" : " maneuvers");
     v.obstacles = d.obstacles;
     v.paths.push_back({"initial", pathPoints(start, problem.initial, problem, s), render::colors::kInitial,
                        2.0, render::LineStyle::Solid});

@@ -22,6 +22,13 @@ std::string fmt(const Eigen::Vector3d& p) {
 }
 }  // namespace
 
+std::vector<Obstacle> obstaclesKnownAtStart(const Scenario& s) {
+  std::vector<Obstacle> known;
+  for (const auto& o : s.obstacles)
+    if (o.knownFromStart()) known.push_back(o);
+  return known;
+}
+
 FormationGeometry scenarioFormation(const Scenario& s) {
   try {
     return prepareFormation(s.formation);

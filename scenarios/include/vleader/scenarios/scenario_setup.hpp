@@ -12,6 +12,10 @@
 
 namespace vleader {
 
+/// The obstacles known at the start (a flight discovers the others): what the initial trajectory
+/// is built and checked against, by `run` and `plan` alike.
+std::vector<Obstacle> obstaclesKnownAtStart(const Scenario& s);
+
 /// The formation with the leader on its migration circle; InputError at `formation` otherwise.
 FormationGeometry scenarioFormation(const Scenario& s);
 
