@@ -96,6 +96,16 @@ LeaderPlan LeaderPlanner::judge(const LeaderProblemSetup& setup,
 
 namespace {
 
+// The summary of a candidate that replaces the plan: its own solve's result, with the time,
+// iterations and message of everything the plan cost so far (which already include the candidate's).
+SolveSummary candidateSummary(const SolveSummary& candidate, const SolveSummary& so_far) {
+  SolveSummary s = candidate;
+  s.solve_ms = so_far.solve_ms;
+  s.iterations = so_far.iterations;
+  s.message = so_far.message;
+  return s;
+}
+
 // α is a decision variable in every element (thesis 5.2, figure 8); with optimize_maneuvers
 // false the guess' α are flown as given.
 LeaderProblemSetup withAlphaVariables(const LeaderProblemSetup& setup, const std::vector<ControlElement>& guess) {
@@ -230,10 +240,7 @@ void LeaderPlanner::tryManeuvers(const LeaderProblemSetup& st, NlpSolverOptions 
       LeaderPlan c = judge(sc, candidate);
       c.feasible = c.feasible && s.max_violation < 1e-3;
       if (!c.feasible || (plan.feasible && c.terms.total >= plan.terms.total)) continue;
-      c.summary = s;
-      c.summary.solve_ms = plan.summary.solve_ms;
-      c.summary.iterations = plan.summary.iterations;
-      c.summary.message = plan.summary.message;
+      c.summary = candidateSummary(s, plan.summary);
       inserted += countManeuvers(c.elements) > countManeuvers(plan.elements);
       plan = std::move(c);
       hessian_ = std::move(hessian);
@@ -272,10 +279,7 @@ void LeaderPlanner::tryArcs(LeaderProblemSetup st, NlpSolverOptions o, LeaderPla
     LeaderPlan candidate = judge(sa, arc);
     candidate.feasible = candidate.feasible && s.max_violation < 1e-3;
     if (candidate.feasible && candidate.terms.total < plan.terms.total) {
-      candidate.summary = s;
-      candidate.summary.solve_ms = plan.summary.solve_ms;
-      candidate.summary.iterations = plan.summary.iterations;
-      candidate.summary.message = plan.summary.message;
+      candidate.summary = candidateSummary(s, plan.summary);
       plan = std::move(candidate);
       st = sa;
       ++replaced;

@@ -81,7 +81,8 @@ class ActiveSetSqp {
     return k.stationarity <= tol && k.complementarity <= tol && k.feasibility <= o_.constraint_tolerance;
   }
   void updatePenalties(const DenseQpResult& r);
-  bool lineSearch(const Eigen::VectorXd& d, double sigma, double& step);
+  bool lineSearch(const Eigen::VectorXd& d, double sigma);
+  void keepMetRows();
   bool secondOrderCorrection(const Eigen::VectorXd& d, double phi0, double D);
   void setTrial(const Eigen::VectorXd& d_free, bool derivatives);
   void updateHessian(const Eigen::VectorXd& step, const Eigen::VectorXd& y);
@@ -170,8 +171,7 @@ void ActiveSetSqp::setUp(const Eigen::VectorXd& x0) {
   evaluate(cur_, true);
   mu_.setZero(m_);
   kept_.assign(m_, 0);
-  if (o_.feasible_iterates)
-    for (int i = 0; i < m_; ++i) kept_[i] = gl_[i] < gu_[i] && cur_.viol[i] <= o_.constraint_tolerance;
+  keepMetRows();
   // A handed-in matrix has learnt the problem already; without one the first is a restart (an
   // unscaled identity took the office plan to a worse local minimum).
   if (hessian_ && hessian_->rows() == n_ && hessian_->cols() == n_) {
@@ -272,6 +272,13 @@ void ActiveSetSqp::updatePenalties(const DenseQpResult& r) {
   if (m_ > 0) mu_ = mu_.cwiseMax(kPenaltyFloor * mu_.maxCoeff());
 }
 
+// Feasible-iterate mode: an inequality row the current iterate meets is kept met from now on.
+void ActiveSetSqp::keepMetRows() {
+  if (!o_.feasible_iterates) return;
+  for (int i = 0; i < m_; ++i)
+    kept_[i] = kept_[i] || (gl_[i] < gu_[i] && cur_.viol[i] <= o_.constraint_tolerance);
+}
+
 bool ActiveSetSqp::keepsRows(const Iterate& it) const {
   for (int i = 0; i < m_; ++i)
     if (kept_[i] && it.viol[i] > o_.constraint_tolerance) return false;
@@ -292,14 +299,14 @@ void ActiveSetSqp::setTrial(const Eigen::VectorXd& d_free, bool derivatives) {
   evaluate(trial_, derivatives);
 }
 
-bool ActiveSetSqp::lineSearch(const Eigen::VectorXd& d, double sigma, double& step) {
+bool ActiveSetSqp::lineSearch(const Eigen::VectorXd& d, double sigma) {
   const double phi0 = cur_.e.f + mu_.dot(cur_.viol);
   double D = cur_.gf.dot(d) - (1.0 - sigma) * mu_.dot(cur_.viol);
   D = std::min(D, -1e-14 * std::max(1.0, std::abs(phi0)));
   double xmax = 0.0;
   for (int i : free_) xmax = std::max(xmax, std::abs(cur_.x[i]));
   const double dmax = d.lpNorm<Eigen::Infinity>();
-  step = dmax > kStepLimit * (1.0 + xmax) ? kStepLimit * (1.0 + xmax) / dmax : 1.0;
+  double step = dmax > kStepLimit * (1.0 + xmax) ? kStepLimit * (1.0 + xmax) / dmax : 1.0;
   const bool full = step == 1.0;
   for (int ls = 0; ls <= kMaxBacktracks; ++ls) {
     setTrial(step * d, ls == 0);
@@ -438,8 +445,7 @@ SolveSummary ActiveSetSqp::solve(const Eigen::VectorXd& x0) {
     if (stalled && o_.stop_on_stall && last_kkt_.feasibility <= o_.constraint_tolerance)
       return finish(SolveStatus::Stalled, "feasible plateau", it);
     updatePenalties(r);
-    double step = 0.0;
-    if (!lineSearch(r.x, sigma, step)) {
+    if (!lineSearch(r.x, sigma)) {
       if (since_restart_ > 1) {  // a stale quasi-Newton matrix: start its learning again
         restart();
         continue;
@@ -448,13 +454,11 @@ SolveSummary ActiveSetSqp::solve(const Eigen::VectorXd& x0) {
                       : finish(SolveStatus::NumericalFailure, "no merit decrease", it);
     }
     if (!trial_derivatives_) evaluate(trial_, true);
-    (void)step;
     Eigen::VectorXd moved(free_.size());  // the step taken (a correction changes it)
     for (size_t k = 0; k < free_.size(); ++k) moved[k] = trial_.x[free_[k]] - cur_.x[free_[k]];
     updateHessian(moved, r.y);
     std::swap(cur_, trial_);
-    if (o_.feasible_iterates)
-      for (int i = 0; i < m_; ++i) kept_[i] = kept_[i] || (gl_[i] < gu_[i] && cur_.viol[i] <= o_.constraint_tolerance);
+    keepMetRows();
     if (o_.on_iterate) o_.on_iterate(it, cur_.x, cur_.e);
     stalled = plateau(stalled_ >= kStallIterations);
   }

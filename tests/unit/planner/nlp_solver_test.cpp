@@ -71,61 +71,60 @@ class NoFeasiblePoint : public NlpProblem {
   std::vector<std::pair<int, int>> structure_{{0, 0}};
 };
 
+// A problem with two variables and no constraint rows (m = 0): only bounds, ±2e19 for none.
+class TwoVariablesNoRows : public NlpProblem {
+ public:
+  explicit TwoVariablesNoRows(Eigen::Vector2d upper = Eigen::Vector2d::Constant(2e19)) : upper_(upper) {}
+  int numVariables() const override { return 2; }
+  int numConstraints() const override { return 0; }
+  void bounds(Eigen::VectorXd& xl, Eigen::VectorXd& xu, Eigen::VectorXd& gl,
+              Eigen::VectorXd& gu) const override {
+    xl.setConstant(2, -2e19);
+    xu = upper_;
+    gl.resize(0);
+    gu.resize(0);
+  }
+  const std::vector<std::pair<int, int>>& jacobianStructure() const override { return structure_; }
+  void evaluate(const Eigen::VectorXd& x, bool deriv, NlpEvaluation& o) const override {
+    Eigen::Vector2d grad;
+    o.f = value(x, grad);
+    o.g.resize(0);
+    if (!deriv) return;
+    o.grad = grad;
+    o.jac_values.resize(0);
+  }
+
+ protected:
+  virtual double value(const Eigen::VectorXd& x, Eigen::Vector2d& grad) const = 0;
+
+ private:
+  Eigen::Vector2d upper_;
+  std::vector<std::pair<int, int>> structure_;
+};
+
 // Rosenbrock's function, bounded below in x1 so that the bound is active at the optimum:
 // min 100 (x2 − x1²)² + (1 − x1)²  s.t.  x1 ≤ 0.5 — no constraint rows (m = 0). At the optimum
 // x1 = 0.5, x2 = 0.25 (x2 free, so x2 = x1²), f* = 0.25, with the bound's multiplier
 // −∂f/∂x1 = −(−400 x1 (x2 − x1²) − 2 (1 − x1)) = −1 (upper bound active).
-class BoundedRosenbrock : public NlpProblem {
+class BoundedRosenbrock : public TwoVariablesNoRows {
  public:
-  int numVariables() const override { return 2; }
-  int numConstraints() const override { return 0; }
-  void bounds(Eigen::VectorXd& xl, Eigen::VectorXd& xu, Eigen::VectorXd& gl,
-              Eigen::VectorXd& gu) const override {
-    xl.setConstant(2, -2e19);
-    xu.setConstant(2, 2e19);
-    xu[0] = 0.5;
-    gl.resize(0);
-    gu.resize(0);
-  }
-  const std::vector<std::pair<int, int>>& jacobianStructure() const override { return structure_; }
-  void evaluate(const Eigen::VectorXd& x, bool deriv, NlpEvaluation& o) const override {
-    const double a = x[1] - x[0] * x[0], b = 1.0 - x[0];
-    o.f = 100.0 * a * a + b * b;
-    o.g.resize(0);
-    if (!deriv) return;
-    o.grad.resize(2);
-    o.grad << -400.0 * x[0] * a - 2.0 * b, 200.0 * a;
-    o.jac_values.resize(0);
-  }
+  BoundedRosenbrock() : TwoVariablesNoRows(Eigen::Vector2d(0.5, 2e19)) {}
 
- private:
-  std::vector<std::pair<int, int>> structure_;
+ protected:
+  double value(const Eigen::VectorXd& x, Eigen::Vector2d& grad) const override {
+    const double a = x[1] - x[0] * x[0], b = 1.0 - x[0];
+    grad << -400.0 * x[0] * a - 2.0 * b, 200.0 * a;
+    return 100.0 * a * a + b * b;
+  }
 };
 
 // f = ½ Σ c_i x_i² with c = (1, 100): unconstrained, stationary only at 0, badly scaled.
-class IllScaledQuadratic : public NlpProblem {
- public:
-  int numVariables() const override { return 2; }
-  int numConstraints() const override { return 0; }
-  void bounds(Eigen::VectorXd& xl, Eigen::VectorXd& xu, Eigen::VectorXd& gl,
-              Eigen::VectorXd& gu) const override {
-    xl.setConstant(2, -2e19);
-    xu.setConstant(2, 2e19);
-    gl.resize(0);
-    gu.resize(0);
+class IllScaledQuadratic : public TwoVariablesNoRows {
+ protected:
+  double value(const Eigen::VectorXd& x, Eigen::Vector2d& grad) const override {
+    grad << x[0], 100.0 * x[1];
+    return 0.5 * (x[0] * x[0] + 100.0 * x[1] * x[1]);
   }
-  const std::vector<std::pair<int, int>>& jacobianStructure() const override { return structure_; }
-  void evaluate(const Eigen::VectorXd& x, bool deriv, NlpEvaluation& o) const override {
-    o.f = 0.5 * (x[0] * x[0] + 100.0 * x[1] * x[1]);
-    o.g.resize(0);
-    if (!deriv) return;
-    o.grad.resize(2);
-    o.grad << x[0], 100.0 * x[1];
-    o.jac_values.resize(0);
-  }
-
- private:
-  std::vector<std::pair<int, int>> structure_;
 };
 
 TEST(SqpKktTest, AStationaryStartIsSuccessAtOnce) {
