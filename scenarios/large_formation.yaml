@@ -1,16 +1,18 @@
 name: large_formation
-description: "Thesis 6.5 (table 5): ten followers on two levels (r = ±0.25 m) in a corridor with one turn"
+description: "Thesis 6.5 (table 5): ten followers on two levels; of the initial trajectory's two maneuvers the optimiser keeps one and replaces the other by a curve"
 
-# A 2.4 m wide corridor of 0.2 m box walls: east along y = 0, then north along x = 6.
+# The Z course of 6.1 (scenarios/rotation_maneuver.yaml) without the block ahead of its second
+# leg: the first turn faces block_b, with block_a on its inside, so the formation cannot swing
+# wide and keeps the maneuver; at the second turn nothing stands ahead, the formation has room to
+# curve, and the optimiser replaces that maneuver by a curve (thesis figure 23). Ten followers
+# (r = ±0.25 m: two levels, table 5), bounding radius 0.9 m.
 map:
   obstacles:
-    - {name: left_1, type: box, center: [1.65, 1.3, 1.5], size: [6.5, 0.2, 3.0]}
-    - {name: left_2, type: box, center: [4.7, 3.6, 1.5], size: [0.2, 5.0, 3.0]}
-    - {name: right_1, type: box, center: [2.85, -1.3, 1.5], size: [8.9, 0.2, 3.0]}
-    - {name: right_2, type: box, center: [7.3, 2.4, 1.5], size: [0.2, 7.4, 3.0]}
+    - {name: block_a, type: box, center: [1.3, 6.4, 1.5], size: [8.6, 8.0, 3.0]}
+    - {name: block_b, type: box, center: [14.7, 0.1, 1.5], size: [8.6, 11.0, 3.0]}
 
 start: {position: [0, 0, 1.5], yaw: 0}
-goal: {position: [6, 5, 1.5], tolerance: 0.3}
+goal: {position: [16, 8, 1.5], tolerance: 0.3}
 
 formation:
   followers:  # table 5
@@ -33,13 +35,20 @@ limits: {vt_min: 0.0, vt_max: 1.0, vn_max: 0.5, omega_max: 1.0, accel_max: 1.0, 
 
 planner:
   horizon_fixed: 6
-  horizon_variable: 10
+  horizon_variable: 14  # 14 elements of at most 2.5 s: the 24 m initial trajectory at 0.8 m/s
   dt: 0.25
+  dt_max: 2.5
+  # Every accepted SQP iterate keeps the obstacle and formation rows, as the thesis' CFSQP does
+  # (thesis 4.2), and the followers' desired positions are constrained too.
+  feasible_iterates: true
+  formation_rows: true
+  # The weights of 6.1 (scenarios/rotation_maneuver.yaml says why).
+  weights: {obstacle: 450, curvature: 150, length: 15, time: 150, goal: 1500, smoothness: 7.5}
 
 initial:
   type: waypoints
-  waypoints: [[6, 0, 1.5], [6, 5, 1.5]]
+  waypoints: [[8, 0, 1.5], [8, 8, 1.5], [16, 8, 1.5]]
   corners: maneuver
   speed: 0.8
 
-simulation: {max_time: 60, seed: 1}
+simulation: {max_time: 80, seed: 1}

@@ -1,20 +1,28 @@
 name: obstacle_avoidance
-description: "Thesis 6.2 (table 2): a gap narrower than the formation, an obstacle discovered in flight, then a turn"
+description: "Thesis 6.2 (table 2): a sharp turn flown as a rotation maneuver, a gap narrower than the formation, an obstacle discovered in flight"
 
-# The formation is 0.8 m wide between follower centres (1.1 m with the robots, 1.4 m with the
-# safety distance); the gap between the two walls at x = 3 is 1.2 m clear, so the followers must
-# leave their offsets by ~0.15 m to pass (follower.max_deviation). The pillar at x = 5.3 stands on the initial path and is only sensed
-# within 2 m, i.e. just after the gap; the course then turns north.
+# The first turn of the 6.1 course (scenarios/rotation_maneuver.yaml): east 8 m, then north 8 m
+# between block_a (inside the turn), block_b (ahead of the first leg) and block_c (beyond the
+# goal), where the optimiser keeps the initial trajectory's maneuver. On the second leg two walls
+# at y = 4 leave a gap 1.2 m clear: the formation is 0.8 m wide between follower centres (1.4 m
+# with the robots and the safety distance), so the followers leave their offsets to pass
+# (thesis 6.2, figure 17). 2.3 m beyond the gap a pillar stands on the leader's path, sensed
+# only within 2 m: the leader re-plans around it when it is discovered.
+# The thesis flies the gap before the maneuver; a gap before this corner let the formation cut
+# the corner on a diagonal (no maneuver), so the maneuver comes first here.
 map:
   obstacles:
-    - {name: gap_left, type: box, center: [3.0, 2.1, 1.5], size: [0.4, 3.0, 3.0]}
-    - {name: gap_right, type: box, center: [3.0, -2.1, 1.5], size: [0.4, 3.0, 3.0]}
-    # Discovered in flight (within 2 m) on the diagonal the formation takes after the gap: the
-    # leader re-plans around it (thesis 6.2, figure 17).
-    - {name: surprise, type: box, center: [6.0, 2.3, 1.5], size: [0.5, 0.5, 3.0], discovered_within: 2.0}
+    - {name: block_a, type: box, center: [1.3, 6.4, 1.5], size: [8.6, 8.0, 3.0]}
+    - {name: block_b, type: box, center: [14.7, 0.1, 1.5], size: [8.6, 11.0, 3.0]}
+    - {name: gap_west, type: box, center: [6.5, 4.0, 1.5], size: [1.8, 0.4, 3.0]}
+    - {name: gap_east, type: box, center: [9.5, 4.0, 1.5], size: [1.8, 0.4, 3.0]}
+    - {name: block_c, type: box, center: [8.0, 11.65, 1.5], size: [22.0, 2.5, 3.0]}
+    # Discovered in flight (within 2 m) on the leader's path beyond the gap: the leader re-plans
+    # around it (thesis 6.2, figure 17).
+    - {name: surprise, type: box, center: [7.8, 6.3, 1.5], size: [0.5, 0.5, 3.0], discovered_within: 2.0}
 
 start: {position: [0, 0, 1.5], yaw: 0}
-goal: {position: [7.5, 4, 1.5], tolerance: 0.3}
+goal: {position: [8, 8, 1.5], tolerance: 0.3}
 
 formation:
   followers:  # table 2
@@ -30,17 +38,22 @@ min_separation: 0.3
 limits: {vt_min: 0.0, vt_max: 1.0, vn_max: 0.5, omega_max: 1.0, accel_max: 1.0, omega_accel_max: 2.0}
 
 planner:
+  # The settings and weights of 6.1 (scenarios/rotation_maneuver.yaml says why).
   horizon_fixed: 6
   horizon_variable: 10
   dt: 0.25
+  dt_max: 2.5
+  feasible_iterates: true
+  formation_rows: true
+  weights: {obstacle: 450, curvature: 150, length: 15, time: 150, goal: 1500, smoothness: 7.5}
 
 follower:
   max_deviation: 0.5
 
 initial:
   type: waypoints
-  waypoints: [[7.5, 0, 1.5], [7.5, 4, 1.5]]
+  waypoints: [[8, 0, 1.5], [8, 8, 1.5]]
   corners: maneuver
   speed: 0.8
 
-simulation: {max_time: 60, seed: 1}
+simulation: {max_time: 80, seed: 1}

@@ -1,20 +1,21 @@
 name: rotation_maneuver
-description: "Thesis 6.1 (table 1): a zig-zag between two blocks that needs two sharp 90° turns flown as rotation maneuvers"
+description: "Thesis 6.1 (table 1): a Z course whose two sharp turns the optimiser keeps as rotation maneuvers"
 
-# Two tall blocks leave a Z-shaped channel, at least 1 m wide on every leg: east along y = 0,
-# north along x = 4, east along y = 4. The straight line start -> goal crosses both blocks.
+# The course of the thesis' statistics (6.6, scenarios/statistics.yaml) without its random boxes:
+# east 8 m, north 8 m, east 8 m (20-30 s of flight) between three blocks that leave a Z corridor
+# 4.8 m wide. Each turn faces a block (block_b ahead of the first leg, block_c ahead of the
+# second) and the other block keeps the formation from turning early, so the formation cannot
+# swing wide: a curve round a corner costs about as much as a maneuver, and the optimiser, with
+# α free in every element, keeps both maneuvers (thesis figures 13 and 14). docs/statistics.md
+# explains the course and the weights.
 map:
   obstacles:
-    - {name: block_a, type: box, center: [1.5, 3.25, 1.5], size: [3.0, 3.5, 3.0]}
-    - {name: block_b, type: box, center: [7.0, 0.75, 1.5], size: [4.0, 3.5, 3.0]}
-    # Boundary walls close the channel, so the Z is the only way.
-    - {name: wall_south, type: box, center: [4.0, -1.1, 1.5], size: [11.0, 0.2, 3.0]}
-    - {name: wall_north, type: box, center: [5.0, 5.1, 1.5], size: [11.0, 0.2, 3.0]}
-    - {name: wall_west, type: box, center: [-1.6, 0.25, 1.5], size: [0.2, 2.5, 3.0]}
-    - {name: wall_east, type: box, center: [10.1, 3.75, 1.5], size: [0.2, 2.5, 3.0]}
+    - {name: block_a, type: box, center: [1.3, 6.4, 1.5], size: [8.6, 8.0, 3.0]}
+    - {name: block_b, type: box, center: [14.7, 0.1, 1.5], size: [8.6, 11.0, 3.0]}
+    - {name: block_c, type: box, center: [8.0, 11.65, 1.5], size: [22.0, 2.5, 3.0]}
 
 start: {position: [0, 0, 1.5], yaw: 0}
-goal: {position: [8, 4, 1.5], tolerance: 0.3}
+goal: {position: [16, 8, 1.5], tolerance: 0.3}
 
 formation:
   followers:  # table 1
@@ -30,17 +31,24 @@ min_separation: 0.3
 limits: {vt_min: 0.0, vt_max: 1.0, vn_max: 0.5, omega_max: 1.0, accel_max: 1.0, omega_accel_max: 2.0}
 
 planner:
-  # 6.1 tests the maneuver itself: the initial trajectory's two maneuvers are flown as given
-  # (with weight 75 the optimiser would replace them by arcs, thesis 6.6).
-  optimize_maneuvers: false
   horizon_fixed: 6
-  horizon_variable: 10
+  horizon_variable: 14  # 14 elements of at most 2.5 s: the 24 m initial trajectory at 0.8 m/s
   dt: 0.25
+  dt_max: 2.5
+  # Every accepted SQP iterate keeps the obstacle and formation rows, as the thesis' CFSQP does
+  # (thesis 4.2), and the followers' desired positions are constrained too.
+  feasible_iterates: true
+  formation_rows: true
+  # The thesis gives the rotation penalty (b, c, α_min) but not the other weights: these are
+  # the defaults x 150 (obstacle x 450, curvature x 300), under which a curve round a 90° corner
+  # costs about what a maneuver's hover does (docs/statistics.md). The rotation weight is the
+  # default, 75 (thesis 6.6's middle).
+  weights: {obstacle: 450, curvature: 150, length: 15, time: 150, goal: 1500, smoothness: 7.5}
 
 initial:
   type: waypoints
-  waypoints: [[4, 0, 1.5], [4, 4, 1.5], [8, 4, 1.5]]
+  waypoints: [[8, 0, 1.5], [8, 8, 1.5], [16, 8, 1.5]]
   corners: maneuver
   speed: 0.8
 
-simulation: {max_time: 60, seed: 1}
+simulation: {max_time: 80, seed: 1}

@@ -1,18 +1,22 @@
 name: slalom
-description: "Thesis 6.4 (table 4): weaving between three pillars, then one sharp 90° turn before a wall"
+description: "Thesis 6.4 (table 4): weaving between three pillars, then a sharp 90° turn between a wall and a block, flown as a rotation maneuver"
 
 # Pillars 0.5 m square alternate 0.5 m either side of y = 0, so flying straight leaves too little
 # room; the waypoints pass each pillar 1.2 m from its centre. After the last pillar the course
-# turns north 1.3 m before a wall.
+# turns north 1.3 m before a wall, with a block on the inside of the turn (from y = 1.8): the
+# formation cannot swing wide, and the optimiser keeps the initial trajectory's maneuver there
+# (thesis 6.4: "a highly curved trajectory combined with the rotation maneuver"). The start yaw
+# points along the first leg, so the initial trajectory has no maneuver at rest.
 map:
   obstacles:
     - {name: pillar_1, type: box, center: [2.5, 0.5, 1.5], size: [0.5, 0.5, 3.0]}
     - {name: pillar_2, type: box, center: [5.0, -0.5, 1.5], size: [0.5, 0.5, 3.0]}
     - {name: pillar_3, type: box, center: [7.5, 0.5, 1.5], size: [0.5, 0.5, 3.0]}
-    - {name: end_wall, type: box, center: [11.5, 1.0, 1.5], size: [0.4, 6.0, 3.0]}
+    - {name: end_wall, type: box, center: [11.5, 1.0, 1.5], size: [0.4, 8.0, 3.0]}
+    - {name: inner_block, type: box, center: [7.4, 4.9, 1.5], size: [2.8, 6.2, 3.0]}
 
-start: {position: [0, 0, 1.5], yaw: 0}
-goal: {position: [10, 3.5, 1.5], tolerance: 0.3}
+start: {position: [0, 0, 1.5], yaw: -0.27}  # atan2(-0.7, 2.5): along the first leg
+goal: {position: [10, 5, 1.5], tolerance: 0.3}
 
 formation:
   followers:  # table 4
@@ -28,13 +32,18 @@ min_separation: 0.3
 limits: {vt_min: 0.0, vt_max: 1.0, vn_max: 0.5, omega_max: 1.0, accel_max: 1.0, omega_accel_max: 2.0}
 
 planner:
+  # The settings and weights of 6.1 (scenarios/rotation_maneuver.yaml says why).
   horizon_fixed: 6
-  horizon_variable: 12
+  horizon_variable: 14
   dt: 0.25
+  dt_max: 2.5
+  feasible_iterates: true
+  formation_rows: true
+  weights: {obstacle: 450, curvature: 150, length: 15, time: 150, goal: 1500, smoothness: 7.5}
 
 initial:
   type: waypoints
-  waypoints: [[2.5, -0.7, 1.5], [5, 0.7, 1.5], [7.5, -0.7, 1.5], [10, -0.7, 1.5], [10, 3.5, 1.5]]
+  waypoints: [[2.5, -0.7, 1.5], [5, 0.7, 1.5], [7.5, -0.7, 1.5], [10, -0.7, 1.5], [10, 5, 1.5]]
   corners: maneuver
   speed: 0.8
 

@@ -114,6 +114,7 @@ class ClosedLoop {
   bool hoverForManeuver();
   void migrateLeader(bool timed_out);
   void replanLeader();
+  void logLeaderObjective(const LeaderTerms& lt);
   void predictLeader(bool hovering);
   void solveFollowers();
   std::vector<ControlElement> solveFollower(int i, const FollowerReference& reference,
@@ -391,7 +392,6 @@ void ClosedLoop::replanLeader() {
   ls.robot_radius = S.robot_radius;
   ls.safety_distance = S.safety_distance;
   const LeaderPlan lp = leader_planner.solve(ls, plan, true, discovered);
-  discovered = false;
   R.leader_solve_ms.push_back(lp.summary.solve_ms);
   const LeaderPlan current = LeaderPlanner::judge(ls, plan);
   const bool adopted = lp.feasible && (!current.feasible || lp.terms.total <= current.terms.total + 1e-9);
@@ -404,14 +404,20 @@ void ClosedLoop::replanLeader() {
     R.events.push_back(event(
         "fallback", t, 0, "leader plan infeasible and re-plan failed (" + lp.summary.message + "): hover"));
     ++R.leader_fallbacks;
-    // Hover: stop here and try again next step.
+    // Hover: stop here and try again next step, as the re-plan it was (after a discovery, with
+    // the maneuver search; logged when it succeeds).
     plan.insert(plan.begin(), hoverElement(dt));
     if (static_cast<int>(plan.size()) > S.leader.horizon_fixed + M)
       plan.erase(plan.begin() + S.leader.horizon_fixed);
+    force_replan = true;
+    return logLeaderObjective(current.terms);
   }
-  force_replan = false;
-  // The objective of the plan the leader flies on, at every re-plan (thesis figure 21).
-  const LeaderTerms& lt = adopted ? lp.terms : current.terms;
+  force_replan = discovered = false;
+  logLeaderObjective(adopted ? lp.terms : current.terms);
+}
+
+// The objective of the plan the leader flies on, at every re-plan (thesis figure 21).
+void ClosedLoop::logLeaderObjective(const LeaderTerms& lt) {
   R.objectives.push_back({t, 0, lt.total, lt.obstacle, 0.0, lt.curvature, 0.0, 0.0});
 }
 

@@ -74,6 +74,25 @@ double closestApproach(const std::vector<std::array<double, 3>>& track, double x
   return best;
 }
 
+// The rotation maneuvers a flight logged in events.json: time, α and the migration circle's
+// centre.
+struct FlownManeuver {
+  double t, alpha, x, y;
+};
+std::vector<FlownManeuver> flownManeuvers(const std::string& dir) {
+  std::vector<FlownManeuver> out;
+  const auto events = readJson(dir + "/events.json");
+  for (const auto& e : events["events"])
+    if (e["type"] == "rotation_maneuver")
+      out.push_back({e["t"].get<double>(), e["alpha"].get<double>(), e["center"][0].get<double>(),
+                     e["center"][1].get<double>()});
+  return out;
+}
+
+// α_min of the rotation penalty (thesis 5.3): a maneuver on the penalty's plateau, not a
+// heading correction.
+constexpr double kAlphaMin = 0.7;
+
 TEST(ScenarioPlan, CorridorPlanIsFeasibleAndReachesTheGoal) {
   const std::string dir = outDir("plan_corridor");
   ASSERT_EQ(runVleader("plan " + scenario("corridor") + " -o " + dir + " --no-figures"), 0);
@@ -93,18 +112,19 @@ TEST(ScenarioPlan, RotationManeuverPlanKeepsItsManeuvers) {
   EXPECT_GE(m["min_obstacle_distance"].get<double>(), 0.2);
 }
 
-// `vleader plan` of the 6.1 course with α optimised and `planner_keys` (YAML lines under
-// `planner:`); its metrics.json, or null after a reported failure.
-nlohmann::json planRotationCourse(const fs::path& dir, const std::string& name,
-                                  const std::string& planner_keys) {
+// `vleader plan` of the 6.1 course with the rotation weight `rotation` and `planner_keys` (YAML
+// lines added under `planner:`); its metrics.json, or null after a reported failure.
+nlohmann::json planRotationCourse(const fs::path& dir, const std::string& name, int rotation,
+                                  const std::string& planner_keys = "") {
   std::string text = readText(scenario("rotation_maneuver"));
-  const std::string key = "  optimize_maneuvers: false";
-  const size_t at = text.find(key);
-  if (at == std::string::npos) {
-    ADD_FAILURE() << "rotation_maneuver.yaml has no '" << key << "'";
+  const std::string planner = "\nplanner:\n", weights = "  weights: {";
+  const size_t at = text.find(planner), w = text.find(weights);
+  if (at == std::string::npos || w == std::string::npos) {
+    ADD_FAILURE() << "rotation_maneuver.yaml has no planner.weights map";
     return nullptr;
   }
-  text.replace(at, key.size(), "  optimize_maneuvers: true\n" + planner_keys);
+  text.insert(w + weights.size(), "rotation: " + std::to_string(rotation) + ", ");
+  text.insert(at + planner.size(), planner_keys);
   const std::string file = (dir / (name + ".yaml")).string();
   std::ofstream(file) << text;
   const std::string out = (dir / ("out_" + name)).string();
@@ -144,14 +164,13 @@ TEST(ScenarioPlan, SolverOptionChoosesTheLeadersBackend) {
 
 TEST(ScenarioPlan, RaisingTheRotationWeightReplacesManeuversByCurves) {
   // Thesis 5.3 / 6.6: on the 6.1 course, with α optimised, weight 0 keeps the initial trajectory's
-  // two maneuvers and weight 1000 replaces them by curves (the channel is wide enough for arcs).
+  // two maneuvers and weight 1000 replaces them by curves.
   const fs::path dir = fs::temp_directory_path() / ("vleader_it_weights_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   int maneuvers[2] = {0, 0};
   const int weights[2] = {0, 1000};
   for (int k = 0; k < 2; ++k) {
-    const std::string w = std::to_string(weights[k]);
-    const auto m = planRotationCourse(dir, "w" + w, "  weights: {rotation: " + w + "}");
+    const auto m = planRotationCourse(dir, "w" + std::to_string(weights[k]), weights[k]);
     ASSERT_FALSE(m.is_null());
     maneuvers[k] = m["rotation_maneuvers"].get<int>();
     EXPECT_GE(m["min_obstacle_distance"].get<double>(), 0.2);
@@ -167,9 +186,8 @@ TEST(ScenarioPlan, TryArcForManeuverKeepsTheCheaperOfManeuverAndArc) {
   fs::create_directories(dir);
   nlohmann::json m[2];
   for (int k = 0; k < 2; ++k) {
-    m[k] = planRotationCourse(
-        dir, "arc" + std::to_string(k),
-        std::string("  weights: {rotation: 0}\n  try_arc_for_maneuver: ") + (k ? "true" : "false"));
+    m[k] = planRotationCourse(dir, "arc" + std::to_string(k), 0,
+        std::string("  try_arc_for_maneuver: ") + (k ? "true" : "false") + "\n");
     ASSERT_FALSE(m[k].is_null());
     EXPECT_TRUE(m[k]["feasible"].get<bool>());
     EXPECT_GE(m[k]["min_obstacle_distance"].get<double>(), 0.2);
@@ -207,8 +225,15 @@ TEST(ScenarioFlight, RotationManeuverHoversThenMigratesAndIsDeterministic) {
   ASSERT_EQ(runVleader("run " + scenario("rotation_maneuver") + " -o " + a + " --no-figures", &out), 0)
       << out;
   const auto m = readJson(a + "/metrics.json");
+  EXPECT_EQ(m["status"], "success");
   EXPECT_TRUE(m["reached_goal"].get<bool>());
-  EXPECT_GE(m["rotation_maneuvers"].get<int>(), 1);
+  // Thesis 6.1 (figure 13): with α optimised, both sharp turns stay rotation maneuvers, one at
+  // each corner of the Z ((8, 0) and (8, 8)), on the penalty's plateau.
+  const auto flown = flownManeuvers(a);
+  ASSERT_EQ(flown.size(), 2u);
+  EXPECT_LT(std::hypot(flown[0].x - 8.0, flown[0].y - 0.0), 2.0);
+  EXPECT_LT(std::hypot(flown[1].x - 8.0, flown[1].y - 8.0), 2.0);
+  for (const auto& f : flown) EXPECT_GE(std::abs(f.alpha), kAlphaMin) << f.t;
   EXPECT_GE(m["min_obstacle_distance"].get<double>(), 0.2);
   EXPECT_GE(m["min_inter_robot_distance"].get<double>(), 0.3);
   int maneuvers = 0;
@@ -227,7 +252,7 @@ TEST(ScenarioFlight, RotationManeuverHoversThenMigratesAndIsDeterministic) {
       EXPECT_NEAR(r0, e["radius"].get<double>(), 0.25);
       EXPECT_NEAR(r1, e["radius"].get<double>(), 1e-6);
     }
-  EXPECT_GE(maneuvers, 1);
+  EXPECT_EQ(maneuvers, 2);
   ASSERT_EQ(runVleader("run " + scenario("rotation_maneuver") + " -o " + b + " --no-figures"), 0);
   EXPECT_EQ(readText(a + "/trajectory.csv"), readText(b + "/trajectory.csv"));
 }
@@ -247,13 +272,19 @@ std::vector<std::pair<double, double>> deviations(const std::string& dir, const 
   return out;
 }
 
-TEST(ScenarioFlight, ObstacleAvoidanceDeformsThroughTheGapAndReplansOnDiscovery) {
+TEST(ScenarioFlight, ObstacleAvoidanceTurnsWithAManeuverDeformsInTheGapAndReplansOnDiscovery) {
   const std::string dir = outDir("run_oa");
   std::string out;
   ASSERT_EQ(runVleader("run " + scenario("obstacle_avoidance") + " -o " + dir + " --no-figures", &out), 0)
       << out;
   const auto m = readJson(dir + "/metrics.json");
+  EXPECT_EQ(m["status"], "success");
   EXPECT_TRUE(m["reached_goal"].get<bool>());
+  // Thesis 6.2 (figure 17): the sharp turn at (8, 0) is a rotation maneuver, the only one.
+  const auto flown = flownManeuvers(dir);
+  ASSERT_EQ(flown.size(), 1u);
+  EXPECT_LT(std::hypot(flown[0].x - 8.0, flown[0].y), 2.0);
+  EXPECT_GE(std::abs(flown[0].alpha), kAlphaMin);
   EXPECT_GE(m["min_obstacle_distance"].get<double>(), 0.15);  // safety distance of obstacle_avoidance.yaml
   EXPECT_GE(m["min_inter_robot_distance"].get<double>(), 0.3);
   // A discovery, then a re-plan at the same step.
@@ -266,7 +297,7 @@ TEST(ScenarioFlight, ObstacleAvoidanceDeformsThroughTheGapAndReplansOnDiscovery)
   ASSERT_GE(discovered, 0.0);
   EXPECT_GE(replanned, discovered);
   EXPECT_LE(replanned, discovered + 0.5);
-  // Some follower leaves its desired position by > 0.1 m while it is in the gap (walls at x = 3,
+  // Some follower leaves its desired position by > 0.1 m while it is in the gap (walls at y = 4,
   // 1.2 m apart, narrower than the formation's 1.4 m with safety distance).
   double worst_in_gap = 0.0;
   for (int f = 1; f <= 4; ++f) {
@@ -274,11 +305,12 @@ TEST(ScenarioFlight, ObstacleAvoidanceDeformsThroughTheGapAndReplansOnDiscovery)
     const auto dev = deviations(dir, "f" + std::to_string(f));
     // trajectory rows are logged after each step: row k+1 is the position after the solve at t_k.
     for (size_t k = 0; k < dev.size() && k + 1 < track.size(); ++k)
-      if (std::abs(track[k][0] - 3.0) < 0.5) worst_in_gap = std::max(worst_in_gap, dev[k].second);
+      if (std::abs(track[k][1] - 4.0) < 0.5) worst_in_gap = std::max(worst_in_gap, dev[k].second);
   }
   EXPECT_GT(worst_in_gap, 0.1);
-  // The reaction: the same flight without the discovered obstacle keeps the diagonal; with it the
-  // leader's path moves by more than the obstacle's half width (0.25 m) plus the safety distance.
+  // The reaction: the same flight without the discovered obstacle flies straight on; with it the
+  // leader's path moves by more than the obstacle's size (0.5 m) plus the safety distance (1.31 m
+  // measured).
   std::ifstream in(scenario("obstacle_avoidance"));
   std::ostringstream without;
   for (std::string line; std::getline(in, line);)
@@ -290,7 +322,7 @@ TEST(ScenarioFlight, ObstacleAvoidanceDeformsThroughTheGapAndReplansOnDiscovery)
   double moved = 0.0;
   for (size_t k = 0; k < std::min(a.size(), b.size()); ++k)
     moved = std::max(moved, std::hypot(a[k][0] - b[k][0], a[k][1] - b[k][1]));
-  EXPECT_GT(moved, 0.4);
+  EXPECT_GT(moved, 0.65);
 }
 
 TEST(ScenarioFlight, SlalomFliesAHighlyCurvedPathWithAManeuver) {
@@ -301,19 +333,33 @@ TEST(ScenarioFlight, SlalomFliesAHighlyCurvedPathWithAManeuver) {
   EXPECT_TRUE(m["reached_goal"].get<bool>());
   EXPECT_GE(m["min_obstacle_distance"].get<double>(), 0.2);
   EXPECT_GE(m["min_inter_robot_distance"].get<double>(), 0.3);
-  EXPECT_GE(m["rotation_maneuvers"].get<int>(), 1);
+  // Thesis 6.4: the maneuver is where the course is constrained, at the final turn between the
+  // wall and the block (past the last pillar, x > 8), never a heading correction at rest.
+  const auto flown = flownManeuvers(dir);
+  ASSERT_GE(flown.size(), 1u);
+  for (const auto& f : flown) {
+    EXPECT_GT(f.x, 8.0) << f.t;
+    EXPECT_GE(std::abs(f.alpha), kAlphaMin) << f.t;
+  }
   // Thesis 6.4: highly curved. The net heading change start → goal is ~1.6 rad; weaving round the
-  // three pillars adds more (2.65 rad measured), a straight-through path would add none.
+  // three pillars adds more (2.33 rad measured), a straight-through path would add none.
   EXPECT_GT(m["curvature"].get<double>(), 2.0);
 }
 
-TEST(ScenarioFlight, LargeFormationKeepsAllTenFollowersSeparated) {
+TEST(ScenarioFlight, LargeFormationKeepsOneOfTwoManeuversAndAllTenFollowersSeparated) {
   const std::string dir = outDir("run_large");
   std::string out;
   ASSERT_EQ(runVleader("run " + scenario("large_formation") + " -o " + dir + " --no-figures", &out), 0)
       << out;
   const auto m = readJson(dir + "/metrics.json");
+  EXPECT_EQ(m["status"], "success");
   EXPECT_TRUE(m["reached_goal"].get<bool>());
+  // Thesis 6.5 (figure 23): of the initial trajectory's two maneuvers the one at the constrained
+  // first turn (8, 0) is kept, the one at the open second turn (8, 8) becomes a curve.
+  const auto flown = flownManeuvers(dir);
+  ASSERT_EQ(flown.size(), 1u);
+  EXPECT_LT(std::hypot(flown[0].x - 8.0, flown[0].y), 2.0);
+  EXPECT_GE(std::abs(flown[0].alpha), kAlphaMin);
   EXPECT_GE(m["min_obstacle_distance"].get<double>(), 0.2);
   EXPECT_GE(m["min_inter_robot_distance"].get<double>(), 0.3);  // over all 45 pairs of followers
   for (int f = 1; f <= 10; ++f) EXPECT_TRUE(fs::exists(dir + "/mrs/f" + std::to_string(f) + ".txt")) << f;
@@ -361,9 +407,9 @@ TEST(ScenarioFlight, BadScenariosExitTwoWithAMessage) {
   const std::string base = readText(scenario("rotation_maneuver"));
   // Initial trajectory through a block: a waypoint inside block_a's footprint line.
   std::string bad = base;
-  const std::string from = "waypoints: [[4, 0, 1.5], [4, 4, 1.5], [8, 4, 1.5]]";
+  const std::string from = "waypoints: [[8, 0, 1.5], [8, 8, 1.5], [16, 8, 1.5]]";
   ASSERT_NE(bad.find(from), std::string::npos);
-  bad.replace(bad.find(from), from.size(), "waypoints: [[1, 3, 1.5], [8, 4, 1.5]]");
+  bad.replace(bad.find(from), from.size(), "waypoints: [[1, 5, 1.5], [16, 8, 1.5]]");
   std::ofstream((dir / "collides.yaml").string()) << bad;
   std::string out;
   EXPECT_EQ(runVleader("run " + (dir / "collides.yaml").string() + " -o " + (dir / "out").string(), &out), 2);
@@ -371,9 +417,9 @@ TEST(ScenarioFlight, BadScenariosExitTwoWithAMessage) {
   EXPECT_FALSE(fs::exists(dir / "out" / "metrics.json"));
   // Goal inside a block.
   std::string inside = base;
-  const std::string goal = "goal: {position: [8, 4, 1.5], tolerance: 0.3}";
+  const std::string goal = "goal: {position: [16, 8, 1.5], tolerance: 0.3}";
   ASSERT_NE(inside.find(goal), std::string::npos);
-  inside.replace(inside.find(goal), goal.size(), "goal: {position: [7, 0.5, 1.5], tolerance: 0.3}");
+  inside.replace(inside.find(goal), goal.size(), "goal: {position: [14, 2, 1.5], tolerance: 0.3}");
   std::ofstream((dir / "goal_inside.yaml").string()) << inside;
   EXPECT_EQ(runVleader("run " + (dir / "goal_inside.yaml").string() + " -o " + (dir / "out2").string(), &out),
             2);
