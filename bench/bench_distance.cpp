@@ -1,4 +1,4 @@
-// Point-scene distance against N random convex hulls (DESIGN 9: <= 10 us median with 1000 hulls).
+// Point-scene distance against N random convex hulls (docs/performance.md: <= 10 us median with 1000 hulls).
 // Each hull is a yawed box given as its 8 corners, as in the thesis' maps; the hulls are spread over
 // a 100 m x 100 m x 20 m region and the queries are random points of the same region.
 

@@ -1,4 +1,4 @@
-// One follower MPC step (thesis 4.5; DESIGN §2 "Followers"): N = 6 elements, two boxes within the
+// One follower MPC step (thesis 4.5): N = 6 elements, two boxes within the
 // detection distance, three other robots nearby, solved by a reused, warm-started NlpSolver.
 // Target: <= 2 ms median. The benchmarked step is the second of an MPC run: its initial point is
 // the first step's solution shifted by one element, as the closed loop does.

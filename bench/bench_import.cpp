@@ -1,4 +1,4 @@
-// DESIGN §9: import of osrf_first_office.dae <= 10 s (Release, one core).
+// docs/performance.md: import of osrf_first_office.dae <= 10 s (Release, one core).
 
 #include <benchmark/benchmark.h>
 

@@ -1,4 +1,4 @@
-// The leader's optimisation on the corridor scenario (DESIGN §9 targets: global ≤ 100 ms median,
+// The leader's optimisation on the corridor scenario (docs/performance.md targets: global ≤ 100 ms median,
 // warm-started MPC step ≤ 10 ms median), and one evaluation of its problem (the inner cost).
 
 #include <benchmark/benchmark.h>

@@ -1,5 +1,5 @@
 // One 1920x1080 flight figure (the 3D view of the golden "flight" fixture), render + PNG write:
-// DESIGN §9 target <= 1 s. The OSMesa context is created once per process (first iteration).
+// docs/performance.md target <= 1 s. The OSMesa context is created once per process (first iteration).
 
 #include <benchmark/benchmark.h>
 

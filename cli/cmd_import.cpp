@@ -1,5 +1,5 @@
 // `vleader import MESH -o MAP.yaml`: CAD mesh -> convex obstacles (map file) + preview figure
-// (DESIGN §4). The importers library does the work; this file only parses, reports and writes.
+// (docs/import.md). The importers library does the work; this file only parses, reports and writes.
 
 #include <filesystem>
 #include <iomanip>

@@ -1,7 +1,7 @@
 #pragma once
 // Every subcommand lives in its own cmd_*.cpp and registers itself with VLEADER_COMMAND, so
 // adding a command never edits main.cpp. The CLI decides what the user sees; the libraries do
-// not print (STYLE 4).
+// not print.
 
 #include <CLI/CLI.hpp>
 #include <functional>
@@ -11,7 +11,7 @@
 
 namespace vleader::cli {
 
-/// Exit codes of DESIGN §1.
+/// Exit codes of docs/outputs.md.
 enum ExitCode : int { kSuccess = 0, kFlightFailed = 1, kBadInput = 2 };
 
 struct GlobalOptions {

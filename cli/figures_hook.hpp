@@ -1,5 +1,5 @@
 #pragma once
-// `run` and `plan` render their figures into DIR/figures unless --no-figures (DESIGN §7).
+// `run` and `plan` render their figures into DIR/figures unless --no-figures (docs/outputs.md).
 
 #include <string>
 

@@ -1,4 +1,4 @@
-// vleader: the command line (DESIGN §1). Parses, calls the libraries, writes outputs.
+// vleader: the command line (docs/outputs.md). Parses, calls the libraries, writes outputs.
 
 #include <unistd.h>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Writers of the stable output files of DESIGN §1 (trajectory.csv, scene.json, metrics.json,
+// Writers of the stable output files of docs/outputs.md (trajectory.csv, scene.json, metrics.json,
 // events.json, objectives.csv, mrs/<robot>.txt). Every file is written atomically.
 
 #include <nlohmann/json.hpp>

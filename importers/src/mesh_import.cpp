@@ -1,4 +1,4 @@
-// The import pipeline (DESIGN §4): weld, split into connected pieces, then per piece its hull,
+// The import pipeline (docs/import.md): weld, split into connected pieces, then per piece its hull,
 // an exact convex decomposition, or slabs around planar patches; finally the coverage check.
 
 #include "vleader/importers/mesh_import.hpp"
@@ -618,7 +618,7 @@ ImportResult runPipeline(const TriangleSoup& raw, const ImportOptions& opt, cons
   for (const auto& h : b.hulls)
     for (const auto& v : h.vertices) result.map_bounds.extend(v);
 
-  // Coverage (DESIGN §4): a map that lets a robot fly through a wall is a bug.
+  // Coverage (docs/import.md): a map that lets a robot fly through a wall is a bug.
   std::vector<Eigen::Vector3d> samples;
   samples.reserve(7 * b.kept.size());
   for (const auto& t : b.kept) {

@@ -160,7 +160,7 @@ std::optional<std::vector<Eigen::Vector3d>> findFormationPath(const DistanceFiel
                                                               double time_limit_s, unsigned seed) {
   static std::once_flag quiet;
   std::call_once(quiet, [] {
-    ompl::msg::noOutputHandler();  // the library does not print (STYLE 4)
+    ompl::msg::noOutputHandler();  // the library does not print
   });
   const double r = std::max(0.0, clearance_radius);
   if (bounds.empty() || !insideBounds(start, bounds) || !insideBounds(goal, bounds)) return std::nullopt;

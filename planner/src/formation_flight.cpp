@@ -186,7 +186,7 @@ std::vector<Eigen::Vector3d> ClosedLoop::positions() const {
   return p;
 }
 
-// Obstacles become known by time or proximity (DESIGN §2); true when the known set changed.
+// Obstacles become known by time or proximity (docs/architecture.md); true when the known set changed.
 bool ClosedLoop::refreshKnown() {
   const std::vector<bool> before = known;
   updateDiscoveries(S.obstacles, t, positions(), known);

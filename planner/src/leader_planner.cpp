@@ -251,7 +251,7 @@ void LeaderPlanner::tryManeuvers(const LeaderProblemSetup& st, NlpSolverOptions 
 }
 
 void LeaderPlanner::tryArcs(LeaderProblemSetup st, NlpSolverOptions o, LeaderPlan& plan) {
-  // DESIGN §2: each maneuver the plan kept is also tried as an arc — α = 0 and the turn flown by
+  // Each maneuver the plan kept is also tried as an arc — α = 0 and the turn flown by
   // the maneuver's own element (ω += α/Δt, within the limits) — re-solved warm; the cheaper
   // feasible plan wins. Off by default: keeping the guess' maneuvers is the thesis' behaviour.
   o.warm_start = true;

@@ -25,7 +25,7 @@ void writePng(const Image& image, const std::string& path) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   if (target.has_parent_path()) fs::create_directories(target.parent_path());
-  // Temporary name + rename (DESIGN §10): an interrupted write never leaves a truncated PNG.
+  // Temporary name + rename (docs/outputs.md): an interrupted write never leaves a truncated PNG.
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   {
     std::unique_ptr<std::FILE, FileCloser> f(std::fopen(tmp.c_str(), "wb"));

@@ -1,4 +1,5 @@
-// Scenario and map loader (DESIGN §5, §10). yaml-cpp stays in this file: it does not keep key
+// Scenario and map loader (docs/scenario-format.md; bad input names the file, the key and the
+// line). yaml-cpp stays in this file: it does not keep key
 // paths and reports no position for a missing key (docs/dependencies.md), so every value is read
 // through `Value`/`Mapping`, which carry the full key path and the nearest known position into
 // each error.
@@ -191,7 +192,7 @@ class Value {
 };
 
 /// A mapping whose keys are checked against the known set up front (unknown keys are errors at
-/// every level, DESIGN §5) and whose values are read by key.
+/// every level, docs/scenario-format.md) and whose values are read by key.
 class Mapping {
  public:
   Mapping(const Value& v, std::vector<std::string> known) : value_(v), known_(std::move(known)) {
@@ -623,7 +624,7 @@ void readFollower(const Value& v, FollowerSettings& f, double safety_distance) {
 
 void readInitial(const Value& v, Scenario& s) {
   InitialTrajectorySpec& in = s.initial;
-  if (v.node().IsScalar()) {  // `initial: auto` shorthand (DESIGN §4)
+  if (v.node().IsScalar()) {  // `initial: auto` shorthand (docs/scenario-format.md)
     const std::string w = v.word({"waypoints", "controls", "auto"});
     if (w != "auto")
       v.fail("only 'auto' may be given without settings; '" + w + "' needs a mapping with " + w);

@@ -49,7 +49,7 @@ std::vector<ControlElement> scenarioInitialTrajectory(const Scenario& s, const F
     case InitialKind::Auto: {
       std::vector<Eigen::Vector3d> wps = s.initial.waypoints;
       if (s.initial.kind == InitialKind::Auto) {
-        // A collision-free polyline for the formation's bounding sphere (DESIGN §4). With
+        // A collision-free polyline for the formation's bounding sphere (docs/scenario-format.md). With
         // maneuver corners the intermediate waypoints are corners of the formation centre's path,
         // so the path starts at the centre; with arcs the leader itself follows it.
         const double clearance =

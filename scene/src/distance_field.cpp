@@ -1,4 +1,4 @@
-// Signed distance to the known obstacles (thesis 5.4.1: GJK; DESIGN 3).
+// Signed distance to the known obstacles (thesis 5.4.1: GJK; docs/architecture.md).
 //
 // Broad phase: FCL's dynamic AABB tree over every obstacle. Narrow phase per obstacle:
 //  - box and sphere: closed form (exact, and cheaper than GJK);

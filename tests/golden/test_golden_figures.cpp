@@ -1,4 +1,4 @@
-// Golden-image tests (DESIGN §7, STYLE 9): the fixture result directories under
+// Golden-image tests (docs/outputs.md): the fixture result directories under
 // tests/golden/fixtures are rendered at 640x400 and compared with tests/golden/expected/*.png.
 // Refresh after an intended change: VLEADER_UPDATE_GOLDEN=1 ./test_golden, then look at every
 // changed PNG before committing it. On failure the actual and diff images are written to

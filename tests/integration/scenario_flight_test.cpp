@@ -180,7 +180,7 @@ TEST(ScenarioPlan, RaisingTheRotationWeightReplacesManeuversByCurves) {
 }
 
 TEST(ScenarioPlan, TryArcForManeuverKeepsTheCheaperOfManeuverAndArc) {
-  // DESIGN §2's option: at weight 0 the optimiser keeps the 6.1 course's two maneuvers; also trying
+  // The planner's option: at weight 0 the optimiser keeps the 6.1 course's two maneuvers; also trying
   // each as an arc finds the cheaper plan (no hover time), and the summary says so.
   const fs::path dir = fs::temp_directory_path() / ("vleader_it_arc_" + std::to_string(::getpid()));
   fs::create_directories(dir);

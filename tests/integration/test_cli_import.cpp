@@ -1,4 +1,4 @@
-// `vleader import`: exit codes and outputs of the command line (DESIGN §1, §10).
+// `vleader import`: exit codes and outputs of the command line (docs/import.md).
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>

@@ -1,5 +1,5 @@
 #pragma once
-// One matrix/vector comparison helper with explicit absolute/relative modes (STYLE 8).
+// One matrix/vector comparison helper with explicit absolute/relative modes.
 // Prints both matrices and the worst entry on failure.
 
 #include <gtest/gtest.h>

@@ -76,7 +76,7 @@ void checkDerivatives(const FollowerProblem& p, const Eigen::VectorXd& x) {
     p.evaluate(v, false, q);
     return q.g;
   };
-  // STYLE 6: central differences with h = 1e-6; the terms are of size ~1–10.
+  // central differences with h = 1e-6; the terms are of size ~1–10.
   EXPECT_TRUE(compareMatrices(e.grad.transpose(), numericJacobian(f, x, 1e-6), 2e-5, Tol::Relative));
   EXPECT_TRUE(compareMatrices(denseJacobian(p, e), numericJacobian(g, x, 1e-6), 2e-5, Tol::Relative));
 }

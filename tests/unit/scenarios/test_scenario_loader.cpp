@@ -1,5 +1,5 @@
 // Scenario/map loader: every bad input names its file, key path and (where the parser has one)
-// line; defaults; includes; and every shipped file under scenarios/ loads (DESIGN §5, §10).
+// line; defaults; includes; and every shipped file under scenarios/ loads (docs/scenario-format.md, §10).
 
 #include <gtest/gtest.h>
 

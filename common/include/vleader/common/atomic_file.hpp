@@ -1,5 +1,5 @@
 #pragma once
-// Outputs are written to a temporary name and renamed into place (DESIGN §10), so an
+// Outputs are written to a temporary name and renamed into place (docs/outputs.md), so an
 // interrupted run never leaves a truncated file that looks complete.
 
 #include <functional>

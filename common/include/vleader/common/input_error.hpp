@@ -1,5 +1,5 @@
 #pragma once
-// The one exception type for bad input (STYLE 3): what is wrong and where.
+// The one exception type for bad input: what is wrong and where.
 // Outcomes of planning are values (status enums), never exceptions.
 
 #include <stdexcept>

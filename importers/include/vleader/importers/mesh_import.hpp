@@ -1,6 +1,6 @@
 #pragma once
-// CAD mesh -> convex obstacles (DESIGN §4). assimp loads the file, CGAL makes the convex
-// parts; neither appears here (STYLE 2). The library never prints: everything the user should
+// CAD mesh -> convex obstacles (docs/import.md). assimp loads the file, CGAL makes the convex
+// parts; neither appears here. The library never prints: everything the user should
 // see is in ImportResult (counts, warnings, coverage).
 
 #include <Eigen/Core>
@@ -76,7 +76,7 @@ struct ImportResult {
   Aabb mesh_bounds;  ///< of the input triangles, metres, Z up
   Aabb map_bounds;   ///< of the obstacles
 
-  /// Coverage (DESIGN §4): the largest distance from a sample point of a kept input triangle
+  /// Coverage (docs/import.md): the largest distance from a sample point of a kept input triangle
   /// (vertices, edge midpoints, centroid) to the union of obstacles; 0 when all are inside.
   double worst_uncovered_distance = 0.0;
   Eigen::Vector3d worst_uncovered_point = Eigen::Vector3d::Zero();

@@ -1,5 +1,5 @@
 #pragma once
-// `initial: auto` (DESIGN §4): a collision-free polyline for the formation's bounding sphere,
+// `initial: auto` (docs/scenario-format.md): a collision-free polyline for the formation's bounding sphere,
 // found with OMPL (RRT-Connect) and shortened by shortcutting. OMPL stays in auto_path.cpp.
 
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
 #pragma once
-// A follower's short problem (thesis 4.5; DESIGN §2 "Followers"): N elements of fixed Δt with
+// A follower's short problem (thesis 4.5): N elements of fixed Δt with
 // controls (v_t, v_n, ω) — no α, followers do not migrate. Decision vector: [v_t, v_n, ω] per
 // element (3N).
 

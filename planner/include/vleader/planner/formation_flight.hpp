@@ -1,5 +1,5 @@
 #pragma once
-// The closed loop (DESIGN §2 "Closed loop", thesis 4.1 figure 2, 5.2.1–5.2.4): each MPC step
+// The closed loop (docs/architecture.md, thesis 4.1 figure 2, 5.2.1–5.2.4): each MPC step
 // discovers obstacles, measures the formation, solves the leader then the followers (in follower
 // order 1..n), applies the first elements and logs. A rotation maneuver brings the formation to a
 // hover, migrates the virtual leader on the circle of the followers' actual positions, rotates the

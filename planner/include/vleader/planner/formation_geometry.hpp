@@ -107,7 +107,7 @@ double rotatedHeading(double yaw, double alpha);
 
 /// A formation prepared for planning: offsets such that the virtual leader sits on its migration
 /// circle, so the thesis' migration formula is exactly a rotation about the circle's centre and
-/// α = 0 changes nothing (DESIGN §2).
+/// α = 0 changes nothing (docs/architecture.md).
 struct FormationGeometry {
   std::vector<CurvilinearOffset> offsets;
   double safety_radius = 0.0;  ///< r_s

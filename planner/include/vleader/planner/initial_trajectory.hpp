@@ -37,7 +37,7 @@ std::vector<ControlElement> legsThroughWaypoints(const Pose& start,
                                                  const WaypointOptions& options);
 
 /// Lays legs out as N fixed elements of Δt followed by at least M variable ones within
-/// [Δt_min, Δt_max] (DESIGN §2): the fixed part flies the first leg; longer legs are split. The
+/// [Δt_min, Δt_max] (docs/architecture.md): the fixed part flies the first leg; longer legs are split. The
 /// geometry is preserved exactly (same end pose).
 std::vector<ControlElement> layOutExtendedVector(const std::vector<ControlElement>& legs,
                                                  const LeaderSettings& settings, const MotionLimits& limits,
@@ -68,7 +68,7 @@ ClearanceReport checkClearance(const Pose& start, const std::vector<ControlEleme
 int countManeuvers(const std::vector<ControlElement>& elements, double threshold = 0.05);
 /// Σ |ω_j| Δt_j (thesis 6.6).
 double trajectoryCurvature(const std::vector<ControlElement>& elements);
-/// Σ Δt_j plus the hover time of every maneuver (decelerate, migrate, accelerate; DESIGN §2).
+/// Σ Δt_j plus the hover time of every maneuver (decelerate, migrate, accelerate).
 double timeOfFlight(const std::vector<ControlElement>& elements, double initial_speed, double accel_max,
                     double migration_time, double threshold = 0.05);
 

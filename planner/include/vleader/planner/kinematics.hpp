@@ -1,5 +1,5 @@
 #pragma once
-// Closed-form motion under constant controls (DESIGN §2, thesis 4.3):
+// Closed-form motion under constant controls (docs/architecture.md, thesis 4.3):
 //   θ(τ) = θ0 + ωτ,  x(τ) = x0 + (v_t/ω)(sin θ(τ) − sin θ0),
 //   y(τ) = y0 − (v_t/ω)(cos θ(τ) − cos θ0),  z(τ) = z0 + v_n τ.
 // Written as x = x0 + v_t τ (cos θ0 S(ωτ) − sin θ0 C(ωτ)) with S(φ) = sin φ/φ and

@@ -1,5 +1,5 @@
 #pragma once
-// Runs the leader problem through the solver and judges the result (STYLE 1: a summary, never
+// Runs the leader problem through the solver and judges the result (a summary, never
 // an exception, for a solve that did not converge).
 
 #include <memory>

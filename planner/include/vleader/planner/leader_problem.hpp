@@ -1,5 +1,5 @@
 #pragma once
-// The leader's problem over the extended MPC vector (thesis 4.1, 4.4, 5.2, 5.3; DESIGN §2):
+// The leader's problem over the extended MPC vector (thesis 4.1, 4.4, 5.2, 5.3):
 // N elements of fixed duration then M of variable duration, each (α, v_t, v_n, ω, Δt).
 
 #include <Eigen/Core>
@@ -73,7 +73,7 @@ class LeaderProblem : public NlpProblem {
 
   /// Smooth maneuver indicator s(α) = α²/(α² + ε²), ε = 0.05 rad (the counting threshold).
   static double maneuverIndicator(double alpha, double* derivative = nullptr);
-  /// Hover time of a maneuver between speeds v_before and v_after (DESIGN §2).
+  /// Hover time of a maneuver between speeds v_before and v_after (docs/architecture.md).
   double hoverTime(double v_before, double v_after) const;
 
   /// Constraint index ranges (for diagnostics and tests): obstacle rows, 3 goal rows, 6

@@ -1,6 +1,6 @@
 #pragma once
 // A smooth constrained problem  min f(x)  s.t.  g_l ≤ g(x) ≤ g_u,  x_l ≤ x ≤ x_u,
-// with exact first derivatives, and the solver summary (STYLE 1: problem, solver and result
+// with exact first derivatives, and the solver summary (problem, solver and result
 // apart). Ipopt stays behind nlp_solver.cpp.
 
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
 #pragma once
-// Settings of the leader and follower problems (thesis 4.4, 4.5, 5.3; DESIGN §2).
+// Settings of the leader and follower problems (thesis 4.4, 4.5, 5.3).
 // Every field has the default documented in docs/scenario-format.md.
 
 #include <Eigen/Core>
@@ -53,7 +53,7 @@ struct LeaderSettings {
   RotationPenaltyParams rotation_penalty;
   double migration_time = 0.5;        ///< time the virtual leader takes to migrate [s] (hover time)
   bool include_followers = true;      ///< obstacle term at the followers' desired positions too
-  bool try_arc_for_maneuver = false;  ///< also try each maneuver replaced by an arc (DESIGN §2)
+  bool try_arc_for_maneuver = false;  ///< also try each maneuver replaced by an arc (docs/architecture.md)
   /// false: the initial trajectory's maneuvers are flown with their α as given (everything else
   /// is optimised); true: α is a decision variable in every element (thesis 5.2, figure 8).
   bool optimize_maneuvers = true;

@@ -1,5 +1,5 @@
 #pragma once
-// The figures of a flight or plan result (DESIGN §7, thesis figures 12-23) and the import
+// The figures of a flight or plan result (docs/outputs.md, thesis figures 12-23) and the import
 // preview. `vleader render`, `run` and `plan` call renderResultFigures.
 
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// Golden-image comparison (STYLE 9, after Magnum's CompareImage): a per-pixel delta is the
+// Golden-image comparison (after Magnum's CompareImage): a per-pixel delta is the
 // largest absolute channel difference (0-255); an image passes when both the largest delta
 // and the mean delta over all pixels are within their thresholds.
 

@@ -14,7 +14,7 @@
 
 namespace vleader::render {
 
-/// The thesis palette (DESIGN §7).
+/// The thesis palette (docs/outputs.md).
 namespace colors {
 inline constexpr Color kObstacle{0.85f, 0.12f, 0.10f, 0.30f};  ///< translucent red
 inline constexpr Color kObstacleEdge{0.35f, 0.03f, 0.03f, 1.f};

@@ -1,5 +1,5 @@
 #pragma once
-// Reader for a result directory written by `vleader run` / `vleader plan` (DESIGN §1):
+// Reader for a result directory written by `vleader run` / `vleader plan` (docs/outputs.md):
 // trajectory.csv and scene.json are required; events.json, objectives.csv and metrics.json
 // are optional (the figures that need them are skipped). Missing required files and corrupt
 // files of any kind throw vleader::InputError naming the file (and the line for CSV).

@@ -1,6 +1,6 @@
 #pragma once
-// A scenario file as typed values (DESIGN §5). The YAML loader (scenario_loader.hpp) fills it and
-// checks every value; docs/scenario-format.md documents every key, its default and unit.
+// A scenario file as typed values. The YAML loader (scenario_loader.hpp) fills it and checks every
+// value; docs/scenario-format.md documents every key, its default and unit.
 
 #include <Eigen/Core>
 #include <optional>

@@ -1,5 +1,5 @@
 #pragma once
-// The statistical analysis of thesis 6.6 (DESIGN §6, Table 6): a fixed start, goal and initial
+// The statistical analysis of thesis 6.6 (docs/statistics.md, Table 6): a fixed start, goal and initial
 // trajectory; per run two random boxes placed so the initial trajectory stays clear; the initial
 // trajectory optimised once per rotation-penalty weight. Every run is seeded from (seed, run index)
 // only, so results do not depend on the number of threads or on sharding.
