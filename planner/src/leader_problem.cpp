@@ -433,224 +433,211 @@ void LeaderProblem::formationRows(NlpEvaluation& out, bool deriv, size_t& jv) co
   }
 }
 
-void LeaderProblem::evaluateImpl(const Eigen::VectorXd& x, bool deriv, NlpEvaluation& out,
-                                 LeaderTerms* terms) const {
-  const int E = numElements(), n = kElementVars * E;
-  const auto elements = unpackElements(x);
-  const auto& S = setup_.settings;
-  const auto& W = S.weights;
-  const auto& Lim = setup_.limits;
+// λᵀ d(x, y, z, yaw)_s/dx = (J4(s)ᵀλ)ᵀ Jpost(e) + λᵀ (own columns of e), e the sample's element
+// (sampleLeader): adds J4(s)ᵀλ to e's 4-vector u and the own columns to row.
+void LeaderProblem::covector(int s, const double* lam, double* u, double* row) const {
+  const double* jp = scratch_.jp.data() + 32 * s;  // column-major 4 × 8
+  auto dot = [&](int i) {
+    return jp[4 * i] * lam[0] + jp[4 * i + 1] * lam[1] + jp[4 * i + 2] * lam[2] + jp[4 * i + 3] * lam[3];
+  };
+  for (int i = 0; i < 4; ++i) u[i] += dot(i);
+  if (s == 0) return;  // the start after migration has no own columns
+  const int K = setup_.settings.samples_per_element;
+  const double frac = static_cast<double>((s - 1) % K + 1) / K;
+  double* own = row + (sample_cols_[s] - kElementVars);
+  own[kVt] += dot(4);
+  own[kVn] += dot(5);
+  own[kOmega] += dot(6);
+  own[kDt] += dot(7) * frac;
+}
 
+// row[k] += u · Jpost(e)[:, k] over Jpost(e)'s 5e + 1 columns.
+void LeaderProblem::applyPost(int e, const double* u, double* row) const {
+  const double* P = scratch_.jac_post.data() + postOffset(e);
+  for (int k = 0; k <= kElementVars * e; ++k, P += 4) row[k] += u[0] * P[0] + u[1] * P[1] + u[2] * P[2] + u[3] * P[3];
+}
+
+// Smooth maximum of the obstacle penalties (thesis 4.4), M = (1/k) ln(1 + Σ (e^{k p_i} − 1)): 0
+// when every penalty is 0, → max p_i. dM/dx = Σ e^{k p_i} dp_i/dx / (k (1 + Σ)): the factor
+// e^{k p_i} dp_i/dc is returned per point (and accumulated per sample), divided by 1 + Σ at the
+// end (obstacleGradient).
+double LeaderProblem::penaltyPoint(double clearance, double& lse_sum) const {
+  double dp = 0.0;
+  const double p = obstaclePenalty(clearance, setup_.settings.detection_distance, setup_.safety_distance, &dp);
+  if (p <= 0.0) return 0.0;
+  const double ek = std::exp(kSmoothMaxK * p);
+  lse_sum += ek - 1.0;
+  return ek * dp;
+}
+
+// The leader's own sample s: its penalty points and the soft-min entries of the obstacle rows it
+// feeds.
+void LeaderProblem::queryLeaderSample(int s, bool deriv, double& lse_sum) const {
   Scratch& sc = scratch_;
-  sampleLeader(elements, deriv);
-  const int ns = num_samples_;
-  const int K = S.samples_per_element;
-  auto elementOf = [&](int s) { return sample_cols_[s] / kElementVars - 1; };
-  // λᵀ d(x, y, z, yaw)_s/dx = (J4(s)ᵀλ)ᵀ Jpost(e) + λᵀ (own columns of e), e = elementOf(s)
-  // (sampleLeader): adds J4(s)ᵀλ to e's 4-vector u and the own columns to row.
-  auto covector = [&](int s, const double* lam, double* u, double* row) {
-    const double* jp = sc.jp.data() + 32 * s;  // column-major 4 × 8
-    auto dot = [&](int i) {
-      return jp[4 * i] * lam[0] + jp[4 * i + 1] * lam[1] + jp[4 * i + 2] * lam[2] + jp[4 * i + 3] * lam[3];
-    };
-    for (int i = 0; i < 4; ++i) u[i] += dot(i);
-    if (s == 0) return;  // the start after migration has no own columns
-    const double frac = static_cast<double>((s - 1) % K + 1) / K;
-    double* own = row + (sample_cols_[s] - kElementVars);
-    own[kVt] += dot(4);
-    own[kVn] += dot(5);
-    own[kOmega] += dot(6);
-    own[kDt] += dot(7) * frac;
-  };
-  // row[k] += u · Jpost(e)[:, k] over Jpost(e)'s 5e + 1 columns.
-  auto applyPost = [&](int e, const double* u, double* row) {
-    const double* P = sc.jac_post.data() + postOffset(e);
-    for (int k = 0; k <= kElementVars * e; ++k, P += 4)
-      row[k] += u[0] * P[0] + u[1] * P[1] + u[2] * P[2] + u[3] * P[3];
-  };
-
-  out.g.setZero(numConstraints());
-  if (deriv) {
-    out.grad.setZero(n);
-    out.jac_values.resize(static_cast<Eigen::Index>(structure_.size()));  // every entry is written
+  const Pose& P = sc.poses[s];
+  double* ws = deriv ? &sc.sample_weight[4 * s] : nullptr;
+  const int slot0 = slot_begin_[s];
+  for (size_t ci = 0; ci < candidates_[s].size(); ++ci) {
+    const int oi = candidates_[s][ci];
+    const DistanceResult dr = setup_.field->queryOne(oi, P.position, setup_.robot_radius);
+    if (penalized_[s][ci]) {
+      const double f = penaltyPoint(dr.distance, lse_sum);
+      if (deriv)
+        for (int a = 0; a < 3; ++a) ws[a] += f * dr.gradient[a];
+    }
+    for (int r : slot_rows_[slot0 + ci]) {
+      if (r < 0) break;
+      SoftMinEntry& en = sc.entries[row_entry_begin_[r] + sc.row_count[r]++];
+      en.distance = dr.distance;
+      en.sample = s;
+      if (deriv) en.gradient = dr.gradient;
+      sc.row_dmin[r] = std::min(sc.row_dmin[r], dr.distance);
+    }
   }
-  size_t jv = 0;  // running index into jac_values (rows in structure order)
+}
 
-  sc.row_count.assign(num_obstacle_rows_, 0);
-  sc.row_dmin.assign(num_obstacle_rows_, 1e300);
-  sc.entries.resize(row_entry_begin_.back());
-  if (deriv) {
-    sc.sample_weight.assign(4 * static_cast<size_t>(ns), 0.0);
-    sc.alpha_weight.assign(E, 0.0);
-  }
-
-  // --- Obstacle constraints at the leader's samples and penalty terms (thesis 4.4) ---
-  const double D = S.detection_distance, safety = setup_.safety_distance;
-  // Smooth maximum M = (1/k) ln(1 + Σ (e^{k p_i} − 1)): 0 when every penalty is 0, → max p_i.
-  // dM/dx = Σ e^{k p_i} dp_i/dx / (k (1 + Σ)): the factor e^{k p_i} dp_i/dc is accumulated per
-  // sample now and divided by 1 + Σ at the end.
-  double lse_sum = 0.0;
-  auto addPenaltyPoint = [&](double clearance) {  // returns e^{k p} dp/dc (0 if p = 0)
-    double dp = 0.0;
-    const double p = obstaclePenalty(clearance, D, safety, &dp);
-    if (p <= 0.0) return 0.0;
-    const double ek = std::exp(kSmoothMaxK * p);
-    lse_sum += ek - 1.0;
-    return ek * dp;
-  };
-
-  const auto& offsets = setup_.formation.offsets;
-  const int F = static_cast<int>(offsets.size());
-  const Eigen::Vector2d c = setup_.formation.migration.center_offset;
+// The followers' desired positions at sample s, straight-formation approximation (thesis 5.2.3)
+// with the offsets rotated by the maneuvers so far: D = P + R(θ−A)(d − c) + R(θ)c + r ẑ. Feeds
+// the formation rows' entries and (settings.include_followers) the penalty points.
+void LeaderProblem::queryFollowers(int s, bool deriv, double& lse_sum) const {
+  Scratch& sc = scratch_;
+  const auto& S = setup_.settings;
+  const double D = S.detection_distance;
   const bool rows_f = num_formation_rows_ > 0;
-  const double fcap = safety + kFormationReach;
-  if (rows_f) {
-    sc.formation_entries.resize(num_formation_rows_);
-    for (auto& fe : sc.formation_entries) fe.clear();
+  const double fcap = setup_.safety_distance + kFormationReach;
+  const int F = static_cast<int>(setup_.formation.offsets.size());
+  const Eigen::Vector2d c = setup_.formation.migration.center_offset;
+  const Pose& P = sc.poses[s];
+  double* ws = deriv ? &sc.sample_weight[4 * s] : nullptr;
+  const double A = sc.alpha_sum[s];  // Σ α of elements 0..element(s)
+  const double th = P.yaw;
+  const int j = elementOfSample(s);
+  const Eigen::Matrix2d R_rel = rot2(th - A);
+  // Box distance b ≥ D + r > 0 implies clearance ≥ D; inside a box (b = 0) it implies nothing.
+  const double reach = std::max(S.include_followers ? D : 0.0, rows_f ? fcap : 0.0) + setup_.robot_radius;
+  const double reach2 = reach > 0.0 ? reach * reach : std::numeric_limits<double>::infinity();
+  const Eigen::Vector2d Rc = rot2(th) * c;
+  for (int fi = 0; fi < F; ++fi) {
+    const CurvilinearOffset& o = setup_.formation.offsets[fi];
+    const Eigen::Vector2d e = Eigen::Vector2d(-o.p, o.q) - c;
+    Eigen::Vector3d Dp;
+    Dp.head<2>() = P.position.head<2>() + R_rel * e + Rc;
+    Dp.z() = P.position.z() + o.r;
+    // d D / d yaw and d D / d Σα (cheap next to one distance query).
+    const Eigen::Vector2d dth = drot2(th - A) * e + drot2(th) * c, dA = -drot2(th - A) * e;
+    for (int oi : follower_candidates_[s]) {
+      // Clearances ≥ D add nothing, and the obstacle lies inside its box: a box that far away
+      // needs no query (saves many of the followers' queries).
+      const Eigen::Vector3d outside = (box_min_[oi] - Dp).cwiseMax(Dp - box_max_[oi]).cwiseMax(0.0);
+      if (outside.squaredNorm() >= reach2) continue;
+      const DistanceResult fr = setup_.field->queryOne(oi, Dp, setup_.robot_radius);
+      const Eigen::Vector2d g2 = fr.gradient.head<2>();
+      if (rows_f && s > 0 && fr.distance < fcap)  // sample 0 is the current state: no row
+        sc.formation_entries[j * F + fi].push_back(
+            {{fr.gradient[0], fr.gradient[1], fr.gradient[2], g2.dot(dth)}, g2.dot(dA), fr.distance, s});
+      if (!S.include_followers || fr.distance >= D) continue;
+      const double f = penaltyPoint(fr.distance, lse_sum);
+      if (!deriv || f == 0.0) continue;
+      for (int a = 0; a < 3; ++a) ws[a] += f * fr.gradient[a];
+      ws[3] += f * g2.dot(dth);
+      sc.alpha_weight[j] += f * g2.dot(dA);  // D depends on every α up to element j
+    }
   }
-  // Per (element, obstacle): soft-min over the element's samples (its start and its K samples),
-  // −(1/k) ln Σ e^{−k d_s} ≤ min d_s, so the constraint is conservative by at most ln(K+1)/k.
-  for (int s = 0; s < ns; ++s) {
-    const Pose& P = sc.poses[s];
-    double* ws = deriv ? &sc.sample_weight[4 * s] : nullptr;
-    const int slot0 = slot_begin_[s];
-    for (size_t ci = 0; ci < candidates_[s].size(); ++ci) {
-      const int oi = candidates_[s][ci];
-      const DistanceResult dr = setup_.field->queryOne(oi, P.position, setup_.robot_radius);
-      if (penalized_[s][ci]) {
-        const double f = addPenaltyPoint(dr.distance);
+}
+
+// Per (element, obstacle): soft-min over the element's samples (its start and its K samples),
+// −(1/k) ln Σ e^{−k d_s} ≤ min d_s, so the constraint is conservative by at most ln(K+1)/k.
+void LeaderProblem::obstacleRows(NlpEvaluation& out, bool deriv, size_t& jv) const {
+  Scratch& sc = scratch_;
+  int orow = 0;
+  for (int j = 0; j < numElements(); ++j)
+    for (size_t ec = 0; ec < element_candidates_[j].size(); ++ec, ++orow) {
+      const int cols = kElementVars * (j + 1);
+      const int count = sc.row_count[orow];
+      SoftMinEntry* en = sc.entries.data() + row_entry_begin_[orow];
+      if (count == 0) {  // no sample of this element near it (cannot happen by construction)
+        out.g[orow] = 1e6;
         if (deriv)
-          for (int a = 0; a < 3; ++a) ws[a] += f * dr.gradient[a];
+          for (int k = 0; k < cols; ++k) out.jac_values[jv++] = 0.0;
+        continue;
       }
-      for (int r : slot_rows_[slot0 + ci]) {
-        if (r < 0) break;
-        SoftMinEntry& en = sc.entries[row_entry_begin_[r] + sc.row_count[r]++];
-        en.distance = dr.distance;
-        en.sample = s;
-        if (deriv) en.gradient = dr.gradient;
-        sc.row_dmin[r] = std::min(sc.row_dmin[r], dr.distance);
+      const double dmin = sc.row_dmin[orow];
+      double sum = 0.0;
+      for (int q = 0; q < count; ++q) {
+        en[q].weight = std::exp(-kSoftMinK * (en[q].distance - dmin));
+        sum += en[q].weight;
       }
-    }
-    if (!S.include_followers && !rows_f) continue;
-    // Followers' desired positions, straight-formation approximation (thesis 5.2.3) with the
-    // offsets rotated by the maneuvers so far: D = P + R(θ−A)(d − c) + R(θ)c + r ẑ.
-    const double A = sc.alpha_sum[s];  // Σ α of elements 0..element(s)
-    const double th = P.yaw;
-    const int j = sample_cols_[s] / kElementVars - 1;  // the sample's element
-    const Eigen::Matrix2d R_rel = rot2(th - A);
-    // Box distance b ≥ D + r > 0 implies clearance ≥ D; inside a box (b = 0) it implies nothing.
-    const double reach = std::max(S.include_followers ? D : 0.0, rows_f ? fcap : 0.0) + setup_.robot_radius;
-    const double reach2 = reach > 0.0 ? reach * reach : std::numeric_limits<double>::infinity();
-    const Eigen::Vector2d Rc = rot2(th) * c;
-    for (int fi = 0; fi < F; ++fi) {
-      const CurvilinearOffset& o = offsets[fi];
-      const Eigen::Vector2d e = Eigen::Vector2d(-o.p, o.q) - c;
-      Eigen::Vector3d Dp;
-      Dp.head<2>() = P.position.head<2>() + R_rel * e + Rc;
-      Dp.z() = P.position.z() + o.r;
-      // d D / d yaw and d D / d Σα (cheap next to one distance query).
-      const Eigen::Vector2d dth = drot2(th - A) * e + drot2(th) * c, dA = -drot2(th - A) * e;
-      for (int oi : follower_candidates_[s]) {
-        // Clearances ≥ D add nothing, and the obstacle lies inside its box: a box that far away
-        // needs no query (saves many of the followers' queries).
-        const Eigen::Vector3d outside = (box_min_[oi] - Dp).cwiseMax(Dp - box_max_[oi]).cwiseMax(0.0);
-        if (outside.squaredNorm() >= reach2) continue;
-        const DistanceResult fr = setup_.field->queryOne(oi, Dp, setup_.robot_radius);
-        const Eigen::Vector2d g2 = fr.gradient.head<2>();
-        if (rows_f && s > 0 && fr.distance < fcap)  // sample 0 is the current state: no row
-          sc.formation_entries[j * F + fi].push_back(
-              {{fr.gradient[0], fr.gradient[1], fr.gradient[2], g2.dot(dth)}, g2.dot(dA), fr.distance, s});
-        if (!S.include_followers || fr.distance >= D) continue;
-        const double f = addPenaltyPoint(fr.distance);
-        if (!deriv || f == 0.0) continue;
-        for (int a = 0; a < 3; ++a) ws[a] += f * fr.gradient[a];
-        ws[3] += f * g2.dot(dth);
-        sc.alpha_weight[j] += f * g2.dot(dA);  // D depends on every α up to element j
-      }
-    }
-  }
-  {
-    int orow = 0;
-    for (int j = 0; j < E; ++j)
-      for (size_t ec = 0; ec < element_candidates_[j].size(); ++ec, ++orow) {
-        const int cols = kElementVars * (j + 1);
-        const int count = sc.row_count[orow];
-        SoftMinEntry* en = sc.entries.data() + row_entry_begin_[orow];
-        if (count == 0) {  // no sample of this element near it (cannot happen by construction)
-          out.g[orow] = 1e6;
-          if (deriv)
-            for (int k = 0; k < cols; ++k) out.jac_values[jv++] = 0.0;
-          continue;
-        }
-        const double dmin = sc.row_dmin[orow];
-        double sum = 0.0;
-        for (int q = 0; q < count; ++q) {
-          en[q].weight = std::exp(-kSoftMinK * (en[q].distance - dmin));
-          sum += en[q].weight;
-        }
-        out.g[orow] = dmin - std::log(sum) / kSoftMinK - safety - kSampleMargin;
-        if (deriv) {
-          double* row = out.jac_values.data() + jv;
-          std::fill(row, row + cols, 0.0);
-          // The element's samples factor through Jpost(j), its start sample through Jpost(j − 1).
-          double u[2][4] = {};
-          for (int q = 0; q < count; ++q) {
-            const double w = en[q].weight / sum;
-            const Eigen::Vector3d& g = en[q].gradient;
-            const double lam[4] = {w * g[0], w * g[1], w * g[2], 0.0};
-            covector(en[q].sample, lam, u[elementOf(en[q].sample) - j + 1], row);
-          }
-          for (int e = std::max(0, j - 1); e <= j; ++e) applyPost(e, u[e - j + 1], row);
-          jv += cols;
-        }
-      }
-  }
-  const double obstacle_term = std::log1p(lse_sum) / kSmoothMaxK;
-  if (deriv) {
-    const double scale = W.obstacle / (1.0 + lse_sum);
-    sc.u.assign(4 * static_cast<size_t>(E), 0.0);
-    sc.row.assign(n, 0.0);
-    for (int s = 0; s < ns; ++s) {
-      const double* ws = &sc.sample_weight[4 * s];
-      if (ws[0] == 0.0 && ws[1] == 0.0 && ws[2] == 0.0 && ws[3] == 0.0) continue;
-      covector(s, ws, &sc.u[4 * elementOf(s)], sc.row.data());
-    }
-    for (int e = 0; e < E; ++e) applyPost(e, &sc.u[4 * e], sc.row.data());
-    double later = 0.0;  // Σ over elements j ≥ i: α_i enters every later Σα
-    for (int i = E - 1; i >= 0; --i) {
-      later += sc.alpha_weight[i];
-      sc.row[5 * i + kAlpha] += later;
-    }
-    for (int k = 0; k < n; ++k) out.grad[k] += scale * sc.row[k];
-  }
-
-  // --- Goal constraint and term ---
-  const Pose& Pend = sc.poses.back();
-  const Eigen::Vector3d eg = Pend.position - setup_.goal;
-  const double goal_term = eg.squaredNorm();
-  for (int r = 0; r < 3; ++r) out.g[num_obstacle_rows_ + r] = eg[r];
-  if (deriv) {
-    const int s_end = ns - 1, e_end = elementOf(s_end);
-    for (int r = 0; r < 3; ++r) {
+      out.g[orow] = dmin - std::log(sum) / kSoftMinK - setup_.safety_distance - kSampleMargin;
+      if (!deriv) continue;
       double* row = out.jac_values.data() + jv;
-      std::fill(row, row + n, 0.0);
-      double lam[4] = {0.0, 0.0, 0.0, 0.0}, u[4] = {0.0, 0.0, 0.0, 0.0};
-      lam[r] = 1.0;
-      covector(s_end, lam, u, row);
-      applyPost(e_end, u, row);
-      jv += n;
+      std::fill(row, row + cols, 0.0);
+      // The element's samples factor through Jpost(j), its start sample through Jpost(j − 1).
+      double u[2][4] = {};
+      for (int q = 0; q < count; ++q) {
+        const double w = en[q].weight / sum;
+        const Eigen::Vector3d& g = en[q].gradient;
+        const double lam[4] = {w * g[0], w * g[1], w * g[2], 0.0};
+        covector(en[q].sample, lam, u[elementOfSample(en[q].sample) - j + 1], row);
+      }
+      for (int e = std::max(0, j - 1); e <= j; ++e) applyPost(e, u[e - j + 1], row);
+      jv += cols;
     }
-    const double lam[4] = {2.0 * eg[0], 2.0 * eg[1], 2.0 * eg[2], 0.0};
-    double u[4] = {0.0, 0.0, 0.0, 0.0};
-    sc.row.assign(n, 0.0);
-    covector(s_end, lam, u, sc.row.data());
-    applyPost(e_end, u, sc.row.data());
-    for (int k = 0; k < n; ++k) out.grad[k] += W.goal * sc.row[k];
-  }
+}
 
-  // --- Acceleration limits between consecutive elements (relaxed across a maneuver's hover) ---
+// The obstacle term's gradient from the per-sample weights the queries accumulated.
+void LeaderProblem::obstacleGradient(double lse_sum, NlpEvaluation& out) const {
+  Scratch& sc = scratch_;
+  const int E = numElements(), n = kElementVars * E;
+  const double scale = setup_.settings.weights.obstacle / (1.0 + lse_sum);
+  sc.u.assign(4 * static_cast<size_t>(E), 0.0);
+  sc.row.assign(n, 0.0);
+  for (int s = 0; s < num_samples_; ++s) {
+    const double* ws = &sc.sample_weight[4 * s];
+    if (ws[0] == 0.0 && ws[1] == 0.0 && ws[2] == 0.0 && ws[3] == 0.0) continue;
+    covector(s, ws, &sc.u[4 * elementOfSample(s)], sc.row.data());
+  }
+  for (int e = 0; e < E; ++e) applyPost(e, &sc.u[4 * e], sc.row.data());
+  double later = 0.0;  // Σ over elements j ≥ i: α_i enters every later Σα
+  for (int i = E - 1; i >= 0; --i) {
+    later += sc.alpha_weight[i];
+    sc.row[kElementVars * i + kAlpha] += later;
+  }
+  for (int k = 0; k < n; ++k) out.grad[k] += scale * sc.row[k];
+}
+
+// The goal rows (the end position within the tolerance box) and the goal term |p_end − goal|²;
+// returns the term.
+double LeaderProblem::goalRowsAndTerm(NlpEvaluation& out, bool deriv, size_t& jv) const {
+  Scratch& sc = scratch_;
+  const int n = numVariables(), s_end = num_samples_ - 1, e_end = elementOfSample(s_end);
+  const Eigen::Vector3d eg = sc.poses.back().position - setup_.goal;
+  for (int r = 0; r < 3; ++r) out.g[num_obstacle_rows_ + r] = eg[r];
+  if (!deriv) return eg.squaredNorm();
+  for (int r = 0; r < 3; ++r) {
+    double* row = out.jac_values.data() + jv;
+    std::fill(row, row + n, 0.0);
+    double lam[4] = {0.0, 0.0, 0.0, 0.0}, u[4] = {0.0, 0.0, 0.0, 0.0};
+    lam[r] = 1.0;
+    covector(s_end, lam, u, row);
+    applyPost(e_end, u, row);
+    jv += n;
+  }
+  const double lam[4] = {2.0 * eg[0], 2.0 * eg[1], 2.0 * eg[2], 0.0};
+  double u[4] = {0.0, 0.0, 0.0, 0.0};
+  sc.row.assign(n, 0.0);
+  covector(s_end, lam, u, sc.row.data());
+  applyPost(e_end, u, sc.row.data());
+  for (int k = 0; k < n; ++k) out.grad[k] += setup_.settings.weights.goal * sc.row[k];
+  return eg.squaredNorm();
+}
+
+// Acceleration limits between consecutive elements, relaxed across a maneuver's hover:
+// g = a τ + V s(α) ∓ Δ ≥ 0 per channel (v_t, v_n, ω) and side.
+void LeaderProblem::accelerationRows(const std::vector<ControlElement>& elements, NlpEvaluation& out, bool deriv,
+                                     size_t& jv) const {
+  const auto& Lim = setup_.limits;
   const int base = num_obstacle_rows_ + 3;
-  for (int j = 0; j < E; ++j) {
+  for (int j = 0; j < numElements(); ++j) {
     const ControlElement& cur = elements[j];
     const ControlElement& prev = j == 0 ? setup_.current : elements[j - 1];
     double ds = 0.0;
@@ -667,77 +654,119 @@ void LeaderProblem::evaluateImpl(const Eigen::VectorXd& x, bool deriv, NlpEvalua
     const int first = kElementVars * std::max(0, j - 1), last = kElementVars * (j + 1);
     for (int q = 0; q < 3; ++q) {
       for (int side = 0; side < 2; ++side) {
-        const double sign = side == 0 ? -1.0 : 1.0;  // g = a τ + V s(α) ∓ Δ ≥ 0
+        const double sign = side == 0 ? -1.0 : 1.0;
         out.g[base + 6 * j + 2 * q + side] = ch[q].accel * tau + ch[q].relax * sa + sign * ch[q].delta;
-        if (deriv) {  // written in place: columns first .. last−1 (elements j−1 and j)
-          double* row = out.jac_values.data() + jv;
-          std::fill(row, row + (last - first), 0.0);
-          auto at = [&](int col) -> double& { return row[col - first]; };
-          at(5 * j + ch[q].var) += sign;
-          if (j > 0) at(5 * (j - 1) + ch[q].var) -= sign;
-          at(5 * j + kDt) += ch[q].accel * dtau_dcur;
-          if (j > 0) at(5 * (j - 1) + kDt) += ch[q].accel * dtau_dprev;
-          at(5 * j + kAlpha) += ch[q].relax * ds;
-          jv += last - first;
-        }
+        if (!deriv) continue;
+        double* row = out.jac_values.data() + jv;  // columns first .. last−1 (elements j−1 and j)
+        std::fill(row, row + (last - first), 0.0);
+        auto at = [&](int col) -> double& { return row[col - first]; };
+        at(kElementVars * j + ch[q].var) += sign;
+        if (j > 0) at(kElementVars * (j - 1) + ch[q].var) -= sign;
+        at(kElementVars * j + kDt) += ch[q].accel * dtau_dcur;
+        if (j > 0) at(kElementVars * (j - 1) + kDt) += ch[q].accel * dtau_dprev;
+        at(kElementVars * j + kAlpha) += ch[q].relax * ds;
+        jv += last - first;
       }
     }
   }
+}
 
-  if (num_formation_rows_ > 0) formationRows(out, deriv, jv);
-
-  // --- Curvature, length, time of flight, rotation penalty ---
-  double curvature = 0, length = 0, time = 0, rotation = 0;
-  for (int j = 0; j < E; ++j) {
+// Curvature Σ|ω_j|Δt_j (the total heading change, thesis 6.6's curvature), length, time of
+// flight with every maneuver's hover, and the rotation penalty (thesis 5.3): into t and the
+// gradient.
+void LeaderProblem::elementTerms(const std::vector<ControlElement>& elements, bool deriv, NlpEvaluation& out,
+                                 LeaderTerms& t) const {
+  const auto& S = setup_.settings;
+  const auto& W = S.weights;
+  for (int j = 0; j < numElements(); ++j) {
     const ControlElement& e = elements[j];
     double dabs;
     const double aw = smoothAbs(e.omega, kAbsEps, &dabs);
-    curvature += aw * e.dt;  // Σ|ω_j|Δt_j: the total heading change (thesis 6.6's curvature)
+    t.curvature += aw * e.dt;
     const double sp = std::sqrt(e.vt * e.vt + e.vn * e.vn + kSpeedEps * kSpeedEps);
-    length += sp * e.dt;
-    time += e.dt;
+    t.length += sp * e.dt;
+    t.time += e.dt;
     double dsa;
     const double sa = maneuverIndicator(e.alpha, &dsa);
     const double vprev = j == 0 ? setup_.current.vt : elements[j - 1].vt;
     const double hover = hoverTime(vprev, e.vt);
-    time += sa * hover;
+    t.time += sa * hover;
     double drot;
-    rotation += rotationPenaltySmooth(e.alpha, S.rotation_penalty, &drot);
-    if (deriv) {
-      auto g = out.grad.segment<5>(5 * j);
-      g[kOmega] += W.curvature * dabs * e.dt;
-      g[kDt] += W.curvature * aw + W.length * sp + W.time;
-      g[kVt] += W.length * e.vt / sp * e.dt;
-      g[kVn] += W.length * e.vn / sp * e.dt;
-      g[kAlpha] += W.time * dsa * hover + W.rotation * drot;
-      const double acc = Lim.accel_max;
-      g[kVt] += W.time * sa * (e.vt >= 0 ? 1.0 : -1.0) / acc;
-      if (j > 0) out.grad[5 * (j - 1) + kVt] += W.time * sa * (vprev >= 0 ? 1.0 : -1.0) / acc;
-    }
+    t.rotation += rotationPenaltySmooth(e.alpha, S.rotation_penalty, &drot);
+    if (!deriv) continue;
+    auto g = out.grad.segment<kElementVars>(kElementVars * j);
+    g[kOmega] += W.curvature * dabs * e.dt;
+    g[kDt] += W.curvature * aw + W.length * sp + W.time;
+    g[kVt] += W.length * e.vt / sp * e.dt;
+    g[kVn] += W.length * e.vn / sp * e.dt;
+    g[kAlpha] += W.time * dsa * hover + W.rotation * drot;
+    const double acc = setup_.limits.accel_max;
+    g[kVt] += W.time * sa * (e.vt >= 0 ? 1.0 : -1.0) / acc;
+    if (j > 0) out.grad[kElementVars * (j - 1) + kVt] += W.time * sa * (vprev >= 0 ? 1.0 : -1.0) / acc;
   }
+}
 
+// Σ of squared differences of consecutive elements' v_t, v_n, ω, Δt.
+double LeaderProblem::smoothnessTerm(const Eigen::VectorXd& x, bool deriv, NlpEvaluation& out) const {
+  const double w = setup_.settings.weights.smoothness;
   double smooth = 0.0;
-  for (int j = 1; j < E; ++j) {
+  for (int j = 1; j < numElements(); ++j) {
     for (int v : {kVt, kVn, kOmega, kDt}) {
-      const double d = x[5 * j + v] - x[5 * (j - 1) + v];
+      const double d = x[kElementVars * j + v] - x[kElementVars * (j - 1) + v];
       smooth += d * d;
       if (deriv) {
-        out.grad[5 * j + v] += W.smoothness * 2 * d;
-        out.grad[5 * (j - 1) + v] -= W.smoothness * 2 * d;
+        out.grad[kElementVars * j + v] += w * 2 * d;
+        out.grad[kElementVars * (j - 1) + v] -= w * 2 * d;
       }
     }
   }
-  out.f = W.obstacle * obstacle_term + W.curvature * curvature + W.length * length + W.time * time +
-          W.goal * goal_term + W.rotation * rotation + W.smoothness * smooth;
-  if (terms) {
-    terms->obstacle = obstacle_term;
-    terms->curvature = curvature;
-    terms->length = length;
-    terms->time = time;
-    terms->goal = goal_term;
-    terms->rotation = rotation;
-    terms->total = out.f;
+  return smooth;
+}
+
+// The objective (thesis 4.4, 5.3) and the constraint rows, in structure order: obstacle rows,
+// goal rows, acceleration rows, formation rows.
+void LeaderProblem::evaluateImpl(const Eigen::VectorXd& x, bool deriv, NlpEvaluation& out,
+                                 LeaderTerms* terms) const {
+  const int E = numElements(), n = kElementVars * E;
+  const auto elements = unpackElements(x);
+  const auto& W = setup_.settings.weights;
+  Scratch& sc = scratch_;
+  sampleLeader(elements, deriv);
+  out.g.setZero(numConstraints());
+  if (deriv) {
+    out.grad.setZero(n);
+    out.jac_values.resize(static_cast<Eigen::Index>(structure_.size()));  // every entry is written
   }
+  sc.row_count.assign(num_obstacle_rows_, 0);
+  sc.row_dmin.assign(num_obstacle_rows_, 1e300);
+  sc.entries.resize(row_entry_begin_.back());
+  if (deriv) {
+    sc.sample_weight.assign(4 * static_cast<size_t>(num_samples_), 0.0);
+    sc.alpha_weight.assign(E, 0.0);
+  }
+  if (num_formation_rows_ > 0) {
+    sc.formation_entries.resize(num_formation_rows_);
+    for (auto& fe : sc.formation_entries) fe.clear();
+  }
+  double lse_sum = 0.0;
+  for (int s = 0; s < num_samples_; ++s) {
+    queryLeaderSample(s, deriv, lse_sum);
+    if (setup_.settings.include_followers || num_formation_rows_ > 0) queryFollowers(s, deriv, lse_sum);
+  }
+  size_t jv = 0;  // running index into jac_values (rows in structure order)
+  obstacleRows(out, deriv, jv);
+  LeaderTerms t;
+  t.obstacle = std::log1p(lse_sum) / kSmoothMaxK;
+  if (deriv) obstacleGradient(lse_sum, out);
+  t.goal = goalRowsAndTerm(out, deriv, jv);
+  accelerationRows(elements, out, deriv, jv);
+  if (num_formation_rows_ > 0) formationRows(out, deriv, jv);
+  elementTerms(elements, deriv, out, t);
+  const double smooth = smoothnessTerm(x, deriv, out);
+  out.f = W.obstacle * t.obstacle + W.curvature * t.curvature + W.length * t.length + W.time * t.time +
+          W.goal * t.goal + W.rotation * t.rotation + W.smoothness * smooth;
+  t.total = out.f;
+  if (terms) *terms = t;
 }
 
 }  // namespace vleader

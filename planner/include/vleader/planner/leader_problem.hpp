@@ -92,6 +92,22 @@ class LeaderProblem : public NlpProblem {
   void setUpFormationRows(const std::vector<ControlElement>& reference);
   /// Formation rows from the entries the follower loop collected (rows, then Jacobian values).
   void formationRows(NlpEvaluation& out, bool deriv, size_t& jv) const;
+  // The evaluation's parts, in the order evaluateImpl calls them (leader_problem.cpp). Rows are
+  // written in structure order; `jv` runs through the Jacobian values.
+  int elementOfSample(int s) const { return sample_cols_[s] / kElementVars - 1; }
+  void covector(int s, const double* lam, double* u, double* row) const;
+  void applyPost(int e, const double* u, double* row) const;
+  double penaltyPoint(double clearance, double& lse_sum) const;
+  void queryLeaderSample(int s, bool deriv, double& lse_sum) const;
+  void queryFollowers(int s, bool deriv, double& lse_sum) const;
+  void obstacleRows(NlpEvaluation& out, bool deriv, size_t& jv) const;
+  void obstacleGradient(double lse_sum, NlpEvaluation& out) const;
+  double goalRowsAndTerm(NlpEvaluation& out, bool deriv, size_t& jv) const;
+  void accelerationRows(const std::vector<ControlElement>& elements, NlpEvaluation& out, bool deriv,
+                        size_t& jv) const;
+  void elementTerms(const std::vector<ControlElement>& elements, bool deriv, NlpEvaluation& out,
+                    LeaderTerms& t) const;
+  double smoothnessTerm(const Eigen::VectorXd& x, bool deriv, NlpEvaluation& out) const;
 
   LeaderProblemSetup setup_;
   int num_samples_ = 0;
