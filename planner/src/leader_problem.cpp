@@ -92,11 +92,26 @@ LeaderProblem::LeaderProblem(LeaderProblemSetup setup, const std::vector<Control
   num_samples_ = E * K + 1;
   for (int s = 0; s < num_samples_; ++s)
     sample_cols_.push_back(kElementVars * ((s == 0 ? 0 : (s - 1) / K) + 1));
+  std::vector<Pose> ref_poses;
+  if (static_cast<int>(reference.size()) == E) {
+    SamplingOptions so;
+    so.samples_per_element = K;
+    so.jacobian = false;
+    ref_poses = sampleTrajectory(setup_.start, reference, setup_.formation.migration, so).poses;
+  }
+  findCandidates(ref_poses, margin);
+  widenRows(kept_rows, !ref_poses.empty());
+  layOutRows();
+  setUpFormationRows(reference);
+}
 
-  // Candidate obstacles from the reference trajectory. Constraint rows: per (element, obstacle
-  // within safety distance + `margin` of one of its samples). Penalty terms: the few nearest
-  // obstacles within detection distance + margin of each sample (and of the followers' positions).
-  // An AABB test first keeps this cheap on maps of hundreds of obstacles.
+// Candidate obstacles from the reference trajectory's samples (all of them without one).
+// Constraint rows: per (element, obstacle within safety distance + `margin` of one of its
+// samples). Penalty terms: the few nearest obstacles within detection distance + margin of each
+// sample (and of the followers' positions). An AABB test first keeps this cheap on maps of
+// hundreds of obstacles.
+void LeaderProblem::findCandidates(const std::vector<Pose>& ref_poses, double margin) {
+  const int E = numElements(), K = setup_.settings.samples_per_element;
   const auto& obstacles = setup_.field->obstacles();
   const int n_obs = static_cast<int>(obstacles.size());
   candidates_.assign(num_samples_, {});
@@ -107,30 +122,21 @@ LeaderProblem::LeaderProblem(LeaderProblemSetup setup, const std::vector<Control
   const double creach = setup_.safety_distance + margin;
   const double freach = reach + setup_.formation.bounding_radius;
   constexpr size_t kPenaltyNearest = 4;
-  std::vector<Pose> ref_poses;
-  if (static_cast<int>(reference.size()) == E) {
-    SamplingOptions so;
-    so.samples_per_element = K;
-    so.jacobian = false;
-    ref_poses = sampleTrajectory(setup_.start, reference, setup_.formation.migration, so).poses;
-  }
-  std::vector<Aabb> boxes;
-  boxes.reserve(n_obs);
-  for (const auto& o : obstacles) boxes.push_back(vleader::bounds(o));
-  for (const auto& b : boxes) {
+  for (const auto& o : obstacles) {
+    const Aabb b = vleader::bounds(o);
     box_min_.push_back(b.min);
     box_max_.push_back(b.max);
   }
-  std::vector<std::pair<double, int>> near;
+  std::vector<std::pair<double, int>> near, fnear;
   for (int s = 0; s < num_samples_; ++s) {
     const int j = s == 0 ? 0 : (s - 1) / K;
     near.clear();
-    std::vector<std::pair<double, int>> fnear;
+    fnear.clear();
     for (int i = 0; i < n_obs; ++i) {
       double d = -1.0;
       if (!ref_poses.empty()) {
         const Eigen::Vector3d& p = ref_poses[s].position;
-        const Eigen::Vector3d out = (boxes[i].min - p).cwiseMax(p - boxes[i].max).cwiseMax(0.0);
+        const Eigen::Vector3d out = (box_min_[i] - p).cwiseMax(p - box_max_[i]).cwiseMax(0.0);
         if (out.norm() - setup_.robot_radius >= freach) continue;
         d = setup_.field->queryOne(i, p, setup_.robot_radius).distance;
       }
@@ -153,35 +159,45 @@ LeaderProblem::LeaderProblem(LeaderProblemSetup setup, const std::vector<Control
     for (size_t k = 0; k < fnear.size() && (k < kPenaltyNearest + 2 || ref_poses.empty()); ++k)
       follower_candidates_[s].push_back(fnear[k].second);
   }
-  // Element durations change during a solve, so an obstacle near element j's samples on the
-  // reference may come near those of j ± 1: each element's rows cover its neighbours' obstacles
-  // too (without this the leader slipped past the far side of a slalom pillar between rounds).
+}
+
+// Rows kept from earlier rounds join their elements. Element durations change during a solve, so
+// an obstacle near element j's samples on the reference may come near those of j ± 1: each
+// element's rows cover its neighbours' obstacles too (without this the leader slipped past the
+// far side of a slalom pillar between rounds), and every sample queries its elements' rows.
+void LeaderProblem::widenRows(const std::vector<std::vector<int>>& kept_rows, bool have_reference) {
+  const int E = numElements(), K = setup_.settings.samples_per_element;
   if (static_cast<int>(kept_rows.size()) == E)
     for (int j = 0; j < E; ++j)
       for (int oi : kept_rows[j])
         if (std::find(element_candidates_[j].begin(), element_candidates_[j].end(), oi) ==
             element_candidates_[j].end())
           element_candidates_[j].push_back(oi);
-  if (!ref_poses.empty()) {
-    std::vector<std::vector<int>> widened(E);
-    for (int j = 0; j < E; ++j) {
-      for (int dj = -1; dj <= 1; ++dj)
-        if (j + dj >= 0 && j + dj < E)
-          widened[j].insert(widened[j].end(), element_candidates_[j + dj].begin(),
-                            element_candidates_[j + dj].end());
-      std::sort(widened[j].begin(), widened[j].end());
-      widened[j].erase(std::unique(widened[j].begin(), widened[j].end()), widened[j].end());
-    }
-    element_candidates_ = std::move(widened);
-    for (int s = 0; s < num_samples_; ++s) {
-      for (int jj : elementsOfSample(s, K, E))
-        for (int oi : element_candidates_[jj])
-          if (std::find(candidates_[s].begin(), candidates_[s].end(), oi) == candidates_[s].end()) {
-            candidates_[s].push_back(oi);
-            penalized_[s].push_back(false);
-          }
-    }
+  if (!have_reference) return;
+  std::vector<std::vector<int>> widened(E);
+  for (int j = 0; j < E; ++j) {
+    for (int dj = -1; dj <= 1; ++dj)
+      if (j + dj >= 0 && j + dj < E)
+        widened[j].insert(widened[j].end(), element_candidates_[j + dj].begin(), element_candidates_[j + dj].end());
+    std::sort(widened[j].begin(), widened[j].end());
+    widened[j].erase(std::unique(widened[j].begin(), widened[j].end()), widened[j].end());
   }
+  element_candidates_ = std::move(widened);
+  for (int s = 0; s < num_samples_; ++s) {
+    for (int jj : elementsOfSample(s, K, E))
+      for (int oi : element_candidates_[jj])
+        if (std::find(candidates_[s].begin(), candidates_[s].end(), oi) == candidates_[s].end()) {
+          candidates_[s].push_back(oi);
+          penalized_[s].push_back(false);
+        }
+  }
+}
+
+// The Jacobian structure of the obstacle, goal and acceleration rows, and the static maps of the
+// evaluation's inner loop: which rows each (sample, candidate) feeds, where each row's soft-min
+// entries go.
+void LeaderProblem::layOutRows() {
+  const int E = numElements(), K = setup_.settings.samples_per_element;
   int row = 0;
   for (int j = 0; j < E; ++j) {
     std::sort(element_candidates_[j].begin(), element_candidates_[j].end());
@@ -189,7 +205,6 @@ LeaderProblem::LeaderProblem(LeaderProblemSetup setup, const std::vector<Control
       for (int c = 0; c < kElementVars * (j + 1); ++c) structure_.emplace_back(row, c);
   }
   num_obstacle_rows_ = row;
-  // Which rows each (sample, candidate) feeds, and where each row's soft-min entries go.
   std::vector<int> element_row(E + 1, 0);
   for (int j = 0; j < E; ++j)
     element_row[j + 1] = element_row[j] + static_cast<int>(element_candidates_[j].size());
@@ -224,7 +239,6 @@ LeaderProblem::LeaderProblem(LeaderProblemSetup setup, const std::vector<Control
     for (int r = 0; r < 6; ++r)
       for (int c = first; c < last; ++c) structure_.emplace_back(goal_row + 3 + 6 * j + r, c);
   }
-  setUpFormationRows(reference);
 }
 
 // One row per (element, follower): the soft-min clearance of the follower's desired position over

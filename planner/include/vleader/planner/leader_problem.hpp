@@ -89,6 +89,10 @@ class LeaderProblem : public NlpProblem {
   void evaluateImpl(const Eigen::VectorXd& x, bool derivatives, NlpEvaluation& out, LeaderTerms* terms) const;
   /// sampleTrajectory's samples into scratch_: poses, Σα and the Jacobian's factors.
   void sampleLeader(const std::vector<ControlElement>& elements, bool jacobian) const;
+  // The constructor's parts: candidate obstacles, the rows' widening, the row layout.
+  void findCandidates(const std::vector<Pose>& ref_poses, double margin);
+  void widenRows(const std::vector<std::vector<int>>& kept_rows, bool have_reference);
+  void layOutRows();
   void setUpFormationRows(const std::vector<ControlElement>& reference);
   /// Formation rows from the entries the follower loop collected (rows, then Jacobian values).
   void formationRows(NlpEvaluation& out, bool deriv, size_t& jv) const;
