@@ -14,7 +14,7 @@ namespace vleader {
 namespace {
 
 constexpr int kFollowerVars = 3;     // [v_t, v_n, ω] per element (thesis 4.5: no α, fixed Δt)
-constexpr double kSmoothMaxK = 8.0;  // same sharpness as the leader's smooth maximum (thesis 4.4)
+constexpr double kSmoothMaxK = 8.0;  // sharpness of the smooth maximum (thesis 4.4; the leader's is 3)
 constexpr double kAbsEps = 0.1;      // smoothing of |ω| [rad/s], as the leader's curvature term
 constexpr double kInfinity = 2e19;   // Ipopt's +infinity
 constexpr double kMinNorm = 1e-9;    // robots closer than this: no direction for the gradient [m]
@@ -60,171 +60,203 @@ std::vector<ControlElement> toElements(const FollowerProblemSetup& s, const Eige
   return e;
 }
 
-// The whole evaluation; objective, constraints and derivatives share the sampled trajectory and
-// the distance queries (nlp.hpp). Values are written in the order of the constructor's structure.
-void evaluateFollower(const FollowerProblemSetup& setup, const Eigen::VectorXd& x, bool deriv,
-                      NlpEvaluation& out, FollowerTerms* terms) {
-  const Layout L = layoutOf(setup);
-  const int N = L.N, K = L.K, n = kFollowerVars * N;
-  const auto elements = toElements(setup, x);
-  const auto& S = setup.settings;
-  const auto& W = S.weights;
-  const auto& Lim = setup.limits;
-
-  SamplingOptions so;
-  so.samples_per_element = K;
-  so.include_start = false;  // the start pose does not depend on x
-  so.jacobian = deriv;
-  so.migrations = false;  // followers do not migrate (thesis 4.5)
-  const SampledTrajectory traj = sampleTrajectory(setup.start, elements, MigrationModel{}, so);
-
-  out.g.setZero(L.rows);
-  if (deriv) {
-    out.grad.setZero(n);
-    // Structure size: per element j the position rows use 3(j+1) columns.
-    int nnz = 0;
-    for (int j = 0; j < N; ++j) nnz += (K + L.robots + 1) * kFollowerVars * (j + 1) + 6 * (j > 0 ? 2 : 1);
-    out.jac_values.setZero(nnz);
+// One evaluation; objective, constraints and derivatives share the sampled trajectory and the
+// distance queries (nlp.hpp). Values are written in the order of the constructor's structure:
+// obstacle rows, separation rows, deviation rows, acceleration rows.
+class FollowerEvaluation {
+ public:
+  FollowerEvaluation(const FollowerProblemSetup& setup, const Eigen::VectorXd& x, bool deriv, NlpEvaluation& out)
+      : setup_(setup), L_(layoutOf(setup)), x_(x), deriv_(deriv), out_(out), elements_(toElements(setup, x)) {
+    const int n = kFollowerVars * L_.N;
+    SamplingOptions so;
+    so.samples_per_element = L_.K;
+    so.include_start = false;  // the start pose does not depend on x
+    so.jacobian = deriv;
+    so.migrations = false;  // followers do not migrate (thesis 4.5)
+    traj_ = sampleTrajectory(setup.start, elements_, MigrationModel{}, so);
+    out.g.setZero(L_.rows);
+    if (deriv) {
+      out.grad.setZero(n);
+      // Structure size: per element j the position rows use 3(j+1) columns.
+      int nnz = 0;
+      for (int j = 0; j < L_.N; ++j) nnz += (L_.K + L_.robots + 1) * kFollowerVars * (j + 1) + 6 * (j > 0 ? 2 : 1);
+      out.jac_values.setZero(nnz);
+    }
+    Jpos_.resize(3, n);
+    drow_.resize(n);
+    lse_grad_ = Eigen::VectorXd::Zero(deriv ? n : 0);
   }
-  Eigen::Index jv = 0;
 
+  void run(FollowerTerms* terms) {
+    const auto& W = setup_.settings.weights;
+    obstacleRows();
+    separationRows();
+    const double obstacle_term = std::log1p(lse_sum_) / kSmoothMaxK;
+    if (deriv_) out_.grad += (W.obstacle / (1.0 + lse_sum_)) * lse_grad_;
+    const double formation = deviationRows();
+    accelerationRows();
+    double curvature = 0.0, control = 0.0;
+    controlTerms(curvature, control);
+    assert(!deriv_ || jv_ == out_.jac_values.size());
+    out_.f = W.obstacle * obstacle_term + W.formation * formation + W.curvature * curvature + W.control * control;
+    if (terms) {
+      terms->obstacle = obstacle_term;
+      terms->formation = formation;
+      terms->curvature = curvature;
+      terms->control = control;
+      terms->total = out_.f;
+    }
+  }
+
+ private:
   // d position_s / d x in follower columns (only the leading 3(j+1) columns are non-zero).
-  Eigen::Matrix<double, 3, Eigen::Dynamic> Jpos(3, n);
-  auto positionJacobian = [&](int s, int cols) {
+  void positionJacobian(int s, int cols) {
     for (int c = 0; c < cols; ++c)
-      Jpos.col(c) = traj.jacobian.block<3, 1>(
-          4 * s, kElementVars * (c / kFollowerVars) + kElementVar[c % kFollowerVars]);
-  };
+      Jpos_.col(c) =
+          traj_.jacobian.block<3, 1>(4 * s, kElementVars * (c / kFollowerVars) + kElementVar[c % kFollowerVars]);
+  }
+  // Element-end samples: P_k at t = Δt·k, k = 1..N (sample index kK − 1).
+  int endSample(int j) const { return j * L_.K + L_.K - 1; }
 
   // Smooth maximum M = (1/k) ln(1 + Σ (e^{k p_i} − 1)) of the penalties, as the leader's (thesis
   // 4.4), with the other robots counted as obstacles (thesis 4.5).
-  const double D = S.detection_distance, safety = setup.safety_distance;
-  double lse_sum = 0.0;
-  Eigen::VectorXd lse_grad = Eigen::VectorXd::Zero(deriv ? n : 0);  // Σ e^{k p_i} dp_i/dx
-  auto addPenalty = [&](double clearance, const Eigen::RowVectorXd* dclear, int cols) {
+  void addPenalty(double clearance, const Eigen::RowVectorXd* dclear, int cols) {
     double dp = 0.0;
-    const double p = obstaclePenalty(clearance, D, safety, &dp);
+    const double p = obstaclePenalty(clearance, setup_.settings.detection_distance, setup_.safety_distance, &dp);
     if (p <= 0.0) return;
     const double ek = std::exp(kSmoothMaxK * p);
-    lse_sum += ek - 1.0;
-    if (deriv && dclear && dp != 0.0) lse_grad.head(cols) += (ek * dp) * dclear->head(cols).transpose();
-  };
-
-  Eigen::RowVectorXd drow(n);
-
-  // --- Obstacle clearance rows, one per sample (thesis 4.5: as the leader's) ---
-  for (int s = 0; s < N * K; ++s) {
-    const int j = traj.element[s], cols = kFollowerVars * (j + 1);
-    const Eigen::Vector3d& P = traj.poses[s].position;
-    DistanceResult dr;
-    dr.distance = INFINITY;
-    if (setup.field) dr = setup.field->query(P, setup.robot_radius);
-    const double clearance = std::min(dr.distance, 1e6);  // +inf when there is no obstacle
-    out.g[L.obstacle + s] = clearance - safety;
-    const bool has = dr.obstacle >= 0;
-    if (deriv) {
-      drow.head(cols).setZero();
-      if (has) {
-        positionJacobian(s, cols);
-        drow.head(cols) = dr.gradient.transpose() * Jpos.leftCols(cols);
-      }
-      for (int c = 0; c < cols; ++c) out.jac_values[jv++] = drow[c];
-    }
-    addPenalty(clearance, has ? &drow : nullptr, cols);
+    lse_sum_ += ek - 1.0;
+    if (deriv_ && dclear && dp != 0.0) lse_grad_.head(cols) += (ek * dp) * dclear->head(cols).transpose();
   }
 
-  // Element-end samples: P_k at t = Δt·k, k = 1..N (sample index kK − 1).
-  auto endSample = [&](int j) { return j * K + K - 1; };
-
-  // --- Separation from the other robots' predicted positions; their penalty points ---
-  const double min_sep2 = setup.min_separation * setup.min_separation;
-  for (int i = 0; i < L.robots; ++i) {
-    for (int j = 0; j < N; ++j) {
-      const int s = endSample(j), cols = kFollowerVars * (j + 1);
-      const Eigen::Vector3d d = traj.poses[s].position - setup.others[i][j];
-      const double d2 = d.squaredNorm(), dist = std::sqrt(d2);
-      out.g[L.separation + i * N + j] = d2 - min_sep2;
-      if (deriv) {
-        positionJacobian(s, cols);
-        drow.head(cols) = 2.0 * d.transpose() * Jpos.leftCols(cols);
-        for (int c = 0; c < cols; ++c) out.jac_values[jv++] = drow[c];
+  // Obstacle clearance rows, one per sample (thesis 4.5: as the leader's), and their penalties.
+  void obstacleRows() {
+    for (int s = 0; s < L_.N * L_.K; ++s) {
+      const int j = traj_.element[s], cols = kFollowerVars * (j + 1);
+      const Eigen::Vector3d& P = traj_.poses[s].position;
+      DistanceResult dr;
+      dr.distance = INFINITY;
+      if (setup_.field) dr = setup_.field->query(P, setup_.robot_radius);
+      const double clearance = std::min(dr.distance, 1e6);  // +inf when there is no obstacle
+      out_.g[L_.obstacle + s] = clearance - setup_.safety_distance;
+      const bool has = dr.obstacle >= 0;
+      if (deriv_) {
+        drow_.head(cols).setZero();
+        if (has) {
+          positionJacobian(s, cols);
+          drow_.head(cols) = dr.gradient.transpose() * Jpos_.leftCols(cols);
+        }
+        for (int c = 0; c < cols; ++c) out_.jac_values[jv_++] = drow_[c];
       }
-      // Robot-robot clearance between the two spheres' surfaces (thesis 4.5).
-      const double clearance = dist - 2.0 * setup.robot_radius;
-      if (deriv && dist > kMinNorm) {
-        drow.head(cols) *= 0.5 / dist;  // d|d|/dx = dᵀ/|d| · J
-        addPenalty(clearance, &drow, cols);
-      } else {
-        addPenalty(clearance, nullptr, cols);
-      }
+      addPenalty(clearance, has ? &drow_ : nullptr, cols);
     }
   }
 
-  const double obstacle_term = std::log1p(lse_sum) / kSmoothMaxK;
-  if (deriv) out.grad += (W.obstacle / (1.0 + lse_sum)) * lse_grad;
-
-  // --- Deviation from the desired positions: constraint and formation term (thesis 4.5) ---
-  const double max_dev2 = S.max_deviation * S.max_deviation;
-  double formation = 0.0;
-  for (int j = 0; j < N; ++j) {
-    const int s = endSample(j), cols = kFollowerVars * (j + 1);
-    const Eigen::Vector3d e = traj.poses[s].position - setup.desired[j];
-    const double e2 = e.squaredNorm();
-    formation += e2;
-    out.g[L.deviation + j] = max_dev2 - e2;
-    if (deriv) {
-      positionJacobian(s, cols);
-      drow.head(cols) = 2.0 * e.transpose() * Jpos.leftCols(cols);
-      for (int c = 0; c < cols; ++c) out.jac_values[jv++] = -drow[c];
-      out.grad.head(cols) += W.formation * drow.head(cols).transpose();
-    }
-  }
-
-  // --- Acceleration limits between consecutive elements (and from `current`), as the leader's
-  // without the maneuver relaxation: g = a Δt ∓ (u_j − u_{j−1}) ≥ 0 ---
-  const double accel[kFollowerVars] = {Lim.accel_max, Lim.accel_max, Lim.omega_accel_max};
-  const double cur0[kFollowerVars] = {setup.current.vt, setup.current.vn, setup.current.omega};
-  for (int j = 0; j < N; ++j) {
-    for (int q = 0; q < kFollowerVars; ++q) {
-      const double prev = j == 0 ? cur0[q] : x[kFollowerVars * (j - 1) + q];
-      const double delta = x[kFollowerVars * j + q] - prev;
-      for (int side = 0; side < 2; ++side) {
-        const double sign = side == 0 ? -1.0 : 1.0;
-        out.g[L.accel + 6 * j + 2 * q + side] = accel[q] * setup.dt + sign * delta;
-        if (deriv) {
-          if (j > 0) out.jac_values[jv++] = -sign;  // column 3(j−1)+q, then 3j+q
-          out.jac_values[jv++] = sign;
+  // Separation from the other robots' predicted positions; their penalty points.
+  void separationRows() {
+    const int N = L_.N;
+    const double min_sep2 = setup_.min_separation * setup_.min_separation;
+    for (int i = 0; i < L_.robots; ++i) {
+      for (int j = 0; j < N; ++j) {
+        const int s = endSample(j), cols = kFollowerVars * (j + 1);
+        const Eigen::Vector3d d = traj_.poses[s].position - setup_.others[i][j];
+        const double d2 = d.squaredNorm(), dist = std::sqrt(d2);
+        out_.g[L_.separation + i * N + j] = d2 - min_sep2;
+        if (deriv_) {
+          positionJacobian(s, cols);
+          drow_.head(cols) = 2.0 * d.transpose() * Jpos_.leftCols(cols);
+          for (int c = 0; c < cols; ++c) out_.jac_values[jv_++] = drow_[c];
+        }
+        // Robot-robot clearance between the two spheres' surfaces (thesis 4.5).
+        const double clearance = dist - 2.0 * setup_.robot_radius;
+        if (deriv_ && dist > kMinNorm) {
+          drow_.head(cols) *= 0.5 / dist;  // d|d|/dx = dᵀ/|d| · J
+          addPenalty(clearance, &drow_, cols);
+        } else {
+          addPenalty(clearance, nullptr, cols);
         }
       }
     }
   }
 
-  // --- Curvature Σ|ω|Δt and control difference from the offset-adapted leader controls ---
-  double curvature = 0.0, control = 0.0;
-  for (int j = 0; j < N; ++j) {
-    const ControlElement& e = elements[j];
-    const ControlElement& r = setup.reference[j];
-    double dabs = 0.0;
-    curvature += smoothAbs(e.omega, kAbsEps, &dabs) * setup.dt;
-    const Eigen::Vector3d du(e.vt - r.vt, e.vn - r.vn, e.omega - r.omega);
-    control += du.squaredNorm();
-    if (deriv) {
-      auto g = out.grad.segment<kFollowerVars>(kFollowerVars * j);
-      g += 2.0 * W.control * du;
-      g[2] += W.curvature * dabs * setup.dt;
+  // Deviation from the desired positions: constraint and formation term (thesis 4.5); returns
+  // the term.
+  double deviationRows() {
+    const double max_dev2 = setup_.settings.max_deviation * setup_.settings.max_deviation;
+    double formation = 0.0;
+    for (int j = 0; j < L_.N; ++j) {
+      const int s = endSample(j), cols = kFollowerVars * (j + 1);
+      const Eigen::Vector3d e = traj_.poses[s].position - setup_.desired[j];
+      const double e2 = e.squaredNorm();
+      formation += e2;
+      out_.g[L_.deviation + j] = max_dev2 - e2;
+      if (deriv_) {
+        positionJacobian(s, cols);
+        drow_.head(cols) = 2.0 * e.transpose() * Jpos_.leftCols(cols);
+        for (int c = 0; c < cols; ++c) out_.jac_values[jv_++] = -drow_[c];
+        out_.grad.head(cols) += setup_.settings.weights.formation * drow_.head(cols).transpose();
+      }
+    }
+    return formation;
+  }
+
+  // Acceleration limits between consecutive elements (and from `current`), as the leader's
+  // without the maneuver relaxation: g = a Δt ∓ (u_j − u_{j−1}) ≥ 0.
+  void accelerationRows() {
+    const auto& Lim = setup_.limits;
+    const double accel[kFollowerVars] = {Lim.accel_max, Lim.accel_max, Lim.omega_accel_max};
+    const double cur0[kFollowerVars] = {setup_.current.vt, setup_.current.vn, setup_.current.omega};
+    for (int j = 0; j < L_.N; ++j) {
+      for (int q = 0; q < kFollowerVars; ++q) {
+        const double prev = j == 0 ? cur0[q] : x_[kFollowerVars * (j - 1) + q];
+        const double delta = x_[kFollowerVars * j + q] - prev;
+        for (int side = 0; side < 2; ++side) {
+          const double sign = side == 0 ? -1.0 : 1.0;
+          out_.g[L_.accel + 6 * j + 2 * q + side] = accel[q] * setup_.dt + sign * delta;
+          if (deriv_) {
+            if (j > 0) out_.jac_values[jv_++] = -sign;  // column 3(j−1)+q, then 3j+q
+            out_.jac_values[jv_++] = sign;
+          }
+        }
+      }
     }
   }
 
-  assert(!deriv || jv == out.jac_values.size());
-  out.f =
-      W.obstacle * obstacle_term + W.formation * formation + W.curvature * curvature + W.control * control;
-  if (terms) {
-    terms->obstacle = obstacle_term;
-    terms->formation = formation;
-    terms->curvature = curvature;
-    terms->control = control;
-    terms->total = out.f;
+  // Curvature Σ|ω|Δt and the control difference from the offset-adapted leader controls.
+  void controlTerms(double& curvature, double& control) {
+    const auto& W = setup_.settings.weights;
+    for (int j = 0; j < L_.N; ++j) {
+      const ControlElement& e = elements_[j];
+      const ControlElement& r = setup_.reference[j];
+      double dabs = 0.0;
+      curvature += smoothAbs(e.omega, kAbsEps, &dabs) * setup_.dt;
+      const Eigen::Vector3d du(e.vt - r.vt, e.vn - r.vn, e.omega - r.omega);
+      control += du.squaredNorm();
+      if (deriv_) {
+        auto g = out_.grad.segment<kFollowerVars>(kFollowerVars * j);
+        g += 2.0 * W.control * du;
+        g[2] += W.curvature * dabs * setup_.dt;
+      }
+    }
   }
+
+  const FollowerProblemSetup& setup_;
+  const Layout L_;
+  const Eigen::VectorXd& x_;
+  const bool deriv_;
+  NlpEvaluation& out_;
+  const std::vector<ControlElement> elements_;
+  SampledTrajectory traj_;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> Jpos_;
+  Eigen::RowVectorXd drow_;
+  Eigen::VectorXd lse_grad_;  // Σ e^{k p_i} dp_i/dx
+  double lse_sum_ = 0.0;
+  Eigen::Index jv_ = 0;
+};
+
+void evaluateFollower(const FollowerProblemSetup& setup, const Eigen::VectorXd& x, bool deriv,
+                      NlpEvaluation& out, FollowerTerms* terms) {
+  FollowerEvaluation(setup, x, deriv, out).run(terms);
 }
 
 }  // namespace
