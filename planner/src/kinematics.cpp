@@ -117,6 +117,39 @@ Pose migrate(const Pose& pose, double alpha, const MigrationModel& model) {
   return out;
 }
 
+namespace {
+
+// Migration at element j's start (thesis 5.2.2), with the state Jacobian's chain: the position
+// rows gain dP/dθ · (yaw row); α_j enters position and yaw.
+void migrateWithJacobian(Pose& state, double alpha, int j, const MigrationModel& migration,
+                         Eigen::MatrixXd* Jstate) {
+  if (Jstate) {
+    const Eigen::Vector2d c = migration.center_offset;
+    const Eigen::Vector2d dP_dtheta = (Eigen::Matrix2d::Identity() - rot(alpha)) * drot(state.yaw) * c;
+    const Eigen::Vector2d dP_dalpha = -drot(alpha) * rot(state.yaw) * c;
+    Jstate->row(0) += dP_dtheta.x() * Jstate->row(3);
+    Jstate->row(1) += dP_dtheta.y() * Jstate->row(3);
+    (*Jstate)(0, kElementVars * j + kAlpha) += dP_dalpha.x();
+    (*Jstate)(1, kElementVars * j + kAlpha) += dP_dalpha.y();
+    (*Jstate)(3, kElementVars * j + kAlpha) += 1.0;
+  }
+  state = migrate(state, alpha, migration);
+}
+
+// d pose / d x of a pose propagated by τ = frac · Δt_j within element j: propagate's Jacobian Jp
+// chained with the element start's state Jacobian, plus element j's own columns.
+template <typename Block>
+void chainPropagation(const Eigen::Matrix<double, 4, 8>& Jp, const Eigen::MatrixXd& Jstate, int j, double frac,
+                      Block&& block) {
+  block = Jp.leftCols<4>() * Jstate;
+  block.col(kElementVars * j + kVt) += Jp.col(4);
+  block.col(kElementVars * j + kVn) += Jp.col(5);
+  block.col(kElementVars * j + kOmega) += Jp.col(6);
+  block.col(kElementVars * j + kDt) += Jp.col(7) * frac;
+}
+
+}  // namespace
+
 SampledTrajectory sampleTrajectory(const Pose& start, const std::vector<ControlElement>& elements,
                                    const MigrationModel& migration, const SamplingOptions& opt) {
   const int E = static_cast<int>(elements.size());
@@ -137,33 +170,23 @@ SampledTrajectory sampleTrajectory(const Pose& start, const std::vector<ControlE
   double t0 = 0.0, alpha_sum = 0.0;
   int row = 0;
   Eigen::Matrix<double, 4, 8> Jp;
+  auto push = [&](const Pose& p, int j, double t) {
+    out.poses.push_back(p);
+    out.element.push_back(j);
+    out.time.push_back(t);
+    out.alpha_sum.push_back(alpha_sum);
+    row += 4;
+  };
 
   for (int j = 0; j < E; ++j) {
     const ControlElement& e = elements[j];
     if (opt.migrations) {
-      // thesis 5.2.2: migration at the element's start.
-      const Eigen::Vector2d c = migration.center_offset;
-      const Eigen::Matrix2d Ra = rot(e.alpha), Rt = rot(state.yaw);
-      if (opt.jacobian) {
-        const Eigen::Vector2d dP_dtheta = (Eigen::Matrix2d::Identity() - Ra) * drot(state.yaw) * c;
-        const Eigen::Vector2d dP_dalpha = -drot(e.alpha) * Rt * c;
-        // position rows += dP/dθ * (yaw row); yaw row unchanged by the chain, plus α.
-        Jstate.row(0) += dP_dtheta.x() * Jstate.row(3);
-        Jstate.row(1) += dP_dtheta.y() * Jstate.row(3);
-        Jstate(0, 5 * j + kAlpha) += dP_dalpha.x();
-        Jstate(1, 5 * j + kAlpha) += dP_dalpha.y();
-        Jstate(3, 5 * j + kAlpha) += 1.0;
-      }
-      state = migrate(state, e.alpha, migration);
+      migrateWithJacobian(state, e.alpha, j, migration, opt.jacobian ? &Jstate : nullptr);
       alpha_sum += e.alpha;
     }
     if (j == 0 && opt.include_start) {
-      out.poses.push_back(state);
-      out.element.push_back(0);
-      out.time.push_back(0.0);
-      out.alpha_sum.push_back(alpha_sum);
       if (opt.jacobian) out.jacobian.middleRows(row, 4) = Jstate;
-      row += 4;
+      push(state, 0, 0.0);
     }
     for (int k = 1; k <= K; ++k) {
       const double frac = static_cast<double>(k) / K;
@@ -171,38 +194,24 @@ SampledTrajectory sampleTrajectory(const Pose& start, const std::vector<ControlE
       Pose p;
       if (opt.jacobian) {
         p = propagate(state, e.vt, e.vn, e.omega, tau, Jp);
-        auto block = out.jacobian.middleRows(row, 4);
-        block = Jp.leftCols<4>() * Jstate;
-        block.col(5 * j + kVt) += Jp.col(4);
-        block.col(5 * j + kVn) += Jp.col(5);
-        block.col(5 * j + kOmega) += Jp.col(6);
-        block.col(5 * j + kDt) += Jp.col(7) * frac;
+        chainPropagation(Jp, Jstate, j, frac, out.jacobian.middleRows(row, 4));
       } else {
         p = propagate(state, e.vt, e.vn, e.omega, tau);
       }
-      out.poses.push_back(p);
-      out.element.push_back(j);
-      out.time.push_back(t0 + tau);
-      out.alpha_sum.push_back(alpha_sum);
-      row += 4;
+      push(p, j, t0 + tau);
     }
     // The element's end is its last sample (k = K, frac = 1).
     if (K > 0) {
       state = out.poses.back();
       if (opt.jacobian) Jstate = out.jacobian.middleRows(row - 4, 4);
+    } else if (opt.jacobian) {
+      const Pose p = propagate(state, e.vt, e.vn, e.omega, e.dt, Jp);
+      Eigen::MatrixXd Jn(4, kElementVars * E);
+      chainPropagation(Jp, Jstate, j, 1.0, Jn);
+      Jstate = Jn;
+      state = p;
     } else {
-      if (opt.jacobian) {
-        const Pose p = propagate(state, e.vt, e.vn, e.omega, e.dt, Jp);
-        Eigen::MatrixXd Jn = Jp.leftCols<4>() * Jstate;
-        Jn.col(5 * j + kVt) += Jp.col(4);
-        Jn.col(5 * j + kVn) += Jp.col(5);
-        Jn.col(5 * j + kOmega) += Jp.col(6);
-        Jn.col(5 * j + kDt) += Jp.col(7);
-        Jstate = Jn;
-        state = p;
-      } else {
-        state = propagate(state, e.vt, e.vn, e.omega, e.dt);
-      }
+      state = propagate(state, e.vt, e.vn, e.omega, e.dt);
     }
     t0 += e.dt;
   }
