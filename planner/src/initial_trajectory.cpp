@@ -43,44 +43,49 @@ ControlElement straightTo(const Pose& pose, const Eigen::Vector3d& target, doubl
 
 }  // namespace
 
-std::vector<ControlElement> legsThroughWaypoints(const Pose& start, const std::vector<Eigen::Vector3d>& wps,
-                                                 const MigrationModel& m, const WaypointOptions& o) {
-  if (wps.empty()) throw std::invalid_argument("no waypoints");
-  if (!(o.speed > 0)) throw std::invalid_argument("initial speed must be positive");
+namespace {
+
+// Intermediate waypoints are corners of the formation centre's path: the formation flies to
+// the corner, turns in place about its centre (the migration rotates about it, 5.2.2) and
+// flies on, so its centre follows the polyline exactly. The last waypoint is the leader's goal.
+std::vector<ControlElement> legsWithManeuvers(const Pose& start, const std::vector<Eigen::Vector3d>& wps,
+                                              const MigrationModel& m, const WaypointOptions& o) {
   std::vector<ControlElement> legs;
   Pose pose = start;
-  if (o.corners == CornerStyle::Maneuver) {
-    // Intermediate waypoints are corners of the formation centre's path: the formation flies to
-    // the corner, turns in place about its centre (the migration rotates about it, 5.2.2) and
-    // flies on, so its centre follows the polyline exactly. The last waypoint is the leader's goal.
-    for (size_t i = 0; i < wps.size(); ++i) {
-      const bool last = i + 1 == wps.size();
-      const Eigen::Vector3d& w = wps[i];
-      Eigen::Vector3d target = w;
-      double alpha = 0.0;
-      if (last) {
-        if ((w - pose.position).head<2>().norm() < 1e-6) continue;
-        const double heading = std::atan2(w.y() - pose.position.y(), w.x() - pose.position.x());
-        if (std::abs(wrapAngle(heading - pose.yaw)) > o.min_turn) alpha = maneuverTowards(pose, w, m);
-      } else {
-        const Eigen::Vector2d F = pose.position.head<2>() + rotate2(pose.yaw, m.center_offset);
-        if ((w.head<2>() - F).norm() < 1e-6) continue;
-        const double heading = std::atan2(w.y() - F.y(), w.x() - F.x());
-        const double turn = wrapAngle(heading - pose.yaw);
-        if (std::abs(turn) > o.min_turn) alpha = turn;
-        target.head<2>() = w.head<2>() - rotate2(heading, m.center_offset);
-      }
-      if (alpha != 0.0) pose = migrate(pose, alpha, m);
-      ControlElement leg = straightTo(pose, target, o.speed);
-      leg.alpha = alpha;
-      pose.yaw = std::atan2(target.y() - pose.position.y(), target.x() - pose.position.x());
-      pose = propagate(pose, leg.vt, leg.vn, 0.0, leg.dt);
-      pose.position = target;
-      legs.push_back(leg);
+  for (size_t i = 0; i < wps.size(); ++i) {
+    const bool last = i + 1 == wps.size();
+    const Eigen::Vector3d& w = wps[i];
+    Eigen::Vector3d target = w;
+    double alpha = 0.0;
+    if (last) {
+      if ((w - pose.position).head<2>().norm() < 1e-6) continue;
+      const double heading = std::atan2(w.y() - pose.position.y(), w.x() - pose.position.x());
+      if (std::abs(wrapAngle(heading - pose.yaw)) > o.min_turn) alpha = maneuverTowards(pose, w, m);
+    } else {
+      const Eigen::Vector2d F = pose.position.head<2>() + rotate2(pose.yaw, m.center_offset);
+      if ((w.head<2>() - F).norm() < 1e-6) continue;
+      const double heading = std::atan2(w.y() - F.y(), w.x() - F.x());
+      const double turn = wrapAngle(heading - pose.yaw);
+      if (std::abs(turn) > o.min_turn) alpha = turn;
+      target.head<2>() = w.head<2>() - rotate2(heading, m.center_offset);
     }
-    return legs;
+    if (alpha != 0.0) pose = migrate(pose, alpha, m);
+    ControlElement leg = straightTo(pose, target, o.speed);
+    leg.alpha = alpha;
+    pose.yaw = std::atan2(target.y() - pose.position.y(), target.x() - pose.position.x());
+    pose = propagate(pose, leg.vt, leg.vn, 0.0, leg.dt);
+    pose.position = target;
+    legs.push_back(leg);
   }
-  // Arcs: the formation starts at rest, so a first heading change is still a maneuver.
+  return legs;
+}
+
+// Corners as arcs of o.arc_radius (cut back where the legs are short); the formation starts at
+// rest, so a first heading change is still a maneuver.
+std::vector<ControlElement> legsWithArcs(const Pose& start, const std::vector<Eigen::Vector3d>& wps,
+                                         const MigrationModel& m, const WaypointOptions& o) {
+  std::vector<ControlElement> legs;
+  Pose pose = start;
   std::vector<Eigen::Vector3d> pts;
   for (const auto& w : wps)
     if ((w - (pts.empty() ? start.position : pts.back())).head<2>().norm() > 1e-6) pts.push_back(w);
@@ -128,6 +133,16 @@ std::vector<ControlElement> legsThroughWaypoints(const Pose& start, const std::v
   return legs;
 }
 
+
+}  // namespace
+
+std::vector<ControlElement> legsThroughWaypoints(const Pose& start, const std::vector<Eigen::Vector3d>& wps,
+                                                 const MigrationModel& m, const WaypointOptions& o) {
+  if (wps.empty()) throw std::invalid_argument("no waypoints");
+  if (!(o.speed > 0)) throw std::invalid_argument("initial speed must be positive");
+  return o.corners == CornerStyle::Maneuver ? legsWithManeuvers(start, wps, m, o) : legsWithArcs(start, wps, m, o);
+}
+
 std::vector<ControlElement> layOutExtendedVector(const std::vector<ControlElement>& legs,
                                                  const LeaderSettings& s, const MotionLimits& lim,
                                                  int* variable_elements) {
@@ -138,11 +153,11 @@ std::vector<ControlElement> layOutExtendedVector(const std::vector<ControlElemen
   ControlElement first = legs.front();
   // The fixed part flies the start of the first leg, accelerating from rest within the limit
   // (so the guess is feasible, thesis 4.4); the rest of the leg becomes variable elements.
-  const double a = std::max(lim.accel_max, 1e-6);
+  const double accel = std::max(lim.accel_max, 1e-6);
   const double len0 = first.vt * first.dt;
   double v = 0.0, covered = 0.0;
   for (int k = 0; k < N; ++k) {
-    const double vmax_here = std::min(first.vt, v + a * s.dt);
+    const double vmax_here = std::min(first.vt, v + accel * s.dt);
     // Do not fly past the leg: leave at least Δt_min of it, or end it exactly at the fixed part.
     double vk = vmax_here;
     const double left = len0 - covered;
