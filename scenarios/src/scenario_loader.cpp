@@ -826,6 +826,42 @@ void checkNotInside(const Source& src, const std::string& key, const YAML::Mark&
   }
 }
 
+// `map:` — included map files (relative to the scenario) and inline obstacles.
+std::vector<Obstacle> readMap(const Value& v, const Source& src) {
+  std::vector<ReadObstacle> obstacles;
+  const Mapping map(v, {"include", "obstacles"});
+  if (auto inc = map.get("include")) {
+    std::vector<Value> files = inc->node().IsScalar() ? std::vector<Value>{*inc} : inc->list();
+    for (const auto& f : files) {
+      const std::string rel = f.string();
+      if (rel.empty()) f.fail("an include path must not be empty");
+      const fs::path p = fs::path(rel).is_absolute() ? fs::path(rel) : src.base_dir / rel;
+      auto more = readMapFile(p.lexically_normal().string(), &src, f.path(), f.mark());
+      obstacles.insert(obstacles.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
+    }
+  }
+  if (auto ol = map.get("obstacles")) {
+    auto more = readObstacleList(*ol);
+    obstacles.insert(obstacles.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
+  }
+  return finishObstacles(std::move(obstacles));
+}
+
+// `start:` and `goal:`, neither inside an obstacle, the goal beyond its tolerance of the start.
+void readStartAndGoal(const Mapping& top, const Source& src, Scenario& s) {
+  const Value start = top.require("start");
+  readStart(start, s);
+  const Value goal = top.require("goal");
+  readGoal(goal, s);
+  if ((s.goal - s.start.position).norm() <= s.goal_tolerance)
+    fail(src, "goal.position", Mapping(goal, {"position", "tolerance"}).require("position").mark(),
+         "the goal is within tolerance " + Fmt::fmt(s.goal_tolerance) + " m of the start");
+  checkNotInside(src, "start.position", Mapping(start, {"position", "yaw"}).require("position").mark(),
+                 s.start.position, s);
+  checkNotInside(src, "goal.position", Mapping(goal, {"position", "tolerance"}).require("position").mark(),
+                 s.goal, s);
+}
+
 Scenario readScenario(const YAML::Node& root, const Source& src, const std::string& default_name) {
   const Mapping top(
       topLevel(root, src),
@@ -848,40 +884,9 @@ Scenario readScenario(const YAML::Node& root, const Source& src, const std::stri
     top.failAt("min_separation", "must be at least twice robot_radius (" + Fmt::fmt(2 * s.robot_radius) +
                                      "), or robots would overlap; got " + Fmt::fmt(s.min_separation));
 
-  std::vector<ReadObstacle> obstacles;
-  if (auto mv = top.get("map")) {
-    const Mapping map(*mv, {"include", "obstacles"});
-    if (auto inc = map.get("include")) {
-      std::vector<Value> files = inc->node().IsScalar() ? std::vector<Value>{*inc} : inc->list();
-      for (const auto& f : files) {
-        const std::string rel = f.string();
-        if (rel.empty()) f.fail("an include path must not be empty");
-        const fs::path p = fs::path(rel).is_absolute() ? fs::path(rel) : src.base_dir / rel;
-        auto more = readMapFile(p.lexically_normal().string(), &src, f.path(), f.mark());
-        obstacles.insert(obstacles.end(), std::make_move_iterator(more.begin()),
-                         std::make_move_iterator(more.end()));
-      }
-    }
-    if (auto ol = map.get("obstacles")) {
-      auto more = readObstacleList(*ol);
-      obstacles.insert(obstacles.end(), std::make_move_iterator(more.begin()),
-                       std::make_move_iterator(more.end()));
-    }
-  }
-  s.obstacles = finishObstacles(std::move(obstacles));
+  if (auto mv = top.get("map")) s.obstacles = readMap(*mv, src);
 
-  const Value start = top.require("start");
-  readStart(start, s);
-  const Value goal = top.require("goal");
-  readGoal(goal, s);
-  if ((s.goal - s.start.position).norm() <= s.goal_tolerance)
-    fail(src, "goal.position", Mapping(goal, {"position", "tolerance"}).require("position").mark(),
-         "the goal is within tolerance " + Fmt::fmt(s.goal_tolerance) + " m of the start");
-  checkNotInside(src, "start.position", Mapping(start, {"position", "yaw"}).require("position").mark(),
-                 s.start.position, s);
-  checkNotInside(src, "goal.position", Mapping(goal, {"position", "tolerance"}).require("position").mark(),
-                 s.goal, s);
-
+  readStartAndGoal(top, src, s);
   readFormation(top.require("formation"), s);
   if (auto v = top.get("limits")) readLimits(*v, s.limits);
   if (auto v = top.get("planner"))

@@ -97,94 +97,116 @@ void stopAll(std::vector<Worker>& workers, bool kill_them) {
   }
 }
 
-}  // namespace
+using SolveTask = std::function<std::string(std::size_t, LeaderPlanner&)>;
+using TaskResult = std::function<void(std::size_t, const std::string&)>;
 
-void runInWorkers(int count, std::size_t tasks,
-                  const std::function<std::string(std::size_t, LeaderPlanner&)>& solve,
-                  const std::function<void(std::size_t, const std::string&)>& result) {
-  std::vector<Worker> workers;
-  auto fail = [&](const std::string& what) {
-    stopAll(workers, true);
+// The forked workers and the tasks handed to them; any failure stops (kills) every worker and
+// throws.
+class WorkerPool {
+ public:
+  WorkerPool(std::size_t tasks, const TaskResult& result) : tasks_(tasks), result_(result) {}
+
+  [[noreturn]] void fail(const std::string& what) {
+    stopAll(workers_, true);
     throw std::runtime_error("stats: " + what);
-  };
-  for (int i = 0; i < count; ++i) {
-    int sv[2];
-    if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0)
-      fail(std::string("socketpair failed: ") + std::strerror(errno));
-    const pid_t pid = ::fork();
-    if (pid < 0) {
-      ::close(sv[0]);
-      ::close(sv[1]);
-      fail(std::string("fork failed: ") + std::strerror(errno));
-    }
-    if (pid == 0) {
-      ::close(sv[0]);
-      for (const auto& w : workers) ::close(w.fd);
-      workerMain(sv[1], solve);
-    }
-    ::close(sv[1]);
-    Worker w;
-    w.pid = pid;
-    w.fd = sv[0];
-    workers.push_back(std::move(w));
   }
 
-  std::size_t next = 0, done = 0;
-  auto assign = [&](Worker& w) {
-    if (next >= tasks) return;
-    const std::uint64_t t = next;
-    if (!sendAll(w.fd, &t, sizeof t)) fail("a worker process stopped before task " + std::to_string(t));
-    w.busy = true;
-    w.task = next++;
-  };
-  for (auto& w : workers) assign(w);
+  void start(int count, const SolveTask& solve) {
+    for (int i = 0; i < count; ++i) {
+      int sv[2];
+      if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0)
+        fail(std::string("socketpair failed: ") + std::strerror(errno));
+      const pid_t pid = ::fork();
+      if (pid < 0) {
+        ::close(sv[0]);
+        ::close(sv[1]);
+        fail(std::string("fork failed: ") + std::strerror(errno));
+      }
+      if (pid == 0) {
+        ::close(sv[0]);
+        for (const auto& w : workers_) ::close(w.fd);
+        workerMain(sv[1], solve);
+      }
+      ::close(sv[1]);
+      Worker w;
+      w.pid = pid;
+      w.fd = sv[0];
+      workers_.push_back(std::move(w));
+    }
+    for (auto& w : workers_) assign(w);
+  }
 
-  try {
-    while (done < tasks) {
+  // Polls until every task has its result.
+  void run() {
+    while (done_ < tasks_) {
       std::vector<pollfd> fds;
-      for (const auto& w : workers) fds.push_back({w.fd, POLLIN, 0});
+      for (const auto& w : workers_) fds.push_back({w.fd, POLLIN, 0});
       if (::poll(fds.data(), fds.size(), -1) < 0) {
         if (errno == EINTR) continue;
         fail(std::string("poll failed: ") + std::strerror(errno));
       }
-      for (std::size_t i = 0; i < workers.size(); ++i) {
-        if (!(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
-        Worker& w = workers[i];
-        char buf[4096];
-        const ssize_t k = ::read(w.fd, buf, sizeof buf);
-        if (k < 0 && errno == EINTR) continue;
-        if (k <= 0) {
-          if (w.busy) {
-            int status = 0;
-            ::waitpid(w.pid, &status, 0);
-            w.pid = -1;
-            const std::string how = WIFSIGNALED(status)
-                                        ? "was killed by signal " + std::to_string(WTERMSIG(status))
-                                        : "exited with code " + std::to_string(WEXITSTATUS(status));
-            fail("a worker process " + how + " while solving task " + std::to_string(w.task));
-          }
-          continue;
-        }
-        w.buffer.append(buf, static_cast<std::size_t>(k));
-        for (auto nl = w.buffer.find('\n'); nl != std::string::npos; nl = w.buffer.find('\n')) {
-          const std::string line = w.buffer.substr(0, nl);
-          w.buffer.erase(0, nl + 1);
-          const auto sp = line.find(' ', 2);
-          if (line.size() < 2 || sp == std::string::npos) fail("malformed worker reply '" + line + "'");
-          const std::size_t task = std::stoull(line.substr(2, sp - 2));
-          if (line[0] == 'E') fail("run task " + std::to_string(task) + " failed: " + line.substr(sp + 1));
-          w.busy = false;
-          ++done;
-          result(task, line.substr(sp + 1));
-          assign(w);
-        }
-      }
+      for (std::size_t i = 0; i < workers_.size(); ++i)
+        if (fds[i].revents & (POLLIN | POLLHUP | POLLERR)) read(workers_[i]);
     }
+  }
+
+  void stop(bool kill_them) { stopAll(workers_, kill_them); }
+
+ private:
+  void assign(Worker& w) {
+    if (next_ >= tasks_) return;
+    const std::uint64_t t = next_;
+    if (!sendAll(w.fd, &t, sizeof t)) fail("a worker process stopped before task " + std::to_string(t));
+    w.busy = true;
+    w.task = next_++;
+  }
+
+  // What worker w sent: every complete line is one task's result ("R task text" or "E task why").
+  void read(Worker& w) {
+    char buf[4096];
+    const ssize_t k = ::read(w.fd, buf, sizeof buf);
+    if (k < 0 && errno == EINTR) return;
+    if (k <= 0) {
+      if (!w.busy) return;
+      int status = 0;
+      ::waitpid(w.pid, &status, 0);
+      w.pid = -1;
+      const std::string how = WIFSIGNALED(status) ? "was killed by signal " + std::to_string(WTERMSIG(status))
+                                                  : "exited with code " + std::to_string(WEXITSTATUS(status));
+      fail("a worker process " + how + " while solving task " + std::to_string(w.task));
+    }
+    w.buffer.append(buf, static_cast<std::size_t>(k));
+    for (auto nl = w.buffer.find('\n'); nl != std::string::npos; nl = w.buffer.find('\n')) {
+      const std::string line = w.buffer.substr(0, nl);
+      w.buffer.erase(0, nl + 1);
+      const auto sp = line.find(' ', 2);
+      if (line.size() < 2 || sp == std::string::npos) fail("malformed worker reply '" + line + "'");
+      const std::size_t task = std::stoull(line.substr(2, sp - 2));
+      if (line[0] == 'E') fail("run task " + std::to_string(task) + " failed: " + line.substr(sp + 1));
+      w.busy = false;
+      ++done_;
+      result_(task, line.substr(sp + 1));
+      assign(w);
+    }
+  }
+
+  std::vector<Worker> workers_;
+  std::size_t tasks_, next_ = 0, done_ = 0;
+  const TaskResult& result_;
+};
+
+}  // namespace
+
+void runInWorkers(int count, std::size_t tasks, const SolveTask& solve, const TaskResult& result) {
+  WorkerPool pool(tasks, result);
+  pool.start(count, solve);
+  try {
+    pool.run();
   } catch (...) {
-    stopAll(workers, true);
+    pool.stop(true);
     throw;
   }
-  stopAll(workers, false);
+  pool.stop(false);
 }
 
 }  // namespace vleader::detail
