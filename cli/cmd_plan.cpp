@@ -1,5 +1,6 @@
 // `vleader plan SCENARIO -o DIR`: one global leader optimisation from the initial trajectory.
 
+#include <cctype>
 #include <filesystem>
 #include <iostream>
 
@@ -37,6 +38,11 @@ nlohmann::json planMetrics(const Scenario& s, const LeaderPlan& p) {
   return m;
 }
 
+std::string upper(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return text;
+}
+
 int runPlan(const std::string& scenario_path, const std::string& out_dir, bool figures,
             const GlobalOptions& g, const std::string& solver) {
   Scenario s = loadScenario(scenario_path);
@@ -69,7 +75,11 @@ int runPlan(const std::string& scenario_path, const std::string& out_dir, bool f
   writeTrajectoryCsv(out_dir + "/trajectory.csv", rows);
   writeSceneJson(out_dir + "/scene.json", s, {});
   nlohmann::json m = planMetrics(s, plan);
-  m["status"] = plan.feasible ? "success" : "failed";
+  // A feasible plan the solver did not bring to a KKT point (iteration or time cap, a plateau,
+  // a numerical failure) is written, but is no success.
+  const bool converged = usable(plan.summary.status);
+  const std::string status = !plan.feasible ? "failed" : converged ? "success" : "not_converged";
+  m["status"] = status;
   m["solver_status"] = toString(plan.summary.status);
   m["iterations"] = plan.summary.iterations;
   m["leader_solve_ms"] = timeStats({plan.summary.solve_ms});
@@ -82,9 +92,9 @@ int runPlan(const std::string& scenario_path, const std::string& out_dir, bool f
   writeMrsTrajectory(out_dir + "/mrs/leader.txt", rows, "leader");
   if (figures) renderFiguresFor(out_dir, s.render, g);
 
-  info(g, "plan: " + std::string(plan.feasible ? "success" : "FAILED") + " (" + plan.summary.message + "), " +
+  info(g, "plan: " + (status == "success" ? status : upper(status)) + " (" + plan.summary.message + "), " +
               std::to_string(countManeuvers(plan.elements)) + " maneuvers, results in " + out_dir);
-  return plan.feasible ? kSuccess : kFlightFailed;
+  return status == "success" ? kSuccess : kFlightFailed;
 }
 
 VLEADER_COMMAND("plan", "One global leader optimisation from the initial trajectory (initial vs optimised)",

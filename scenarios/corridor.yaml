@@ -39,6 +39,9 @@ planner:
   horizon_fixed: 6
   horizon_variable: 10
   dt: 0.25
+  # A global plan runs to its KKT test (vleader plan: `not_converged` otherwise); this course's
+  # needs ~240 iterations.
+  max_iterations: 400
 
 initial:
   type: waypoints

@@ -35,6 +35,9 @@ planner:
   horizon_variable: 14  # 14 elements of at most 2.5 s: the 24 m initial trajectory at 0.8 m/s
   dt: 0.25
   dt_max: 2.5
+  # A global plan runs to its KKT test (vleader plan: `not_converged` otherwise); at rotation
+  # weight 1000 this course's needs ~270 iterations.
+  max_iterations: 400
   # Every accepted SQP iterate keeps the obstacle and formation rows, as the thesis' CFSQP does
   # (thesis 4.2), and the followers' desired positions are constrained too.
   feasible_iterates: true

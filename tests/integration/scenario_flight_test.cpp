@@ -154,12 +154,37 @@ TEST(ScenarioPlan, ObstacleAvoidancePlansAroundTheObstacleAFlightDiscovers) {
 TEST(ScenarioPlan, SolverOptionChoosesTheLeadersBackend) {
   const std::string dir = outDir("plan_solver");
   std::string out;
-  ASSERT_EQ(runVleader("plan " + scenario("rotation_maneuver") + " -o " + dir + " --no-figures --solver slsqp", &out),
-            0)
-      << out;
+  const int rc = runVleader("plan " + scenario("rotation_maneuver") + " -o " + dir + " --no-figures --solver slsqp", &out);
   const auto m = readJson(dir + "/metrics.json");
   EXPECT_EQ(m["message"].get<std::string>().rfind("slsqp:", 0), 0u) << m["message"];
+  // SLSQP's result passes or fails the KKT check; either way the status says so honestly.
+  const std::string solver_status = m["solver_status"];
+  const bool converged = solver_status == "success" || solver_status == "acceptable";
+  EXPECT_EQ(m["status"], converged ? "success" : "not_converged") << out;
+  EXPECT_EQ(rc, converged ? 0 : 1) << out;
   EXPECT_EQ(runVleader("plan " + scenario("rotation_maneuver") + " -o " + dir + "_bad --solver newton", &out), 2);
+}
+
+// A plan the solver stopped short of a KKT point (here: a 5-iteration cap) is written, feasible or
+// not, but is never `success`: status `not_converged` and exit 1.
+TEST(ScenarioPlan, APlanStoppedShortIsNotASuccess) {
+  const fs::path dir = fs::temp_directory_path() / ("vleader_it_short_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::string text = readText(scenario("corridor"));
+  const std::string key = "  max_iterations: 400";
+  ASSERT_NE(text.find(key), std::string::npos);
+  text.replace(text.find(key), key.size(), "  max_iterations: 5");
+  std::ofstream((dir / "short.yaml").string()) << text;
+  std::string out;
+  EXPECT_EQ(runVleader("plan " + (dir / "short.yaml").string() + " -o " + (dir / "out").string() + " --no-figures",
+                       &out),
+            1)
+      << out;
+  const auto m = readJson((dir / "out" / "metrics.json").string());
+  EXPECT_EQ(m["solver_status"], "max_iterations");
+  EXPECT_NE(m["status"], "success");
+  EXPECT_NE(out.find("NOT_CONVERGED"), std::string::npos) << out;
+  fs::remove_all(dir);
 }
 
 TEST(ScenarioPlan, RaisingTheRotationWeightReplacesManeuversByCurves) {
