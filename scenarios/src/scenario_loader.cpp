@@ -687,13 +687,12 @@ void readInitial(const Value& v, Scenario& s) {
 }
 
 void readSimulation(const Value& v, SimulationSpec& sim, double max_deviation) {
-  const Mapping m(v, {"max_time", "seed", "position_noise", "goal_settle_speed", "goal_settle_time",
-                      "formation_break_distance", "formation_break_time"});
+  const Mapping m(v, {"max_time", "seed", "goal_settle_speed", "goal_settle_time", "formation_break_distance",
+                      "formation_break_time"});
   m.number("max_time", sim.max_time);
   m.positive("max_time", sim.max_time);
   m.integer("seed", sim.seed, 0, std::numeric_limits<unsigned>::max());
-  m.number("position_noise", sim.position_noise).number("goal_settle_speed", sim.goal_settle_speed);
-  m.nonNegative("position_noise", sim.position_noise);
+  m.number("goal_settle_speed", sim.goal_settle_speed);
   m.positive("goal_settle_speed", sim.goal_settle_speed);
   m.number("goal_settle_time", sim.goal_settle_time).number("formation_break_time", sim.formation_break_time);
   m.positive("goal_settle_time", sim.goal_settle_time);
@@ -706,7 +705,7 @@ void readSimulation(const Value& v, SimulationSpec& sim, double max_deviation) {
 }
 
 void readRender(const Value& v, RenderSpec& r) {
-  const Mapping m(v, {"width", "height", "views", "azimuth", "elevation", "snapshot_interval"});
+  const Mapping m(v, {"width", "height", "views", "azimuth", "elevation"});
   m.integer("width", r.width, 16, 16384);
   m.integer("height", r.height, 16, 16384);
   if (auto views = m.get("views")) {
@@ -720,12 +719,9 @@ void readRender(const Value& v, RenderSpec& r) {
       r.views.push_back(w);
     }
   }
-  m.number("azimuth", r.azimuth_deg)
-      .number("elevation", r.elevation_deg)
-      .number("snapshot_interval", r.snapshot_interval);
+  m.number("azimuth", r.azimuth_deg).number("elevation", r.elevation_deg);
   m.range("azimuth", r.azimuth_deg, -360.0, 360.0);
   m.range("elevation", r.elevation_deg, -90.0, 90.0);
-  m.nonNegative("snapshot_interval", r.snapshot_interval);
 }
 
 void readMinMax(const Value& v, Eigen::Vector3d& lo, Eigen::Vector3d& hi, bool positive) {

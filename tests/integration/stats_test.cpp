@@ -143,8 +143,10 @@ TEST(StatsTrend, FollowsTheShapeOfTable6) {
     one_maneuver = one_maneuver || t[k].maneuvers_1 > 0;
     // Monotone within noise: a run may keep at a higher weight a maneuver it gave up at a lower
     // one (each weight is its own local optimum), one run in 24 of slack.
-    if (k > 0) EXPECT_LE(t[k].maneuvers_2, t[k - 1].maneuvers_2 + 1) << table;
-    if (k > 0) EXPECT_GE(t[k].avg_curvature, t[k - 1].avg_curvature - 0.05) << table;
+    if (k > 0) {
+      EXPECT_LE(t[k].maneuvers_2, t[k - 1].maneuvers_2 + 1) << table;
+      EXPECT_GE(t[k].avg_curvature, t[k - 1].avg_curvature - 0.05) << table;
+    }
   }
   // Thesis: 299 of 300 keep both at weight 0, 38 at 1000; here ≥ 95 % and ≤ 40 %.
   EXPECT_GE(t.front().maneuvers_2, kRuns * 95 / 100) << table;

@@ -575,9 +575,8 @@ TEST(ScenarioLoaderDefaults, EverySectionIsRead) {
       " weights: {obstacle: 3, formation: 8, curvature: 0.2, control: 2}, max_iterations: 30}\n"
       "initial: {type: controls, controls: [{alpha: 1.0, vt: 0.5, vn: 0, omega: 0.2, dt: 2}],"
       " corners: arc, speed: 0.6, arc_radius: 0.8, time_limit: 3, margin: 0.1}\n"
-      "simulation: {max_time: 60, seed: 42, position_noise: 0.01, goal_settle_speed: 0.1}\n"
-      "render: {width: 800, height: 600, views: [top], azimuth: 30, elevation: 60,"
-      " snapshot_interval: 2}\n"
+      "simulation: {max_time: 60, seed: 42, goal_settle_speed: 0.1}\n"
+      "render: {width: 800, height: 600, views: [top], azimuth: 30, elevation: 60}\n"
       "statistics: {obstacles_per_run: 3, region: {min: [0, -1, 1], max: [5, 1, 2]},"
       " size: {min: [0.2, 0.2, 0.2], max: [1, 1, 1]}, min_clearance: 0.5,"
       " weights: [0, 75], runs: 10}\n";
@@ -624,8 +623,9 @@ TEST(ShippedScenarios, EveryFileUnderScenariosLoads) {
     if (detectFileKind(p) != VleaderFileKind::Scenario) continue;
     const Scenario s = loadScenario(p);
     stems.insert(e.path().stem().string());
-    if (e.path().stem() != "office")  // the one shipped scenario that is not a thesis experiment
+    if (e.path().stem() != "office") {  // the one shipped scenario that is not a thesis experiment
       EXPECT_NE(s.description.find("Thesis 6."), std::string::npos) << s.description;
+    }
     EXPECT_NEAR(s.start.position.z(), 1.5, 0.3);
     EXPECT_NEAR(s.goal.z(), 1.5, 0.3);
     EXPECT_DOUBLE_EQ(s.robot_radius, 0.15);

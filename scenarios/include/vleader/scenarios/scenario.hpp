@@ -43,7 +43,6 @@ struct InitialTrajectorySpec {
 struct SimulationSpec {
   double max_time = 120.0;      ///< [s]
   unsigned seed = 1;
-  double position_noise = 0.0;  ///< std dev of additive position noise per step [m]
   double goal_settle_speed = 0.05;  ///< followers "settled" below this speed [m/s]
   /// At the goal the followers must settle in place within this time [s] (else not_settled, or
   /// formation_broken when one is out of place).
@@ -59,7 +58,6 @@ struct RenderSpec {
   int width = 1600, height = 1000;
   std::vector<std::string> views = {"perspective", "top"};
   double azimuth_deg = -60.0, elevation_deg = 35.0;
-  double snapshot_interval = 0.0;  ///< robot glyphs every N s (0: automatic)
 };
 
 /// What a random obstacle of the statistical analysis is placed near (thesis 6.6: where it can
