@@ -38,6 +38,11 @@ constexpr int kMaxBacktracks = 10;
 constexpr int kStallIterations = 3;  // the merit unchanged this often: progress has stalled
 constexpr size_t kAcceptableWindow = 5;
 constexpr double kAcceptableChange = 1e-4;  // relative
+// A merit decrease this many times the previous one is acceleration, not a plateau: a quasi-Newton
+// matrix learning a nearly flat direction lengthens its steps geometrically (HS57: a least-squares
+// fit flat in one parameter, decreases growing fivefold per iteration from 1e-11 until the fit
+// converged; the plateau rule had stopped it at f 0.0306 instead of 0.0285).
+constexpr double kAcceleration = 2.0;
 constexpr double kPenaltyFloor = 0.1;
 // The line search starts at most this far, relative to 1 + |x|∞ (SNOPT's "major step limit" 2):
 // a quasi-Newton step from a poorly learnt matrix on a problem unbounded off its constraints
@@ -86,6 +91,7 @@ class ActiveSetSqp {
   bool secondOrderCorrection(const Eigen::VectorXd& d, double phi0, double D);
   void setTrial(const Eigen::VectorXd& d_free, bool derivatives);
   void updateHessian(const Eigen::VectorXd& step, const Eigen::VectorXd& y);
+  void recordDecrease(double phi0, double phit);
   bool plateau(bool merit_small);
   bool keepsRows(const Iterate& it) const;
   SolveSummary finish(SolveStatus status, const char* stopped_by, int iterations);
@@ -107,6 +113,8 @@ class ActiveSetSqp {
   BestFeasible best_;
   std::vector<double> best_history_;  // best feasible objective after each iteration
   int stalled_ = 0;
+  double last_decrease_ = INFINITY;  // of the merit, in the last accepted step
+  bool accelerating_ = false;        // that decrease was kAcceleration times the one before
   KktResidual last_kkt_;
   bool trial_derivatives_ = false;  // trial_ was evaluated with derivatives
 };
@@ -313,7 +321,7 @@ bool ActiveSetSqp::lineSearch(const Eigen::VectorXd& d, double sigma) {
     const double phit = trial_.e.f + mu_.dot(trial_.viol);
     const bool finite = std::isfinite(phit) && trial_.e.g.allFinite();
     if (finite && phit <= phi0 + kArmijo * step * D && keepsRows(trial_)) {
-      stalled_ = std::abs(phit - phi0) <= o_.tolerance * std::max(1.0, std::abs(phi0)) ? stalled_ + 1 : 0;
+      recordDecrease(phi0, phit);
       return true;
     }
     if (ls == 0 && full && sigma == 0.0 && secondOrderCorrection(d, phi0, D)) return true;
@@ -358,8 +366,21 @@ bool ActiveSetSqp::secondOrderCorrection(const Eigen::VectorXd& d, double phi0, 
   const double phit = trial_.e.f + mu_.dot(trial_.viol);
   if (!(std::isfinite(phit) && trial_.e.g.allFinite() && phit <= phi0 + kArmijo * D && keepsRows(trial_)))
     return false;
-  stalled_ = 0;
+  recordDecrease(phi0, phit);
   return true;
+}
+
+// The stall count: a merit change below the tolerance counts, a larger one starts it again, and an
+// accelerating decrease leaves it as it is (it is progress, however small yet).
+void ActiveSetSqp::recordDecrease(double phi0, double phit) {
+  const double decrease = phi0 - phit;
+  accelerating_ = decrease > kAcceleration * last_decrease_;
+  last_decrease_ = decrease;
+  if (std::abs(phit - phi0) > o_.tolerance * std::max(1.0, std::abs(phi0))) {
+    stalled_ = 0;
+  } else if (!accelerating_) {
+    ++stalled_;
+  }
 }
 
 // Damped BFGS update of the Lagrangian's Hessian (Powell 1978) with the QP's multipliers y;
@@ -382,11 +403,12 @@ void ActiveSetSqp::updateHessian(const Eigen::VectorXd& step, const Eigen::Vecto
 
 // Progress has stalled: the merit unchanged kStallIterations times, or the best feasible objective
 // fell by less than kAcceptableChange (relative) over kAcceptableWindow iterations while the
-// iterates are no better than it (else a better feasible point may be near). Merit values alone are
-// no measure: their penalty weights change.
+// iterates are no better than it (else a better feasible point may be near), and the last merit
+// decrease did not accelerate. Merit values alone are no measure: their penalty weights change.
 bool ActiveSetSqp::plateau(bool merit_small) {
   best_history_.push_back(best_.f);
   if (merit_small) return true;
+  if (accelerating_) return false;
   const size_t w = best_history_.size();
   const double change = kAcceptableChange * std::max(1.0, std::abs(best_.f));
   return w > kAcceptableWindow && std::isfinite(best_.f) && cur_.e.f >= best_.f - change &&
