@@ -56,6 +56,9 @@ constexpr double kStepLimit = 2.0;
 // 40 reached lower costs in fewer iterations than 10, 20 or none on the shipped scenarios.
 constexpr int kRestartPeriod = 40;
 constexpr double kRestartStep = 0.5;  // [variable units: rad, m/s, rad/s, s]
+// Up to this magnitude a variable is measured in the problem's own units (those kRestartStep was
+// set in); beyond it, in units of |x| / kUnitRange (restart()).
+constexpr double kUnitRange = 10.0;
 
 double maxOf(const Eigen::VectorXd& v) { return v.size() > 0 ? v.maxCoeff() : 0.0; }
 double rowViolation(double g, double gl, double gu) { return std::max({0.0, gl - g, g - gu}); }
@@ -140,10 +143,23 @@ void ActiveSetSqp::evaluate(Iterate& it, bool derivatives) {
 // Restarts scale the identity so that the first step's steepest-descent part is at most
 // kRestartStep long: the last pair's yᵀy/sᵀy measures the stiffest direction and made restart
 // steps so short that progress stalled on a plateau (corridor: 32.9 instead of 26.8).
+// The identity is that of the variables scaled by their typical size D = max(1, |x| / kUnitRange)
+// (Dennis & Schnabel 7.1: B = σ D⁻², the rule above applied to x / D), so a variable of magnitude
+// 1e8 moves by a fraction of itself rather than by 0.5: HS54's variables span 1e-3 to 1e8, and
+// with one scale for all its 4e6 and 5e7 ones never moved. The unit range keeps the problem's
+// own units where they are the natural ones: with D = max(1, |x|) the corridor's durations and
+// angles (up to 2 s, π rad) took longer first steps and the plan ended with three maneuvers at
+// cost 1542 instead of 26.9.
 void ActiveSetSqp::restart() {
   const int nf = static_cast<int>(free_.size());
-  B_.setIdentity(nf, nf);
-  B_ *= std::max(1e-6, cur_.gf.lpNorm<Eigen::Infinity>() / kRestartStep);
+  Eigen::VectorXd size(nf);
+  double sigma = 0.0;
+  for (int k = 0; k < nf; ++k) {
+    size[k] = std::max(1.0, std::abs(cur_.x[free_[k]]) / kUnitRange);
+    sigma = std::max(sigma, std::abs(cur_.gf[k]) * size[k]);
+  }
+  sigma = std::max(1e-6, sigma / kRestartStep);
+  B_ = (sigma * size.cwiseAbs2().cwiseInverse()).asDiagonal();
   applyCurvatureHint();
   since_restart_ = 0;
 }
