@@ -59,6 +59,7 @@ constexpr double kRestartStep = 0.5;  // [variable units: rad, m/s, rad/s, s]
 // Up to this magnitude a variable is measured in the problem's own units (those kRestartStep was
 // set in); beyond it, in units of |x| / kUnitRange (restart()).
 constexpr double kUnitRange = 10.0;
+constexpr double kProbe = 1e-2;  // retakeFirstStep(): the curvature probe's share of the first step
 
 double maxOf(const Eigen::VectorXd& v) { return v.size() > 0 ? v.maxCoeff() : 0.0; }
 double rowViolation(double g, double gl, double gu) { return std::max({0.0, gl - g, g - gu}); }
@@ -94,6 +95,10 @@ class ActiveSetSqp {
   bool secondOrderCorrection(const Eigen::VectorXd& d, double phi0, double D);
   void setTrial(const Eigen::VectorXd& d_free, bool derivatives);
   void updateHessian(const Eigen::VectorXd& step, const Eigen::VectorXd& y);
+  Eigen::VectorXd moved() const;
+  Eigen::VectorXd lagrangianChange(const Eigen::VectorXd& y) const;
+  void keepStart(const DenseQpResult& r);
+  bool retakeFirstStep();
   void recordDecrease(double phi0, double phit);
   bool plateau(bool merit_small);
   bool keepsRows(const Iterate& it) const;
@@ -109,6 +114,12 @@ class ActiveSetSqp {
   std::vector<char> kept_;  // feasible-iterate mode: rows met once, kept met
   Eigen::MatrixXd B_;       // damped-BFGS model of the Lagrangian's Hessian (free variables)
   int since_restart_ = 0;
+  bool cold_ = false;  // no matrix handed in: the first is a restart
+  // A cold start and its first QP step, until the first step has been verified (retakeFirstStep).
+  Iterate start_;
+  std::vector<char> start_kept_;
+  Eigen::VectorXd first_d_, first_y_;
+  bool verified_ = false;
   Eigen::VectorXd mu_;  // penalty weights of the L1 merit function
   Iterate cur_, trial_;
   DenseQp qp_;
@@ -198,7 +209,8 @@ void ActiveSetSqp::setUp(const Eigen::VectorXd& x0) {
   keepMetRows();
   // A handed-in matrix has learnt the problem already; without one the first is a restart (an
   // unscaled identity took the office plan to a worse local minimum).
-  if (hessian_ && hessian_->rows() == n_ && hessian_->cols() == n_) {
+  cold_ = !(hessian_ && hessian_->rows() == n_ && hessian_->cols() == n_);
+  if (!cold_) {
     B_.resize(nf, nf);
     for (int a = 0; a < nf; ++a)
       for (int b = 0; b < nf; ++b) B_(a, b) = (*hessian_)(free_[a], free_[b]);
@@ -402,7 +414,7 @@ void ActiveSetSqp::recordDecrease(double phi0, double phit) {
 // Damped BFGS update of the Lagrangian's Hessian (Powell 1978) with the QP's multipliers y;
 // trial_ holds the accepted point with its derivatives.
 void ActiveSetSqp::updateHessian(const Eigen::VectorXd& step, const Eigen::VectorXd& y) {
-  Eigen::VectorXd yv = (trial_.gf - trial_.J.transpose() * y) - (cur_.gf - cur_.J.transpose() * y);
+  Eigen::VectorXd yv = lagrangianChange(y);
   double sy = step.dot(yv);
   const Eigen::VectorXd Bs = B_ * step;
   const double sBs = step.dot(Bs);
@@ -415,6 +427,55 @@ void ActiveSetSqp::updateHessian(const Eigen::VectorXd& step, const Eigen::Vecto
     B_.noalias() += yv * yv.transpose() / sy;
     B_.noalias() -= Bs * Bs.transpose() / sBs;
   }
+}
+
+// From cur_ to trial_ over the free variables: the step taken (a correction or the bounds change
+// the QP's), and the change of the Lagrangian's gradient with the multipliers y.
+Eigen::VectorXd ActiveSetSqp::moved() const {
+  Eigen::VectorXd s(free_.size());
+  for (size_t k = 0; k < free_.size(); ++k) s[k] = trial_.x[free_[k]] - cur_.x[free_[k]];
+  return s;
+}
+
+Eigen::VectorXd ActiveSetSqp::lagrangianChange(const Eigen::VectorXd& y) const {
+  return (trial_.gf - trial_.J.transpose() * y) - (cur_.gf - cur_.J.transpose() * y);
+}
+
+void ActiveSetSqp::keepStart(const DenseQpResult& r) {
+  start_ = cur_;
+  start_kept_ = kept_;
+  first_d_ = r.x;
+  first_y_ = r.y;
+}
+
+// A KKT point one step from a cold start was found by a model that knew the gradient's size and
+// nothing of the curvature (restart()): either the scaled identity fitted, or its step jumped to
+// where the functions are flat. HS54's went 0.5 along a variable whose Gaussian has width 0.05, to
+// f = −exp(−h/2) with h ≈ 100 and a gradient of 1e-21, and called that a solution (the merit fell:
+// the step also met the equality row). One evaluation tells the two apart: at a hundredth of the
+// step, the Lagrangian's curvature along it against B's, the Rayleigh quotient sᵀy / sᵀBs of
+// Oren–Luenberger self-scaling (Nocedal & Wright 6.1 scale the first matrix so after the first
+// step; here before it). Where the functions are more curved than B, the first step is taken again
+// from the start with B scaled up to that curvature; otherwise the KKT point stands. Only here:
+// probing every cold start shortened the leader's first steps sevenfold and its plans changed for
+// the worse (the sharp corner's maneuver moved away from the corner).
+bool ActiveSetSqp::retakeFirstStep() {
+  if (!cold_ || verified_ || first_d_.size() != static_cast<int>(free_.size())) return false;
+  verified_ = true;
+  const Eigen::MatrixXd learnt = B_;
+  std::swap(cur_, start_);
+  restart();
+  setTrial(kProbe * first_d_, true);
+  const Eigen::VectorXd s = moved();
+  const double sBs = s.dot(B_ * s), kappa = s.dot(lagrangianChange(first_y_)) / sBs;
+  if (sBs > 0.0 && kappa > 1.0 && trial_.gf.allFinite() && trial_.J.allFinite()) {
+    B_ *= kappa;
+    kept_ = start_kept_;
+    return true;
+  }
+  std::swap(cur_, start_);
+  B_ = learnt;
+  return false;
 }
 
 // Progress has stalled: the merit unchanged kStallIterations times, or the best feasible objective
@@ -476,12 +537,16 @@ SolveSummary ActiveSetSqp::solve(const Eigen::VectorXd& x0) {
       continue;
     }
     last_kkt_ = sigma == 0.0 ? kkt(r) : KktResidual{};
-    if (kktMet(last_kkt_, o_.tolerance)) return finish(SolveStatus::Success, "kkt", it);
+    if (kktMet(last_kkt_, o_.tolerance)) {
+      if (it == 1 && retakeFirstStep()) continue;
+      return finish(SolveStatus::Success, "kkt", it);
+    }
     const bool near_kkt = kktMet(last_kkt_, acceptable);
     // The acceptable stop is judged here, at the point whose KKT residual was just measured.
     if (stalled && near_kkt) return finish(SolveStatus::AcceptableLevel, "acceptable kkt, progress stalled", it);
     if (stalled && o_.stop_on_stall && last_kkt_.feasibility <= o_.constraint_tolerance)
       return finish(SolveStatus::Stalled, "feasible plateau", it);
+    if (it == 0 && cold_) keepStart(r);
     updatePenalties(r);
     if (!lineSearch(r.x, sigma)) {
       if (since_restart_ > 1) {  // a stale quasi-Newton matrix: start its learning again
@@ -492,9 +557,7 @@ SolveSummary ActiveSetSqp::solve(const Eigen::VectorXd& x0) {
                       : finish(SolveStatus::NumericalFailure, "no merit decrease", it);
     }
     if (!trial_derivatives_) evaluate(trial_, true);
-    Eigen::VectorXd moved(free_.size());  // the step taken (a correction changes it)
-    for (size_t k = 0; k < free_.size(); ++k) moved[k] = trial_.x[free_[k]] - cur_.x[free_[k]];
-    updateHessian(moved, r.y);
+    updateHessian(moved(), r.y);
     std::swap(cur_, trial_);
     keepMetRows();
     if (o_.on_iterate) o_.on_iterate(it, cur_.x, cur_.e);
