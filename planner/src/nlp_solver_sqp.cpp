@@ -59,6 +59,8 @@ constexpr double kRestartStep = 0.5;  // [variable units: rad, m/s, rad/s, s]
 // Up to this magnitude a variable is measured in the problem's own units (those kRestartStep was
 // set in); beyond it, in units of |x| / kUnitRange (restart()).
 constexpr double kUnitRange = 10.0;
+// A cold start not at a KKT point moves this far inside its bounds (moveStartInside()).
+constexpr double kBoundPush = 1e-2;
 constexpr double kProbe = 1e-2;  // retakeFirstStep(): the curvature probe's share of the first step
 
 double maxOf(const Eigen::VectorXd& v) { return v.size() > 0 ? v.maxCoeff() : 0.0; }
@@ -83,6 +85,7 @@ class ActiveSetSqp {
   void setUp(const Eigen::VectorXd& x0);
   void evaluate(Iterate& it, bool derivatives);
   void restart();
+  bool moveStartInside();
   void applyCurvatureHint();
   bool solveSubproblem(DenseQpResult& r, double& sigma);
   KktResidual kkt(const DenseQpResult& r) const;
@@ -217,7 +220,38 @@ void ActiveSetSqp::setUp(const Eigen::VectorXd& x0) {
     applyCurvatureHint();
   } else {
     restart();
+    if (moveStartInside()) {
+      kept_.assign(m_, 0);
+      keepMetRows();
+      restart();
+    }
   }
+}
+
+// A cold start on a bound where every function is flat in that variable (its gradient and Jacobian
+// column exactly 0) stays there: the QP's step in it is 0 and so are the quasi-Newton pairs', even
+// where the bound is a saddle's (HS33 from x2 = 0: f = −4 at (0, 0, 2), whose descent along the
+// sphere needs x2 > 0, instead of −4.586 at (0, √2, √2)). Unless the start is a KKT point already,
+// such variables move inside by the distance of Ipopt's bound_push and bound_frac (Wächter &
+// Biegler 2006, 3.6). Only those: moving every variable off its bounds changed the leader's plans
+// (the sharp-corner plan of the maneuver-search tests failed its checks). A warm start stays as it
+// is: its active bounds are what the previous solve found.
+bool ActiveSetSqp::moveStartInside() {
+  Eigen::VectorXd x = cur_.x;
+  for (size_t k = 0; k < free_.size(); ++k) {
+    const int i = free_[k];
+    if (cur_.gf[k] != 0.0 || !cur_.J.col(k).isZero(0.0)) continue;
+    const double frac = kBoundPush * (xu_[i] - xl_[i]);
+    if (x[i] == xl_[i]) x[i] += std::min(kBoundPush * std::max(1.0, std::abs(xl_[i])), frac);
+    if (x[i] == xu_[i]) x[i] -= std::min(kBoundPush * std::max(1.0, std::abs(xu_[i])), frac);
+  }
+  if (x == cur_.x) return false;
+  DenseQpResult r;
+  double sigma = 0.0;
+  if (solveSubproblem(r, sigma) && sigma == 0.0 && kktMet(kkt(r), o_.tolerance)) return false;
+  cur_.x = x;
+  evaluate(cur_, true);
+  return true;
 }
 
 // The QP at the current iterate; when its linearised rows have no solution, the elastic QP moves
