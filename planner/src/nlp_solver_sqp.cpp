@@ -16,7 +16,8 @@
 //   feasibility     max violation of rows and bounds (absolute)
 // `success`: all three at `tolerance` (feasibility at `constraint_tolerance`); `acceptable`: all
 // three at `acceptable_tolerance` when progress has stalled (a plateau of the best feasible
-// objective, or a line search that cannot improve the merit).
+// objective while the merit's decrease does not accelerate, or a line search that cannot improve
+// the merit).
 
 #include <Eigen/Dense>
 #include <algorithm>

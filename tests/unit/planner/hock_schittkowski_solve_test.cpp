@@ -152,16 +152,15 @@ TEST(HockSchittkowski, SolveIpopt) {
   expectMostSolved(run);
 }
 
-// vleader's SQP solves 51 of 60 (85 %; Ipopt 54): of the nine it misses, six end at another local
-// minimum from the published start, a KKT point SLSQP finds too (HS2, 16, 20, 33, 55, 59), and
-// three in a region where f is flat to machine precision (HS25 at its start, HS54 after a first
-// step across its badly scaled variables, HS57). 90 % is the goal; 85 % is asserted so that a
-// change that loses a problem fails here (docs/performance.md keeps the table).
+// vleader's SQP solves 55 of 60 (92 %; Ipopt 54): of the five it misses, four end at another
+// local minimum from the published start (HS2, 16, 20, where SLSQP ends too, and HS55 at the vertex
+// x1 = 1, x4 = 0), and HS25 starts where f is flat to machine precision (every backend stops
+// there). 90 % is asserted (docs/performance.md keeps the table).
 TEST(HockSchittkowski, SolveSqp) {
   const BackendRun run = solveAll(NlpAlgorithm::Sqp, "sqp", anyProblem);
   report(run);
   expectHonest(run);
-  expectMostSolved(run, 0.85);
+  expectMostSolved(run, 0.9);
 }
 
 // SLSQP's count is reported; 90 % is not asserted for it (it solved 49 of 60 when this was
