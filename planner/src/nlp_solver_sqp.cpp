@@ -16,7 +16,8 @@
 //   feasibility     max violation of rows and bounds (absolute)
 // `success`: all three at `tolerance` (feasibility at `constraint_tolerance`); `acceptable`: all
 // three at `acceptable_tolerance` when progress has stalled (a plateau of the best feasible
-// objective, or a line search that cannot improve the merit).
+// objective while the merit's decrease does not accelerate, or a line search that cannot improve
+// the merit).
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -38,6 +39,11 @@ constexpr int kMaxBacktracks = 10;
 constexpr int kStallIterations = 3;  // the merit unchanged this often: progress has stalled
 constexpr size_t kAcceptableWindow = 5;
 constexpr double kAcceptableChange = 1e-4;  // relative
+// A merit decrease this many times the previous one is acceleration, not a plateau: a quasi-Newton
+// matrix learning a nearly flat direction lengthens its steps geometrically (HS57: a least-squares
+// fit flat in one parameter, decreases growing fivefold per iteration from 1e-11 until the fit
+// converged; the plateau rule had stopped it at f 0.0306 instead of 0.0285).
+constexpr double kAcceleration = 2.0;
 constexpr double kPenaltyFloor = 0.1;
 // The line search starts at most this far, relative to 1 + |x|∞ (SNOPT's "major step limit" 2):
 // a quasi-Newton step from a poorly learnt matrix on a problem unbounded off its constraints
@@ -51,6 +57,12 @@ constexpr double kStepLimit = 2.0;
 // 40 reached lower costs in fewer iterations than 10, 20 or none on the shipped scenarios.
 constexpr int kRestartPeriod = 40;
 constexpr double kRestartStep = 0.5;  // [variable units: rad, m/s, rad/s, s]
+// Up to this magnitude a variable is measured in the problem's own units (those kRestartStep was
+// set in); beyond it, in units of |x| / kUnitRange (restart()).
+constexpr double kUnitRange = 10.0;
+// A cold start not at a KKT point moves this far inside its bounds (moveStartInside()).
+constexpr double kBoundPush = 1e-2;
+constexpr double kProbe = 1e-2;  // retakeFirstStep(): the curvature probe's share of the first step
 
 double maxOf(const Eigen::VectorXd& v) { return v.size() > 0 ? v.maxCoeff() : 0.0; }
 double rowViolation(double g, double gl, double gu) { return std::max({0.0, gl - g, g - gu}); }
@@ -74,6 +86,7 @@ class ActiveSetSqp {
   void setUp(const Eigen::VectorXd& x0);
   void evaluate(Iterate& it, bool derivatives);
   void restart();
+  bool moveStartInside();
   void applyCurvatureHint();
   bool solveSubproblem(DenseQpResult& r, double& sigma);
   KktResidual kkt(const DenseQpResult& r) const;
@@ -86,6 +99,11 @@ class ActiveSetSqp {
   bool secondOrderCorrection(const Eigen::VectorXd& d, double phi0, double D);
   void setTrial(const Eigen::VectorXd& d_free, bool derivatives);
   void updateHessian(const Eigen::VectorXd& step, const Eigen::VectorXd& y);
+  Eigen::VectorXd moved() const;
+  Eigen::VectorXd lagrangianChange(const Eigen::VectorXd& y) const;
+  void keepStart(const DenseQpResult& r);
+  bool retakeFirstStep();
+  void recordDecrease(double phi0, double phit);
   bool plateau(bool merit_small);
   bool keepsRows(const Iterate& it) const;
   SolveSummary finish(SolveStatus status, const char* stopped_by, int iterations);
@@ -100,6 +118,12 @@ class ActiveSetSqp {
   std::vector<char> kept_;  // feasible-iterate mode: rows met once, kept met
   Eigen::MatrixXd B_;       // damped-BFGS model of the Lagrangian's Hessian (free variables)
   int since_restart_ = 0;
+  bool cold_ = false;  // no matrix handed in: the first is a restart
+  // A cold start and its first QP step, until the first step has been verified (retakeFirstStep).
+  Iterate start_;
+  std::vector<char> start_kept_;
+  Eigen::VectorXd first_d_, first_y_;
+  bool verified_ = false;
   Eigen::VectorXd mu_;  // penalty weights of the L1 merit function
   Iterate cur_, trial_;
   DenseQp qp_;
@@ -107,6 +131,8 @@ class ActiveSetSqp {
   BestFeasible best_;
   std::vector<double> best_history_;  // best feasible objective after each iteration
   int stalled_ = 0;
+  double last_decrease_ = INFINITY;  // of the merit, in the last accepted step
+  bool accelerating_ = false;        // that decrease was kAcceleration times the one before
   KktResidual last_kkt_;
   bool trial_derivatives_ = false;  // trial_ was evaluated with derivatives
 };
@@ -132,10 +158,23 @@ void ActiveSetSqp::evaluate(Iterate& it, bool derivatives) {
 // Restarts scale the identity so that the first step's steepest-descent part is at most
 // kRestartStep long: the last pair's yᵀy/sᵀy measures the stiffest direction and made restart
 // steps so short that progress stalled on a plateau (corridor: 32.9 instead of 26.8).
+// The identity is that of the variables scaled by their typical size D = max(1, |x| / kUnitRange)
+// (Dennis & Schnabel 7.1: B = σ D⁻², the rule above applied to x / D), so a variable of magnitude
+// 1e8 moves by a fraction of itself rather than by 0.5: HS54's variables span 1e-3 to 1e8, and
+// with one scale for all its 4e6 and 5e7 ones never moved. The unit range keeps the problem's
+// own units where they are the natural ones: with D = max(1, |x|) the corridor's durations and
+// angles (up to 2 s, π rad) took longer first steps and the plan ended with three maneuvers at
+// cost 1542 instead of 26.9.
 void ActiveSetSqp::restart() {
   const int nf = static_cast<int>(free_.size());
-  B_.setIdentity(nf, nf);
-  B_ *= std::max(1e-6, cur_.gf.lpNorm<Eigen::Infinity>() / kRestartStep);
+  Eigen::VectorXd size(nf);
+  double sigma = 0.0;
+  for (int k = 0; k < nf; ++k) {
+    size[k] = std::max(1.0, std::abs(cur_.x[free_[k]]) / kUnitRange);
+    sigma = std::max(sigma, std::abs(cur_.gf[k]) * size[k]);
+  }
+  sigma = std::max(1e-6, sigma / kRestartStep);
+  B_ = (sigma * size.cwiseAbs2().cwiseInverse()).asDiagonal();
   applyCurvatureHint();
   since_restart_ = 0;
 }
@@ -174,14 +213,46 @@ void ActiveSetSqp::setUp(const Eigen::VectorXd& x0) {
   keepMetRows();
   // A handed-in matrix has learnt the problem already; without one the first is a restart (an
   // unscaled identity took the office plan to a worse local minimum).
-  if (hessian_ && hessian_->rows() == n_ && hessian_->cols() == n_) {
+  cold_ = !(hessian_ && hessian_->rows() == n_ && hessian_->cols() == n_);
+  if (!cold_) {
     B_.resize(nf, nf);
     for (int a = 0; a < nf; ++a)
       for (int b = 0; b < nf; ++b) B_(a, b) = (*hessian_)(free_[a], free_[b]);
     applyCurvatureHint();
   } else {
     restart();
+    if (moveStartInside()) {
+      kept_.assign(m_, 0);
+      keepMetRows();
+      restart();
+    }
   }
+}
+
+// A cold start on a bound where every function is flat in that variable (its gradient and Jacobian
+// column exactly 0) stays there: the QP's step in it is 0 and so are the quasi-Newton pairs', even
+// where the bound is a saddle's (HS33 from x2 = 0: f = −4 at (0, 0, 2), whose descent along the
+// sphere needs x2 > 0, instead of −4.586 at (0, √2, √2)). Unless the start is a KKT point already,
+// such variables move inside by the distance of Ipopt's bound_push and bound_frac (Wächter &
+// Biegler 2006, 3.6). Only those: moving every variable off its bounds changed the leader's plans
+// (the sharp-corner plan of the maneuver-search tests failed its checks). A warm start stays as it
+// is: its active bounds are what the previous solve found.
+bool ActiveSetSqp::moveStartInside() {
+  Eigen::VectorXd x = cur_.x;
+  for (size_t k = 0; k < free_.size(); ++k) {
+    const int i = free_[k];
+    if (cur_.gf[k] != 0.0 || !cur_.J.col(k).isZero(0.0)) continue;
+    const double frac = kBoundPush * (xu_[i] - xl_[i]);
+    if (x[i] == xl_[i]) x[i] += std::min(kBoundPush * std::max(1.0, std::abs(xl_[i])), frac);
+    if (x[i] == xu_[i]) x[i] -= std::min(kBoundPush * std::max(1.0, std::abs(xu_[i])), frac);
+  }
+  if (x == cur_.x) return false;
+  DenseQpResult r;
+  double sigma = 0.0;
+  if (solveSubproblem(r, sigma) && sigma == 0.0 && kktMet(kkt(r), o_.tolerance)) return false;
+  cur_.x = x;
+  evaluate(cur_, true);
+  return true;
 }
 
 // The QP at the current iterate; when its linearised rows have no solution, the elastic QP moves
@@ -313,7 +384,7 @@ bool ActiveSetSqp::lineSearch(const Eigen::VectorXd& d, double sigma) {
     const double phit = trial_.e.f + mu_.dot(trial_.viol);
     const bool finite = std::isfinite(phit) && trial_.e.g.allFinite();
     if (finite && phit <= phi0 + kArmijo * step * D && keepsRows(trial_)) {
-      stalled_ = std::abs(phit - phi0) <= o_.tolerance * std::max(1.0, std::abs(phi0)) ? stalled_ + 1 : 0;
+      recordDecrease(phi0, phit);
       return true;
     }
     if (ls == 0 && full && sigma == 0.0 && secondOrderCorrection(d, phi0, D)) return true;
@@ -358,14 +429,27 @@ bool ActiveSetSqp::secondOrderCorrection(const Eigen::VectorXd& d, double phi0, 
   const double phit = trial_.e.f + mu_.dot(trial_.viol);
   if (!(std::isfinite(phit) && trial_.e.g.allFinite() && phit <= phi0 + kArmijo * D && keepsRows(trial_)))
     return false;
-  stalled_ = 0;
+  recordDecrease(phi0, phit);
   return true;
+}
+
+// The stall count: a merit change below the tolerance counts, a larger one starts it again, and an
+// accelerating decrease leaves it as it is (it is progress, however small yet).
+void ActiveSetSqp::recordDecrease(double phi0, double phit) {
+  const double decrease = phi0 - phit;
+  accelerating_ = decrease > kAcceleration * last_decrease_;
+  last_decrease_ = decrease;
+  if (std::abs(phit - phi0) > o_.tolerance * std::max(1.0, std::abs(phi0))) {
+    stalled_ = 0;
+  } else if (!accelerating_) {
+    ++stalled_;
+  }
 }
 
 // Damped BFGS update of the Lagrangian's Hessian (Powell 1978) with the QP's multipliers y;
 // trial_ holds the accepted point with its derivatives.
 void ActiveSetSqp::updateHessian(const Eigen::VectorXd& step, const Eigen::VectorXd& y) {
-  Eigen::VectorXd yv = (trial_.gf - trial_.J.transpose() * y) - (cur_.gf - cur_.J.transpose() * y);
+  Eigen::VectorXd yv = lagrangianChange(y);
   double sy = step.dot(yv);
   const Eigen::VectorXd Bs = B_ * step;
   const double sBs = step.dot(Bs);
@@ -380,13 +464,63 @@ void ActiveSetSqp::updateHessian(const Eigen::VectorXd& step, const Eigen::Vecto
   }
 }
 
+// From cur_ to trial_ over the free variables: the step taken (a correction or the bounds change
+// the QP's), and the change of the Lagrangian's gradient with the multipliers y.
+Eigen::VectorXd ActiveSetSqp::moved() const {
+  Eigen::VectorXd s(free_.size());
+  for (size_t k = 0; k < free_.size(); ++k) s[k] = trial_.x[free_[k]] - cur_.x[free_[k]];
+  return s;
+}
+
+Eigen::VectorXd ActiveSetSqp::lagrangianChange(const Eigen::VectorXd& y) const {
+  return (trial_.gf - trial_.J.transpose() * y) - (cur_.gf - cur_.J.transpose() * y);
+}
+
+void ActiveSetSqp::keepStart(const DenseQpResult& r) {
+  start_ = cur_;
+  start_kept_ = kept_;
+  first_d_ = r.x;
+  first_y_ = r.y;
+}
+
+// A KKT point one step from a cold start was found by a model that knew the gradient's size and
+// nothing of the curvature (restart()): either the scaled identity fitted, or its step jumped to
+// where the functions are flat. HS54's went 0.5 along a variable whose Gaussian has width 0.05, to
+// f = −exp(−h/2) with h ≈ 100 and a gradient of 1e-21, and called that a solution (the merit fell:
+// the step also met the equality row). One evaluation tells the two apart: at a hundredth of the
+// step, the Lagrangian's curvature along it against B's, the Rayleigh quotient sᵀy / sᵀBs of
+// Oren–Luenberger self-scaling (Nocedal & Wright 6.1 scale the first matrix so after the first
+// step; here before it). Where the functions are more curved than B, the first step is taken again
+// from the start with B scaled up to that curvature; otherwise the KKT point stands. Only here:
+// probing every cold start shortened the leader's first steps sevenfold and its plans changed for
+// the worse (the sharp corner's maneuver moved away from the corner).
+bool ActiveSetSqp::retakeFirstStep() {
+  if (!cold_ || verified_ || first_d_.size() != static_cast<int>(free_.size())) return false;
+  verified_ = true;
+  const Eigen::MatrixXd learnt = B_;
+  std::swap(cur_, start_);
+  restart();
+  setTrial(kProbe * first_d_, true);
+  const Eigen::VectorXd s = moved();
+  const double sBs = s.dot(B_ * s), kappa = s.dot(lagrangianChange(first_y_)) / sBs;
+  if (sBs > 0.0 && kappa > 1.0 && trial_.gf.allFinite() && trial_.J.allFinite()) {
+    B_ *= kappa;
+    kept_ = start_kept_;
+    return true;
+  }
+  std::swap(cur_, start_);
+  B_ = learnt;
+  return false;
+}
+
 // Progress has stalled: the merit unchanged kStallIterations times, or the best feasible objective
 // fell by less than kAcceptableChange (relative) over kAcceptableWindow iterations while the
-// iterates are no better than it (else a better feasible point may be near). Merit values alone are
-// no measure: their penalty weights change.
+// iterates are no better than it (else a better feasible point may be near), and the last merit
+// decrease did not accelerate. Merit values alone are no measure: their penalty weights change.
 bool ActiveSetSqp::plateau(bool merit_small) {
   best_history_.push_back(best_.f);
   if (merit_small) return true;
+  if (accelerating_) return false;
   const size_t w = best_history_.size();
   const double change = kAcceptableChange * std::max(1.0, std::abs(best_.f));
   return w > kAcceptableWindow && std::isfinite(best_.f) && cur_.e.f >= best_.f - change &&
@@ -438,12 +572,16 @@ SolveSummary ActiveSetSqp::solve(const Eigen::VectorXd& x0) {
       continue;
     }
     last_kkt_ = sigma == 0.0 ? kkt(r) : KktResidual{};
-    if (kktMet(last_kkt_, o_.tolerance)) return finish(SolveStatus::Success, "kkt", it);
+    if (kktMet(last_kkt_, o_.tolerance)) {
+      if (it == 1 && retakeFirstStep()) continue;
+      return finish(SolveStatus::Success, "kkt", it);
+    }
     const bool near_kkt = kktMet(last_kkt_, acceptable);
     // The acceptable stop is judged here, at the point whose KKT residual was just measured.
     if (stalled && near_kkt) return finish(SolveStatus::AcceptableLevel, "acceptable kkt, progress stalled", it);
     if (stalled && o_.stop_on_stall && last_kkt_.feasibility <= o_.constraint_tolerance)
       return finish(SolveStatus::Stalled, "feasible plateau", it);
+    if (it == 0 && cold_) keepStart(r);
     updatePenalties(r);
     if (!lineSearch(r.x, sigma)) {
       if (since_restart_ > 1) {  // a stale quasi-Newton matrix: start its learning again
@@ -454,9 +592,7 @@ SolveSummary ActiveSetSqp::solve(const Eigen::VectorXd& x0) {
                       : finish(SolveStatus::NumericalFailure, "no merit decrease", it);
     }
     if (!trial_derivatives_) evaluate(trial_, true);
-    Eigen::VectorXd moved(free_.size());  // the step taken (a correction changes it)
-    for (size_t k = 0; k < free_.size(); ++k) moved[k] = trial_.x[free_[k]] - cur_.x[free_[k]];
-    updateHessian(moved, r.y);
+    updateHessian(moved(), r.y);
     std::swap(cur_, trial_);
     keepMetRows();
     if (o_.on_iterate) o_.on_iterate(it, cur_.x, cur_.e);
