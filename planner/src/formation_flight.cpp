@@ -33,6 +33,7 @@ namespace {
 
 constexpr double kManeuver = 0.05;         // [rad] |α| above this is a maneuver
 constexpr double kNoDeviationBound = 1e3;  // [m] farther than any flight: the bound row never binds
+constexpr int kFreshPlanAfter = 4;        // failed leader re-plans in a row before a fresh plan
 
 struct Follower {
   Pose pose;
@@ -115,6 +116,7 @@ class ClosedLoop {
   void migrateLeader(bool timed_out);
   void replanLeader();
   void logLeaderObjective(const LeaderTerms& lt);
+  void restartPlanFromHere();
   void predictLeader(bool hovering);
   void solveFollowers();
   std::vector<ControlElement> solveFollower(int i, const FollowerReference& reference,
@@ -150,6 +152,7 @@ class ClosedLoop {
   double t = 0.0;
   int step = 0;
   bool force_replan = false;
+  int failed_replans = 0;  // consecutive leader re-plans that failed (the leader hovers meanwhile)
   bool discovered = false;  ///< the next re-plan answers a discovery (and may insert a maneuver)
   double hover_started = -1.0, hover_settled_at = -1.0;
   bool at_goal = false;
@@ -409,11 +412,29 @@ void ClosedLoop::replanLeader() {
     plan.insert(plan.begin(), hoverElement(dt));
     if (static_cast<int>(plan.size()) > S.leader.horizon_fixed + M)
       plan.erase(plan.begin() + S.leader.horizon_fixed);
+    // Re-plans from the same infeasible plan fail alike: after a few, the next starts afresh.
+    if (++failed_replans >= kFreshPlanAfter) restartPlanFromHere();
     force_replan = true;
     return logLeaderObjective(current.terms);
   }
+  failed_replans = 0;
   force_replan = discovered = false;
   logLeaderObjective(adopted ? lp.terms : current.terms);
+}
+
+// A fresh plan from the hovering leader: a straight leg to the goal, turned to by a maneuver at
+// rest, laid out as the extended vector as the initial trajectory is (thesis 4.4). It need not be
+// feasible; it is a new start for the re-plan, away from the local minimum the failed ones shared.
+void ClosedLoop::restartPlanFromHere() {
+  WaypointOptions o;
+  o.speed = 0.8 * S.limits.vt_max;
+  const auto legs = legsThroughWaypoints(leader, {S.goal}, formation.migration, o);
+  if (legs.empty()) return;
+  int variable = 0;
+  plan = layOutExtendedVector(legs, S.leader, S.limits, &variable);
+  M = variable;
+  failed_replans = 0;
+  R.events.push_back(event("replan", t, 0, "leader re-plans from a fresh straight leg to the goal"));
 }
 
 // The objective of the plan the leader flies on, at every re-plan (thesis figure 21).
