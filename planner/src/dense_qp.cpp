@@ -5,12 +5,12 @@
 #include <cmath>
 #include <limits>
 #include <vector>
+#include "vleader/common/constants.hpp"
 
 namespace vleader {
 
 namespace {
 
-constexpr double kInfiniteBound = 1e19;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // One constraint nᵀx ≥ b of the active set: row `index` of C (normal sign·C_i) or variable
@@ -65,7 +65,7 @@ class GoldfarbIdnani {
 
     // Equalities first (thesis-independent: the goal rows of a problem may be equalities).
     for (int i = 0; i < m; ++i) {
-      if (!(qp_.c_l[i] > -kInfiniteBound && qp_.c_u[i] < kInfiniteBound && qp_.c_u[i] - qp_.c_l[i] <= 0.0))
+      if (!(qp_.c_l[i] > -kBoundInfinity && qp_.c_u[i] < kBoundInfinity && qp_.c_u[i] - qp_.c_l[i] <= 0.0))
         continue;
       Constraint c{true, i, 1.0, true};
       if (Ct_.col(i).dot(x_) - qp_.c_l[i] > 0.0) c.sign = -1.0;
@@ -90,15 +90,15 @@ class GoldfarbIdnani {
       };
       for (int i = 0; i < m; ++i) {
         if (qp_.c_u[i] - qp_.c_l[i] <= 0.0) continue;  // equality (already active)
-        if (!active_lo_[i] && qp_.c_l[i] > -kInfiniteBound)
+        if (!active_lo_[i] && qp_.c_l[i] > -kBoundInfinity)
           consider(cx[i] - qp_.c_l[i], row_norm_[i], {true, i, 1.0, false});
-        if (!active_hi_[i] && qp_.c_u[i] < kInfiniteBound)
+        if (!active_hi_[i] && qp_.c_u[i] < kBoundInfinity)
           consider(qp_.c_u[i] - cx[i], row_norm_[i], {true, i, -1.0, false});
       }
       for (int j = 0; j < n_; ++j) {
-        if (!active_lo_[m + j] && qp_.x_l[j] > -kInfiniteBound)
+        if (!active_lo_[m + j] && qp_.x_l[j] > -kBoundInfinity)
           consider(x_[j] - qp_.x_l[j], 1.0, {false, j, 1.0, false});
-        if (!active_hi_[m + j] && qp_.x_u[j] < kInfiniteBound)
+        if (!active_hi_[m + j] && qp_.x_u[j] < kBoundInfinity)
           consider(qp_.x_u[j] - x_[j], 1.0, {false, j, -1.0, false});
       }
       if (!found) return finish(DenseQpStatus::Optimal);

@@ -8,6 +8,7 @@
 #include "vleader/planner/kinematics.hpp"
 #include "vleader/planner/leader_problem.hpp"
 #include "vleader/scene/distance_field.hpp"
+#include "vleader/common/constants.hpp"
 
 namespace vleader {
 
@@ -16,7 +17,6 @@ namespace {
 constexpr int kFollowerVars = 3;     // [v_t, v_n, ω] per element (thesis 4.5: no α, fixed Δt)
 constexpr double kSmoothMaxK = 8.0;  // sharpness of the smooth maximum (thesis 4.4; the leader's is 3)
 constexpr double kAbsEps = 0.1;      // smoothing of |ω| [rad/s], as the leader's curvature term
-constexpr double kInfinity = 2e19;   // Ipopt's +infinity
 constexpr double kMinNorm = 1e-9;    // robots closer than this: no direction for the gradient [m]
 
 // Element variable of each follower variable (column 5j + kElementVar[q] -> 3j + q).
@@ -309,7 +309,7 @@ void FollowerProblem::bounds(Eigen::VectorXd& xl, Eigen::VectorXd& xu, Eigen::Ve
     xu.segment<kFollowerVars>(kFollowerVars * j) << Lim.vt_max, Lim.vn_max, Lim.omega_max;
   }
   gl.setZero(numConstraints());  // every row is written as g ≥ 0
-  gu.setConstant(numConstraints(), kInfinity);
+  gu.setConstant(numConstraints(), kNoBound);
 }
 
 const std::vector<std::pair<int, int>>& FollowerProblem::jacobianStructure() const { return structure_; }

@@ -10,6 +10,7 @@
 #include "vleader/planner/initial_trajectory.hpp"
 #include "vleader/planner/leader_planner.hpp"
 #include "vleader/scene/distance_field.hpp"
+#include "vleader/common/constants.hpp"
 
 namespace vleader {
 
@@ -31,7 +32,6 @@ const char* toString(FlightStatus s) {
 
 namespace {
 
-constexpr double kManeuver = 0.05;         // [rad] |α| above this is a maneuver
 constexpr double kNoDeviationBound = 1e3;  // [m] farther than any flight: the bound row never binds
 constexpr int kFreshPlanAfter = 4;        // failed leader re-plans in a row before a fresh plan
 
@@ -302,7 +302,7 @@ bool ClosedLoop::leaderStep() {
   if (at_goal) {
     leader_control = hoverElement(dt);
     hovering = true;
-  } else if (!plan.empty() && std::abs(plan[0].alpha) > kManeuver) {
+  } else if (!plan.empty() && std::abs(plan[0].alpha) > kManeuverThreshold) {
     hovering = hoverForManeuver();
   }
   if (!hovering) {
@@ -453,7 +453,7 @@ void ClosedLoop::predictLeader(bool hovering) {
   size_t j = 0;
   for (int k = 1; k < Nf; ++k) {
     ControlElement cur{};
-    if (!hovering && j < plan.size() && std::abs(plan[j].alpha) <= kManeuver) cur = plan[j];
+    if (!hovering && j < plan.size() && std::abs(plan[j].alpha) <= kManeuverThreshold) cur = plan[j];
     p = propagate(p, cur.vt, cur.vn, cur.omega, dt);
     lead_pred.push_back(p);
     tau += dt;

@@ -5,11 +5,11 @@
 #include <vector>
 
 #include "dense_qp.hpp"
+#include "vleader/common/constants.hpp"
 
 namespace vleader {
 
 namespace {
-constexpr double kInfinite = 1e19;
 constexpr double kRegularisation = 1e-12;  // AAᵀ is only semidefinite (dependent active rows)
 
 // One active constraint: its gradient and the sign its multiplier must have (+1: λ ≥ 0 at a lower
@@ -20,8 +20,8 @@ struct Active {
 };
 
 int activeSign(double v, double lo, double hi, double tol) {
-  const bool at_lo = std::abs(lo) < kInfinite && v - lo <= tol * std::max(1.0, std::abs(lo));
-  const bool at_hi = std::abs(hi) < kInfinite && hi - v <= tol * std::max(1.0, std::abs(hi));
+  const bool at_lo = std::abs(lo) < kBoundInfinity && v - lo <= tol * std::max(1.0, std::abs(lo));
+  const bool at_hi = std::abs(hi) < kBoundInfinity && hi - v <= tol * std::max(1.0, std::abs(hi));
   if (at_lo && at_hi) return 0;
   return at_lo ? 1 : (at_hi ? -1 : 2);  // 2: inactive
 }
@@ -63,8 +63,8 @@ KktResidual estimateKkt(const NlpProblem& problem, const Eigen::VectorXd& x, dou
     qp.x_l.resize(q);
     qp.x_u.resize(q);
     for (int k = 0; k < q; ++k) {
-      qp.x_l[k] = active[k].sign > 0 ? 0.0 : -2 * kInfinite;
-      qp.x_u[k] = active[k].sign < 0 ? 0.0 : 2 * kInfinite;
+      qp.x_l[k] = active[k].sign > 0 ? 0.0 : -2 * kBoundInfinity;
+      qp.x_u[k] = active[k].sign < 0 ? 0.0 : 2 * kBoundInfinity;
     }
     const DenseQpResult res = solveDenseQp(qp);
     if (res.status == DenseQpStatus::Optimal) lambda = res.x;

@@ -7,11 +7,11 @@
 #include "maneuver_search.hpp"
 #include "vleader/planner/rotation_penalty.hpp"
 #include "vleader/scene/distance_field.hpp"
+#include "vleader/common/constants.hpp"
 
 namespace vleader {
 
 namespace {
-constexpr double kManeuverThreshold = 0.05;  // [rad] maneuvers are |α| > 0.05 (docs/outputs.md)
 constexpr double kNegligibleAlpha = 1e-3;    // [rad]
 // insert_maneuvers: turns are runs of elements with |ω| above this, at most this many tried.
 constexpr double kTurnRate = 0.1;  // [rad/s]

@@ -7,12 +7,13 @@
 
 #include "vleader/planner/rotation_penalty.hpp"
 #include "vleader/scene/distance_field.hpp"
+#include "vleader/common/constants.hpp"
 
 namespace vleader {
 
 namespace {
 
-constexpr double kManeuverEps = 0.05;   // [rad] α below this is "no maneuver" (docs/outputs.md)
+constexpr double kManeuverEps = kManeuverThreshold;  // the indicator's width: the counting threshold
 constexpr double kSmoothMaxK = 3.0;     // sharpness of the smooth maximum of obstacle penalties
 constexpr double kSampleMargin = 0.03;  // [m] between samples a path may pass closer than at them
 constexpr double kSoftMinK = 40.0;      // soft-min of distances: conservative by at most ln(K+1)/40 m
@@ -284,7 +285,7 @@ void LeaderProblem::bounds(Eigen::VectorXd& xl, Eigen::VectorXd& xu, Eigen::Vect
   }
   const int m = numConstraints();
   gl.setZero(m);
-  gu.setConstant(m, 2e19);  // Ipopt's +infinity
+  gu.setConstant(m, kNoBound);
   for (int r = 0; r < num_formation_rows_; ++r) gl[formationConstraintIndex() + r] = formation_lower_[r];
   // Per axis within tol/√3: the box lies inside the tolerance ball.
   const double h = setup_.goal_tolerance / std::sqrt(3.0);

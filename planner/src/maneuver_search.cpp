@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include "vleader/common/constants.hpp"
 
 namespace vleader {
 
 namespace {
-constexpr double kNoManeuver = 0.05;  // [rad] |α| at most this is no maneuver (docs/outputs.md)
 }
 
 std::vector<Turn> findTurns(const std::vector<ControlElement>& elements, double min_rate, double min_change) {
@@ -14,14 +14,14 @@ std::vector<Turn> findTurns(const std::vector<ControlElement>& elements, double 
   const int E = static_cast<int>(elements.size());
   for (int j = 0; j < E;) {
     const double w = elements[j].omega;
-    if (std::abs(w) <= min_rate || std::abs(elements[j].alpha) > kNoManeuver) {
+    if (std::abs(w) <= min_rate || std::abs(elements[j].alpha) > kManeuverThreshold) {
       ++j;
       continue;
     }
     Turn t;
     t.first = j;
     for (; j < E && elements[j].omega * w > 0.0 && std::abs(elements[j].omega) > min_rate &&
-           std::abs(elements[j].alpha) <= kNoManeuver;
+           std::abs(elements[j].alpha) <= kManeuverThreshold;
          ++j)
       t.heading_change += elements[j].omega * elements[j].dt;
     t.last = j - 1;

@@ -13,12 +13,12 @@
 #include <vector>
 
 #include "nlp_backends.hpp"
+#include "vleader/common/constants.hpp"
 
 namespace vleader {
 
 namespace {
 
-constexpr double kInfinite = 1e19;  // bounds beyond this are absent (Ipopt's convention)
 
 // One-sided rows c(x) ≤ 0 built from g_l ≤ g(x) ≤ g_u; equalities kept apart.
 struct Row {
@@ -120,7 +120,7 @@ SolveSummary solveSlsqp(const NlpProblem& problem, const Eigen::VectorXd& x0,
   c.problem = &problem;
   problem.bounds(c.xl, c.xu, c.gl, c.gu);
   for (int i = 0; i < c.gl.size(); ++i) {
-    const bool lo = c.gl[i] > -kInfinite, hi = c.gu[i] < kInfinite;
+    const bool lo = c.gl[i] > -kBoundInfinity, hi = c.gu[i] < kBoundInfinity;
     if (lo && hi && c.gu[i] - c.gl[i] <= 1e-12) {
       c.equalities.push_back({i, 1.0, c.gl[i]});
       continue;
@@ -132,8 +132,8 @@ SolveSummary solveSlsqp(const NlpProblem& problem, const Eigen::VectorXd& x0,
   nlopt_opt opt = nlopt_create(NLOPT_LD_SLSQP, static_cast<unsigned>(n));
   std::vector<double> lb(n), ub(n), x(n);
   for (int i = 0; i < n; ++i) {
-    lb[i] = c.xl[i] > -kInfinite ? c.xl[i] : -HUGE_VAL;
-    ub[i] = c.xu[i] < kInfinite ? c.xu[i] : HUGE_VAL;
+    lb[i] = c.xl[i] > -kBoundInfinity ? c.xl[i] : -HUGE_VAL;
+    ub[i] = c.xu[i] < kBoundInfinity ? c.xu[i] : HUGE_VAL;
     x[i] = std::clamp(x0[i], c.xl[i], c.xu[i]);
   }
   nlopt_set_lower_bounds(opt, lb.data());

@@ -28,12 +28,12 @@
 
 #include "dense_qp.hpp"
 #include "nlp_backends.hpp"
+#include "vleader/common/constants.hpp"
 
 namespace vleader {
 
 namespace {
 
-constexpr double kInfinite = 1e19;
 constexpr double kArmijo = 1e-4;
 constexpr int kMaxBacktracks = 10;
 constexpr int kStallIterations = 3;  // the merit unchanged this often: progress has stalled
@@ -66,7 +66,7 @@ constexpr double kProbe = 1e-2;  // retakeFirstStep(): the curvature probe's sha
 
 double maxOf(const Eigen::VectorXd& v) { return v.size() > 0 ? v.maxCoeff() : 0.0; }
 double rowViolation(double g, double gl, double gu) { return std::max({0.0, gl - g, g - gu}); }
-bool finiteBound(double b) { return std::abs(b) < kInfinite; }
+bool finiteBound(double b) { return std::abs(b) < kBoundInfinity; }
 
 }  // namespace
 
@@ -267,8 +267,8 @@ bool ActiveSetSqp::solveSubproblem(DenseQpResult& r, double& sigma) {
   qp_.c_l.resize(m_);
   qp_.c_u.resize(m_);
   for (int i = 0; i < m_; ++i) {
-    qp_.c_l[i] = finiteBound(gl_[i]) ? gl_[i] - cur_.e.g[i] : -2 * kInfinite;
-    qp_.c_u[i] = finiteBound(gu_[i]) ? gu_[i] - cur_.e.g[i] : 2 * kInfinite;
+    qp_.c_l[i] = finiteBound(gl_[i]) ? gl_[i] - cur_.e.g[i] : -2 * kBoundInfinity;
+    qp_.c_u[i] = finiteBound(gu_[i]) ? gu_[i] - cur_.e.g[i] : 2 * kBoundInfinity;
   }
   qp_.x_l.resize(nf);
   qp_.x_u.resize(nf);
@@ -276,8 +276,8 @@ bool ActiveSetSqp::solveSubproblem(DenseQpResult& r, double& sigma) {
   real_upper_.assign(nf, 1);
   for (int k = 0; k < nf; ++k) {
     const int i = free_[k];
-    qp_.x_l[k] = finiteBound(xl_[i]) ? xl_[i] - cur_.x[i] : -2 * kInfinite;
-    qp_.x_u[k] = finiteBound(xu_[i]) ? xu_[i] - cur_.x[i] : 2 * kInfinite;
+    qp_.x_l[k] = finiteBound(xl_[i]) ? xl_[i] - cur_.x[i] : -2 * kBoundInfinity;
+    qp_.x_u[k] = finiteBound(xu_[i]) ? xu_[i] - cur_.x[i] : 2 * kBoundInfinity;
     const double cap = i < o_.max_step.size() ? o_.max_step[i] : 0.0;
     if (cap > 0.0 && -cap > qp_.x_l[k]) qp_.x_l[k] = -cap, real_lower_[k] = 0;
     if (cap > 0.0 && cap < qp_.x_u[k]) qp_.x_u[k] = cap, real_upper_[k] = 0;

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include "vleader/common/constants.hpp"
 
 namespace vleader::render::detail {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 Vertex vtx(const P& p, const Color& c) { return {float(p.x), float(p.y), float(p.z), c.r, c.g, c.b, c.a}; }
 

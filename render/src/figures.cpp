@@ -11,12 +11,12 @@
 #include "views.hpp"
 #include "vleader/render/image.hpp"
 #include "vleader/render/plot.hpp"
+#include "vleader/common/constants.hpp"
 
 namespace vleader::render {
 namespace {
 
 using namespace detail;
-constexpr double kPi = 3.14159265358979323846;
 constexpr Color kCircle{0.30f, 0.30f, 0.62f, 1.f};
 constexpr Color kLink{0.55f, 0.55f, 0.55f, 0.8f};
 constexpr Color kDiscoveryLine{0.55f, 0.05f, 0.05f, 1.f};

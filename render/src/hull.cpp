@@ -4,11 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include "vleader/common/constants.hpp"
 
 namespace vleader::render::detail {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 struct Face {
   std::array<int, 3> v;

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <functional>
 #include <numeric>
+#include "vleader/common/constants.hpp"
 
 namespace vleader::render::detail {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr Color kPane{0.955f, 0.955f, 0.955f, 1.f};
 constexpr Color kPaneGrid{0.84f, 0.84f, 0.84f, 1.f};
 constexpr Color kPaneEdge{0.6f, 0.6f, 0.6f, 1.f};

@@ -21,12 +21,12 @@
 #include <sstream>
 
 #include "vleader/common/input_error.hpp"
+#include "vleader/common/constants.hpp"
 
 namespace vleader {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kPi = 3.14159265358979323846;
 
 /// The file being read: its name for messages and the directory includes resolve against.
 struct Source {

@@ -16,6 +16,7 @@
 #include "vleader/planner/leader_planner.hpp"
 #include "vleader/scenarios/scenario_setup.hpp"
 #include "vleader/scene/distance_field.hpp"
+#include "vleader/common/constants.hpp"
 
 namespace vleader {
 
@@ -68,7 +69,7 @@ std::vector<Eigen::Vector3d> maneuverCentres(const Pose& start, const std::vecto
                                              const MigrationModel& m) {
   std::vector<Eigen::Vector3d> out;
   for (std::size_t j = 0; j < elements.size(); ++j) {
-    if (std::abs(elements[j].alpha) <= 0.05) continue;  // the maneuver threshold (leader_planner)
+    if (std::abs(elements[j].alpha) <= kManeuverThreshold) continue;
     const std::vector<ControlElement> before(elements.begin(), elements.begin() + static_cast<long>(j));
     const Pose p = endPose(start, before, m);
     const double c = std::cos(p.yaw), sn = std::sin(p.yaw);

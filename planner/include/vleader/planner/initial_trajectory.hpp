@@ -11,6 +11,7 @@
 #include "vleader/planner/control_element.hpp"
 #include "vleader/planner/kinematics.hpp"
 #include "vleader/planner/planner_settings.hpp"
+#include "vleader/common/constants.hpp"
 
 namespace vleader {
 
@@ -65,7 +66,7 @@ ClearanceReport checkClearance(const Pose& start, const std::vector<ControlEleme
                                double robot_radius, double spacing);
 
 /// Count of elements with |α| > threshold (0.05 rad: the maneuver threshold of docs/outputs.md).
-int countManeuvers(const std::vector<ControlElement>& elements, double threshold = 0.05);
+int countManeuvers(const std::vector<ControlElement>& elements, double threshold = kManeuverThreshold);
 /// Σ |ω_j| Δt_j (thesis 6.6).
 double trajectoryCurvature(const std::vector<ControlElement>& elements);
 /// Σ Δt_j plus the hover time of every maneuver (decelerate, migrate, accelerate).
