@@ -38,10 +38,20 @@ struct Context {
   // Dense Jacobian scratch (row-major m × n).
   std::vector<double> dense;
   BestFeasible best;
+  nlopt_opt opt = nullptr;
+  // SLSQP's least-squares subproblem can break down (many nearly dependent rows) and hand back
+  // a NaN step; evaluating the problem there would throw, so the solve stops as a numerical failure.
+  bool non_finite_iterate = false;
 
-  void update(unsigned n, const double* x) {
+  /// Evaluates at x (cached); false when x is not finite and the solve is being stopped.
+  bool update(unsigned n, const double* x) {
     Eigen::Map<const Eigen::VectorXd> xm(x, n);
-    if (have && x_last.size() == static_cast<Eigen::Index>(n) && xm == x_last) return;
+    if (!xm.allFinite()) {
+      non_finite_iterate = true;
+      nlopt_force_stop(opt);
+      return false;
+    }
+    if (have && x_last.size() == static_cast<Eigen::Index>(n) && xm == x_last) return true;
     x_last = xm;
     problem->evaluate(x_last, true, eval);
     have = true;
@@ -52,12 +62,16 @@ struct Context {
     for (size_t k = 0; k < s.size(); ++k)
       dense[static_cast<size_t>(s[k].first) * nn + s[k].second] += eval.jac_values[k];
     best.offer(x_last, eval, xl, xu, gl, gu);
+    return true;
   }
 };
 
 double objective(unsigned n, const double* x, double* grad, void* data) {
   auto* c = static_cast<Context*>(data);
-  c->update(n, x);
+  if (!c->update(n, x)) {
+    if (grad) std::fill(grad, grad + n, 0.0);
+    return HUGE_VAL;
+  }
   if (grad)
     for (unsigned i = 0; i < n; ++i) grad[i] = c->eval.grad[i];
   return std::isfinite(c->eval.f) ? c->eval.f : HUGE_VAL;
@@ -65,7 +79,11 @@ double objective(unsigned n, const double* x, double* grad, void* data) {
 
 void rows(const std::vector<Row>& list, unsigned m, double* result, unsigned n, const double* x, double* grad,
           Context* c) {
-  c->update(n, x);
+  if (!c->update(n, x)) {
+    std::fill(result, result + m, HUGE_VAL);
+    if (grad) std::fill(grad, grad + static_cast<size_t>(m) * n, 0.0);
+    return;
+  }
   for (unsigned r = 0; r < m; ++r) {
     const Row& row = list[r];
     result[r] = row.sign * (c->eval.g[row.index] - row.bound);
@@ -130,6 +148,7 @@ SolveSummary solveSlsqp(const NlpProblem& problem, const Eigen::VectorXd& x0,
   }
 
   nlopt_opt opt = nlopt_create(NLOPT_LD_SLSQP, static_cast<unsigned>(n));
+  c.opt = opt;
   std::vector<double> lb(n), ub(n), x(n);
   for (int i = 0; i < n; ++i) {
     lb[i] = c.xl[i] > -kInfinite ? c.xl[i] : -HUGE_VAL;
@@ -162,8 +181,10 @@ SolveSummary solveSlsqp(const NlpProblem& problem, const Eigen::VectorXd& x0,
   nlopt_destroy(opt);
 
   SolveSummary s;
-  s.status = mapStatus(r);
+  s.status = c.non_finite_iterate ? SolveStatus::NumericalFailure : mapStatus(r);
   s.iterations = c.evaluations;
+  // After a NaN step the last point evaluated is the solver's final one.
+  if (c.non_finite_iterate && c.have) Eigen::Map<Eigen::VectorXd>(x.data(), n) = c.x_last;
   s.x = c.best.choose(problem, Eigen::Map<const Eigen::VectorXd>(x.data(), n));
   NlpEvaluation e;
   problem.evaluate(s.x, false, e);

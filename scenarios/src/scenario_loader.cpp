@@ -27,6 +27,10 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr double kPi = 3.14159265358979323846;
+// Plausible ranges of docs/scenario-format.md: a map of continental size, an obstacle of a
+// city's size. They keep the geometry far inside what the distance service computes exactly.
+constexpr double kMaxCoordinate = 1e6;  // [m]
+constexpr double kMaxSize = 1e5;        // [m] edge lengths, radii, distances
 
 /// The file being read: its name for messages and the directory includes resolve against.
 struct Source {
@@ -181,7 +185,14 @@ class Value {
     if (node_.size() != 3)
       fail("expected a list of 3 numbers [x, y, z], got " + std::to_string(node_.size()) + " element(s)");
     const auto items = list();
-    return Eigen::Vector3d(items[0].number(), items[1].number(), items[2].number());
+    Eigen::Vector3d p;
+    for (int i = 0; i < 3; ++i) {
+      p[i] = items[i].number();
+      if (!(std::abs(p[i]) <= kMaxCoordinate))
+        items[i].fail("must be within +-1e6 m (every coordinate and size of a scenario or map), got " +
+                      items[i].node().Scalar());
+    }
+    return p;
   }
 
  private:
@@ -259,6 +270,9 @@ class Mapping {
   }
   void positive(const std::string& key, double v) const {
     if (!(v > 0.0)) failAt(key, "must be > 0, got " + fmt(v));
+  }
+  void positiveAtMost(const std::string& key, double v, double hi) const {
+    if (!(v > 0.0 && v <= hi)) failAt(key, "must be > 0 and at most " + fmt(hi) + ", got " + fmt(v));
   }
   void nonNegative(const std::string& key, double v) const {
     if (!(v >= 0.0)) failAt(key, "must be >= 0, got " + fmt(v));
@@ -381,15 +395,15 @@ ReadObstacle readObstacle(const Value& v) {
     const Value size = m.require("size");
     o.size = size.vec3();
     for (int i = 0; i < 3; ++i)
-      if (!(o.size[i] > 0.0))
+      if (!(o.size[i] > 0.0 && o.size[i] <= kMaxSize))
         fail(v.source(), size.path() + "[" + std::to_string(i) + "]", size.mark(),
-             "box edge lengths must be > 0, got " + Fmt::fmt(o.size[i]));
+             "box edge lengths must be > 0 and at most 1e5 m, got " + Fmt::fmt(o.size[i]));
     m.number("yaw", o.yaw);
   } else if (type == "sphere") {
     o.shape = ObstacleShape::Sphere;
     o.center = m.require("center").vec3();
     o.radius = m.require("radius").number();
-    m.positive("radius", o.radius);
+    m.positiveAtMost("radius", o.radius, kMaxSize);
   } else {
     o.shape = ObstacleShape::Convex;
     const Value verts = m.require("vertices");

@@ -20,9 +20,11 @@
 #include <fcl/narrowphase/distance.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -327,7 +329,20 @@ bool broadPhaseCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, vo
 
 }  // namespace
 
+namespace {
+void checkExtent(const Obstacle& o) {
+  const Aabb box = bounds(o);
+  const double reach = std::max(box.min.cwiseAbs().maxCoeff(), box.max.cwiseAbs().maxCoeff());
+  if (reach <= DistanceField::kMaxExtent) return;
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "' reaches %g m from the origin, beyond the supported %g m", reach,
+                DistanceField::kMaxExtent);
+  throw std::invalid_argument("distance field: obstacle '" + o.name + buf);
+}
+}  // namespace
+
 DistanceField::DistanceField(std::vector<Obstacle> obstacles) : impl_(std::make_unique<Impl>()) {
+  for (const auto& o : obstacles) checkExtent(o);
   impl_->obstacles = std::move(obstacles);
   impl_->bodies.reserve(impl_->obstacles.size());
   std::vector<fcl::CollisionObjectd*> objects;

@@ -315,6 +315,27 @@ TEST(ScenarioLoaderErrors, ZeroSphereRadius) {
   expectError(yaml, "map.obstacles[0].radius", "radius: 0", "must be > 0");
 }
 
+// Geometry far beyond any map passed validation and then crashed the broad phase of a run.
+TEST(ScenarioLoaderErrors, ObstacleFarBeyondAnyMap) {
+  const std::string yaml = kMinimal +
+                           "map:\n  obstacles:\n    - {type: box, center: [3, 3, 1], size: [1, 1, 1]}\n"
+                           "    - {type: box, center: [2e154, 0, 1.5], size: [1, 1, 1]}\n";
+  expectError(yaml, "map.obstacles[1].center[0]", "2e154", "must be within +-1e6 m");
+}
+
+TEST(ScenarioLoaderErrors, HugeObstacleSizes) {
+  expectError(kMinimal + "map:\n  obstacles:\n    - {type: sphere, center: [3, 3, 1], radius: 1e200}\n",
+              "map.obstacles[0].radius", "radius: 1e200", "at most 100000");
+  expectError(kMinimal + "map:\n  obstacles:\n    - {type: box, center: [3, 3, 1], size: [1, 2e5, 1]}\n",
+              "map.obstacles[0].size[1]", "2e5", "at most 1e5 m");
+}
+
+TEST(ScenarioLoaderErrors, StartFarBeyondAnyMap) {
+  const std::string yaml =
+      "name: t\nstart: {position: [0, -1.1e6, 1.5]}\ngoal: {position: [5, 0, 1.5]}\n" + kFormation;
+  expectError(yaml, "start.position[1]", "-1.1e6", "must be within +-1e6 m");
+}
+
 TEST(ScenarioLoaderErrors, KeyNotForThisShape) {
   const std::string yaml =
       kMinimal + "map:\n  obstacles:\n    - {type: sphere, center: [3, 3, 1], size: [1, 1, 1]}\n";

@@ -99,6 +99,17 @@ TEST(DistanceField, EmptyFieldIsInfinitelyFar) {
   EXPECT_EQ(r.obstacle, -1);
 }
 
+// An obstacle far beyond any map once crashed inside the broad phase's tree; it is refused instead.
+TEST(DistanceField, RefusesAnObstacleBeyondTheSupportedExtent) {
+  const std::vector<Obstacle> far = {makeBox("near", {2.5, 3, 1.5}, {1, 1, 1}),
+                                     makeBox("far", {2e154, 0, 1.5}, {1, 1, 1}),
+                                     makeSphere("ball", {2.5, -3, 1.5}, 0.5)};
+  EXPECT_THROW(DistanceField{far}, std::invalid_argument);
+  EXPECT_THROW(DistanceField({makeSphere("huge", {0, 0, 0}, 1e200)}), std::invalid_argument);
+  const DistanceField edge({makeBox("edge", {DistanceField::kMaxExtent - 1, 0, 0}, {1, 1, 1})});
+  EXPECT_FALSE(edge.empty());
+}
+
 TEST(DistanceField, AxisAlignedBoxFaceEdgeCornerInside) {
   const DistanceField f({makeBox("b", {1, 2, 3}, {2, 4, 6})});  // x in [0,2], y in [0,4], z in [0,6]
   EXPECT_FALSE(f.empty());

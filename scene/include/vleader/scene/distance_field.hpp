@@ -21,6 +21,12 @@ struct DistanceResult {
 /// With no obstacles every query returns +infinity and obstacle = -1.
 class DistanceField {
  public:
+  /// Farthest an obstacle's bounds may reach from the origin [m]: beyond it the broad phase's
+  /// squared extents overflow and its tree cannot be built (scenario files allow far less).
+  static constexpr double kMaxExtent = 1e12;
+
+  /// Throws std::invalid_argument naming the obstacle whose bounds are not finite or reach
+  /// beyond kMaxExtent.
   explicit DistanceField(std::vector<Obstacle> obstacles);
   ~DistanceField();
   DistanceField(DistanceField&&) noexcept;

@@ -1,0 +1,50 @@
+#pragma once
+// Runs the real vleader binary for integration tests: exit code and everything it printed.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace vleader::test {
+
+/// A fresh, empty directory under the system's temporary directory, unique to this process.
+inline std::filesystem::path scratchDir(const std::string& name) {
+  const auto p =
+      std::filesystem::temp_directory_path() / ("vleader_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(p);
+  std::filesystem::create_directories(p);
+  return p;
+}
+
+inline std::string readText(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+inline void writeText(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+/// `vleader ARGS` (ARGS already quoted for the shell) with stdin from /dev/null; its exit code,
+/// or -1 when a signal ended it. `output` receives stdout and stderr together.
+inline int runVleader(const std::string& args, std::string* output = nullptr) {
+  static std::atomic<int> calls{0};
+  const auto log = std::filesystem::temp_directory_path() /
+                   ("vleader_run_" + std::to_string(::getpid()) + "_" + std::to_string(calls++) + ".log");
+  const std::string cmd =
+      std::string(VLEADER_BINARY) + " " + args + " < /dev/null > " + log.string() + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  if (output) *output = readText(log);
+  std::filesystem::remove(log);
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+}  // namespace vleader::test
