@@ -86,6 +86,9 @@ VLEADER_COMMAND(
       return [a, &g]() {
         a->options.up_axis = a->up == "auto" ? 'a' : a->up[0];
         a->options.fail_on_uncovered = !a->allow_uncovered;
+        // Refused output paths are bad input before the (long) import, not after it.
+        resolveOutputFile(a->output);
+        if (!a->preview.empty()) resolveOutputFile(a->preview);
         const ImportResult r = importMesh(a->mesh, a->options);
         for (const auto& w : r.warnings) std::cerr << "vleader: warning: " << w << "\n";
         if (!r.coverage_ok)

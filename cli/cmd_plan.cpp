@@ -8,6 +8,7 @@
 #include "figures_hook.hpp"
 #include "result_files.hpp"
 #include "solver_option.hpp"
+#include "vleader/common/atomic_file.hpp"
 #include "vleader/planner/leader_planner.hpp"
 #include "vleader/scenarios/scenario_loader.hpp"
 #include "vleader/scenarios/scenario_setup.hpp"
@@ -45,6 +46,7 @@ std::string upper(std::string text) {
 
 int runPlan(const std::string& scenario_path, const std::string& out_dir, bool figures,
             const GlobalOptions& g, const std::string& solver) {
+  checkOutputDirectory(out_dir);
   Scenario s = loadScenario(scenario_path);
   applySolverOption(solver, s);
   // A global plan knows the whole map, including obstacles that a flight discovers later; the

@@ -129,6 +129,7 @@ nlohmann::json metricsJson(const Scenario& s, const FlightResult& r) {
 
 int runFlight(const std::string& scenario_path, const std::string& out_dir, bool figures,
               const GlobalOptions& g, const std::string& solver) {
+  checkOutputDirectory(out_dir);
   Scenario s = loadScenario(scenario_path);
   applySolverOption(solver, s);
   const FlightResult r = flyFormation(flightSetup(s));

@@ -265,6 +265,7 @@ int runStats(const StatsArgs& a, const GlobalOptions& g) {
   b.shard = o.shard;
 
   const std::string dir = a.out;
+  checkOutputDirectory(dir);
   fs::create_directories(dir);
   const std::string batch_file = dir + "/batch.json";
   const std::string partial_file = dir + "/runs.partial.csv";
@@ -389,6 +390,7 @@ int runMerge(const MergeArgs& a, const GlobalOptions& g) {
                 std::to_string(b.runs * b.weights.size()) +
                 " results (run@weight) are missing; a shard not given or not finished? " + list);
   }
+  checkOutputDirectory(a.out);
   fs::create_directories(a.out);
   const int infeasible = writeOutputs(a.out, b, all, !a.no_figures, g);
   info(g, "stats-merge: " + std::to_string(all.size()) + " runs from " + std::to_string(a.dirs.size()) +

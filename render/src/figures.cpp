@@ -9,6 +9,7 @@
 #include "layout.hpp"
 #include "plot_internal.hpp"
 #include "views.hpp"
+#include "vleader/common/atomic_file.hpp"
 #include "vleader/render/image.hpp"
 #include "vleader/render/plot.hpp"
 
@@ -242,6 +243,7 @@ std::vector<VerticalLine> eventLines(const ResultData& d) {
 std::vector<std::string> renderResultFigures(const ResultData& d, const FigureOptions& opt,
                                              const std::string& out_dir) {
   namespace fs = std::filesystem;
+  checkOutputDirectory(out_dir);
   fs::create_directories(out_dir);
   std::vector<std::string> written;
   const auto path = [&](const char* name) { return (fs::path(out_dir) / name).string(); };

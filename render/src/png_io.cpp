@@ -1,12 +1,11 @@
 #include <png.h>
-#include <unistd.h>
 
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 #include <stdexcept>
 #include <string>
 
+#include "vleader/common/atomic_file.hpp"
 #include "vleader/common/input_error.hpp"
 #include "vleader/render/image.hpp"
 
@@ -22,11 +21,9 @@ struct FileCloser {
 }  // namespace
 
 void writePng(const Image& image, const std::string& path) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  if (target.has_parent_path()) fs::create_directories(target.parent_path());
   // Temporary name + rename (docs/outputs.md): an interrupted write never leaves a truncated PNG.
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  const AtomicTarget target = prepareAtomicWrite(path);
+  const std::string& tmp = target.temporary;
   {
     std::unique_ptr<std::FILE, FileCloser> f(std::fopen(tmp.c_str(), "wb"));
     if (!f) throw std::runtime_error("cannot write " + path);
@@ -68,12 +65,7 @@ void writePng(const Image& image, const std::string& path) {
       throw std::runtime_error("cannot write " + path);
     }
   }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write " + path + ": " + ec.message());
-  }
+  commitAtomicWrite(target);
 }
 
 Image readPng(const std::string& path) {

@@ -2,6 +2,7 @@
 // destroyed file, and exit code 2 only for input that is really bad.
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +16,14 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+
+const std::string kMesh = quoted(fs::path(VLEADER_SHARED_MESHES) / "box_1x2x3.stl");
+
+const char* kSmallScenario =
+    "name: small\nstart: {position: [0, 0, 1.5], yaw: 0}\ngoal: {position: [3, 0, 1.5], tolerance: 0.3}\n"
+    "formation:\n  followers:\n    - {p: 0.5, q: 0.4, r: 0}\nsimulation: {max_time: 30}\n";
+
+bool isCharacterDevice(const fs::path& p) { return fs::status(p).type() == fs::file_type::character; }
 
 // 50 followers in single file behind the leader: SLSQP's subproblem breaks down on the long
 // column and once handed the follower problem a NaN iterate, which ended as "bad input".
@@ -55,6 +64,70 @@ TEST(HostileInput, FarObstacleIsBadInputForEveryCommand) {
     EXPECT_NE(out.find("map.obstacles[0].center[0]"), std::string::npos) << out;
     EXPECT_FALSE(fs::exists(dir / ("out_" + cmd))) << cmd;
   }
+}
+
+// The atomic write renamed its temporary file over whatever the output path named.
+TEST(HostileOutput, DeviceNodeIsRefusedAndLeftAlone) {
+  ASSERT_TRUE(isCharacterDevice("/dev/null"));
+  std::string out;
+  EXPECT_EQ(runVleader("import " + kMesh + " -o /dev/null", &out), 2) << out;
+  EXPECT_NE(out.find("/dev/null"), std::string::npos) << out;
+  EXPECT_TRUE(isCharacterDevice("/dev/null"));
+  const fs::path dir = scratchDir("device_out");
+  writeText(dir / "small.yaml", kSmallScenario);
+  EXPECT_EQ(runVleader("run " + quoted(dir / "small.yaml") + " -o /dev/null --no-figures", &out), 2) << out;
+  EXPECT_EQ(runVleader("plan " + quoted(dir / "small.yaml") + " -o /dev/null --no-figures", &out), 2) << out;
+  EXPECT_TRUE(isCharacterDevice("/dev/null"));
+}
+
+TEST(HostileOutput, FifoIsRefusedAndLeftAlone) {
+  const fs::path dir = scratchDir("fifo_out");
+  ASSERT_EQ(::mkfifo((dir / "pipe").c_str(), 0600), 0);
+  writeText(dir / "small.yaml", kSmallScenario);
+  std::string out;
+  EXPECT_EQ(runVleader("import " + kMesh + " -o " + quoted(dir / "pipe"), &out), 2) << out;
+  EXPECT_NE(out.find("FIFO"), std::string::npos) << out;
+  EXPECT_EQ(
+      runVleader("run " + quoted(dir / "small.yaml") + " -o " + quoted(dir / "pipe") + " --no-figures", &out),
+      2)
+      << out;
+  EXPECT_EQ(fs::status(dir / "pipe").type(), fs::file_type::fifo);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 2) << "stray files";
+}
+
+TEST(HostileOutput, DirectoryIsRefusedAsAMapFile) {
+  const fs::path dir = scratchDir("dir_out");
+  fs::create_directories(dir / "map.yaml");
+  std::string out;
+  EXPECT_EQ(runVleader("import " + kMesh + " -o " + quoted(dir / "map.yaml"), &out), 2) << out;
+  EXPECT_TRUE(fs::is_directory(dir / "map.yaml"));
+  EXPECT_TRUE(fs::is_empty(dir / "map.yaml"));
+}
+
+// A symbolic link is written through: its target gets the new content, the link stays a link.
+TEST(HostileOutput, SymlinkIsWrittenThrough) {
+  const fs::path dir = scratchDir("symlink_out");
+  fs::create_directories(dir / "maps");
+  writeText(dir / "maps" / "real.yaml", "old\n");
+  fs::create_symlink("maps/real.yaml", dir / "link.yaml");
+  std::string out;
+  ASSERT_EQ(runVleader("import " + kMesh + " -o " + quoted(dir / "link.yaml"), &out), 0) << out;
+  EXPECT_TRUE(fs::is_symlink(dir / "link.yaml"));
+  EXPECT_EQ(fs::read_symlink(dir / "link.yaml"), fs::path("maps/real.yaml"));
+  EXPECT_NE(readText(dir / "maps" / "real.yaml").find("obstacles:"), std::string::npos);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 2) << "stray files";
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir / "maps"), fs::directory_iterator()), 1)
+      << "stray files";
+
+  // -o DIR through a link to a directory writes the results into that directory.
+  fs::create_directories(dir / "results");
+  fs::create_directory_symlink("results", dir / "results_link");
+  writeText(dir / "small.yaml", kSmallScenario);
+  const int rc = runVleader(
+      "run " + quoted(dir / "small.yaml") + " -o " + quoted(dir / "results_link") + " --no-figures", &out);
+  EXPECT_TRUE(rc == 0 || rc == 1) << out;
+  EXPECT_TRUE(fs::is_symlink(dir / "results_link"));
+  EXPECT_TRUE(fs::is_regular_file(dir / "results" / "metrics.json")) << out;
 }
 
 }  // namespace
