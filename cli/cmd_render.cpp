@@ -2,11 +2,9 @@
 // its logs (no planning) into DIR/figures/.
 
 #include <filesystem>
-#include <iostream>
 #include <memory>
 
 #include "command.hpp"
-#include "vleader/common/input_error.hpp"
 #include "vleader/render/figures.hpp"
 #include "vleader/render/result_data.hpp"
 
@@ -40,25 +38,17 @@ VLEADER_COMMAND("render", "Redraw every figure of a result directory (no plannin
                       ->check(CLI::Range(0, 100))
                       ->capture_default_str();
                   return [a, &g]() {
-                    try {
-                      const render::ResultData data = render::readResultDirectory(a->dir);
-                      render::FigureOptions opt;
-                      opt.width = a->width;
-                      opt.height = a->height;
-                      opt.azimuth_deg = a->azimuth;
-                      opt.elevation_deg = a->elevation;
-                      opt.snapshots = a->snapshots;
-                      const auto out = (std::filesystem::path(a->dir) / "figures").string();
-                      const auto files = render::renderResultFigures(data, opt, out);
-                      for (const auto& f : files) info(g, "wrote " + f);
-                      return int(kSuccess);
-                    } catch (const InputError& e) {
-                      std::cerr << "vleader render: " << e.what() << "\n";
-                      return int(kBadInput);
-                    } catch (const std::exception& e) {
-                      std::cerr << "vleader render: " << e.what() << "\n";
-                      return int(kFlightFailed);
-                    }
+                    const render::ResultData data = render::readResultDirectory(a->dir);
+                    render::FigureOptions opt;
+                    opt.width = a->width;
+                    opt.height = a->height;
+                    opt.azimuth_deg = a->azimuth;
+                    opt.elevation_deg = a->elevation;
+                    opt.snapshots = a->snapshots;
+                    const auto out = (std::filesystem::path(a->dir) / "figures").string();
+                    const auto files = render::renderResultFigures(data, opt, out);
+                    for (const auto& f : files) info(g, "wrote " + f);
+                    return int(kSuccess);
                   };
                 });
 

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "vleader/common/input_error.hpp"
 #include "vleader/scenarios/scenario_loader.hpp"
 
 namespace vleader::cli {
@@ -42,7 +43,7 @@ VLEADER_COMMAND("scenarios", "List the built-in scenarios (the files under scena
                       try {
                         const Scenario s = loadScenario(f.string());
                         std::cout << f.stem().string() << "\t" << s.description << "\n";
-                      } catch (const std::exception& e) {
+                      } catch (const InputError& e) {
                         std::cout << f.stem().string() << "\t(invalid: " << e.what() << ")\n";
                       }
                     }

@@ -9,10 +9,9 @@
 #include <string>
 #include <vector>
 
-namespace vleader::cli {
+#include "vleader/common/exit_code.hpp"
 
-/// Exit codes of docs/outputs.md.
-enum ExitCode : int { kSuccess = 0, kFlightFailed = 1, kBadInput = 2 };
+namespace vleader::cli {
 
 struct GlobalOptions {
   int verbosity = 1;  ///< 0 quiet (-q), 1 normal, 2 verbose (-v)

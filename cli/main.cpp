@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "command.hpp"
-#include "vleader/common/input_error.hpp"
+#include "vleader/common/exit_code.hpp"
 
 namespace vleader::cli {
 
@@ -52,20 +52,12 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
-    return code == 0 ? kSuccess : kBadInput;
+    return code == 0 ? vleader::kSuccess : vleader::kBadInput;
   }
   g.verbosity = quiet ? 0 : (verbose ? 2 : 1);
   for (auto& [sub, run] : commands) {
     if (!sub->parsed()) continue;
-    try {
-      return run();
-    } catch (const vleader::InputError& e) {
-      std::cerr << "vleader: error: " << e.what() << "\n";
-      return kBadInput;
-    } catch (const std::exception& e) {
-      std::cerr << "vleader: error: " << e.what() << "\n";
-      return kBadInput;
-    }
+    return vleader::runCommand(run, std::cerr);
   }
-  return kBadInput;
+  return vleader::kBadInput;
 }

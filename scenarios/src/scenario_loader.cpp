@@ -978,11 +978,8 @@ std::vector<std::string> validateFile(const std::string& path) {
     }
   } catch (const InputError& e) {
     return {e.what()};
-  } catch (const std::exception& e) {
-    return {path + ": " + e.what()};
-  } catch (...) {
-    return {path + ": unknown error"};
   }
+  // Any other exception is a bug of the loader, not a problem of the file: it propagates.
   return {};
 }
 

@@ -26,6 +26,7 @@ enum class VleaderFileKind { Scenario, Map };
 VleaderFileKind detectFileKind(const std::string& path);
 
 /// Validates any file (scenario or map); returns all problems found as one-line messages
+/// (InputError only: any other exception is a bug and propagates)
 /// (the loader stops at the first problem per file, so this is 0 or 1 entries per file).
 std::vector<std::string> validateFile(const std::string& path);
 
