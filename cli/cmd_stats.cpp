@@ -282,11 +282,11 @@ int runStats(const StatsArgs& a, const GlobalOptions& g) {
       throw usage(dir + " holds a different batch (scenario, runs, weights, seed or shard differ: see " +
                   batch_file + "); choose another output directory or delete it");
     if (has_partial) {
-      done = parseRunsCsv(readFile(partial_file), partial_file);
+      done = parseRunsCsv(readFile(partial_file, kMaxLargeInputBytes), partial_file);
     } else {
-      done = parseRunsCsv(readFile(dir + "/runs.csv"), dir + "/runs.csv");
+      done = parseRunsCsv(readFile(dir + "/runs.csv", kMaxLargeInputBytes), dir + "/runs.csv");
       if (fs::exists(dir + "/timing.csv"))
-        applyTimingCsv(readFile(dir + "/timing.csv"), dir + "/timing.csv", done);
+        applyTimingCsv(readFile(dir + "/timing.csv", kMaxLargeInputBytes), dir + "/timing.csv", done);
     }
   }
   writeFileAtomically(batch_file, b.toJson().dump(2) + "\n");
@@ -363,9 +363,9 @@ int runMerge(const MergeArgs& a, const GlobalOptions& g) {
       throw usage(dir + " belongs to a different batch than " + a.dirs.front() +
                   " (scenario, runs, weights or seed differ)");
     if (!batch) batch = b;
-    auto results = parseRunsCsv(readFile(runs_file), runs_file);
+    auto results = parseRunsCsv(readFile(runs_file, kMaxLargeInputBytes), runs_file);
     if (fs::exists(dir + "/timing.csv"))
-      applyTimingCsv(readFile(dir + "/timing.csv"), dir + "/timing.csv", results);
+      applyTimingCsv(readFile(dir + "/timing.csv", kMaxLargeInputBytes), dir + "/timing.csv", results);
     for (const auto& r : results) {
       const auto key = std::make_pair(r.run, formatWeight(r.weight));
       const auto [it, fresh] = seen.emplace(key, dir);

@@ -1,5 +1,7 @@
 #include "vleader/common/atomic_file.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -7,7 +9,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "vleader/common/input_error.hpp"
@@ -128,12 +129,47 @@ void writeFileAtomically(const std::string& path, const std::string& contents) {
   writeFileAtomically(path, [&](std::ostream& out) { out << contents; });
 }
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path, "", 0, 0}, "cannot open file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+namespace {
+/// "64 MiB" for the limits of readFile.
+std::string mebibytes(std::size_t bytes) { return std::to_string(bytes >> 20) + " MiB"; }
+
+struct FdCloser {
+  int fd;
+  ~FdCloser() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+}  // namespace
+
+std::string readFile(const std::string& path, std::size_t max_bytes) {
+  // Non-blocking open: opening a FIFO for reading would otherwise wait for a writer forever.
+  const FdCloser f{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)};
+  if (f.fd < 0) refuse(path, errno == ENOENT ? "file not found" : std::string("cannot read file: ") + std::strerror(errno));
+  struct stat st {};
+  if (::fstat(f.fd, &st) != 0) refuse(path, std::string("cannot read file: ") + std::strerror(errno));
+  if (S_ISDIR(st.st_mode)) refuse(path, "is a directory, not a file");
+  if (!S_ISREG(st.st_mode)) {
+    const auto type = S_ISFIFO(st.st_mode)   ? fs::file_type::fifo
+                      : S_ISCHR(st.st_mode)  ? fs::file_type::character
+                      : S_ISBLK(st.st_mode)  ? fs::file_type::block
+                      : S_ISSOCK(st.st_mode) ? fs::file_type::socket
+                                             : fs::file_type::unknown;
+    refuse(path, "is " + kindOf(type) + ", not a regular file");
+  }
+  if (static_cast<unsigned long long>(st.st_size) > max_bytes)
+    refuse(path, "is " + std::to_string(st.st_size) + " bytes, more than the limit of " + mebibytes(max_bytes) +
+                     " for this kind of file");
+  std::string text(static_cast<std::size_t>(st.st_size), '\0');
+  std::size_t got = 0;
+  while (got < text.size()) {
+    const ssize_t k = ::read(f.fd, text.data() + got, text.size() - got);
+    if (k < 0 && errno == EINTR) continue;
+    if (k < 0) refuse(path, std::string("cannot read file: ") + std::strerror(errno));
+    if (k == 0) break;  // shrank while being read: what is there is what there is
+    got += static_cast<std::size_t>(k);
+  }
+  text.resize(got);
+  return text;
 }
 
 }  // namespace vleader

@@ -104,7 +104,7 @@ LoadedMesh loadMeshFile(const std::string& path, const ImportOptions& options) {
 
   LoadedMesh out;
   out.format = lowerExtension(path);
-  const std::string bytes = readFile(path);
+  const std::string bytes = readFile(path, kMaxLargeInputBytes);
   out.sha256 = sha256Hex(bytes);
 
   Assimp::Importer importer;

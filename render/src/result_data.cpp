@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "vleader/common/atomic_file.hpp"
 #include "vleader/common/input_error.hpp"
 
 namespace vleader::render {
@@ -21,13 +22,7 @@ using nlohmann::json;
   throw InputError({file, key, line, 0}, what);
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, 0, fs::exists(path) ? "cannot read file" : "file not found");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string slurp(const std::string& path) { return readFile(path, kMaxLargeInputBytes); }
 
 std::vector<std::string> splitCsv(const std::string& line) {
   std::vector<std::string> out;

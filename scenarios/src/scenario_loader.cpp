@@ -20,6 +20,7 @@
 #include <set>
 #include <sstream>
 
+#include "vleader/common/atomic_file.hpp"
 #include "vleader/common/input_error.hpp"
 
 namespace vleader {
@@ -308,20 +309,13 @@ YAML::Node parseText(const std::string& text, const Source& src) {
 
 std::string readFile(const std::string& path, const std::string& path_for_errors, const std::string& key_path,
                      const YAML::Mark& mark, const Source* includer) {
-  std::error_code ec;
-  const bool exists = fs::exists(path, ec);
-  const bool dir = exists && fs::is_directory(path, ec);
-  std::ifstream in(path, std::ios::binary);
-  if (!exists || dir || !in) {
-    const std::string what = !exists ? "file not found: " + path
-                             : dir   ? "is a directory, not a file: " + path
-                                     : "cannot read file: " + path;
+  try {
+    return vleader::readFile(path, kMaxTextInputBytes);
+  } catch (const InputError& e) {
+    const std::string what = e.problem() + ": " + path;
     if (includer) fail(*includer, key_path, mark, what);
     throw InputError(InputLocation{path_for_errors, "", 0, 0}, what);
   }
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
 }
 
 Value topLevel(const YAML::Node& root, const Source& src) {

@@ -66,6 +66,32 @@ TEST(HostileInput, FarObstacleIsBadInputForEveryCommand) {
   }
 }
 
+// validate blocked forever on a FIFO (as the scenario or as a map include) and read /dev/zero
+// until it had taken 2 GB; every input that is not a regular file of bounded size is refused at once.
+TEST(HostileInput, SpecialAndHugeInputFilesAreRefusedAtOnce) {
+  const fs::path dir = scratchDir("special_in");
+  ASSERT_EQ(::mkfifo((dir / "pipe.yaml").c_str(), 0600), 0);
+  writeText(
+      dir / "includes_pipe.yaml",
+      "name: inc\nmap: {include: pipe.yaml}\nstart: {position: [0, 0, 1]}\ngoal: {position: [3, 0, 1]}\n"
+      "formation: {followers: [{p: 0.5, q: 0}]}\n");
+  fs::resize_file((writeText(dir / "huge.yaml", ""), dir / "huge.yaml"), (std::uintmax_t(64) << 20) + 1);
+  for (const fs::path& in :
+       {dir / "pipe.yaml", dir / "includes_pipe.yaml", fs::path("/dev/zero"), dir, dir / "huge.yaml"}) {
+    std::string out;
+    EXPECT_EQ(runVleader("validate " + quoted(in), &out), 2) << in << ": " << out;
+    EXPECT_NE(out.find(in.filename() == "includes_pipe.yaml" ? "pipe.yaml" : in.string()), std::string::npos)
+        << out;
+    EXPECT_LT(out.size(), 400u) << out;
+  }
+  std::string out;
+  EXPECT_EQ(runVleader("run " + quoted(dir / "pipe.yaml") + " -o " + quoted(dir / "out"), &out), 2) << out;
+  EXPECT_EQ(runVleader("import " + quoted(dir / "pipe.yaml") + " -o " + quoted(dir / "map.yaml"), &out), 2)
+      << out;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  EXPECT_FALSE(fs::exists(dir / "map.yaml"));
+}
+
 // The atomic write renamed its temporary file over whatever the output path named.
 TEST(HostileOutput, DeviceNodeIsRefusedAndLeftAlone) {
   ASSERT_TRUE(isCharacterDevice("/dev/null"));

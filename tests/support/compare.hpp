@@ -15,11 +15,11 @@ enum class Tol { Absolute, Relative };
 
 /// Relative: |a − b| ≤ tol · max(1, |b|) per entry (the 1 keeps entries near zero absolute).
 template <class A, class B>
-::testing::AssertionResult compareMatrices(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b, double tol,
-                                           Tol mode = Tol::Absolute) {
+::testing::AssertionResult compareMatrices(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b,
+                                           double tol, Tol mode = Tol::Absolute) {
   if (a.rows() != b.rows() || a.cols() != b.cols())
-    return ::testing::AssertionFailure() << "size " << a.rows() << "x" << a.cols() << " vs " << b.rows() << "x"
-                                         << b.cols();
+    return ::testing::AssertionFailure()
+           << "size " << a.rows() << "x" << a.cols() << " vs " << b.rows() << "x" << b.cols();
   double worst = 0.0;
   Eigen::Index wr = 0, wc = 0;
   for (Eigen::Index r = 0; r < a.rows(); ++r)

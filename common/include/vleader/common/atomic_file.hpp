@@ -4,6 +4,7 @@
 // allowed to destroy what is not a regular file: a device, FIFO, socket or directory in its place
 // is refused, and a symbolic link is written through (its target is replaced, the link stays).
 
+#include <cstddef>
 #include <functional>
 #include <iosfwd>
 #include <string>
@@ -40,7 +41,15 @@ void writeFileAtomically(const std::string& path, const std::function<void(std::
 /// Same for a ready string.
 void writeFileAtomically(const std::string& path, const std::string& contents);
 
-/// Reads a whole file; throws InputError naming the file when it cannot be read.
-std::string readFile(const std::string& path);
+/// Largest text input (scenario, map and batch files) readFile accepts: far beyond any
+/// real one, and a bound on the memory a hostile file can take.
+constexpr std::size_t kMaxTextInputBytes = std::size_t(64) << 20;
+/// Largest mesh (`vleader import`) and result log (`vleader render`) readFile is asked to accept.
+constexpr std::size_t kMaxLargeInputBytes = std::size_t(1) << 30;
+
+/// Reads a whole input file. Throws InputError naming the file, at once and without blocking,
+/// when it is missing, not a regular file (a directory, FIFO, device or socket), larger than
+/// `max_bytes`, or unreadable; InputError::problem() is the bare reason.
+std::string readFile(const std::string& path, std::size_t max_bytes = kMaxTextInputBytes);
 
 }  // namespace vleader
