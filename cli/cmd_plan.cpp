@@ -74,8 +74,9 @@ int runPlan(const std::string& scenario_path, const std::string& out_dir, bool f
 
   namespace fs = std::filesystem;
   fs::create_directories(out_dir);
-  writeTrajectoryCsv(out_dir + "/trajectory.csv", rows);
-  writeSceneJson(out_dir + "/scene.json", s, {});
+  ResultDirectory out(out_dir);
+  writeTrajectoryCsv(out.file("trajectory.csv"), rows);
+  writeSceneJson(out.file("scene.json"), s, {});
   nlohmann::json m = planMetrics(s, plan);
   // A feasible plan the solver did not bring to a KKT point (iteration or time cap, a plateau,
   // a numerical failure) is written, but is no success.
@@ -90,8 +91,9 @@ int runPlan(const std::string& scenario_path, const std::string& out_dir, bool f
   m["steps"] = 1;
   m["initial"] = planMetrics(s, before);
   m["message"] = plan.summary.message;
-  writeJson(out_dir + "/metrics.json", m);
-  writeMrsTrajectory(out_dir + "/mrs/leader.txt", rows, "leader");
+  writeJson(out.file("metrics.json"), m);
+  writeMrsTrajectory(out.file("mrs/leader.txt"), rows, "leader");
+  out.removeStale();
   if (figures) renderFiguresFor(out_dir, s.render, g);
 
   info(g, "plan: " + (status == "success" ? status : upper(status)) + " (" + plan.summary.message + "), " +

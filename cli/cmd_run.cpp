@@ -139,14 +139,16 @@ int runFlight(const std::string& scenario_path, const std::string& out_dir, bool
   rows.reserve(r.rows.size());
   for (const auto& row : r.rows)
     rows.push_back({row.t, robotName(row.robot), row.pose, row.vt, row.vn, row.omega});
-  writeTrajectoryCsv(out_dir + "/trajectory.csv", rows);
-  writeSceneJson(out_dir + "/scene.json", s, r.discovered_at);
-  writeJson(out_dir + "/events.json", eventsJson(r));
-  writeObjectives(out_dir + "/objectives.csv", r);
+  ResultDirectory out(out_dir);
+  writeTrajectoryCsv(out.file("trajectory.csv"), rows);
+  writeSceneJson(out.file("scene.json"), s, r.discovered_at);
+  writeJson(out.file("events.json"), eventsJson(r));
+  writeObjectives(out.file("objectives.csv"), r);
   const nlohmann::json m = metricsJson(s, r);
-  writeJson(out_dir + "/metrics.json", m);
+  writeJson(out.file("metrics.json"), m);
   for (int i = 0; i <= static_cast<int>(r.follower_max_deviation.size()); ++i)
-    writeMrsTrajectory(out_dir + "/mrs/" + robotName(i) + ".txt", rows, robotName(i));
+    writeMrsTrajectory(out.file("mrs/" + robotName(i) + ".txt"), rows, robotName(i));
+  out.removeStale();
   if (figures) renderFiguresFor(out_dir, s.render, g);
 
   const std::string status = m["status"].get<std::string>();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <ostream>
 
 #include "vleader/common/atomic_file.hpp"
@@ -19,6 +20,28 @@ void put(std::ostream& o, double v, const char* f = "%.6f") {
 }
 nlohmann::json vec(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
 }  // namespace
+
+std::string ResultDirectory::file(const std::string& relative) {
+  written_.insert(relative);
+  return dir_ + "/" + relative;
+}
+
+void ResultDirectory::removeStale() const {
+  namespace fs = std::filesystem;
+  std::vector<std::string> owned = {"trajectory.csv", "scene.json", "metrics.json", "events.json",
+                                    "objectives.csv"};
+  for (const auto& [sub, ext] : {std::pair<const char*, const char*>{"mrs", ".txt"}, {"figures", ".png"}}) {
+    std::error_code ec;
+    for (fs::directory_iterator it(fs::path(dir_) / sub, ec), end; !ec && it != end; it.increment(ec))
+      if (it->path().extension() == ext) owned.push_back(std::string(sub) + "/" + it->path().filename().string());
+  }
+  for (const auto& name : owned) {
+    const fs::path p = fs::path(dir_) / name;
+    std::error_code ec;
+    // Only regular files: a link or anything else of that name is not one of ours.
+    if (!written_.count(name) && fs::is_regular_file(fs::symlink_status(p, ec))) fs::remove(p, ec);
+  }
+}
 
 void writeTrajectoryCsv(const std::string& path, const std::vector<TrajectoryRow>& rows) {
   writeFileAtomically(path, [&](std::ostream& o) {

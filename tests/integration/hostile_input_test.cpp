@@ -19,9 +19,10 @@ std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
 
 const std::string kMesh = quoted(fs::path(VLEADER_SHARED_MESHES) / "box_1x2x3.stl");
 
+// The followers come last, so that a test may append more.
 const char* kSmallScenario =
     "name: small\nstart: {position: [0, 0, 1.5], yaw: 0}\ngoal: {position: [3, 0, 1.5], tolerance: 0.3}\n"
-    "formation:\n  followers:\n    - {p: 0.5, q: 0.4, r: 0}\nsimulation: {max_time: 30}\n";
+    "simulation: {max_time: 30}\nformation:\n  followers:\n    - {p: 0.5, q: 0.4, r: 0}\n";
 
 bool isCharacterDevice(const fs::path& p) { return fs::status(p).type() == fs::file_type::character; }
 
@@ -128,6 +129,43 @@ TEST(HostileOutput, DirectoryIsRefusedAsAMapFile) {
   EXPECT_EQ(runVleader("import " + kMesh + " -o " + quoted(dir / "map.yaml"), &out), 2) << out;
   EXPECT_TRUE(fs::is_directory(dir / "map.yaml"));
   EXPECT_TRUE(fs::is_empty(dir / "map.yaml"));
+}
+
+// A second run into the same directory left the first run's mrs/f2.txt and figures beside the
+// new results; only vleader's own file names are removed, never other files.
+TEST(HostileOutput, SecondResultLeavesNoFileOfTheFirst) {
+  const fs::path dir = scratchDir("stale");
+  writeText(dir / "three.yaml", std::string(kSmallScenario) +
+                                    "    - {p: 0.5, q: -0.4, r: 0}\n"
+                                    "    - {p: 1.0, q: 0, r: 0}\n");
+  writeText(dir / "one.yaml", kSmallScenario);
+  const fs::path out = dir / "out";
+  std::string log;
+  int rc = runVleader("run " + quoted(dir / "three.yaml") + " -o " + quoted(out), &log);
+  ASSERT_TRUE(rc == 0 || rc == 1) << log;
+  ASSERT_TRUE(fs::exists(out / "mrs" / "f3.txt"));
+  ASSERT_FALSE(fs::is_empty(out / "figures"));
+  writeText(out / "notes.txt", "mine\n");
+  writeText(out / "mrs" / "readme.md", "mine\n");
+  fs::create_symlink("notes.txt", out / "mrs" / "f9.txt");
+
+  rc = runVleader("run " + quoted(dir / "one.yaml") + " -o " + quoted(out) + " --no-figures", &log);
+  ASSERT_TRUE(rc == 0 || rc == 1) << log;
+  EXPECT_TRUE(fs::exists(out / "mrs" / "f1.txt"));
+  EXPECT_FALSE(fs::exists(out / "mrs" / "f2.txt"));
+  EXPECT_FALSE(fs::exists(out / "mrs" / "f3.txt"));
+  EXPECT_TRUE(fs::is_empty(out / "figures"));
+  EXPECT_EQ(readText(out / "notes.txt"), "mine\n");
+  EXPECT_EQ(readText(out / "mrs" / "readme.md"), "mine\n");
+  EXPECT_TRUE(fs::is_symlink(out / "mrs" / "f9.txt"));
+
+  rc = runVleader("plan " + quoted(dir / "one.yaml") + " -o " + quoted(out) + " --no-figures", &log);
+  ASSERT_TRUE(rc == 0 || rc == 1) << log;
+  EXPECT_FALSE(fs::exists(out / "events.json"));
+  EXPECT_FALSE(fs::exists(out / "objectives.csv"));
+  EXPECT_FALSE(fs::exists(out / "mrs" / "f1.txt"));
+  EXPECT_TRUE(fs::exists(out / "mrs" / "leader.txt"));
+  EXPECT_TRUE(fs::exists(out / "metrics.json"));
 }
 
 // A symbolic link is written through: its target gets the new content, the link stays a link.
