@@ -32,6 +32,17 @@ constexpr double kPi = 3.14159265358979323846;
 // city's size. They keep the geometry far inside what the distance service computes exactly.
 constexpr double kMaxCoordinate = 1e6;  // [m]
 constexpr double kMaxSize = 1e5;        // [m] edge lengths, radii, distances
+// The rest bound the work and memory of a run: every duration, speed, rate and weight, and every
+// list whose length multiplies a problem's size.
+constexpr double kMaxAngle = 2 * kPi;   // [rad] yaw
+constexpr double kMaxTime = 1e5;        // [s] durations, time limits
+constexpr double kMaxSpeed = 1e3;       // [m/s], also [m/s^2] for accelerations
+constexpr double kMaxRate = 100.0;      // [rad/s], [rad/s^2]
+constexpr double kMaxWeight = 1e9;      // objective weights and penalty factors
+constexpr long long kMaxSimulationSteps = 20000;  // simulation.max_time / planner.dt
+constexpr size_t kMaxFollowers = 100;
+constexpr size_t kMaxObstacles = 100000;  // per obstacle list
+constexpr size_t kMaxPoints = 10000;      // vertices of a convex obstacle, waypoints, controls
 
 /// The file being read: its name for messages and the directory includes resolve against.
 struct Source {
@@ -173,8 +184,10 @@ class Value {
     return s;
   }
 
-  std::vector<Value> list() const {
+  std::vector<Value> list(size_t max_items = std::numeric_limits<size_t>::max()) const {
     if (!node_.IsSequence()) fail("expected a list, got " + describe());
+    if (node_.size() > max_items)
+      fail("at most " + std::to_string(max_items) + " items, got " + std::to_string(node_.size()));
     std::vector<Value> out;
     for (size_t i = 0; i < node_.size(); ++i)
       out.emplace_back(*src_, node_[i], path_ + "[" + std::to_string(i) + "]", mark_);
@@ -393,6 +406,7 @@ ReadObstacle readObstacle(const Value& v) {
         fail(v.source(), size.path() + "[" + std::to_string(i) + "]", size.mark(),
              "box edge lengths must be > 0 and at most 1e5 m, got " + Fmt::fmt(o.size[i]));
     m.number("yaw", o.yaw);
+    m.range("yaw", o.yaw, -kMaxAngle, kMaxAngle);
   } else if (type == "sphere") {
     o.shape = ObstacleShape::Sphere;
     o.center = m.require("center").vec3();
@@ -401,7 +415,7 @@ ReadObstacle readObstacle(const Value& v) {
   } else {
     o.shape = ObstacleShape::Convex;
     const Value verts = m.require("vertices");
-    for (const auto& p : verts.list()) o.points.push_back(p.vec3());
+    for (const auto& p : verts.list(kMaxPoints)) o.points.push_back(p.vec3());
     if (o.points.size() < 4)
       verts.fail("a convex obstacle needs at least 4 points, got " + std::to_string(o.points.size()));
     if (!spansVolume(o.points))
@@ -412,17 +426,18 @@ ReadObstacle readObstacle(const Value& v) {
   if (auto t = m.get("discovered_at")) {
     o.discovered_at = t->number();
     m.nonNegative("discovered_at", *o.discovered_at);
+    m.range("discovered_at", *o.discovered_at, 0.0, kMaxTime);
   }
   if (auto d = m.get("discovered_within")) {
     o.discovered_within = d->number();
-    m.positive("discovered_within", *o.discovered_within);
+    m.positiveAtMost("discovered_within", *o.discovered_within, kMaxSize);
   }
   return r;
 }
 
 std::vector<ReadObstacle> readObstacleList(const Value& v) {
   std::vector<ReadObstacle> out;
-  for (const auto& item : v.list()) out.push_back(readObstacle(item));
+  for (const auto& item : v.list(kMaxObstacles)) out.push_back(readObstacle(item));
   return out;
 }
 
@@ -479,23 +494,24 @@ void readStart(const Value& v, Scenario& s) {
   const Mapping m(v, {"position", "yaw"});
   s.start.position = m.require("position").vec3();
   m.number("yaw", s.start.yaw);
+  m.range("yaw", s.start.yaw, -kMaxAngle, kMaxAngle);
 }
 
 void readGoal(const Value& v, Scenario& s) {
   const Mapping m(v, {"position", "tolerance"});
   s.goal = m.require("position").vec3();
   m.number("tolerance", s.goal_tolerance);
-  m.positive("tolerance", s.goal_tolerance);
+  m.positiveAtMost("tolerance", s.goal_tolerance, kMaxSize);
 }
 
 void readFormation(const Value& v, Scenario& s) {
   const Mapping m(v, {"safety_radius", "followers"});
   if (auto r = m.get("safety_radius")) {
     s.formation.safety_radius = r->number();
-    m.nonNegative("safety_radius", s.formation.safety_radius);
+    m.range("safety_radius", s.formation.safety_radius, 0.0, kMaxSize);
   }
   const Value list = m.require("followers");
-  const auto items = list.list();
+  const auto items = list.list(kMaxFollowers);
   if (items.empty()) list.fail("the formation needs at least one follower");
   s.formation.followers.clear();
   for (const auto& item : items) {
@@ -504,6 +520,9 @@ void readFormation(const Value& v, Scenario& s) {
     o.p = f.require("p").number();
     o.q = f.require("q").number();
     f.number("r", o.r);
+    f.range("p", o.p, -kMaxSize, kMaxSize);
+    f.range("q", o.q, -kMaxSize, kMaxSize);
+    f.range("r", o.r, -kMaxSize, kMaxSize);
     s.formation.followers.push_back(o);
   }
   // Followers start at their offsets behind the leader (thesis 4.5): on a straight path two of
@@ -528,12 +547,12 @@ void readLimits(const Value& v, MotionLimits& l) {
   m.number("omega_max", l.omega_max)
       .number("accel_max", l.accel_max)
       .number("omega_accel_max", l.omega_accel_max);
-  m.nonNegative("vt_min", l.vt_min);
-  m.positive("vt_max", l.vt_max);
-  m.nonNegative("vn_max", l.vn_max);
-  m.positive("omega_max", l.omega_max);
-  m.positive("accel_max", l.accel_max);
-  m.positive("omega_accel_max", l.omega_accel_max);
+  m.range("vt_min", l.vt_min, 0.0, kMaxSpeed);
+  m.positiveAtMost("vt_max", l.vt_max, kMaxSpeed);
+  m.range("vn_max", l.vn_max, 0.0, kMaxSpeed);
+  m.positiveAtMost("omega_max", l.omega_max, kMaxRate);
+  m.positiveAtMost("accel_max", l.accel_max, kMaxSpeed);
+  m.positiveAtMost("omega_accel_max", l.omega_accel_max, kMaxRate);
   if (l.vt_min > l.vt_max)
     m.failAt("vt_min", "vt_min " + Fmt::fmt(l.vt_min) + " is greater than vt_max " + Fmt::fmt(l.vt_max));
 }
@@ -562,6 +581,7 @@ void readLeader(const Value& v, LeaderSettings& p, double safety_distance) {
     m.failAt("dt_min", "dt_min " + Fmt::fmt(p.dt_min) + " is greater than dt_max " + Fmt::fmt(p.dt_max));
   m.integer("samples_per_element", p.samples_per_element, 1, 1000);
   m.number("detection_distance", p.detection_distance);
+  m.range("detection_distance", p.detection_distance, 0.0, kMaxSize);
   if (!(p.detection_distance > safety_distance))
     m.failAt("detection_distance", "must be greater than safety_distance " + Fmt::fmt(safety_distance) +
                                        ", got " + Fmt::fmt(p.detection_distance));
@@ -576,20 +596,21 @@ void readLeader(const Value& v, LeaderSettings& p, double safety_distance) {
                                                                           {"length", lw.length},
                                                                           {"time", lw.time},
                                                                           {"goal", lw.goal},
-                                                                          {"rotation", lw.rotation}})
-      wm.nonNegative(k, x);
+                                                                          {"rotation", lw.rotation},
+                                                                          {"smoothness", lw.smoothness}})
+      wm.range(k, x, 0.0, kMaxWeight);
   }
   if (auto r = m.get("rotation_penalty")) {
     const Mapping rm(*r, {"b", "c", "alpha_min"});
     RotationPenaltyParams& rp = p.rotation_penalty;
     rm.number("b", rp.b).number("c", rp.c).number("alpha_min", rp.alpha_min);
-    rm.positive("b", rp.b);
-    rm.positive("c", rp.c);
+    rm.positiveAtMost("b", rp.b, kMaxWeight);
+    rm.positiveAtMost("c", rp.c, kMaxWeight);
     if (!(rp.alpha_min > 0.0 && rp.alpha_min <= kPi))
       rm.failAt("alpha_min", "must be in (0, pi], got " + Fmt::fmt(rp.alpha_min));
   }
   m.number("migration_time", p.migration_time);
-  m.nonNegative("migration_time", p.migration_time);
+  m.range("migration_time", p.migration_time, 0.0, kMaxTime);
   m.boolean("include_followers", p.include_followers);
   m.boolean("try_arc_for_maneuver", p.try_arc_for_maneuver);
   m.boolean("optimize_maneuvers", p.optimize_maneuvers);
@@ -599,12 +620,12 @@ void readLeader(const Value& v, LeaderSettings& p, double safety_distance) {
   m.range("max_alpha_step", p.max_alpha_step, 1e-3, kPi);
   m.boolean("formation_rows", p.formation_rows);
   m.number("formation_deformation", p.formation_deformation);
-  m.nonNegative("formation_deformation", p.formation_deformation);
+  m.range("formation_deformation", p.formation_deformation, 0.0, kMaxSize);
   readSolver(m, p.algorithm);
   m.integer("max_iterations", p.max_iterations, 1, 1000000);
   m.number("tolerance", p.tolerance).number("max_cpu_time", p.max_cpu_time);
-  m.positive("tolerance", p.tolerance);
-  m.positive("max_cpu_time", p.max_cpu_time);
+  m.positiveAtMost("tolerance", p.tolerance, 1.0);
+  m.positiveAtMost("max_cpu_time", p.max_cpu_time, kMaxTime);
 }
 
 void readFollower(const Value& v, FollowerSettings& f, double safety_distance) {
@@ -613,7 +634,8 @@ void readFollower(const Value& v, FollowerSettings& f, double safety_distance) {
   readSolver(m, f.algorithm);
   m.integer("horizon", f.horizon, 1, 1000);
   m.number("max_deviation", f.max_deviation).number("detection_distance", f.detection_distance);
-  m.positive("max_deviation", f.max_deviation);
+  m.positiveAtMost("max_deviation", f.max_deviation, kMaxSize);
+  m.range("detection_distance", f.detection_distance, 0.0, kMaxSize);
   if (!(f.detection_distance > safety_distance))
     m.failAt("detection_distance", "must be greater than safety_distance " + Fmt::fmt(safety_distance) +
                                        ", got " + Fmt::fmt(f.detection_distance));
@@ -622,10 +644,9 @@ void readFollower(const Value& v, FollowerSettings& f, double safety_distance) {
     FollowerWeights& fw = f.weights;
     wm.number("obstacle", fw.obstacle).number("formation", fw.formation).number("curvature", fw.curvature);
     wm.number("control", fw.control);
-    wm.nonNegative("obstacle", fw.obstacle);
-    wm.nonNegative("formation", fw.formation);
-    wm.nonNegative("curvature", fw.curvature);
-    wm.nonNegative("control", fw.control);
+    for (const auto& [k, x] : std::vector<std::pair<const char*, double>>{
+             {"obstacle", fw.obstacle}, {"formation", fw.formation}, {"curvature", fw.curvature}, {"control", fw.control}})
+      wm.range(k, x, 0.0, kMaxWeight);
   }
   m.integer("max_iterations", f.max_iterations, 1, 1000000);
 }
@@ -653,7 +674,7 @@ void readInitial(const Value& v, Scenario& s) {
 
   if (in.kind == InitialKind::Waypoints) {
     const Value wl = m.require("waypoints");
-    const auto items = wl.list();
+    const auto items = wl.list(kMaxPoints);
     if (items.empty()) wl.fail("type waypoints needs at least one waypoint");
     in.waypoints.clear();
     Eigen::Vector3d prev = s.start.position;
@@ -665,7 +686,7 @@ void readInitial(const Value& v, Scenario& s) {
     }
   } else if (in.kind == InitialKind::Controls) {
     const Value cl = m.require("controls");
-    const auto items = cl.list();
+    const auto items = cl.list(kMaxPoints);
     if (items.empty()) cl.fail("type controls needs at least one control element");
     in.controls.clear();
     for (const auto& item : items) {
@@ -680,7 +701,7 @@ void readInitial(const Value& v, Scenario& s) {
       c.range("vt", e.vt, s.limits.vt_min, s.limits.vt_max);
       c.range("vn", e.vn, -s.limits.vn_max, s.limits.vn_max);
       c.range("omega", e.omega, -s.limits.omega_max, s.limits.omega_max);
-      c.positive("dt", e.dt);
+      c.positiveAtMost("dt", e.dt, kMaxTime);
       in.controls.push_back(e);
     }
   }
@@ -689,24 +710,25 @@ void readInitial(const Value& v, Scenario& s) {
   m.number("speed", in.speed).number("arc_radius", in.arc_radius);
   m.number("time_limit", in.auto_time_limit).number("margin", in.auto_margin);
   m.range("speed", in.speed, std::max(s.limits.vt_min, 1e-9), s.limits.vt_max);
-  m.positive("arc_radius", in.arc_radius);
-  m.positive("time_limit", in.auto_time_limit);
-  m.nonNegative("margin", in.auto_margin);
+  m.positiveAtMost("arc_radius", in.arc_radius, kMaxSize);
+  m.positiveAtMost("time_limit", in.auto_time_limit, kMaxTime);
+  m.range("margin", in.auto_margin, 0.0, kMaxSize);
 }
 
 void readSimulation(const Value& v, SimulationSpec& sim, double max_deviation) {
   const Mapping m(v, {"max_time", "seed", "position_noise", "goal_settle_speed", "goal_settle_time",
                       "formation_break_distance", "formation_break_time"});
   m.number("max_time", sim.max_time);
-  m.positive("max_time", sim.max_time);
+  m.positiveAtMost("max_time", sim.max_time, kMaxTime);
   m.integer("seed", sim.seed, 0, std::numeric_limits<unsigned>::max());
   m.number("position_noise", sim.position_noise).number("goal_settle_speed", sim.goal_settle_speed);
-  m.nonNegative("position_noise", sim.position_noise);
-  m.positive("goal_settle_speed", sim.goal_settle_speed);
+  m.range("position_noise", sim.position_noise, 0.0, kMaxSize);
+  m.positiveAtMost("goal_settle_speed", sim.goal_settle_speed, kMaxSpeed);
   m.number("goal_settle_time", sim.goal_settle_time).number("formation_break_time", sim.formation_break_time);
-  m.positive("goal_settle_time", sim.goal_settle_time);
-  m.positive("formation_break_time", sim.formation_break_time);
+  m.positiveAtMost("goal_settle_time", sim.goal_settle_time, kMaxTime);
+  m.positiveAtMost("formation_break_time", sim.formation_break_time, kMaxTime);
   m.number("formation_break_distance", sim.formation_break_distance);
+  m.range("formation_break_distance", sim.formation_break_distance, 0.0, kMaxSize);
   if (m.has("formation_break_distance") && !(sim.formation_break_distance > max_deviation))
     m.failAt("formation_break_distance", "must be greater than follower.max_deviation " +
                                              Fmt::fmt(max_deviation) + ", got " +
@@ -733,7 +755,7 @@ void readRender(const Value& v, RenderSpec& r) {
       .number("snapshot_interval", r.snapshot_interval);
   m.range("azimuth", r.azimuth_deg, -360.0, 360.0);
   m.range("elevation", r.elevation_deg, -90.0, 90.0);
-  m.nonNegative("snapshot_interval", r.snapshot_interval);
+  m.range("snapshot_interval", r.snapshot_interval, 0.0, kMaxTime);
 }
 
 void readMinMax(const Value& v, Eigen::Vector3d& lo, Eigen::Vector3d& hi, bool positive) {
@@ -768,18 +790,22 @@ void readStatistics(const Value& v, StatisticsSpec& st) {
     const Mapping dm(*d, {"min", "max"});
     dm.number("min", st.near_min);
     dm.number("max", st.near_max);
-    dm.nonNegative("min", st.near_min);
+    dm.range("min", st.near_min, 0.0, kMaxSize);
+    dm.range("max", st.near_max, 0.0, kMaxSize);
     if (!(st.near_max >= st.near_min)) dm.failAt("max", "must be >= min " + Fmt::fmt(st.near_min));
   }
   m.number("min_clearance", st.min_clearance);
-  m.nonNegative("min_clearance", st.min_clearance);
+  m.range("min_clearance", st.min_clearance, 0.0, kMaxSize);
   if (auto w = m.get("weights")) {
-    const auto items = w->list();
+    const auto items = w->list(kMaxPoints);
     if (items.empty()) w->fail("give at least one weight");
     st.weights.clear();
     for (const auto& item : items) {
       const double x = item.number();
-      if (x < 0.0) item.fail("a weight must be >= 0, got " + Fmt::fmt(x));
+      if (!(x >= 0.0 && x <= kMaxWeight)) item.fail("a weight must be in [0, 1e9], got " + Fmt::fmt(x));
+      // Runs are keyed by their weight (resume, merge, the table's columns): a repeat would be one.
+      if (std::find(st.weights.begin(), st.weights.end(), x) != st.weights.end())
+        item.fail("weight " + Fmt::fmt(x) + " is listed twice; the weights must be distinct");
       st.weights.push_back(x);
     }
   }
@@ -885,9 +911,9 @@ Scenario readScenario(const YAML::Node& root, const Source& src, const std::stri
 
   top.number("robot_radius", s.robot_radius).number("safety_distance", s.safety_distance);
   top.number("min_separation", s.min_separation);
-  top.positive("robot_radius", s.robot_radius);
-  top.nonNegative("safety_distance", s.safety_distance);
-  top.positive("min_separation", s.min_separation);
+  top.positiveAtMost("robot_radius", s.robot_radius, kMaxSize);
+  top.range("safety_distance", s.safety_distance, 0.0, kMaxSize);
+  top.positiveAtMost("min_separation", s.min_separation, kMaxSize);
   if (s.min_separation < 2 * s.robot_radius)
     top.failAt("min_separation", "must be at least twice robot_radius (" + Fmt::fmt(2 * s.robot_radius) +
                                      "), or robots would overlap; got " + Fmt::fmt(s.min_separation));
@@ -917,6 +943,10 @@ Scenario readScenario(const YAML::Node& root, const Source& src, const std::stri
   // A follower may deform to max_deviation on purpose (thesis 6.2); twice that is no formation.
   s.simulation.formation_break_distance = 2.0 * s.follower.max_deviation;
   if (auto v = top.get("simulation")) readSimulation(*v, s.simulation, s.follower.max_deviation);
+  if (s.simulation.max_time / s.planner.dt > kMaxSimulationSteps)
+    top.failAt("simulation", "simulation.max_time " + Fmt::fmt(s.simulation.max_time) + " s at planner.dt " +
+                                 Fmt::fmt(s.planner.dt) + " s is more than " + std::to_string(kMaxSimulationSteps) +
+                                 " MPC steps");
   if (auto v = top.get("render")) readRender(*v, s.render);
   if (auto v = top.get("statistics")) {
     s.statistics.emplace();

@@ -1,5 +1,6 @@
 #include "vleader/scenarios/scenario_setup.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -19,6 +20,21 @@ std::string fmt(const Eigen::Vector3d& p) {
   o.precision(3);
   o << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
   return o.str();
+}
+
+// Every element of the initial trajectory is a variable of the leader's problem: a bound keeps a
+// slow flight over a long way (a goal 10 km away at 1e-6 m/s) from taking gigabytes up front.
+constexpr double kMaxInitialElements = 10000;
+
+void checkElementCount(const Scenario& s, const std::vector<ControlElement>& legs) {
+  double n = s.planner.horizon_fixed;
+  for (const auto& leg : legs) n += std::ceil(std::max(leg.dt, s.planner.dt_min) / s.planner.dt_max - 1e-9);
+  if (n <= kMaxInitialElements) return;
+  std::ostringstream m;
+  m << "the initial trajectory would need " << n << " elements of at most planner.dt_max " << s.planner.dt_max
+    << " s, more than the " << kMaxInitialElements
+    << " allowed: raise initial.speed (or limits.vt_max) or planner.dt_max, or bring the goal nearer";
+  throw errorAt(s, "initial", m.str());
 }
 }  // namespace
 
@@ -107,6 +123,7 @@ std::vector<ControlElement> scenarioInitialTrajectory(const Scenario& s, const F
   }
   (void)field;
   if (legs.empty()) throw errorAt(s, "initial", "the initial trajectory is empty");
+  checkElementCount(s, legs);
   return layOutExtendedVector(legs, s.planner, s.limits, variable_elements);
 }
 

@@ -93,6 +93,22 @@ TEST(HostileInput, SpecialAndHugeInputFilesAreRefusedAtOnce) {
   EXPECT_FALSE(fs::exists(dir / "map.yaml"));
 }
 
+// A goal 10 km away at vt_max 1e-6 m/s once laid out billions of initial elements before
+// anything was flown; the element count is bounded and named up front.
+TEST(HostileInput, SlowFarGoalIsRefusedBeforeAllocating) {
+  const fs::path dir = scratchDir("slow_far");
+  writeText(dir / "slow.yaml",
+            "name: slow\nstart: {position: [0, 0, 1.5]}\ngoal: {position: [10000, 0, 1.5]}\n"
+            "limits: {vt_max: 0.000001}\nformation:\n  followers:\n    - {p: 0.5, q: 0.4}\n");
+  for (const std::string cmd : {"run", "plan"}) {
+    std::string out;
+    EXPECT_EQ(runVleader(cmd + " " + quoted(dir / "slow.yaml") + " -o " + quoted(dir / "out"), &out), 2)
+        << out;
+    EXPECT_NE(out.find("initial: the initial trajectory would need"), std::string::npos) << out;
+  }
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
 // The atomic write renamed its temporary file over whatever the output path named.
 TEST(HostileOutput, DeviceNodeIsRefusedAndLeftAlone) {
   ASSERT_TRUE(isCharacterDevice("/dev/null"));

@@ -336,6 +336,33 @@ TEST(ScenarioLoaderErrors, StartFarBeyondAnyMap) {
   expectError(yaml, "start.position[1]", "-1.1e6", "must be within +-1e6 m");
 }
 
+// Every number has a plausible range (docs/scenario-format.md), so a run's work and memory are bounded.
+TEST(ScenarioLoaderErrors, NumbersOutsideTheirPlausibleRange) {
+  expectError(kMinimal + "limits: {vt_max: 1e4}\n", "limits.vt_max", "vt_max", "at most 1000");
+  expectError(kMinimal + "limits: {omega_max: 1e3}\n", "limits.omega_max", "omega_max", "at most 100");
+  expectError(kMinimal + "robot_radius: 2e5\n", "robot_radius", "robot_radius", "at most 100000");
+  expectError(kMinimal + "planner: {weights: {goal: 1e12}}\n", "planner.weights.goal", "weights",
+              "[0, 1e+09]");
+  expectError(kMinimal + "simulation: {max_time: 1e6}\n", "simulation.max_time", "max_time",
+              "at most 100000");
+  expectError(kMinimal + "planner: {dt: 0.01}\nsimulation: {max_time: 1000}\n", "simulation", "",
+              "more than 20000 MPC steps");
+  expectError(
+      "name: t\nstart: {position: [0, 0, 1.5], yaw: 100}\ngoal: {position: [5, 0, 1.5]}\n" + kFormation,
+      "start.yaw", "yaw: 100", "must be in [-6.28319, 6.28319]");
+}
+
+TEST(ScenarioLoaderErrors, TooManyFollowers) {
+  std::string yaml = kHead + "min_separation: 0.3\nformation:\n  followers:\n";
+  for (int i = 1; i <= 101; ++i) yaml += "    - {p: " + std::to_string(0.5 * i) + ", q: 0}\n";
+  expectError(yaml, "formation.followers", "p: 0.500000", "at most 100 items, got 101");
+}
+
+TEST(ScenarioLoaderErrors, StatisticsWeightsMustBeDistinct) {
+  const std::string stats = "statistics:\n  region: {min: [0, 0, 0], max: [4, 4, 3]}\n  weights: [0, 1, 1]\n";
+  expectError(kMinimal + stats, "statistics.weights[2]", "weights:", "listed twice");
+}
+
 TEST(ScenarioLoaderErrors, KeyNotForThisShape) {
   const std::string yaml =
       kMinimal + "map:\n  obstacles:\n    - {type: sphere, center: [3, 3, 1], size: [1, 1, 1]}\n";
