@@ -156,14 +156,15 @@ int runFlight(const std::string& scenario_path, const std::string& out_dir, bool
   if (r.follower_max_deviation.size() > 1)
     std::snprintf(sep, sizeof sep, "%.3f m", r.min_inter_robot_distance);
   const std::string separation = sep;
-  char buf[400];
-  std::snprintf(
-      buf, sizeof buf,
-      "run: %s after %.1f s simulated (%d steps), %d maneuvers, min clearance %.3f m, min separation "
-      "%s; results in %s",
-      status.c_str(), r.time_of_flight, r.steps, r.rotation_maneuvers, r.min_obstacle_distance,
-      separation.c_str(), out_dir.c_str());
-  info(g, buf);
+  // Without obstacles the clearance is the "infinitely far" sentinel: no number to print.
+  char clear[32] = "none (no obstacles)";
+  if (!s.obstacles.empty() && r.min_obstacle_distance < 1e12)
+    std::snprintf(clear, sizeof clear, "%.3f m", r.min_obstacle_distance);
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "run: %s after %.1f s simulated (%d steps), %d maneuvers, min clearance %s, min separation %s",
+                status.c_str(), r.time_of_flight, r.steps, r.rotation_maneuvers, clear, separation.c_str());
+  info(g, std::string(buf) + "; results in " + out_dir);
   if (!r.status_message.empty()) info(g, "run: " + r.status_message);
   return status == "success" ? kSuccess : kFlightFailed;
 }

@@ -48,6 +48,7 @@ constexpr size_t kMaxPoints = 10000;      // vertices of a convex obstacle, wayp
 struct Source {
   std::string file;
   fs::path base_dir;
+  const std::string* text = nullptr;  ///< the file's contents, for excerpts in messages
 };
 
 int line1(const YAML::Mark& m) { return m.is_null() ? 0 : m.line + 1; }
@@ -94,6 +95,20 @@ std::string suggestion(const std::string& word, const std::vector<std::string>& 
   return "(expected one of: " + list + ")";
 }
 
+/// A scalar as a message shows it: never past the end of the line it starts on in the file (a
+/// plain scalar folds following lines into itself) and at most 60 characters, so that no message
+/// echoes more of a file than its offending line.
+std::string excerpt(const Source& src, const YAML::Mark& mark, const std::string& s, bool quoted) {
+  size_t keep = std::min(s.find('\n'), s.size());
+  if (src.text && !mark.is_null() && mark.pos >= 0 && static_cast<size_t>(mark.pos) < src.text->size()) {
+    const size_t eol = std::min(src.text->find('\n', static_cast<size_t>(mark.pos)), src.text->size());
+    const size_t rest = eol - static_cast<size_t>(mark.pos) - (quoted ? 1 : 0);
+    keep = std::min(keep, rest);
+  }
+  keep = std::min<size_t>(keep, 60);
+  return keep < s.size() ? s.substr(0, keep) + "..." : s;
+}
+
 bool isBoolWord(const std::string& s) {
   static const std::set<std::string> words = {"true", "false", "yes", "no", "on", "off", "y", "n"};
   return words.count(lower(s)) > 0;
@@ -121,8 +136,11 @@ class Value {
     if (!node_.IsDefined() || node_.IsNull()) return "nothing (null)";
     if (node_.IsSequence()) return "a list";
     if (node_.IsMap()) return "a mapping";
-    return "'" + node_.Scalar() + "'";
+    return "'" + shown() + "'";
   }
+
+  /// The scalar as messages echo it (excerpt).
+  std::string shown() const { return excerpt(*src_, mark_, node_.Scalar(), node_.Tag() == "!"); }
 
   const std::string& scalar(const char* expected) const {
     if (!node_.IsScalar()) fail(std::string("expected ") + expected + ", got " + describe());
@@ -131,7 +149,7 @@ class Value {
 
   double number() const {
     const std::string& s = scalar("a number");
-    if (node_.Tag() == "!") fail("expected a number, got the quoted string \"" + s + "\"");
+    if (node_.Tag() == "!") fail("expected a number, got the quoted string \"" + shown() + "\"");
     if (isBoolWord(s)) fail("expected a number, got the boolean '" + s + "'");
     const std::string l = lower(s);
     if (l == ".nan" || l == ".inf" || l == "+.inf" || l == "-.inf" || l == "nan" || l == "inf" ||
@@ -142,9 +160,9 @@ class Value {
     if (b != e && *b == '+') ++b;
     double v = 0.0;
     const auto r = std::from_chars(b, e, v);
-    if (r.ec == std::errc::result_out_of_range) fail("number '" + s + "' is out of range");
-    if (r.ec != std::errc() || r.ptr != e || b == e) fail("expected a number, got '" + s + "'");
-    if (!std::isfinite(v)) fail("must be a finite number, got '" + s + "'");
+    if (r.ec == std::errc::result_out_of_range) fail("number '" + shown() + "' is out of range");
+    if (r.ec != std::errc() || r.ptr != e || b == e) fail("expected a number, got '" + shown() + "'");
+    if (!std::isfinite(v)) fail("must be a finite number, got '" + shown() + "'");
     return v;
   }
 
@@ -171,7 +189,7 @@ class Value {
       if (l == "true" || l == "yes" || l == "on") return true;
       if (l == "false" || l == "no" || l == "off") return false;
     }
-    fail("expected true or false, got '" + s + "'");
+    fail("expected true or false, got '" + shown() + "'");
   }
 
   std::string string() const { return scalar("a string"); }
@@ -180,7 +198,7 @@ class Value {
   std::string word(const std::vector<std::string>& allowed) const {
     const std::string s = scalar("a word");
     if (std::find(allowed.begin(), allowed.end(), s) == allowed.end())
-      fail("unknown value '" + s + "' " + suggestion(s, allowed));
+      fail("unknown value '" + shown() + "' " + suggestion(s, allowed));
     return s;
   }
 
@@ -204,7 +222,7 @@ class Value {
       p[i] = items[i].number();
       if (!(std::abs(p[i]) <= kMaxCoordinate))
         items[i].fail("must be within +-1e6 m (every coordinate and size of a scenario or map), got " +
-                      items[i].node().Scalar());
+                      items[i].shown());
     }
     return p;
   }
@@ -228,7 +246,8 @@ class Mapping {
       const std::string k = it->first.Scalar();
       const std::string kp = joinKey(v.path(), k);
       if (std::find(known_.begin(), known_.end(), k) == known_.end())
-        vleader::fail(v.source(), kp, key.mark(), "unknown key '" + k + "' " + suggestion(k, known_));
+        vleader::fail(v.source(), joinKey(v.path(), key.shown()), key.mark(),
+                      "unknown key '" + key.shown() + "' " + suggestion(k, known_));
       if (entries_.count(k)) vleader::fail(v.source(), kp, key.mark(), "key '" + k + "' appears twice");
       entries_.emplace(k, Value(v.source(), it->second, kp, key.mark()));
     }
@@ -394,6 +413,7 @@ ReadObstacle readObstacle(const Value& v) {
   if (auto n = m.get("name")) {
     o.name = n->string();
     if (o.name.empty()) n->fail("an obstacle name must not be empty");
+    if (o.name.find('\n') != std::string::npos) n->fail("an obstacle name must be one line");
     r.named = true;
   }
   if (type == "box") {
@@ -474,7 +494,7 @@ std::vector<Obstacle> finishObstacles(std::vector<ReadObstacle> all) {
 std::vector<ReadObstacle> readMapFile(const std::string& path, const Source* includer,
                                       const std::string& include_key, const YAML::Mark& include_mark) {
   const std::string text = readFile(path, path, include_key, include_mark, includer);
-  Source src{path, fs::path(path).parent_path()};
+  Source src{path, fs::path(path).parent_path(), &text};
   const YAML::Node root = parseText(text, src);
   const Mapping m(topLevel(root, src), {"name", "description", "obstacles", "source", "options"});
   std::string ignored;
@@ -964,13 +984,13 @@ std::string stemOf(const std::string& path) {
 
 Scenario loadScenarioFromString(const std::string& yaml, const std::string& name_for_errors,
                                 const std::string& base_dir) {
-  const Source src{name_for_errors, fs::path(base_dir.empty() ? "." : base_dir)};
+  const Source src{name_for_errors, fs::path(base_dir.empty() ? "." : base_dir), &yaml};
   return readScenario(parseText(yaml, src), src, stemOf(name_for_errors));
 }
 
 Scenario loadScenario(const std::string& path) {
   const std::string text = readFile(path, path, "", YAML::Mark::null_mark(), nullptr);
-  const Source src{path, fs::path(path).parent_path()};
+  const Source src{path, fs::path(path).parent_path(), &text};
   return readScenario(parseText(text, src), src, stemOf(path));
 }
 
@@ -980,7 +1000,7 @@ std::vector<Obstacle> loadMap(const std::string& path) {
 
 VleaderFileKind detectFileKind(const std::string& path) {
   const std::string text = readFile(path, path, "", YAML::Mark::null_mark(), nullptr);
-  const Source src{path, fs::path(path).parent_path()};
+  const Source src{path, fs::path(path).parent_path(), &text};
   const YAML::Node root = parseText(text, src);
   const Value top = topLevel(root, src);
   if (!top.isMap()) top.fail("expected a mapping (key: value), got " + top.describe());

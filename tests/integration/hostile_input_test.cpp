@@ -109,6 +109,35 @@ TEST(HostileInput, SlowFarGoalIsRefusedBeforeAllocating) {
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
+// `validate /etc/passwd` echoed the whole file: a plain scalar folds every following line into itself.
+TEST(HostileInput, MessagesEchoNoMoreThanTheOffendingLine) {
+  const fs::path dir = scratchDir("echo");
+  writeText(dir / "passwd",
+            "root:x:0:0:root:/root:/bin/bash\ndaemon:x:1:1:daemon:/usr/sbin:/usr/sbin/nologin\n"
+            "bin:x:2:2:bin:/bin:/usr/sbin/nologin\n");
+  std::string out;
+  EXPECT_EQ(runVleader("validate " + quoted(dir / "passwd"), &out), 2) << out;
+  EXPECT_NE(out.find("root:x:0:0:root:/root:/bin/bash"), std::string::npos) << out;
+  EXPECT_EQ(out.find("daemon"), std::string::npos) << out;
+  writeText(dir / "long.yaml",
+            std::string(kSmallScenario) + "robot_radius: \"" + std::string(5000, 'x') + "\"\n");
+  EXPECT_EQ(runVleader("validate " + quoted(dir / "long.yaml"), &out), 2) << out;
+  EXPECT_LT(out.size(), 300u) << out;
+}
+
+// With no obstacles the summary printed the "infinitely far" sentinel as a 309-digit number.
+TEST(HostileInput, SummaryWithoutObstaclesSaysNone) {
+  const fs::path dir = scratchDir("no_obstacles");
+  writeText(dir / "small.yaml", kSmallScenario);
+  std::string out;
+  const int rc =
+      runVleader("run " + quoted(dir / "small.yaml") + " -o " + quoted(dir / "out") + " --no-figures", &out);
+  EXPECT_TRUE(rc == 0 || rc == 1) << out;
+  EXPECT_NE(out.find("min clearance none (no obstacles)"), std::string::npos) << out;
+  EXPECT_NE(out.find("results in " + (dir / "out").string()), std::string::npos) << out;
+  EXPECT_LT(out.size(), 400u) << out;
+}
+
 // The atomic write renamed its temporary file over whatever the output path named.
 TEST(HostileOutput, DeviceNodeIsRefusedAndLeftAlone) {
   ASSERT_TRUE(isCharacterDevice("/dev/null"));
