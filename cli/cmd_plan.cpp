@@ -8,6 +8,7 @@
 #include "figures_hook.hpp"
 #include "result_files.hpp"
 #include "solver_option.hpp"
+#include "vleader/common/atomic_file.hpp"
 #include "vleader/planner/leader_planner.hpp"
 #include "vleader/scenarios/scenario_loader.hpp"
 #include "vleader/scenarios/scenario_setup.hpp"
@@ -45,6 +46,7 @@ std::string upper(std::string text) {
 
 int runPlan(const std::string& scenario_path, const std::string& out_dir, bool figures,
             const GlobalOptions& g, const std::string& solver) {
+  checkOutputDirectory(out_dir);
   Scenario s = loadScenario(scenario_path);
   applySolverOption(solver, s);
   // A global plan knows the whole map, including obstacles that a flight discovers later; the
@@ -72,8 +74,9 @@ int runPlan(const std::string& scenario_path, const std::string& out_dir, bool f
 
   namespace fs = std::filesystem;
   fs::create_directories(out_dir);
-  writeTrajectoryCsv(out_dir + "/trajectory.csv", rows);
-  writeSceneJson(out_dir + "/scene.json", s, {});
+  ResultDirectory out(out_dir);
+  writeTrajectoryCsv(out.file("trajectory.csv"), rows);
+  writeSceneJson(out.file("scene.json"), s, {});
   nlohmann::json m = planMetrics(s, plan);
   // A feasible plan the solver did not bring to a KKT point (iteration or time cap, a plateau,
   // a numerical failure) is written, but is no success.
@@ -88,8 +91,9 @@ int runPlan(const std::string& scenario_path, const std::string& out_dir, bool f
   m["steps"] = 1;
   m["initial"] = planMetrics(s, before);
   m["message"] = plan.summary.message;
-  writeJson(out_dir + "/metrics.json", m);
-  writeMrsTrajectory(out_dir + "/mrs/leader.txt", rows, "leader");
+  writeJson(out.file("metrics.json"), m);
+  writeMrsTrajectory(out.file("mrs/leader.txt"), rows, "leader");
+  out.removeStale();
   if (figures) renderFiguresFor(out_dir, s.render, g);
 
   info(g, "plan: " + (status == "success" ? status : upper(status)) + " (" + plan.summary.message + "), " +

@@ -129,6 +129,7 @@ nlohmann::json metricsJson(const Scenario& s, const FlightResult& r) {
 
 int runFlight(const std::string& scenario_path, const std::string& out_dir, bool figures,
               const GlobalOptions& g, const std::string& solver) {
+  checkOutputDirectory(out_dir);
   Scenario s = loadScenario(scenario_path);
   applySolverOption(solver, s);
   const FlightResult r = flyFormation(flightSetup(s));
@@ -138,14 +139,16 @@ int runFlight(const std::string& scenario_path, const std::string& out_dir, bool
   rows.reserve(r.rows.size());
   for (const auto& row : r.rows)
     rows.push_back({row.t, robotName(row.robot), row.pose, row.vt, row.vn, row.omega});
-  writeTrajectoryCsv(out_dir + "/trajectory.csv", rows);
-  writeSceneJson(out_dir + "/scene.json", s, r.discovered_at);
-  writeJson(out_dir + "/events.json", eventsJson(r));
-  writeObjectives(out_dir + "/objectives.csv", r);
+  ResultDirectory out(out_dir);
+  writeTrajectoryCsv(out.file("trajectory.csv"), rows);
+  writeSceneJson(out.file("scene.json"), s, r.discovered_at);
+  writeJson(out.file("events.json"), eventsJson(r));
+  writeObjectives(out.file("objectives.csv"), r);
   const nlohmann::json m = metricsJson(s, r);
-  writeJson(out_dir + "/metrics.json", m);
+  writeJson(out.file("metrics.json"), m);
   for (int i = 0; i <= static_cast<int>(r.follower_max_deviation.size()); ++i)
-    writeMrsTrajectory(out_dir + "/mrs/" + robotName(i) + ".txt", rows, robotName(i));
+    writeMrsTrajectory(out.file("mrs/" + robotName(i) + ".txt"), rows, robotName(i));
+  out.removeStale();
   if (figures) renderFiguresFor(out_dir, s.render, g);
 
   const std::string status = m["status"].get<std::string>();
@@ -153,14 +156,15 @@ int runFlight(const std::string& scenario_path, const std::string& out_dir, bool
   if (r.follower_max_deviation.size() > 1)
     std::snprintf(sep, sizeof sep, "%.3f m", r.min_inter_robot_distance);
   const std::string separation = sep;
-  char buf[400];
-  std::snprintf(
-      buf, sizeof buf,
-      "run: %s after %.1f s simulated (%d steps), %d maneuvers, min clearance %.3f m, min separation "
-      "%s; results in %s",
-      status.c_str(), r.time_of_flight, r.steps, r.rotation_maneuvers, r.min_obstacle_distance,
-      separation.c_str(), out_dir.c_str());
-  info(g, buf);
+  // Without obstacles the clearance is the "infinitely far" sentinel: no number to print.
+  char clear[32] = "none (no obstacles)";
+  if (!s.obstacles.empty() && r.min_obstacle_distance < 1e12)
+    std::snprintf(clear, sizeof clear, "%.3f m", r.min_obstacle_distance);
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "run: %s after %.1f s simulated (%d steps), %d maneuvers, min clearance %s, min separation %s",
+                status.c_str(), r.time_of_flight, r.steps, r.rotation_maneuvers, clear, separation.c_str());
+  info(g, std::string(buf) + "; results in " + out_dir);
   if (!r.status_message.empty()) info(g, "run: " + r.status_message);
   return status == "success" ? kSuccess : kFlightFailed;
 }

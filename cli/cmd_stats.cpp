@@ -265,6 +265,7 @@ int runStats(const StatsArgs& a, const GlobalOptions& g) {
   b.shard = o.shard;
 
   const std::string dir = a.out;
+  checkOutputDirectory(dir);
   fs::create_directories(dir);
   const std::string batch_file = dir + "/batch.json";
   const std::string partial_file = dir + "/runs.partial.csv";
@@ -281,11 +282,11 @@ int runStats(const StatsArgs& a, const GlobalOptions& g) {
       throw usage(dir + " holds a different batch (scenario, runs, weights, seed or shard differ: see " +
                   batch_file + "); choose another output directory or delete it");
     if (has_partial) {
-      done = parseRunsCsv(readFile(partial_file), partial_file);
+      done = parseRunsCsv(readFile(partial_file, kMaxLargeInputBytes), partial_file);
     } else {
-      done = parseRunsCsv(readFile(dir + "/runs.csv"), dir + "/runs.csv");
+      done = parseRunsCsv(readFile(dir + "/runs.csv", kMaxLargeInputBytes), dir + "/runs.csv");
       if (fs::exists(dir + "/timing.csv"))
-        applyTimingCsv(readFile(dir + "/timing.csv"), dir + "/timing.csv", done);
+        applyTimingCsv(readFile(dir + "/timing.csv", kMaxLargeInputBytes), dir + "/timing.csv", done);
     }
   }
   writeFileAtomically(batch_file, b.toJson().dump(2) + "\n");
@@ -362,9 +363,9 @@ int runMerge(const MergeArgs& a, const GlobalOptions& g) {
       throw usage(dir + " belongs to a different batch than " + a.dirs.front() +
                   " (scenario, runs, weights or seed differ)");
     if (!batch) batch = b;
-    auto results = parseRunsCsv(readFile(runs_file), runs_file);
+    auto results = parseRunsCsv(readFile(runs_file, kMaxLargeInputBytes), runs_file);
     if (fs::exists(dir + "/timing.csv"))
-      applyTimingCsv(readFile(dir + "/timing.csv"), dir + "/timing.csv", results);
+      applyTimingCsv(readFile(dir + "/timing.csv", kMaxLargeInputBytes), dir + "/timing.csv", results);
     for (const auto& r : results) {
       const auto key = std::make_pair(r.run, formatWeight(r.weight));
       const auto [it, fresh] = seen.emplace(key, dir);
@@ -389,6 +390,7 @@ int runMerge(const MergeArgs& a, const GlobalOptions& g) {
                 std::to_string(b.runs * b.weights.size()) +
                 " results (run@weight) are missing; a shard not given or not finished? " + list);
   }
+  checkOutputDirectory(a.out);
   fs::create_directories(a.out);
   const int infeasible = writeOutputs(a.out, b, all, !a.no_figures, g);
   info(g, "stats-merge: " + std::to_string(all.size()) + " runs from " + std::to_string(a.dirs.size()) +

@@ -20,6 +20,7 @@
 #include <set>
 #include <sstream>
 
+#include "vleader/common/atomic_file.hpp"
 #include "vleader/common/input_error.hpp"
 #include "vleader/common/constants.hpp"
 
@@ -27,11 +28,27 @@ namespace vleader {
 namespace {
 
 namespace fs = std::filesystem;
+// Plausible ranges of docs/scenario-format.md: a map of continental size, an obstacle of a
+// city's size. They keep the geometry far inside what the distance service computes exactly.
+constexpr double kMaxCoordinate = 1e6;  // [m]
+constexpr double kMaxSize = 1e5;        // [m] edge lengths, radii, distances
+// The rest bound the work and memory of a run: every duration, speed, rate and weight, and every
+// list whose length multiplies a problem's size.
+constexpr double kMaxAngle = 2 * kPi;   // [rad] yaw
+constexpr double kMaxTime = 1e5;        // [s] durations, time limits
+constexpr double kMaxSpeed = 1e3;       // [m/s], also [m/s^2] for accelerations
+constexpr double kMaxRate = 100.0;      // [rad/s], [rad/s^2]
+constexpr double kMaxWeight = 1e9;      // objective weights and penalty factors
+constexpr long long kMaxSimulationSteps = 20000;  // simulation.max_time / planner.dt
+constexpr size_t kMaxFollowers = 100;
+constexpr size_t kMaxObstacles = 100000;  // per obstacle list
+constexpr size_t kMaxPoints = 10000;      // vertices of a convex obstacle, waypoints, controls
 
 /// The file being read: its name for messages and the directory includes resolve against.
 struct Source {
   std::string file;
   fs::path base_dir;
+  const std::string* text = nullptr;  ///< the file's contents, for excerpts in messages
 };
 
 int line1(const YAML::Mark& m) { return m.is_null() ? 0 : m.line + 1; }
@@ -78,6 +95,20 @@ std::string suggestion(const std::string& word, const std::vector<std::string>& 
   return "(expected one of: " + list + ")";
 }
 
+/// A scalar as a message shows it: never past the end of the line it starts on in the file (a
+/// plain scalar folds following lines into itself) and at most 60 characters, so that no message
+/// echoes more of a file than its offending line.
+std::string excerpt(const Source& src, const YAML::Mark& mark, const std::string& s, bool quoted) {
+  size_t keep = std::min(s.find('\n'), s.size());
+  if (src.text && !mark.is_null() && mark.pos >= 0 && static_cast<size_t>(mark.pos) < src.text->size()) {
+    const size_t eol = std::min(src.text->find('\n', static_cast<size_t>(mark.pos)), src.text->size());
+    const size_t rest = eol - static_cast<size_t>(mark.pos) - (quoted ? 1 : 0);
+    keep = std::min(keep, rest);
+  }
+  keep = std::min<size_t>(keep, 60);
+  return keep < s.size() ? s.substr(0, keep) + "..." : s;
+}
+
 bool isBoolWord(const std::string& s) {
   static const std::set<std::string> words = {"true", "false", "yes", "no", "on", "off", "y", "n"};
   return words.count(lower(s)) > 0;
@@ -105,8 +136,11 @@ class Value {
     if (!node_.IsDefined() || node_.IsNull()) return "nothing (null)";
     if (node_.IsSequence()) return "a list";
     if (node_.IsMap()) return "a mapping";
-    return "'" + node_.Scalar() + "'";
+    return "'" + shown() + "'";
   }
+
+  /// The scalar as messages echo it (excerpt).
+  std::string shown() const { return excerpt(*src_, mark_, node_.Scalar(), node_.Tag() == "!"); }
 
   const std::string& scalar(const char* expected) const {
     if (!node_.IsScalar()) fail(std::string("expected ") + expected + ", got " + describe());
@@ -115,7 +149,7 @@ class Value {
 
   double number() const {
     const std::string& s = scalar("a number");
-    if (node_.Tag() == "!") fail("expected a number, got the quoted string \"" + s + "\"");
+    if (node_.Tag() == "!") fail("expected a number, got the quoted string \"" + shown() + "\"");
     if (isBoolWord(s)) fail("expected a number, got the boolean '" + s + "'");
     const std::string l = lower(s);
     if (l == ".nan" || l == ".inf" || l == "+.inf" || l == "-.inf" || l == "nan" || l == "inf" ||
@@ -126,9 +160,9 @@ class Value {
     if (b != e && *b == '+') ++b;
     double v = 0.0;
     const auto r = std::from_chars(b, e, v);
-    if (r.ec == std::errc::result_out_of_range) fail("number '" + s + "' is out of range");
-    if (r.ec != std::errc() || r.ptr != e || b == e) fail("expected a number, got '" + s + "'");
-    if (!std::isfinite(v)) fail("must be a finite number, got '" + s + "'");
+    if (r.ec == std::errc::result_out_of_range) fail("number '" + shown() + "' is out of range");
+    if (r.ec != std::errc() || r.ptr != e || b == e) fail("expected a number, got '" + shown() + "'");
+    if (!std::isfinite(v)) fail("must be a finite number, got '" + shown() + "'");
     return v;
   }
 
@@ -155,7 +189,7 @@ class Value {
       if (l == "true" || l == "yes" || l == "on") return true;
       if (l == "false" || l == "no" || l == "off") return false;
     }
-    fail("expected true or false, got '" + s + "'");
+    fail("expected true or false, got '" + shown() + "'");
   }
 
   std::string string() const { return scalar("a string"); }
@@ -164,12 +198,14 @@ class Value {
   std::string word(const std::vector<std::string>& allowed) const {
     const std::string s = scalar("a word");
     if (std::find(allowed.begin(), allowed.end(), s) == allowed.end())
-      fail("unknown value '" + s + "' " + suggestion(s, allowed));
+      fail("unknown value '" + shown() + "' " + suggestion(s, allowed));
     return s;
   }
 
-  std::vector<Value> list() const {
+  std::vector<Value> list(size_t max_items = std::numeric_limits<size_t>::max()) const {
     if (!node_.IsSequence()) fail("expected a list, got " + describe());
+    if (node_.size() > max_items)
+      fail("at most " + std::to_string(max_items) + " items, got " + std::to_string(node_.size()));
     std::vector<Value> out;
     for (size_t i = 0; i < node_.size(); ++i)
       out.emplace_back(*src_, node_[i], path_ + "[" + std::to_string(i) + "]", mark_);
@@ -181,7 +217,14 @@ class Value {
     if (node_.size() != 3)
       fail("expected a list of 3 numbers [x, y, z], got " + std::to_string(node_.size()) + " element(s)");
     const auto items = list();
-    return Eigen::Vector3d(items[0].number(), items[1].number(), items[2].number());
+    Eigen::Vector3d p;
+    for (int i = 0; i < 3; ++i) {
+      p[i] = items[i].number();
+      if (!(std::abs(p[i]) <= kMaxCoordinate))
+        items[i].fail("must be within +-1e6 m (every coordinate and size of a scenario or map), got " +
+                      items[i].shown());
+    }
+    return p;
   }
 
  private:
@@ -203,7 +246,8 @@ class Mapping {
       const std::string k = it->first.Scalar();
       const std::string kp = joinKey(v.path(), k);
       if (std::find(known_.begin(), known_.end(), k) == known_.end())
-        vleader::fail(v.source(), kp, key.mark(), "unknown key '" + k + "' " + suggestion(k, known_));
+        vleader::fail(v.source(), joinKey(v.path(), key.shown()), key.mark(),
+                      "unknown key '" + key.shown() + "' " + suggestion(k, known_));
       if (entries_.count(k)) vleader::fail(v.source(), kp, key.mark(), "key '" + k + "' appears twice");
       entries_.emplace(k, Value(v.source(), it->second, kp, key.mark()));
     }
@@ -260,6 +304,9 @@ class Mapping {
   void positive(const std::string& key, double v) const {
     if (!(v > 0.0)) failAt(key, "must be > 0, got " + fmt(v));
   }
+  void positiveAtMost(const std::string& key, double v, double hi) const {
+    if (!(v > 0.0 && v <= hi)) failAt(key, "must be > 0 and at most " + fmt(hi) + ", got " + fmt(v));
+  }
   void nonNegative(const std::string& key, double v) const {
     if (!(v >= 0.0)) failAt(key, "must be >= 0, got " + fmt(v));
   }
@@ -294,20 +341,13 @@ YAML::Node parseText(const std::string& text, const Source& src) {
 
 std::string readFile(const std::string& path, const std::string& path_for_errors, const std::string& key_path,
                      const YAML::Mark& mark, const Source* includer) {
-  std::error_code ec;
-  const bool exists = fs::exists(path, ec);
-  const bool dir = exists && fs::is_directory(path, ec);
-  std::ifstream in(path, std::ios::binary);
-  if (!exists || dir || !in) {
-    const std::string what = !exists ? "file not found: " + path
-                             : dir   ? "is a directory, not a file: " + path
-                                     : "cannot read file: " + path;
+  try {
+    return vleader::readFile(path, kMaxTextInputBytes);
+  } catch (const InputError& e) {
+    const std::string what = e.problem() + ": " + path;
     if (includer) fail(*includer, key_path, mark, what);
     throw InputError(InputLocation{path_for_errors, "", 0, 0}, what);
   }
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
 }
 
 Value topLevel(const YAML::Node& root, const Source& src) {
@@ -373,6 +413,7 @@ ReadObstacle readObstacle(const Value& v) {
   if (auto n = m.get("name")) {
     o.name = n->string();
     if (o.name.empty()) n->fail("an obstacle name must not be empty");
+    if (o.name.find('\n') != std::string::npos) n->fail("an obstacle name must be one line");
     r.named = true;
   }
   if (type == "box") {
@@ -381,19 +422,20 @@ ReadObstacle readObstacle(const Value& v) {
     const Value size = m.require("size");
     o.size = size.vec3();
     for (int i = 0; i < 3; ++i)
-      if (!(o.size[i] > 0.0))
+      if (!(o.size[i] > 0.0 && o.size[i] <= kMaxSize))
         fail(v.source(), size.path() + "[" + std::to_string(i) + "]", size.mark(),
-             "box edge lengths must be > 0, got " + Fmt::fmt(o.size[i]));
+             "box edge lengths must be > 0 and at most 1e5 m, got " + Fmt::fmt(o.size[i]));
     m.number("yaw", o.yaw);
+    m.range("yaw", o.yaw, -kMaxAngle, kMaxAngle);
   } else if (type == "sphere") {
     o.shape = ObstacleShape::Sphere;
     o.center = m.require("center").vec3();
     o.radius = m.require("radius").number();
-    m.positive("radius", o.radius);
+    m.positiveAtMost("radius", o.radius, kMaxSize);
   } else {
     o.shape = ObstacleShape::Convex;
     const Value verts = m.require("vertices");
-    for (const auto& p : verts.list()) o.points.push_back(p.vec3());
+    for (const auto& p : verts.list(kMaxPoints)) o.points.push_back(p.vec3());
     if (o.points.size() < 4)
       verts.fail("a convex obstacle needs at least 4 points, got " + std::to_string(o.points.size()));
     if (!spansVolume(o.points))
@@ -404,17 +446,18 @@ ReadObstacle readObstacle(const Value& v) {
   if (auto t = m.get("discovered_at")) {
     o.discovered_at = t->number();
     m.nonNegative("discovered_at", *o.discovered_at);
+    m.range("discovered_at", *o.discovered_at, 0.0, kMaxTime);
   }
   if (auto d = m.get("discovered_within")) {
     o.discovered_within = d->number();
-    m.positive("discovered_within", *o.discovered_within);
+    m.positiveAtMost("discovered_within", *o.discovered_within, kMaxSize);
   }
   return r;
 }
 
 std::vector<ReadObstacle> readObstacleList(const Value& v) {
   std::vector<ReadObstacle> out;
-  for (const auto& item : v.list()) out.push_back(readObstacle(item));
+  for (const auto& item : v.list(kMaxObstacles)) out.push_back(readObstacle(item));
   return out;
 }
 
@@ -451,7 +494,7 @@ std::vector<Obstacle> finishObstacles(std::vector<ReadObstacle> all) {
 std::vector<ReadObstacle> readMapFile(const std::string& path, const Source* includer,
                                       const std::string& include_key, const YAML::Mark& include_mark) {
   const std::string text = readFile(path, path, include_key, include_mark, includer);
-  Source src{path, fs::path(path).parent_path()};
+  Source src{path, fs::path(path).parent_path(), &text};
   const YAML::Node root = parseText(text, src);
   const Mapping m(topLevel(root, src), {"name", "description", "obstacles", "source", "options"});
   std::string ignored;
@@ -471,23 +514,24 @@ void readStart(const Value& v, Scenario& s) {
   const Mapping m(v, {"position", "yaw"});
   s.start.position = m.require("position").vec3();
   m.number("yaw", s.start.yaw);
+  m.range("yaw", s.start.yaw, -kMaxAngle, kMaxAngle);
 }
 
 void readGoal(const Value& v, Scenario& s) {
   const Mapping m(v, {"position", "tolerance"});
   s.goal = m.require("position").vec3();
   m.number("tolerance", s.goal_tolerance);
-  m.positive("tolerance", s.goal_tolerance);
+  m.positiveAtMost("tolerance", s.goal_tolerance, kMaxSize);
 }
 
 void readFormation(const Value& v, Scenario& s) {
   const Mapping m(v, {"safety_radius", "followers"});
   if (auto r = m.get("safety_radius")) {
     s.formation.safety_radius = r->number();
-    m.nonNegative("safety_radius", s.formation.safety_radius);
+    m.range("safety_radius", s.formation.safety_radius, 0.0, kMaxSize);
   }
   const Value list = m.require("followers");
-  const auto items = list.list();
+  const auto items = list.list(kMaxFollowers);
   if (items.empty()) list.fail("the formation needs at least one follower");
   s.formation.followers.clear();
   for (const auto& item : items) {
@@ -496,6 +540,9 @@ void readFormation(const Value& v, Scenario& s) {
     o.p = f.require("p").number();
     o.q = f.require("q").number();
     f.number("r", o.r);
+    f.range("p", o.p, -kMaxSize, kMaxSize);
+    f.range("q", o.q, -kMaxSize, kMaxSize);
+    f.range("r", o.r, -kMaxSize, kMaxSize);
     s.formation.followers.push_back(o);
   }
   // Followers start at their offsets behind the leader (thesis 4.5): on a straight path two of
@@ -520,12 +567,12 @@ void readLimits(const Value& v, MotionLimits& l) {
   m.number("omega_max", l.omega_max)
       .number("accel_max", l.accel_max)
       .number("omega_accel_max", l.omega_accel_max);
-  m.nonNegative("vt_min", l.vt_min);
-  m.positive("vt_max", l.vt_max);
-  m.nonNegative("vn_max", l.vn_max);
-  m.positive("omega_max", l.omega_max);
-  m.positive("accel_max", l.accel_max);
-  m.positive("omega_accel_max", l.omega_accel_max);
+  m.range("vt_min", l.vt_min, 0.0, kMaxSpeed);
+  m.positiveAtMost("vt_max", l.vt_max, kMaxSpeed);
+  m.range("vn_max", l.vn_max, 0.0, kMaxSpeed);
+  m.positiveAtMost("omega_max", l.omega_max, kMaxRate);
+  m.positiveAtMost("accel_max", l.accel_max, kMaxSpeed);
+  m.positiveAtMost("omega_accel_max", l.omega_accel_max, kMaxRate);
   if (l.vt_min > l.vt_max)
     m.failAt("vt_min", "vt_min " + Fmt::fmt(l.vt_min) + " is greater than vt_max " + Fmt::fmt(l.vt_max));
 }
@@ -554,6 +601,7 @@ void readLeader(const Value& v, LeaderSettings& p, double safety_distance) {
     m.failAt("dt_min", "dt_min " + Fmt::fmt(p.dt_min) + " is greater than dt_max " + Fmt::fmt(p.dt_max));
   m.integer("samples_per_element", p.samples_per_element, 1, 1000);
   m.number("detection_distance", p.detection_distance);
+  m.range("detection_distance", p.detection_distance, 0.0, kMaxSize);
   if (!(p.detection_distance > safety_distance))
     m.failAt("detection_distance", "must be greater than safety_distance " + Fmt::fmt(safety_distance) +
                                        ", got " + Fmt::fmt(p.detection_distance));
@@ -568,20 +616,21 @@ void readLeader(const Value& v, LeaderSettings& p, double safety_distance) {
                                                                           {"length", lw.length},
                                                                           {"time", lw.time},
                                                                           {"goal", lw.goal},
-                                                                          {"rotation", lw.rotation}})
-      wm.nonNegative(k, x);
+                                                                          {"rotation", lw.rotation},
+                                                                          {"smoothness", lw.smoothness}})
+      wm.range(k, x, 0.0, kMaxWeight);
   }
   if (auto r = m.get("rotation_penalty")) {
     const Mapping rm(*r, {"b", "c", "alpha_min"});
     RotationPenaltyParams& rp = p.rotation_penalty;
     rm.number("b", rp.b).number("c", rp.c).number("alpha_min", rp.alpha_min);
-    rm.positive("b", rp.b);
-    rm.positive("c", rp.c);
+    rm.positiveAtMost("b", rp.b, kMaxWeight);
+    rm.positiveAtMost("c", rp.c, kMaxWeight);
     if (!(rp.alpha_min > 0.0 && rp.alpha_min <= kPi))
       rm.failAt("alpha_min", "must be in (0, pi], got " + Fmt::fmt(rp.alpha_min));
   }
   m.number("migration_time", p.migration_time);
-  m.nonNegative("migration_time", p.migration_time);
+  m.range("migration_time", p.migration_time, 0.0, kMaxTime);
   m.boolean("include_followers", p.include_followers);
   m.boolean("try_arc_for_maneuver", p.try_arc_for_maneuver);
   m.boolean("optimize_maneuvers", p.optimize_maneuvers);
@@ -591,12 +640,12 @@ void readLeader(const Value& v, LeaderSettings& p, double safety_distance) {
   m.range("max_alpha_step", p.max_alpha_step, 1e-3, kPi);
   m.boolean("formation_rows", p.formation_rows);
   m.number("formation_deformation", p.formation_deformation);
-  m.nonNegative("formation_deformation", p.formation_deformation);
+  m.range("formation_deformation", p.formation_deformation, 0.0, kMaxSize);
   readSolver(m, p.algorithm);
   m.integer("max_iterations", p.max_iterations, 1, 1000000);
   m.number("tolerance", p.tolerance).number("max_cpu_time", p.max_cpu_time);
-  m.positive("tolerance", p.tolerance);
-  m.positive("max_cpu_time", p.max_cpu_time);
+  m.positiveAtMost("tolerance", p.tolerance, 1.0);
+  m.positiveAtMost("max_cpu_time", p.max_cpu_time, kMaxTime);
 }
 
 void readFollower(const Value& v, FollowerSettings& f, double safety_distance) {
@@ -605,7 +654,8 @@ void readFollower(const Value& v, FollowerSettings& f, double safety_distance) {
   readSolver(m, f.algorithm);
   m.integer("horizon", f.horizon, 1, 1000);
   m.number("max_deviation", f.max_deviation).number("detection_distance", f.detection_distance);
-  m.positive("max_deviation", f.max_deviation);
+  m.positiveAtMost("max_deviation", f.max_deviation, kMaxSize);
+  m.range("detection_distance", f.detection_distance, 0.0, kMaxSize);
   if (!(f.detection_distance > safety_distance))
     m.failAt("detection_distance", "must be greater than safety_distance " + Fmt::fmt(safety_distance) +
                                        ", got " + Fmt::fmt(f.detection_distance));
@@ -614,10 +664,9 @@ void readFollower(const Value& v, FollowerSettings& f, double safety_distance) {
     FollowerWeights& fw = f.weights;
     wm.number("obstacle", fw.obstacle).number("formation", fw.formation).number("curvature", fw.curvature);
     wm.number("control", fw.control);
-    wm.nonNegative("obstacle", fw.obstacle);
-    wm.nonNegative("formation", fw.formation);
-    wm.nonNegative("curvature", fw.curvature);
-    wm.nonNegative("control", fw.control);
+    for (const auto& [k, x] : std::vector<std::pair<const char*, double>>{
+             {"obstacle", fw.obstacle}, {"formation", fw.formation}, {"curvature", fw.curvature}, {"control", fw.control}})
+      wm.range(k, x, 0.0, kMaxWeight);
   }
   m.integer("max_iterations", f.max_iterations, 1, 1000000);
 }
@@ -645,7 +694,7 @@ void readInitial(const Value& v, Scenario& s) {
 
   if (in.kind == InitialKind::Waypoints) {
     const Value wl = m.require("waypoints");
-    const auto items = wl.list();
+    const auto items = wl.list(kMaxPoints);
     if (items.empty()) wl.fail("type waypoints needs at least one waypoint");
     in.waypoints.clear();
     Eigen::Vector3d prev = s.start.position;
@@ -657,7 +706,7 @@ void readInitial(const Value& v, Scenario& s) {
     }
   } else if (in.kind == InitialKind::Controls) {
     const Value cl = m.require("controls");
-    const auto items = cl.list();
+    const auto items = cl.list(kMaxPoints);
     if (items.empty()) cl.fail("type controls needs at least one control element");
     in.controls.clear();
     for (const auto& item : items) {
@@ -672,7 +721,7 @@ void readInitial(const Value& v, Scenario& s) {
       c.range("vt", e.vt, s.limits.vt_min, s.limits.vt_max);
       c.range("vn", e.vn, -s.limits.vn_max, s.limits.vn_max);
       c.range("omega", e.omega, -s.limits.omega_max, s.limits.omega_max);
-      c.positive("dt", e.dt);
+      c.positiveAtMost("dt", e.dt, kMaxTime);
       in.controls.push_back(e);
     }
   }
@@ -681,23 +730,24 @@ void readInitial(const Value& v, Scenario& s) {
   m.number("speed", in.speed).number("arc_radius", in.arc_radius);
   m.number("time_limit", in.auto_time_limit).number("margin", in.auto_margin);
   m.range("speed", in.speed, std::max(s.limits.vt_min, 1e-9), s.limits.vt_max);
-  m.positive("arc_radius", in.arc_radius);
-  m.positive("time_limit", in.auto_time_limit);
-  m.nonNegative("margin", in.auto_margin);
+  m.positiveAtMost("arc_radius", in.arc_radius, kMaxSize);
+  m.positiveAtMost("time_limit", in.auto_time_limit, kMaxTime);
+  m.range("margin", in.auto_margin, 0.0, kMaxSize);
 }
 
 void readSimulation(const Value& v, SimulationSpec& sim, double max_deviation) {
   const Mapping m(v, {"max_time", "seed", "goal_settle_speed", "goal_settle_time", "formation_break_distance",
                       "formation_break_time"});
   m.number("max_time", sim.max_time);
-  m.positive("max_time", sim.max_time);
+  m.positiveAtMost("max_time", sim.max_time, kMaxTime);
   m.integer("seed", sim.seed, 0, std::numeric_limits<unsigned>::max());
   m.number("goal_settle_speed", sim.goal_settle_speed);
-  m.positive("goal_settle_speed", sim.goal_settle_speed);
+  m.positiveAtMost("goal_settle_speed", sim.goal_settle_speed, kMaxSpeed);
   m.number("goal_settle_time", sim.goal_settle_time).number("formation_break_time", sim.formation_break_time);
-  m.positive("goal_settle_time", sim.goal_settle_time);
-  m.positive("formation_break_time", sim.formation_break_time);
+  m.positiveAtMost("goal_settle_time", sim.goal_settle_time, kMaxTime);
+  m.positiveAtMost("formation_break_time", sim.formation_break_time, kMaxTime);
   m.number("formation_break_distance", sim.formation_break_distance);
+  m.range("formation_break_distance", sim.formation_break_distance, 0.0, kMaxSize);
   if (m.has("formation_break_distance") && !(sim.formation_break_distance > max_deviation))
     m.failAt("formation_break_distance", "must be greater than follower.max_deviation " +
                                              Fmt::fmt(max_deviation) + ", got " +
@@ -756,18 +806,22 @@ void readStatistics(const Value& v, StatisticsSpec& st) {
     const Mapping dm(*d, {"min", "max"});
     dm.number("min", st.near_min);
     dm.number("max", st.near_max);
-    dm.nonNegative("min", st.near_min);
+    dm.range("min", st.near_min, 0.0, kMaxSize);
+    dm.range("max", st.near_max, 0.0, kMaxSize);
     if (!(st.near_max >= st.near_min)) dm.failAt("max", "must be >= min " + Fmt::fmt(st.near_min));
   }
   m.number("min_clearance", st.min_clearance);
-  m.nonNegative("min_clearance", st.min_clearance);
+  m.range("min_clearance", st.min_clearance, 0.0, kMaxSize);
   if (auto w = m.get("weights")) {
-    const auto items = w->list();
+    const auto items = w->list(kMaxPoints);
     if (items.empty()) w->fail("give at least one weight");
     st.weights.clear();
     for (const auto& item : items) {
       const double x = item.number();
-      if (x < 0.0) item.fail("a weight must be >= 0, got " + Fmt::fmt(x));
+      if (!(x >= 0.0 && x <= kMaxWeight)) item.fail("a weight must be in [0, 1e9], got " + Fmt::fmt(x));
+      // Runs are keyed by their weight (resume, merge, the table's columns): a repeat would be one.
+      if (std::find(st.weights.begin(), st.weights.end(), x) != st.weights.end())
+        item.fail("weight " + Fmt::fmt(x) + " is listed twice; the weights must be distinct");
       st.weights.push_back(x);
     }
   }
@@ -873,9 +927,9 @@ Scenario readScenario(const YAML::Node& root, const Source& src, const std::stri
 
   top.number("robot_radius", s.robot_radius).number("safety_distance", s.safety_distance);
   top.number("min_separation", s.min_separation);
-  top.positive("robot_radius", s.robot_radius);
-  top.nonNegative("safety_distance", s.safety_distance);
-  top.positive("min_separation", s.min_separation);
+  top.positiveAtMost("robot_radius", s.robot_radius, kMaxSize);
+  top.range("safety_distance", s.safety_distance, 0.0, kMaxSize);
+  top.positiveAtMost("min_separation", s.min_separation, kMaxSize);
   if (s.min_separation < 2 * s.robot_radius)
     top.failAt("min_separation", "must be at least twice robot_radius (" + Fmt::fmt(2 * s.robot_radius) +
                                      "), or robots would overlap; got " + Fmt::fmt(s.min_separation));
@@ -905,6 +959,10 @@ Scenario readScenario(const YAML::Node& root, const Source& src, const std::stri
   // A follower may deform to max_deviation on purpose (thesis 6.2); twice that is no formation.
   s.simulation.formation_break_distance = 2.0 * s.follower.max_deviation;
   if (auto v = top.get("simulation")) readSimulation(*v, s.simulation, s.follower.max_deviation);
+  if (s.simulation.max_time / s.planner.dt > kMaxSimulationSteps)
+    top.failAt("simulation", "simulation.max_time " + Fmt::fmt(s.simulation.max_time) + " s at planner.dt " +
+                                 Fmt::fmt(s.planner.dt) + " s is more than " + std::to_string(kMaxSimulationSteps) +
+                                 " MPC steps");
   if (auto v = top.get("render")) readRender(*v, s.render);
   if (auto v = top.get("statistics")) {
     s.statistics.emplace();
@@ -922,13 +980,13 @@ std::string stemOf(const std::string& path) {
 
 Scenario loadScenarioFromString(const std::string& yaml, const std::string& name_for_errors,
                                 const std::string& base_dir) {
-  const Source src{name_for_errors, fs::path(base_dir.empty() ? "." : base_dir)};
+  const Source src{name_for_errors, fs::path(base_dir.empty() ? "." : base_dir), &yaml};
   return readScenario(parseText(yaml, src), src, stemOf(name_for_errors));
 }
 
 Scenario loadScenario(const std::string& path) {
   const std::string text = readFile(path, path, "", YAML::Mark::null_mark(), nullptr);
-  const Source src{path, fs::path(path).parent_path()};
+  const Source src{path, fs::path(path).parent_path(), &text};
   return readScenario(parseText(text, src), src, stemOf(path));
 }
 
@@ -938,7 +996,7 @@ std::vector<Obstacle> loadMap(const std::string& path) {
 
 VleaderFileKind detectFileKind(const std::string& path) {
   const std::string text = readFile(path, path, "", YAML::Mark::null_mark(), nullptr);
-  const Source src{path, fs::path(path).parent_path()};
+  const Source src{path, fs::path(path).parent_path(), &text};
   const YAML::Node root = parseText(text, src);
   const Value top = topLevel(root, src);
   if (!top.isMap()) top.fail("expected a mapping (key: value), got " + top.describe());
@@ -960,11 +1018,8 @@ std::vector<std::string> validateFile(const std::string& path) {
     }
   } catch (const InputError& e) {
     return {e.what()};
-  } catch (const std::exception& e) {
-    return {path + ": " + e.what()};
-  } catch (...) {
-    return {path + ": unknown error"};
   }
+  // Any other exception is a bug of the loader, not a problem of the file: it propagates.
   return {};
 }
 

@@ -1,0 +1,243 @@
+// Hostile and extreme input through the real binary: never a crash, never a hang, never a
+// destroyed file, and exit code 2 only for input that is really bad.
+
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "cli_run.hpp"
+
+namespace vleader::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+
+const std::string kMesh = quoted(fs::path(VLEADER_SHARED_MESHES) / "box_1x2x3.stl");
+
+// The followers come last, so that a test may append more.
+const char* kSmallScenario =
+    "name: small\nstart: {position: [0, 0, 1.5], yaw: 0}\ngoal: {position: [3, 0, 1.5], tolerance: 0.3}\n"
+    "simulation: {max_time: 30}\nformation:\n  followers:\n    - {p: 0.5, q: 0.4, r: 0}\n";
+
+bool isCharacterDevice(const fs::path& p) { return fs::status(p).type() == fs::file_type::character; }
+
+// 50 followers in single file behind the leader: SLSQP's subproblem breaks down on the long
+// column and once handed the follower problem a NaN iterate, which ended as "bad input".
+TEST(HostileInput, LongSingleFileColumnFliesToAnOutcome) {
+  const fs::path dir = scratchDir("column");
+  std::string yaml =
+      "name: column\nrobot_radius: 0.1\nmin_separation: 0.25\n"
+      "start: {position: [0, 0, 1.5], yaw: 0}\ngoal: {position: [5, 0, 1.5], tolerance: 0.3}\n"
+      "simulation: {max_time: 20}\nformation:\n  followers:\n";
+  for (int i = 1; i <= 50; ++i) {
+    char line[64];
+    std::snprintf(line, sizeof line, "    - {p: %.1f, q: 0, r: 0}\n", 0.3 * i);
+    yaml += line;
+  }
+  writeText(dir / "column.yaml", yaml);
+  std::string out;
+  const int rc =
+      runVleader("run " + quoted(dir / "column.yaml") + " -o " + quoted(dir / "out") + " --no-figures", &out);
+  EXPECT_TRUE(rc == 0 || rc == 1) << out;
+  EXPECT_TRUE(fs::is_regular_file(dir / "out" / "metrics.json")) << out;
+  EXPECT_TRUE(fs::is_regular_file(dir / "out" / "mrs" / "f50.txt")) << out;
+}
+
+// A box centred beyond ~1.3e154 m passed validation and crashed the broad phase of run and plan.
+TEST(HostileInput, FarObstacleIsBadInputForEveryCommand) {
+  const fs::path dir = scratchDir("far_box");
+  writeText(dir / "far.yaml",
+            "name: far\nmap:\n  obstacles:\n"
+            "    - {type: box, center: [2e154, 0, 1.5], size: [1, 1, 1]}\n"
+            "    - {type: box, center: [2.5, 3, 1.5], size: [1, 1, 1]}\n"
+            "start: {position: [0, 0, 1.5], yaw: 0}\ngoal: {position: [5, 0, 1.5], tolerance: 0.3}\n"
+            "formation:\n  followers:\n    - {p: 0.5, q: 0.4, r: 0}\n");
+  for (const std::string cmd : {"validate", "run", "plan"}) {
+    std::string out;
+    const std::string target =
+        cmd == "validate" ? "" : " -o " + quoted(dir / ("out_" + cmd)) + " --no-figures";
+    EXPECT_EQ(runVleader(cmd + " " + quoted(dir / "far.yaml") + target, &out), 2) << cmd << ": " << out;
+    EXPECT_NE(out.find("map.obstacles[0].center[0]"), std::string::npos) << out;
+    EXPECT_FALSE(fs::exists(dir / ("out_" + cmd))) << cmd;
+  }
+}
+
+// validate blocked forever on a FIFO (as the scenario or as a map include) and read /dev/zero
+// until it had taken 2 GB; every input that is not a regular file of bounded size is refused at once.
+TEST(HostileInput, SpecialAndHugeInputFilesAreRefusedAtOnce) {
+  const fs::path dir = scratchDir("special_in");
+  ASSERT_EQ(::mkfifo((dir / "pipe.yaml").c_str(), 0600), 0);
+  writeText(
+      dir / "includes_pipe.yaml",
+      "name: inc\nmap: {include: pipe.yaml}\nstart: {position: [0, 0, 1]}\ngoal: {position: [3, 0, 1]}\n"
+      "formation: {followers: [{p: 0.5, q: 0}]}\n");
+  fs::resize_file((writeText(dir / "huge.yaml", ""), dir / "huge.yaml"), (std::uintmax_t(64) << 20) + 1);
+  for (const fs::path& in :
+       {dir / "pipe.yaml", dir / "includes_pipe.yaml", fs::path("/dev/zero"), dir, dir / "huge.yaml"}) {
+    std::string out;
+    EXPECT_EQ(runVleader("validate " + quoted(in), &out), 2) << in << ": " << out;
+    EXPECT_NE(out.find(in.filename() == "includes_pipe.yaml" ? "pipe.yaml" : in.string()), std::string::npos)
+        << out;
+    EXPECT_LT(out.size(), 400u) << out;
+  }
+  std::string out;
+  EXPECT_EQ(runVleader("run " + quoted(dir / "pipe.yaml") + " -o " + quoted(dir / "out"), &out), 2) << out;
+  EXPECT_EQ(runVleader("import " + quoted(dir / "pipe.yaml") + " -o " + quoted(dir / "map.yaml"), &out), 2)
+      << out;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  EXPECT_FALSE(fs::exists(dir / "map.yaml"));
+}
+
+// A goal 10 km away at vt_max 1e-6 m/s once laid out billions of initial elements before
+// anything was flown; the element count is bounded and named up front.
+TEST(HostileInput, SlowFarGoalIsRefusedBeforeAllocating) {
+  const fs::path dir = scratchDir("slow_far");
+  writeText(dir / "slow.yaml",
+            "name: slow\nstart: {position: [0, 0, 1.5]}\ngoal: {position: [10000, 0, 1.5]}\n"
+            "limits: {vt_max: 0.000001}\nformation:\n  followers:\n    - {p: 0.5, q: 0.4}\n");
+  for (const std::string cmd : {"run", "plan"}) {
+    std::string out;
+    EXPECT_EQ(runVleader(cmd + " " + quoted(dir / "slow.yaml") + " -o " + quoted(dir / "out"), &out), 2)
+        << out;
+    EXPECT_NE(out.find("initial: the initial trajectory would need"), std::string::npos) << out;
+  }
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+// `validate /etc/passwd` echoed the whole file: a plain scalar folds every following line into itself.
+TEST(HostileInput, MessagesEchoNoMoreThanTheOffendingLine) {
+  const fs::path dir = scratchDir("echo");
+  writeText(dir / "passwd",
+            "root:x:0:0:root:/root:/bin/bash\ndaemon:x:1:1:daemon:/usr/sbin:/usr/sbin/nologin\n"
+            "bin:x:2:2:bin:/bin:/usr/sbin/nologin\n");
+  std::string out;
+  EXPECT_EQ(runVleader("validate " + quoted(dir / "passwd"), &out), 2) << out;
+  EXPECT_NE(out.find("root:x:0:0:root:/root:/bin/bash"), std::string::npos) << out;
+  EXPECT_EQ(out.find("daemon"), std::string::npos) << out;
+  writeText(dir / "long.yaml",
+            std::string(kSmallScenario) + "robot_radius: \"" + std::string(5000, 'x') + "\"\n");
+  EXPECT_EQ(runVleader("validate " + quoted(dir / "long.yaml"), &out), 2) << out;
+  EXPECT_LT(out.size(), 300u) << out;
+}
+
+// With no obstacles the summary printed the "infinitely far" sentinel as a 309-digit number.
+TEST(HostileInput, SummaryWithoutObstaclesSaysNone) {
+  const fs::path dir = scratchDir("no_obstacles");
+  writeText(dir / "small.yaml", kSmallScenario);
+  std::string out;
+  const int rc =
+      runVleader("run " + quoted(dir / "small.yaml") + " -o " + quoted(dir / "out") + " --no-figures", &out);
+  EXPECT_TRUE(rc == 0 || rc == 1) << out;
+  EXPECT_NE(out.find("min clearance none (no obstacles)"), std::string::npos) << out;
+  EXPECT_NE(out.find("results in " + (dir / "out").string()), std::string::npos) << out;
+  EXPECT_LT(out.size(), 400u) << out;
+}
+
+// The atomic write renamed its temporary file over whatever the output path named.
+TEST(HostileOutput, DeviceNodeIsRefusedAndLeftAlone) {
+  ASSERT_TRUE(isCharacterDevice("/dev/null"));
+  std::string out;
+  EXPECT_EQ(runVleader("import " + kMesh + " -o /dev/null", &out), 2) << out;
+  EXPECT_NE(out.find("/dev/null"), std::string::npos) << out;
+  EXPECT_TRUE(isCharacterDevice("/dev/null"));
+  const fs::path dir = scratchDir("device_out");
+  writeText(dir / "small.yaml", kSmallScenario);
+  EXPECT_EQ(runVleader("run " + quoted(dir / "small.yaml") + " -o /dev/null --no-figures", &out), 2) << out;
+  EXPECT_EQ(runVleader("plan " + quoted(dir / "small.yaml") + " -o /dev/null --no-figures", &out), 2) << out;
+  EXPECT_TRUE(isCharacterDevice("/dev/null"));
+}
+
+TEST(HostileOutput, FifoIsRefusedAndLeftAlone) {
+  const fs::path dir = scratchDir("fifo_out");
+  ASSERT_EQ(::mkfifo((dir / "pipe").c_str(), 0600), 0);
+  writeText(dir / "small.yaml", kSmallScenario);
+  std::string out;
+  EXPECT_EQ(runVleader("import " + kMesh + " -o " + quoted(dir / "pipe"), &out), 2) << out;
+  EXPECT_NE(out.find("FIFO"), std::string::npos) << out;
+  EXPECT_EQ(
+      runVleader("run " + quoted(dir / "small.yaml") + " -o " + quoted(dir / "pipe") + " --no-figures", &out),
+      2)
+      << out;
+  EXPECT_EQ(fs::status(dir / "pipe").type(), fs::file_type::fifo);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 2) << "stray files";
+}
+
+TEST(HostileOutput, DirectoryIsRefusedAsAMapFile) {
+  const fs::path dir = scratchDir("dir_out");
+  fs::create_directories(dir / "map.yaml");
+  std::string out;
+  EXPECT_EQ(runVleader("import " + kMesh + " -o " + quoted(dir / "map.yaml"), &out), 2) << out;
+  EXPECT_TRUE(fs::is_directory(dir / "map.yaml"));
+  EXPECT_TRUE(fs::is_empty(dir / "map.yaml"));
+}
+
+// A second run into the same directory left the first run's mrs/f2.txt and figures beside the
+// new results; only vleader's own file names are removed, never other files.
+TEST(HostileOutput, SecondResultLeavesNoFileOfTheFirst) {
+  const fs::path dir = scratchDir("stale");
+  writeText(dir / "three.yaml", std::string(kSmallScenario) +
+                                    "    - {p: 0.5, q: -0.4, r: 0}\n"
+                                    "    - {p: 1.0, q: 0, r: 0}\n");
+  writeText(dir / "one.yaml", kSmallScenario);
+  const fs::path out = dir / "out";
+  std::string log;
+  int rc = runVleader("run " + quoted(dir / "three.yaml") + " -o " + quoted(out), &log);
+  ASSERT_TRUE(rc == 0 || rc == 1) << log;
+  ASSERT_TRUE(fs::exists(out / "mrs" / "f3.txt"));
+  ASSERT_FALSE(fs::is_empty(out / "figures"));
+  writeText(out / "notes.txt", "mine\n");
+  writeText(out / "mrs" / "readme.md", "mine\n");
+  fs::create_symlink("notes.txt", out / "mrs" / "f9.txt");
+
+  rc = runVleader("run " + quoted(dir / "one.yaml") + " -o " + quoted(out) + " --no-figures", &log);
+  ASSERT_TRUE(rc == 0 || rc == 1) << log;
+  EXPECT_TRUE(fs::exists(out / "mrs" / "f1.txt"));
+  EXPECT_FALSE(fs::exists(out / "mrs" / "f2.txt"));
+  EXPECT_FALSE(fs::exists(out / "mrs" / "f3.txt"));
+  EXPECT_TRUE(fs::is_empty(out / "figures"));
+  EXPECT_EQ(readText(out / "notes.txt"), "mine\n");
+  EXPECT_EQ(readText(out / "mrs" / "readme.md"), "mine\n");
+  EXPECT_TRUE(fs::is_symlink(out / "mrs" / "f9.txt"));
+
+  rc = runVleader("plan " + quoted(dir / "one.yaml") + " -o " + quoted(out) + " --no-figures", &log);
+  ASSERT_TRUE(rc == 0 || rc == 1) << log;
+  EXPECT_FALSE(fs::exists(out / "events.json"));
+  EXPECT_FALSE(fs::exists(out / "objectives.csv"));
+  EXPECT_FALSE(fs::exists(out / "mrs" / "f1.txt"));
+  EXPECT_TRUE(fs::exists(out / "mrs" / "leader.txt"));
+  EXPECT_TRUE(fs::exists(out / "metrics.json"));
+}
+
+// A symbolic link is written through: its target gets the new content, the link stays a link.
+TEST(HostileOutput, SymlinkIsWrittenThrough) {
+  const fs::path dir = scratchDir("symlink_out");
+  fs::create_directories(dir / "maps");
+  writeText(dir / "maps" / "real.yaml", "old\n");
+  fs::create_symlink("maps/real.yaml", dir / "link.yaml");
+  std::string out;
+  ASSERT_EQ(runVleader("import " + kMesh + " -o " + quoted(dir / "link.yaml"), &out), 0) << out;
+  EXPECT_TRUE(fs::is_symlink(dir / "link.yaml"));
+  EXPECT_EQ(fs::read_symlink(dir / "link.yaml"), fs::path("maps/real.yaml"));
+  EXPECT_NE(readText(dir / "maps" / "real.yaml").find("obstacles:"), std::string::npos);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 2) << "stray files";
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir / "maps"), fs::directory_iterator()), 1)
+      << "stray files";
+
+  // -o DIR through a link to a directory writes the results into that directory.
+  fs::create_directories(dir / "results");
+  fs::create_directory_symlink("results", dir / "results_link");
+  writeText(dir / "small.yaml", kSmallScenario);
+  const int rc = runVleader(
+      "run " + quoted(dir / "small.yaml") + " -o " + quoted(dir / "results_link") + " --no-figures", &out);
+  EXPECT_TRUE(rc == 0 || rc == 1) << out;
+  EXPECT_TRUE(fs::is_symlink(dir / "results_link"));
+  EXPECT_TRUE(fs::is_regular_file(dir / "results" / "metrics.json")) << out;
+}
+
+}  // namespace
+}  // namespace vleader::test
