@@ -221,42 +221,58 @@ void drawTopView(Canvas& c, const Style& st, const SceneContent& s, const Rect& 
   drawLabels(c, st, s, proj, true);
 }
 
-void drawPerspectiveView(Canvas& c, const Style& st, const SceneContent& s, const Rect& area,
-                         const ViewOptions& opt) {
-  const double top = area.y + headerHeight(c, st, s, area, opt);
-  Bounds3 b = contentBounds(s);
-  const double hext = std::max({b.hi.x() - b.lo.x(), b.hi.y() - b.lo.y(), 1.0});
-  b.lo -= Eigen::Vector3d(0.03 * hext, 0.03 * hext, 0);
-  b.hi += Eigen::Vector3d(0.03 * hext, 0.03 * hext, 0);
+namespace {
+
+using V = Eigen::Vector3d;
+
+// The perspective camera of the 3D view: the content's box (padded, a flat flight given some
+// height, heights exaggerated up to 3× since flights are flat compared with their length; ticks
+// stay true metres) seen from the view's azimuth and elevation with a 26° field of view.
+struct Camera3d {
+  Bounds3 b;
+  double hext = 1, zs = 1, zc = 0;
+  V dir, eye, weye;  // weye: the eye in world (unscaled) coordinates
+  Eigen::Matrix4d vp;
+  V scaled(const V& p) const { return V(p.x(), p.y(), zc + (p.z() - zc) * zs); }
+  V ndc(const V& w) const {
+    const Eigen::Vector4d q = vp * scaled(w).homogeneous();
+    return V(q.x() / q.w(), q.y() / q.w(), q.z() / q.w());
+  }
+};
+
+Camera3d makeCamera(const SceneContent& s, const ViewOptions& opt) {
+  Camera3d cam;
+  Bounds3& b = cam.b;
+  b = contentBounds(s);
+  cam.hext = std::max({b.hi.x() - b.lo.x(), b.hi.y() - b.lo.y(), 1.0});
+  const double hext = cam.hext;
+  b.lo -= V(0.03 * hext, 0.03 * hext, 0);
+  b.hi += V(0.03 * hext, 0.03 * hext, 0);
   if (b.hi.z() - b.lo.z() < 0.05 * hext) {
     const double zc = (b.hi.z() + b.lo.z()) / 2;
     b.lo.z() = zc - 0.025 * hext;
     b.hi.z() = zc + 0.025 * hext;
   }
-  const double zr = b.hi.z() - b.lo.z();
-  // Flights are flat compared with their length: exaggerate height (ticks stay true metres).
-  const double zs = std::clamp(0.3 * hext / zr, 1.0, 3.0);
-  const double zc = (b.lo.z() + b.hi.z()) / 2;
-  auto scaled = [&](const Eigen::Vector3d& p) {
-    return Eigen::Vector3d(p.x(), p.y(), zc + (p.z() - zc) * zs);
-  };
-  const Eigen::Vector3d ctr = scaled((b.lo + b.hi) / 2);
-  const double R = (scaled(b.hi) - scaled(b.lo)).norm() / 2;
+  cam.zs = std::clamp(0.3 * hext / (b.hi.z() - b.lo.z()), 1.0, 3.0);
+  cam.zc = (b.lo.z() + b.hi.z()) / 2;
+  const V ctr = cam.scaled((b.lo + b.hi) / 2);
+  const double R = (cam.scaled(b.hi) - cam.scaled(b.lo)).norm() / 2;
   const double az = opt.azimuth_deg * kPi / 180, el = opt.elevation_deg * kPi / 180;
-  const Eigen::Vector3d dir(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+  cam.dir = V(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
   const double fov = 26 * kPi / 180;
   const double D = R / std::sin(fov / 2) * 1.05;
-  const Eigen::Vector3d eye = ctr + dir * D;
-  const Eigen::Vector3d fwd = (ctr - eye).normalized();
-  const Eigen::Vector3d side = fwd.cross(Eigen::Vector3d::UnitZ()).normalized();
-  const Eigen::Vector3d up = side.cross(fwd);
+  cam.eye = ctr + cam.dir * D;
+  cam.weye = V(cam.eye.x(), cam.eye.y(), cam.zc + (cam.eye.z() - cam.zc) / cam.zs);
+  const V fwd = (ctr - cam.eye).normalized();
+  const V side = fwd.cross(V::UnitZ()).normalized();
+  const V up = side.cross(fwd);
   Eigen::Matrix4d view = Eigen::Matrix4d::Identity();
   view.block<1, 3>(0, 0) = side.transpose();
   view.block<1, 3>(1, 0) = up.transpose();
   view.block<1, 3>(2, 0) = -fwd.transpose();
-  view(0, 3) = -side.dot(eye);
-  view(1, 3) = -up.dot(eye);
-  view(2, 3) = fwd.dot(eye);
+  view(0, 3) = -side.dot(cam.eye);
+  view(1, 3) = -up.dot(cam.eye);
+  view(2, 3) = fwd.dot(cam.eye);
   const double n = std::max(0.05 * D, D - 1.5 * R), fr = D + 1.5 * R;
   const double t = 1.0 / std::tan(fov / 2);
   Eigen::Matrix4d proj = Eigen::Matrix4d::Zero();
@@ -265,177 +281,201 @@ void drawPerspectiveView(Canvas& c, const Style& st, const SceneContent& s, cons
   proj(2, 2) = -(fr + n) / (fr - n);
   proj(2, 3) = -2 * fr * n / (fr - n);
   proj(3, 2) = -1;
-  const Eigen::Matrix4d vp = proj * view;
-  auto ndc = [&](const Eigen::Vector3d& w) {
-    const Eigen::Vector4d q = vp * scaled(w).homogeneous();
-    return Eigen::Vector3d(q.x() / q.w(), q.y() / q.w(), q.z() / q.w());
-  };
-  // Fit the projected box into the panel, leaving room for tick and axis labels.
-  std::vector<Eigen::Vector3d> corners;
-  for (int k = 0; k < 8; ++k)
-    corners.emplace_back((k & 1) ? b.hi.x() : b.lo.x(), (k & 2) ? b.hi.y() : b.lo.y(),
-                         (k & 4) ? b.hi.z() : b.lo.z());
+  cam.vp = proj * view;
+  return cam;
+}
+
+// Fits the projected box into `avail`, leaving room for tick and axis labels: the projection to
+// panel pixels (depth in NDC z).
+Project fitToPanel(const Camera3d& cam, const Rect& avail) {
+  const Bounds3& b = cam.b;
   double nx0 = 1e300, nx1 = -1e300, ny0 = 1e300, ny1 = -1e300;
-  for (const auto& q : corners) {
-    const auto p = ndc(q);
+  for (int k = 0; k < 8; ++k) {
+    const V p = cam.ndc(V((k & 1) ? b.hi.x() : b.lo.x(), (k & 2) ? b.hi.y() : b.lo.y(), (k & 4) ? b.hi.z() : b.lo.z()));
     nx0 = std::min(nx0, p.x());
     nx1 = std::max(nx1, p.x());
     ny0 = std::min(ny0, p.y());
     ny1 = std::max(ny1, p.y());
   }
-  const double mx = st.tick_font * 5.0, my = st.tick_font * 3.2;
-  const Rect avail{area.x + mx, top + st.pad, area.w - 2 * mx, area.bottom() - top - st.pad - my};
   const double k =
       std::min(avail.w / std::max(nx1 - nx0, 1e-9), std::max(avail.h, 10.0) / std::max(ny1 - ny0, 1e-9));
   const double ox = avail.x + avail.w / 2 - k * (nx0 + nx1) / 2;
   const double oy = avail.y + avail.h / 2 + k * (ny0 + ny1) / 2;
-  const Project prj = [&](const Eigen::Vector3d& w) {
-    const auto p = ndc(w);
+  return [cam, k, ox, oy](const V& w) {
+    const auto p = cam.ndc(w);
     return P{ox + k * p.x(), oy - k * p.y(), p.z()};
   };
+}
 
-  // Back panes with the metric grid (matplotlib's 3D axes), drawn first without depth.
-  const Eigen::Vector3d wc = (b.lo + b.hi) / 2;
-  const Eigen::Vector3d weye = Eigen::Vector3d(eye.x(), eye.y(), zc + (eye.z() - zc) / zs);
-  const double x_back = weye.x() > wc.x() ? b.lo.x() : b.hi.x(),
-               x_front = x_back == b.lo.x() ? b.hi.x() : b.lo.x();
-  const double y_back = weye.y() > wc.y() ? b.lo.y() : b.hi.y(),
-               y_front = y_back == b.lo.y() ? b.hi.y() : b.lo.y();
-  const double z_floor = b.lo.z();
+std::vector<double> ticksIn(double lo, double hi, double step) {
+  std::vector<double> v;
+  for (double x = std::ceil(lo / step - 1e-9) * step; x <= hi + 1e-9 * std::abs(step); x += step) v.push_back(x);
+  return v;
+}
+
+// The back panes of matplotlib's 3D axes: which box faces are behind the content, and the ticks.
+struct Panes {
+  double x_back, x_front, y_back, y_front, z_floor, hstep, zstep;
+  std::vector<double> xt, yt, zt;
+  V wc;  // the box's centre
+};
+
+Panes layOutPanes(const Camera3d& cam, const Style& st, const Rect& avail) {
+  const Bounds3& b = cam.b;
+  Panes p;
+  p.wc = (b.lo + b.hi) / 2;
+  p.x_back = cam.weye.x() > p.wc.x() ? b.lo.x() : b.hi.x();
+  p.x_front = p.x_back == b.lo.x() ? b.hi.x() : b.lo.x();
+  p.y_back = cam.weye.y() > p.wc.y() ? b.lo.y() : b.hi.y();
+  p.y_front = p.y_back == b.lo.y() ? b.hi.y() : b.lo.y();
+  p.z_floor = b.lo.z();
   const int nt = std::clamp(int(avail.w / (st.tick_font * 7)), 3, 8);
-  const double hstep = std::max(niceStep(b.lo.x(), b.hi.x(), nt), niceStep(b.lo.y(), b.hi.y(), nt));
-  auto ticksIn = [](double lo, double hi, double step) {
-    std::vector<double> v;
-    for (double x = std::ceil(lo / step - 1e-9) * step; x <= hi + 1e-9 * std::abs(step); x += step)
-      v.push_back(x);
-    return v;
-  };
-  const std::vector<double> xt = ticksIn(b.lo.x(), b.hi.x(), hstep), yt = ticksIn(b.lo.y(), b.hi.y(), hstep);
-  const double zstep = niceStep(b.lo.z(), b.hi.z(), 4);
-  const std::vector<double> zt = ticksIn(b.lo.z(), b.hi.z(), zstep);
-  using V = Eigen::Vector3d;
+  p.hstep = std::max(niceStep(b.lo.x(), b.hi.x(), nt), niceStep(b.lo.y(), b.hi.y(), nt));
+  p.xt = ticksIn(b.lo.x(), b.hi.x(), p.hstep);
+  p.yt = ticksIn(b.lo.y(), b.hi.y(), p.hstep);
+  p.zstep = niceStep(b.lo.z(), b.hi.z(), 4);
+  p.zt = ticksIn(b.lo.z(), b.hi.z(), p.zstep);
+  return p;
+}
+
+// Floor and the two back walls with the metric grid, drawn first without depth.
+void drawPanes(Canvas& c, const Style& st, const Bounds3& b, const Panes& p, const Project& prj) {
   auto quad = [&](const V& a, const V& b2, const V& c2, const V& d) {
     c.polygon({prj(a), prj(b2), prj(c2), prj(d)}, kPane);
     c.polyline({prj(a), prj(b2), prj(c2), prj(d)}, st.line * 0.8, kPaneEdge, {}, true);
   };
-  c.setDepth(DepthMode::None);
-  quad(V(b.lo.x(), b.lo.y(), z_floor), V(b.hi.x(), b.lo.y(), z_floor), V(b.hi.x(), b.hi.y(), z_floor),
-       V(b.lo.x(), b.hi.y(), z_floor));
-  quad(V(x_back, b.lo.y(), b.lo.z()), V(x_back, b.hi.y(), b.lo.z()), V(x_back, b.hi.y(), b.hi.z()),
-       V(x_back, b.lo.y(), b.hi.z()));
-  quad(V(b.lo.x(), y_back, b.lo.z()), V(b.hi.x(), y_back, b.lo.z()), V(b.hi.x(), y_back, b.hi.z()),
-       V(b.lo.x(), y_back, b.hi.z()));
+  const double zf = p.z_floor, xb = p.x_back, yb = p.y_back;
+  quad(V(b.lo.x(), b.lo.y(), zf), V(b.hi.x(), b.lo.y(), zf), V(b.hi.x(), b.hi.y(), zf), V(b.lo.x(), b.hi.y(), zf));
+  quad(V(xb, b.lo.y(), b.lo.z()), V(xb, b.hi.y(), b.lo.z()), V(xb, b.hi.y(), b.hi.z()), V(xb, b.lo.y(), b.hi.z()));
+  quad(V(b.lo.x(), yb, b.lo.z()), V(b.hi.x(), yb, b.lo.z()), V(b.hi.x(), yb, b.hi.z()), V(b.lo.x(), yb, b.hi.z()));
   const double gw = st.line * 0.8;
-  for (double x : xt) {
-    c.line(prj(V(x, b.lo.y(), z_floor)), prj(V(x, b.hi.y(), z_floor)), gw, kPaneGrid);
-    c.line(prj(V(x, y_back, b.lo.z())), prj(V(x, y_back, b.hi.z())), gw, kPaneGrid);
+  for (double x : p.xt) {
+    c.line(prj(V(x, b.lo.y(), zf)), prj(V(x, b.hi.y(), zf)), gw, kPaneGrid);
+    c.line(prj(V(x, yb, b.lo.z())), prj(V(x, yb, b.hi.z())), gw, kPaneGrid);
   }
-  for (double y : yt) {
-    c.line(prj(V(b.lo.x(), y, z_floor)), prj(V(b.hi.x(), y, z_floor)), gw, kPaneGrid);
-    c.line(prj(V(x_back, y, b.lo.z())), prj(V(x_back, y, b.hi.z())), gw, kPaneGrid);
+  for (double y : p.yt) {
+    c.line(prj(V(b.lo.x(), y, zf)), prj(V(b.hi.x(), y, zf)), gw, kPaneGrid);
+    c.line(prj(V(xb, y, b.lo.z())), prj(V(xb, y, b.hi.z())), gw, kPaneGrid);
   }
-  for (double z : zt) {
-    c.line(prj(V(x_back, b.lo.y(), z)), prj(V(x_back, b.hi.y(), z)), gw, kPaneGrid);
-    c.line(prj(V(b.lo.x(), y_back, z)), prj(V(b.hi.x(), y_back, z)), gw, kPaneGrid);
+  for (double z : p.zt) {
+    c.line(prj(V(xb, b.lo.y(), z)), prj(V(xb, b.hi.y(), z)), gw, kPaneGrid);
+    c.line(prj(V(b.lo.x(), yb, z)), prj(V(b.hi.x(), yb, z)), gw, kPaneGrid);
   }
-  // Axes with ticks along the front floor edges and one vertical edge.
-  const P screen_ctr = prj(wc);
-  auto axis = [&](const V& a, const V& b2, const V& outward, const std::vector<double>& ticks, int dim,
-                  double step, const std::string& label) {
-    c.line(prj(a), prj(b2), st.line, colors::kBlack);
-    double far = 0;
-    P mid_out{0, 0, 0};
-    for (double tv : ticks) {
-      V p = a;
-      p[dim] = tv;
-      const P sp = prj(p), so = prj(p + outward);
-      double dx = so.x - sp.x, dy = so.y - sp.y;
-      const double len = std::max(std::hypot(dx, dy), 1e-9);
-      dx /= len;
-      dy /= len;
-      c.line(sp, {sp.x + dx * st.pad * 0.8, sp.y + dy * st.pad * 0.8}, st.line, colors::kBlack);
-      TextItem ti;
-      ti.text = formatTick(tv, step);
-      const TextExtent e = measureText(ti.text, st.tick_font);
-      // Push the label out far enough that its box clears the axis in the outward direction.
-      const double off = st.pad * 1.2 + 0.5 * (std::abs(dx) * e.width + std::abs(dy) * e.height());
-      ti.x = sp.x + dx * off;
-      ti.y = sp.y + dy * off;
-      ti.size_px = st.tick_font;
-      ti.h = HAlign::Center;
-      ti.v = VAlign::Middle;
-      c.text(ti);
-      far = std::max(far, off + 0.5 * (std::abs(dx) * e.width + std::abs(dy) * e.height()));
-      mid_out = {dx, dy, 0};
-    }
-    const V m = (a + b2) / 2;
-    const P sm = prj(m);
-    TextItem tl;
-    tl.text = label;
-    const TextExtent e = measureText(label, st.label_font);
-    const double off =
-        far + st.pad * 0.8 + 0.5 * (std::abs(mid_out.x) * e.width + std::abs(mid_out.y) * e.height());
-    tl.x = sm.x + mid_out.x * off;
-    tl.y = sm.y + mid_out.y * off;
-    tl.size_px = st.label_font;
-    tl.h = HAlign::Center;
-    tl.v = VAlign::Middle;
-    c.text(tl);
-  };
-  const double oy_sign = y_front > wc.y() ? 1 : -1, ox_sign = x_front > wc.x() ? 1 : -1;
-  axis(V(b.lo.x(), y_front, z_floor), V(b.hi.x(), y_front, z_floor), V(0, oy_sign * 0.05 * hext, 0), xt, 0,
-       hstep, "x [m]");
-  axis(V(x_front, b.lo.y(), z_floor), V(x_front, b.hi.y(), z_floor), V(ox_sign * 0.05 * hext, 0, 0), yt, 1,
-       hstep, "y [m]");
-  // z on the side corner that is further left on screen.
-  const V side1(x_front, y_back, 0), side2(x_back, y_front, 0);
-  const V zc_corner =
-      prj(V(side1.x(), side1.y(), z_floor)).x < prj(V(side2.x(), side2.y(), z_floor)).x ? side1 : side2;
-  const V zout = (V(zc_corner.x() - wc.x(), zc_corner.y() - wc.y(), 0)).normalized() * 0.05 * hext;
-  axis(V(zc_corner.x(), zc_corner.y(), b.lo.z()), V(zc_corner.x(), zc_corner.y(), b.hi.z()), zout, zt, 2,
-       zstep, "z [m]");
-  (void)screen_ctr;
+}
 
-  // Opaque content with depth.
-  c.setDepth(DepthMode::Opaque);
-  drawContentLines(c, st, s, prj);
+// One axis from a to b2 with ticks along dimension `dim`, labels pushed `outward` far enough that
+// their boxes clear the axis.
+void drawAxis(Canvas& c, const Style& st, const Project& prj, const V& a, const V& b2, const V& outward,
+              const std::vector<double>& ticks, int dim, double step, const std::string& label) {
+  c.line(prj(a), prj(b2), st.line, colors::kBlack);
+  double far = 0;
+  P mid_out{0, 0, 0};
+  for (double tv : ticks) {
+    V p = a;
+    p[dim] = tv;
+    const P sp = prj(p), so = prj(p + outward);
+    double dx = so.x - sp.x, dy = so.y - sp.y;
+    const double len = std::max(std::hypot(dx, dy), 1e-9);
+    dx /= len;
+    dy /= len;
+    c.line(sp, {sp.x + dx * st.pad * 0.8, sp.y + dy * st.pad * 0.8}, st.line, colors::kBlack);
+    TextItem ti;
+    ti.text = formatTick(tv, step);
+    const TextExtent e = measureText(ti.text, st.tick_font);
+    const double off = st.pad * 1.2 + 0.5 * (std::abs(dx) * e.width + std::abs(dy) * e.height());
+    ti.x = sp.x + dx * off;
+    ti.y = sp.y + dy * off;
+    ti.size_px = st.tick_font;
+    ti.h = HAlign::Center;
+    ti.v = VAlign::Middle;
+    c.text(ti);
+    far = std::max(far, off + 0.5 * (std::abs(dx) * e.width + std::abs(dy) * e.height()));
+    mid_out = {dx, dy, 0};
+  }
+  const P sm = prj((a + b2) / 2);
+  TextItem tl;
+  tl.text = label;
+  const TextExtent e = measureText(label, st.label_font);
+  const double off = far + st.pad * 0.8 + 0.5 * (std::abs(mid_out.x) * e.width + std::abs(mid_out.y) * e.height());
+  tl.x = sm.x + mid_out.x * off;
+  tl.y = sm.y + mid_out.y * off;
+  tl.size_px = st.label_font;
+  tl.h = HAlign::Center;
+  tl.v = VAlign::Middle;
+  c.text(tl);
+}
 
-  // Translucent obstacle faces, back to front (NDC z grows with distance).
+// x and y along the front floor edges, z on the side corner further left on screen.
+void drawAxes(Canvas& c, const Style& st, const Camera3d& cam, const Panes& p, const Project& prj) {
+  const Bounds3& b = cam.b;
+  const double hext = cam.hext, zf = p.z_floor;
+  const double oy_sign = p.y_front > p.wc.y() ? 1 : -1, ox_sign = p.x_front > p.wc.x() ? 1 : -1;
+  drawAxis(c, st, prj, V(b.lo.x(), p.y_front, zf), V(b.hi.x(), p.y_front, zf), V(0, oy_sign * 0.05 * hext, 0), p.xt,
+           0, p.hstep, "x [m]");
+  drawAxis(c, st, prj, V(p.x_front, b.lo.y(), zf), V(p.x_front, b.hi.y(), zf), V(ox_sign * 0.05 * hext, 0, 0), p.yt,
+           1, p.hstep, "y [m]");
+  const V side1(p.x_front, p.y_back, 0), side2(p.x_back, p.y_front, 0);
+  const V corner = prj(V(side1.x(), side1.y(), zf)).x < prj(V(side2.x(), side2.y(), zf)).x ? side1 : side2;
+  const V zout = (V(corner.x() - p.wc.x(), corner.y() - p.wc.y(), 0)).normalized() * 0.05 * hext;
+  drawAxis(c, st, prj, V(corner.x(), corner.y(), b.lo.z()), V(corner.x(), corner.y(), b.hi.z()), zout, p.zt, 2,
+           p.zstep, "z [m]");
+}
+
+// Translucent obstacle faces, back to front (NDC z grows with distance), shaded by a light from
+// behind the camera; then the edges: those of faces turned towards the camera dark, hidden ones
+// faint.
+void drawObstacles3d(Canvas& c, const Style& st, const SceneContent& s, const Camera3d& cam, const Project& prj) {
   struct Tri {
     P a, b, c;
     Color col;
     double depth;
   };
   std::vector<Tri> tris;
-  const Eigen::Vector3d light = (dir + Eigen::Vector3d(0.3, 0.2, 1.6)).normalized();
+  const V light = (cam.dir + V(0.3, 0.2, 1.6)).normalized();
   for (const auto& o : s.obstacles) {
     for (std::size_t i = 0; i < o.hull.triangles.size(); ++i) {
       const auto& tr = o.hull.triangles[i];
       const double shade = 0.6 + 0.4 * std::max(0.0, o.hull.normals[i].dot(light));
       const Color col{float(o.fill.r * shade), float(o.fill.g * shade), float(o.fill.b * shade), o.fill.a};
-      const P a = prj(o.hull.vertices[tr[0]]), b2 = prj(o.hull.vertices[tr[1]]),
-              c2 = prj(o.hull.vertices[tr[2]]);
+      const P a = prj(o.hull.vertices[tr[0]]), b2 = prj(o.hull.vertices[tr[1]]), c2 = prj(o.hull.vertices[tr[2]]);
       tris.push_back({a, b2, c2, col, (a.z + b2.z + c2.z) / 3});
     }
   }
   std::stable_sort(tris.begin(), tris.end(), [](const Tri& x, const Tri& y) { return x.depth > y.depth; });
   c.setDepth(DepthMode::Translucent);
   for (const auto& tr : tris) c.triangle(tr.a, tr.b, tr.c, tr.col);
-  // Edges: those of faces turned towards the camera dark, hidden ones faint.
+  // Maps with hundreds of hulls would turn black with full-width edges.
+  const double thin = s.obstacles.size() > 50 ? 0.45 : 1.0;
   for (const auto& o : s.obstacles) {
     auto facing = [&](int f) {
       const auto& v = o.hull.vertices[o.hull.triangles[f][0]];
-      return o.hull.normals[f].dot(weye - v) > 0;
+      return o.hull.normals[f].dot(cam.weye - v) > 0;
     };
     for (const auto& e : o.hull.edges) {
       const bool front = facing(e.face0) || facing(e.face1);
-      // Maps with hundreds of hulls would turn black with full-width edges.
-      const double thin = s.obstacles.size() > 50 ? 0.45 : 1.0;
       const double w = (front ? 1.3 : 0.8) * st.line * thin;
       const Color col = front ? o.edge : o.edge.withAlpha(0.35f);
       c.line(prj(o.hull.vertices[e.a]), prj(o.hull.vertices[e.b]), w, col, dashFor(o.edge_style, w));
     }
   }
+}
+
+}  // namespace
+
+void drawPerspectiveView(Canvas& c, const Style& st, const SceneContent& s, const Rect& area,
+                         const ViewOptions& opt) {
+  const double top = area.y + headerHeight(c, st, s, area, opt);
+  const Camera3d cam = makeCamera(s, opt);
+  const double mx = st.tick_font * 5.0, my = st.tick_font * 3.2;
+  const Rect avail{area.x + mx, top + st.pad, area.w - 2 * mx, area.bottom() - top - st.pad - my};
+  const Project prj = fitToPanel(cam, avail);
+  const Panes panes = layOutPanes(cam, st, avail);
+  c.setDepth(DepthMode::None);
+  drawPanes(c, st, cam.b, panes, prj);
+  drawAxes(c, st, cam, panes, prj);
+  c.setDepth(DepthMode::Opaque);  // opaque content with depth
+  drawContentLines(c, st, s, prj);
+  drawObstacles3d(c, st, s, cam, prj);
   c.setDepth(DepthMode::None);
   drawLabels(c, st, s, prj, false);
 }
