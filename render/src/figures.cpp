@@ -238,6 +238,168 @@ std::vector<VerticalLine> eventLines(const ResultData& d) {
   return out;
 }
 
+// The flight's 3D or top view (thesis figures 13, 17, 18, 20, 22).
+void writeFlightView(const ResultData& d, const FigureOptions& opt, const SceneContent& flight, bool perspective,
+                     const std::string& file) {
+  Canvas c(opt.width, opt.height);
+  const Style st(c.scale());
+  ViewOptions vo;
+  vo.title = flightTitle(d, perspective ? "3D view" : "top view");
+  const Rect all{0, 0, double(opt.width), double(opt.height)};
+  if (perspective) {
+    vo.azimuth_deg = opt.azimuth_deg;
+    vo.elevation_deg = opt.elevation_deg;
+    drawPerspectiveView(c, st, flight, all, vo);
+  } else {
+    drawTopView(c, st, flight, all, vo);
+  }
+  writeCanvas(c, file);
+}
+
+// Initial against optimised leader trajectory, top and 3D (thesis figures 14 and 23).
+void writePlanFigure(const ResultData& d, const FigureOptions& opt, const RobotTrack& initial,
+                     const RobotTrack* leader, const std::string& file) {
+  SceneContent s;
+  addObstacles(s, d);
+  s.paths.push_back({positions(initial), colors::kInitial, 2.0, LineStyle::Solid});
+  s.legend.insert(s.legend.begin(), lineItem("initial", colors::kInitial, 2.0));
+  if (leader) {
+    s.paths.push_back({positions(*leader), colors::kOptimised, 2.4, LineStyle::Solid});
+    s.legend.insert(s.legend.begin() + 1, lineItem("optimised", colors::kOptimised, 2.4));
+  }
+  addStartGoal(s, d, leader ? leader : &initial);
+  Canvas c(opt.width, opt.height);
+  const Style st(c.scale());
+  const auto cells = gridCells(c, st, "Initial and optimised leader trajectory", 2, 2, &c);
+  ViewOptions top;
+  top.title = "top view";
+  drawTopView(c, st, s, cells[0], top);
+  ViewOptions persp;
+  persp.title = "3D view";
+  persp.legend = false;
+  persp.azimuth_deg = opt.azimuth_deg;
+  persp.elevation_deg = opt.elevation_deg;
+  // The 3D panel repeats the legend's height so both panels' plots start at the same place.
+  const double lh = legendStrip(c, st, s.legend, 0, 0, cells[0].w - 2 * st.pad, false);
+  Rect r = cells[1];
+  r.y += lh;
+  r.h -= lh;
+  drawPerspectiveView(c, st, s, r, persp);
+  writeCanvas(c, file);
+}
+
+Series objectiveSeries(const ObjectiveTrack& t, const std::string& label, Color c) {
+  Series s;
+  s.label = label;
+  s.color = c;
+  s.width_px = 1.8;
+  for (const auto& o : t.samples) {
+    s.x.push_back(o.t);
+    s.y.push_back(o.total);
+  }
+  return s;
+}
+
+LinePlot objectivePlot(const std::string& title, const std::vector<VerticalLine>& lines) {
+  LinePlot p;
+  p.title = title;
+  p.x_label = "t [s]";
+  p.y_label = "objective [-]";
+  p.vertical_lines = lines;
+  return p;
+}
+
+// The objectives over time (thesis figures 12, 15, 19, 21): up to four followers get a panel
+// each (figure 12), more share one plot; the leader's last. False when there is nothing to draw.
+bool writeObjectivesFigure(const ResultData& d, const FigureOptions& opt, const std::string& file) {
+  std::vector<Panel> panels;
+  const auto lines = eventLines(d);
+  std::vector<const ObjectiveTrack*> fol;
+  const ObjectiveTrack* lead = nullptr;
+  for (const auto& t : *d.objectives) {
+    if (t.robot == "leader") {
+      lead = &t;
+    } else if (t.robot.size() > 1 && t.robot[0] == 'f') {
+      fol.push_back(&t);
+    }
+  }
+  if (fol.size() <= 4) {
+    for (const auto* t : fol) {
+      LinePlot p = objectivePlot("follower " + t->robot.substr(1), lines);
+      p.series.push_back(objectiveSeries(*t, "", colors::kFollower));
+      p.legend = false;
+      panels.push_back(p);
+    }
+  } else {
+    LinePlot p = objectivePlot("followers", lines);
+    for (std::size_t i = 0; i < fol.size(); ++i)
+      p.series.push_back(objectiveSeries(*fol[i], fol[i]->robot, colors::series(int(i))));
+    panels.push_back(p);
+  }
+  if (lead) {
+    LinePlot p = objectivePlot("leader", lines);
+    p.series.push_back(objectiveSeries(*lead, "", colors::kLeader));
+    p.legend = false;
+    panels.push_back(p);
+  }
+  if (panels.empty()) return false;
+  FigureSpec f;
+  f.width = opt.width;
+  f.height = opt.height;
+  f.title = "Objective function in time";
+  f.columns = panels.size() == 1 ? 1 : 2;
+  f.panels = std::move(panels);
+  writeFigure(f, file);
+  return true;
+}
+
+// The leader's yaw and velocity over time (thesis figures 16 and 21).
+void writeLeaderStateFigure(const ResultData& d, const FigureOptions& opt, const RobotTrack& leader,
+                            const std::string& file) {
+  LinePlot yaw, speed;
+  yaw.title = "leader's yaw angle";
+  yaw.x_label = "t [s]";
+  yaw.y_label = "yaw [rad]";
+  speed.title = "leader's velocity";
+  speed.x_label = "t [s]";
+  speed.y_label = "speed [m/s]";
+  Series sy, svt, svn;
+  sy.color = colors::kLeader;
+  svt.color = colors::kLeader;
+  svt.label = "tangential v_t";
+  svn.color = colors::kOptimised;
+  svn.label = "vertical v_n";
+  svn.style = LineStyle::Dashed;
+  double prev = 0, offset = 0;
+  for (std::size_t i = 0; i < leader.samples.size(); ++i) {
+    const auto& s = leader.samples[i];
+    // Unwrap 2*pi jumps so a turn reads as a turn; maneuver jumps (|alpha| < pi) stay visible.
+    if (i > 0) {
+      const double dy = s.yaw - prev;
+      if (dy > kPi) offset -= 2 * kPi;
+      if (dy < -kPi) offset += 2 * kPi;
+    }
+    prev = s.yaw;
+    sy.x.push_back(s.t);
+    sy.y.push_back(s.yaw + offset);
+    svt.x.push_back(s.t);
+    svt.y.push_back(s.vt);
+    svn.x.push_back(s.t);
+    svn.y.push_back(s.vn);
+  }
+  yaw.series.push_back(sy);
+  yaw.legend = false;
+  speed.series = {svt, svn};
+  yaw.vertical_lines = speed.vertical_lines = eventLines(d);
+  FigureSpec f;
+  f.width = opt.width;
+  f.height = opt.height;
+  f.title = "Leader's yaw angle and velocity";
+  f.columns = 1;
+  f.panels = {yaw, speed};
+  writeFigure(f, file);
+}
+
 }  // namespace
 
 std::vector<std::string> renderResultFigures(const ResultData& d, const FigureOptions& opt,
@@ -248,165 +410,22 @@ std::vector<std::string> renderResultFigures(const ResultData& d, const FigureOp
   std::vector<std::string> written;
   const auto path = [&](const char* name) { return (fs::path(out_dir) / name).string(); };
   const SceneContent flight = flightContent(d, opt);
-  if (opt.flight_3d) {
-    Canvas c(opt.width, opt.height);
-    const Style st(c.scale());
-    ViewOptions vo;
-    vo.title = flightTitle(d, "3D view");
-    vo.azimuth_deg = opt.azimuth_deg;
-    vo.elevation_deg = opt.elevation_deg;
-    drawPerspectiveView(c, st, flight, {0, 0, double(opt.width), double(opt.height)}, vo);
-    written.push_back(writeCanvas(c, path("flight_3d.png")));
-  }
-  if (opt.flight_top) {
-    Canvas c(opt.width, opt.height);
-    const Style st(c.scale());
-    ViewOptions vo;
-    vo.title = flightTitle(d, "top view");
-    drawTopView(c, st, flight, {0, 0, double(opt.width), double(opt.height)}, vo);
-    written.push_back(writeCanvas(c, path("flight_top.png")));
+  for (const bool perspective : {true, false}) {
+    if (!(perspective ? opt.flight_3d : opt.flight_top)) continue;
+    written.push_back(path(perspective ? "flight_3d.png" : "flight_top.png"));
+    writeFlightView(d, opt, flight, perspective, written.back());
   }
   const RobotTrack* initial = d.track("initial");
   const RobotTrack* leader = d.track("leader");
   if (initial && opt.plan) {
-    SceneContent s;
-    addObstacles(s, d);
-    s.paths.push_back({positions(*initial), colors::kInitial, 2.0, LineStyle::Solid});
-    s.legend.insert(s.legend.begin(), lineItem("initial", colors::kInitial, 2.0));
-    if (leader) {
-      s.paths.push_back({positions(*leader), colors::kOptimised, 2.4, LineStyle::Solid});
-      s.legend.insert(s.legend.begin() + 1, lineItem("optimised", colors::kOptimised, 2.4));
-    }
-    addStartGoal(s, d, leader ? leader : initial);
-    Canvas c(opt.width, opt.height);
-    const Style st(c.scale());
-    const auto cells = gridCells(c, st, "Initial and optimised leader trajectory", 2, 2, &c);
-    ViewOptions top;
-    top.title = "top view";
-    drawTopView(c, st, s, cells[0], top);
-    ViewOptions persp;
-    persp.title = "3D view";
-    persp.legend = false;
-    persp.azimuth_deg = opt.azimuth_deg;
-    persp.elevation_deg = opt.elevation_deg;
-    // The 3D panel repeats the legend's height so both panels' plots start at the same place.
-    const double lh = legendStrip(c, st, s.legend, 0, 0, cells[0].w - 2 * st.pad, false);
-    Rect r = cells[1];
-    r.y += lh;
-    r.h -= lh;
-    drawPerspectiveView(c, st, s, r, persp);
-    written.push_back(writeCanvas(c, path("plan.png")));
+    written.push_back(path("plan.png"));
+    writePlanFigure(d, opt, *initial, leader, written.back());
   }
-  if (d.objectives && opt.objectives) {
-    std::vector<Panel> panels;
-    const auto lines = eventLines(d);
-    std::vector<const ObjectiveTrack*> fol;
-    const ObjectiveTrack* lead = nullptr;
-    for (const auto& t : *d.objectives) {
-      if (t.robot == "leader") {
-        lead = &t;
-      } else if (t.robot.size() > 1 && t.robot[0] == 'f') {
-        fol.push_back(&t);
-      }
-    }
-    auto series = [](const ObjectiveTrack& t, const std::string& label, Color c) {
-      Series s;
-      s.label = label;
-      s.color = c;
-      s.width_px = 1.8;
-      for (const auto& o : t.samples) {
-        s.x.push_back(o.t);
-        s.y.push_back(o.total);
-      }
-      return s;
-    };
-    // Up to four followers get a panel each (thesis figure 12); more share one plot.
-    if (fol.size() <= 4) {
-      for (const auto* t : fol) {
-        LinePlot p;
-        p.title = "follower " + t->robot.substr(1);
-        p.x_label = "t [s]";
-        p.y_label = "objective [-]";
-        p.series.push_back(series(*t, "", colors::kFollower));
-        p.vertical_lines = lines;
-        p.legend = false;
-        panels.push_back(p);
-      }
-    } else {
-      LinePlot p;
-      p.title = "followers";
-      p.x_label = "t [s]";
-      p.y_label = "objective [-]";
-      for (std::size_t i = 0; i < fol.size(); ++i)
-        p.series.push_back(series(*fol[i], fol[i]->robot, colors::series(int(i))));
-      p.vertical_lines = lines;
-      panels.push_back(p);
-    }
-    if (lead) {
-      LinePlot p;
-      p.title = "leader";
-      p.x_label = "t [s]";
-      p.y_label = "objective [-]";
-      p.series.push_back(series(*lead, "", colors::kLeader));
-      p.vertical_lines = lines;
-      p.legend = false;
-      panels.push_back(p);
-    }
-    if (!panels.empty()) {
-      FigureSpec f;
-      f.width = opt.width;
-      f.height = opt.height;
-      f.title = "Objective function in time";
-      f.columns = panels.size() == 1 ? 1 : 2;
-      f.panels = std::move(panels);
-      writeFigure(f, path("objectives.png"));
-      written.push_back(path("objectives.png"));
-    }
-  }
+  if (d.objectives && opt.objectives && writeObjectivesFigure(d, opt, path("objectives.png")))
+    written.push_back(path("objectives.png"));
   if (leader && opt.leader_state) {
-    LinePlot yaw, speed;
-    yaw.title = "leader's yaw angle";
-    yaw.x_label = "t [s]";
-    yaw.y_label = "yaw [rad]";
-    speed.title = "leader's velocity";
-    speed.x_label = "t [s]";
-    speed.y_label = "speed [m/s]";
-    Series sy, svt, svn;
-    sy.color = colors::kLeader;
-    svt.color = colors::kLeader;
-    svt.label = "tangential v_t";
-    svn.color = colors::kOptimised;
-    svn.label = "vertical v_n";
-    svn.style = LineStyle::Dashed;
-    double prev = 0, offset = 0;
-    for (std::size_t i = 0; i < leader->samples.size(); ++i) {
-      const auto& s = leader->samples[i];
-      // Unwrap 2*pi jumps so a turn reads as a turn; maneuver jumps (|alpha| < pi) stay visible.
-      if (i > 0) {
-        const double dy = s.yaw - prev;
-        if (dy > kPi) offset -= 2 * kPi;
-        if (dy < -kPi) offset += 2 * kPi;
-      }
-      prev = s.yaw;
-      sy.x.push_back(s.t);
-      sy.y.push_back(s.yaw + offset);
-      svt.x.push_back(s.t);
-      svt.y.push_back(s.vt);
-      svn.x.push_back(s.t);
-      svn.y.push_back(s.vn);
-    }
-    yaw.series.push_back(sy);
-    yaw.legend = false;
-    speed.series = {svt, svn};
-    yaw.vertical_lines = speed.vertical_lines = eventLines(d);
-    FigureSpec f;
-    f.width = opt.width;
-    f.height = opt.height;
-    f.title = "Leader's yaw angle and velocity";
-    f.columns = 1;
-    f.panels = {yaw, speed};
-    writeFigure(f, path("leader_state.png"));
     written.push_back(path("leader_state.png"));
+    writeLeaderStateFigure(d, opt, *leader, written.back());
   }
   return written;
 }
