@@ -2,6 +2,7 @@
 // CGAL convex_hull_3 with exact predicates does the combinatorics; degenerate input is rejected
 // before CGAL sees it, because CGAL would return a flat (zero-volume) mesh for it.
 
+#include <algorithm>
 #include "vleader/scene/convex_hull.hpp"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -46,6 +47,34 @@ void requireFullDimension(const std::vector<Point>& pts) {
   if (i3 == n) throw std::invalid_argument("convex hull: the points are coplanar (the hull has no volume)");
 }
 
+// CGAL's vertex and face order depends on the run (the same points gave a different order when
+// only the length of an output path changed, so scene.json and figures differed): vertices are
+// sorted lexicographically, each triangle starts at its smallest index (orientation kept), and
+// the triangles are sorted.
+void canonicalise(ConvexHull& hull) {
+  const int n = static_cast<int>(hull.vertices.size());
+  std::vector<int> order(n);
+  for (int i = 0; i < n; ++i) order[i] = i;
+  auto less = [&](int a, int b) {
+    const Eigen::Vector3d& p = hull.vertices[a];
+    const Eigen::Vector3d& q = hull.vertices[b];
+    return std::lexicographical_compare(p.data(), p.data() + 3, q.data(), q.data() + 3);
+  };
+  std::sort(order.begin(), order.end(), less);
+  std::vector<int> rank(n);
+  std::vector<Eigen::Vector3d> sorted(n);
+  for (int k = 0; k < n; ++k) {
+    rank[order[k]] = k;
+    sorted[k] = hull.vertices[order[k]];
+  }
+  hull.vertices = std::move(sorted);
+  for (auto& t : hull.triangles) {
+    for (auto& v : t) v = rank[v];
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+  }
+  std::sort(hull.triangles.begin(), hull.triangles.end());
+}
+
 }  // namespace
 
 ConvexHull computeConvexHull(const std::vector<Eigen::Vector3d>& points) {
@@ -86,6 +115,7 @@ ConvexHull computeConvexHull(const std::vector<Eigen::Vector3d>& points) {
       hull.triangles.push_back({ring[0], ring[k], ring[k + 1]});
   }
 
+  canonicalise(hull);
   Eigen::Vector3d lo = hull.vertices.front(), hi = hull.vertices.front();
   for (const auto& v : hull.vertices) {
     lo = lo.cwiseMin(v);

@@ -431,6 +431,16 @@ TEST(ScenarioFlight, OfficeFliesFromRoomToRoomOnTheImportedMap) {
   }
 }
 
+// Outputs depend on the inputs only: the office (846 hulls from CGAL, whose vertex order once
+// followed the heap layout) flown into a short and a long output path writes the same files.
+TEST(ScenarioFlight, OutputsDoNotDependOnTheOutputPath) {
+  const std::string a = outDir("o"), b = outDir("office_flown_into_a_much_longer_output_directory_name");
+  ASSERT_EQ(runVleader("run " + scenario("office") + " -o " + a + " --no-figures"), 0);
+  ASSERT_EQ(runVleader("run " + scenario("office") + " -o " + b + " --no-figures"), 0);
+  for (const char* f : {"scene.json", "trajectory.csv", "events.json", "objectives.csv"})
+    EXPECT_EQ(readText(a + "/" + f), readText(b + "/" + f)) << f;
+}
+
 TEST(ScenarioFlight, BadScenariosExitTwoWithAMessage) {
   const fs::path dir = fs::temp_directory_path() / ("vleader_it_bad_" + std::to_string(::getpid()));
   fs::create_directories(dir);
