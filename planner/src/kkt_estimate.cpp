@@ -34,9 +34,7 @@ KktResidual estimateKkt(const NlpProblem& problem, const Eigen::VectorXd& x, dou
   problem.bounds(xl, xu, gl, gu);
   NlpEvaluation e;
   problem.evaluate(x, true, e);
-  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(m, n);
-  const auto& structure = problem.jacobianStructure();
-  for (size_t k = 0; k < structure.size(); ++k) J(structure[k].first, structure[k].second) += e.jac_values[k];
+  const Eigen::MatrixXd J = denseJacobian(problem, e);
   KktResidual r;
   r.feasibility = maxViolation(problem, x);
   r.complementarity = 0.0;

@@ -47,6 +47,13 @@ std::string NlpSolverOptions::validate() const {
   return {};
 }
 
+Eigen::MatrixXd denseJacobian(const NlpProblem& p, const NlpEvaluation& e) {
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(p.numConstraints(), p.numVariables());
+  const auto& structure = p.jacobianStructure();
+  for (size_t k = 0; k < structure.size(); ++k) J(structure[k].first, structure[k].second) += e.jac_values[k];
+  return J;
+}
+
 double maxViolation(const NlpProblem& p, const Eigen::VectorXd& x) {
   Eigen::VectorXd xl, xu, gl, gu;
   p.bounds(xl, xu, gl, gu);

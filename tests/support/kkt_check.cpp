@@ -76,9 +76,7 @@ KktCheck checkKkt(const NlpProblem& problem, const Eigen::VectorXd& x, double ac
   problem.bounds(xl, xu, gl, gu);
   NlpEvaluation e;
   problem.evaluate(x, true, e);
-  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(m, n);
-  const auto& structure = problem.jacobianStructure();
-  for (size_t k = 0; k < structure.size(); ++k) J(structure[k].first, structure[k].second) += e.jac_values[k];
+  const Eigen::MatrixXd J = denseJacobian(problem, e);
 
   // Columns a with ∇f = Σ λ a, λ ≥ 0: +∇g at a lower bound, −∇g at an upper one, both for an equality.
   std::vector<Eigen::VectorXd> columns;

@@ -22,7 +22,9 @@ TEST(RotationPenalty, SmoothVersionStaysCloseAndHasExactDerivative) {
   for (double a = -3.1; a <= 3.1; a += 0.01) {
     // Close to the thesis' values away from 0 and α_min: the inner log differs by < 2e-3 for
     // |bα| > 20, the outer ramp adds at most (s0 − 1/c)·0.05 ≈ 0.07.
-    if (std::abs(a) > 0.02) EXPECT_NEAR(rotationPenaltySmooth(a, p), rotationPenalty(a, p), 0.11) << a;
+    if (std::abs(a) > 0.02) {
+      EXPECT_NEAR(rotationPenaltySmooth(a, p), rotationPenalty(a, p), 0.11) << a;
+    }
     double d;
     rotationPenaltySmooth(a, p, &d);
     const double h = 1e-7;

@@ -154,4 +154,7 @@ class NlpSolver {
 /// Largest violation of bounds and constraints at x (0 when feasible).
 double maxViolation(const NlpProblem& problem, const Eigen::VectorXd& x);
 
+/// The constraint Jacobian of an evaluation with derivatives as a dense m × n matrix.
+Eigen::MatrixXd denseJacobian(const NlpProblem& problem, const NlpEvaluation& e);
+
 }  // namespace vleader
