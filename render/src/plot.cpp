@@ -128,13 +128,9 @@ std::vector<LegendItem> seriesLegend(const std::vector<Series>& series) {
   return items;
 }
 
-}  // namespace
-
-void drawLinePlot(Canvas& c, const Style& st, const LinePlot& p, const Rect& area) {
-  double top = area.y + title(c, st, p.title, area);
-  const auto legend = p.legend ? seriesLegend(p.series) : std::vector<LegendItem>{};
-  top += legendStrip(c, st, legend, area.x + st.pad, top, area.w - 2 * st.pad, true);
-  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
+// The data's extent over finite samples (x from p.x_range when given); unit ranges when empty.
+void dataExtent(const LinePlot& p, double& x0, double& x1, double& y0, double& y1) {
+  x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
   for (const auto& s : p.series) {
     for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i) {
       if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
@@ -147,6 +143,63 @@ void drawLinePlot(Canvas& c, const Style& st, const LinePlot& p, const Rect& are
   if (!std::isfinite(x0)) x0 = 0, x1 = 1, y0 = 0, y1 = 1;
   if (p.x_range) x0 = p.x_range->first, x1 = p.x_range->second;
   if (x1 <= x0) x1 = x0 + 1;
+}
+
+// The series as polylines (a non-finite sample is a gap in the line), with their markers.
+void drawSeries(Canvas& c, const Style& st, const LinePlot& p, const Frame& f) {
+  for (const auto& s : p.series) {
+    std::vector<P> pts;
+    const double w = s.width_px * st.line;
+    auto flush = [&]() {
+      c.polyline(pts, w, s.color, dashFor(s.style, w));
+      pts.clear();
+    };
+    for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
+        flush();
+        continue;
+      }
+      pts.push_back({f.px(s.x[i]), f.py(s.y[i])});
+      if (s.marker != MarkerShape::None) c.marker(s.marker, pts.back(), 0.7 * st.tick_font, s.color);
+    }
+    flush();
+  }
+}
+
+// Labels of the vertical lines; labels of nearby lines would overlap, so each goes to the first
+// row where it fits.
+void drawLineLabels(Canvas& c, const Style& st, const LinePlot& p, const Frame& f) {
+  std::vector<double> row_end;
+  for (const auto& v : p.vertical_lines) {
+    if (v.x < f.x0 || v.x > f.x1 || v.label.empty()) continue;
+    TextItem t;
+    t.text = v.label;
+    const double w = measureText(t.text, st.note_font).width;
+    t.x = f.px(v.x) + st.pad * 0.4;
+    bool right = t.x + w > f.plot.right();
+    if (right) t.x = f.px(v.x) - st.pad * 0.4;
+    const double x_begin = right ? t.x - w : t.x;
+    std::size_t row = 0;
+    while (row < row_end.size() && row_end[row] > x_begin - st.pad) ++row;
+    if (row == row_end.size()) row_end.push_back(0);
+    row_end[row] = right ? t.x : t.x + w;
+    t.h = right ? HAlign::Right : HAlign::Left;
+    t.y = f.plot.y + st.pad * 0.4 + row * st.note_font * 1.3;
+    t.size_px = st.note_font;
+    t.color = v.color;
+    t.v = VAlign::Top;
+    c.text(t);
+  }
+}
+
+}  // namespace
+
+void drawLinePlot(Canvas& c, const Style& st, const LinePlot& p, const Rect& area) {
+  double top = area.y + title(c, st, p.title, area);
+  const auto legend = p.legend ? seriesLegend(p.series) : std::vector<LegendItem>{};
+  top += legendStrip(c, st, legend, area.x + st.pad, top, area.w - 2 * st.pad, true);
+  double x0, x1, y0, y1;
+  dataExtent(p, x0, x1, y0, y1);
   AxisSpec ax, ay;
   ax.label = p.x_label;
   ay.label = p.y_label;
@@ -156,12 +209,10 @@ void drawLinePlot(Canvas& c, const Style& st, const LinePlot& p, const Rect& are
   if (p.y_range) {
     f.y0 = p.y_range->first;
     f.y1 = p.y_range->second;
-  } else {
-    if (y1 <= y0) {
-      const double m = std::max(std::abs(y0), 1.0) * 0.5;
-      y0 -= m;
-      y1 += m;
-    }
+  } else if (y1 <= y0) {
+    const double m = std::max(std::abs(y0), 1.0) * 0.5;
+    y0 -= m;
+    y1 += m;
   }
   const double plot_h_guess = area.bottom() - top - bottomMargin(st, ax);
   const int ny = std::clamp(int(plot_h_guess / (st.tick_font * 3)), 3, 8);
@@ -188,46 +239,9 @@ void drawLinePlot(Canvas& c, const Style& st, const LinePlot& p, const Rect& are
     const double w = 1.2 * st.line;
     c.line({f.px(v.x), f.plot.y}, {f.px(v.x), f.plot.bottom()}, w, v.color, dashFor(v.style, w));
   }
-  for (const auto& s : p.series) {
-    std::vector<P> pts;
-    const double w = s.width_px * st.line;
-    auto flush = [&]() {
-      c.polyline(pts, w, s.color, dashFor(s.style, w));
-      pts.clear();
-    };
-    for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i) {
-      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
-        flush();  // a gap in the data is a gap in the line
-        continue;
-      }
-      pts.push_back({f.px(s.x[i]), f.py(s.y[i])});
-      if (s.marker != MarkerShape::None) c.marker(s.marker, pts.back(), 0.7 * st.tick_font, s.color);
-    }
-    flush();
-  }
+  drawSeries(c, st, p, f);
   c.setClip(std::nullopt);
-  // Labels of nearby lines would overlap: each goes to the first row where it fits.
-  std::vector<double> row_end;
-  for (const auto& v : p.vertical_lines) {
-    if (v.x < f.x0 || v.x > f.x1 || v.label.empty()) continue;
-    TextItem t;
-    t.text = v.label;
-    const double w = measureText(t.text, st.note_font).width;
-    t.x = f.px(v.x) + st.pad * 0.4;
-    bool right = t.x + w > f.plot.right();
-    if (right) t.x = f.px(v.x) - st.pad * 0.4;
-    const double x_begin = right ? t.x - w : t.x;
-    std::size_t row = 0;
-    while (row < row_end.size() && row_end[row] > x_begin - st.pad) ++row;
-    if (row == row_end.size()) row_end.push_back(0);
-    row_end[row] = right ? t.x : t.x + w;
-    t.h = right ? HAlign::Right : HAlign::Left;
-    t.y = f.plot.y + st.pad * 0.4 + row * st.note_font * 1.3;
-    t.size_px = st.note_font;
-    t.color = v.color;
-    t.v = VAlign::Top;
-    c.text(t);
-  }
+  drawLineLabels(c, st, p, f);
 }
 
 void drawBoxPlot(Canvas& c, const Style& st, const BoxPlot& p, const Rect& area) {
