@@ -9,7 +9,6 @@
 namespace vleader::render::detail {
 namespace {
 
-
 struct Face {
   std::array<int, 3> v;
   Eigen::Vector3d n;
@@ -25,18 +24,9 @@ Face makeFace(const std::vector<Eigen::Vector3d>& p, int a, int b, int c) {
   return f;
 }
 
-}  // namespace
-
-DrawHull convexHull(const std::vector<Eigen::Vector3d>& input) {
-  DrawHull out;
-  if (input.size() < 4) return out;
-  Eigen::Vector3d lo = input[0], hi = input[0];
-  for (const auto& q : input) {
-    lo = lo.cwiseMin(q);
-    hi = hi.cwiseMax(q);
-  }
-  const double eps = std::max(1e-9, 1e-9 * (hi - lo).norm());
-  // Deduplicate (exact order kept so the result is deterministic).
+// Points closer than eps to an earlier one dropped (the order kept, so the result is
+// deterministic).
+std::vector<Eigen::Vector3d> distinctPoints(const std::vector<Eigen::Vector3d>& input, double eps) {
   std::vector<Eigen::Vector3d> p;
   for (const auto& q : input) {
     bool dup = false;
@@ -44,8 +34,12 @@ DrawHull convexHull(const std::vector<Eigen::Vector3d>& input) {
       if ((q - r).norm() <= eps) dup = true;
     if (!dup) p.push_back(q);
   }
-  if (p.size() < 4) return out;
-  // Initial tetrahedron: two far points, the farthest from their line, the farthest from that plane.
+  return p;
+}
+
+// The initial tetrahedron: two far points, the farthest from their line, the farthest from that
+// plane; false when the points are (nearly) collinear or coplanar.
+bool initialTetrahedron(const std::vector<Eigen::Vector3d>& p, double eps, std::array<int, 4>& t) {
   int i0 = 0, i1 = 0;
   for (int i = 0; i < int(p.size()); ++i)
     if ((p[i] - p[0]).norm() > (p[i1] - p[0]).norm()) i1 = i;
@@ -58,7 +52,7 @@ DrawHull convexHull(const std::vector<Eigen::Vector3d>& input) {
     const double dist = ((p[i] - p[i0]) - dir * dir.dot(p[i] - p[i0])).norm();
     if (dist > best) best = dist, i2 = i;
   }
-  if (i2 < 0) return out;
+  if (i2 < 0) return false;
   const Eigen::Vector3d n = (p[i1] - p[i0]).cross(p[i2] - p[i0]).normalized();
   int i3 = -1;
   best = eps * 10;
@@ -66,26 +60,31 @@ DrawHull convexHull(const std::vector<Eigen::Vector3d>& input) {
     const double dist = std::abs(n.dot(p[i] - p[i0]));
     if (dist > best) best = dist, i3 = i;
   }
-  if (i3 < 0) return out;
+  if (i3 < 0) return false;
+  t = {i0, i1, i2, i3};
+  return true;
+}
+
+// Incremental hull: each further point outside some face replaces the faces it sees by a fan
+// from their horizon (the directed edges of visible faces whose reverse is not among them).
+std::vector<Face> hullFaces(const std::vector<Eigen::Vector3d>& p, const std::array<int, 4>& t, double tol) {
   std::vector<Face> faces;
-  auto add = [&](int a, int b, int c, const Eigen::Vector3d& inside) {
+  const Eigen::Vector3d centroid = (p[t[0]] + p[t[1]] + p[t[2]] + p[t[3]]) / 4.0;
+  auto add = [&](int a, int b, int c) {
     Face f = makeFace(p, a, b, c);
-    if (f.n.dot(inside) - f.d > 0) f = makeFace(p, a, c, b);
+    if (f.n.dot(centroid) - f.d > 0) f = makeFace(p, a, c, b);
     faces.push_back(f);
   };
-  const Eigen::Vector3d centroid = (p[i0] + p[i1] + p[i2] + p[i3]) / 4.0;
-  add(i0, i1, i2, centroid);
-  add(i0, i1, i3, centroid);
-  add(i0, i2, i3, centroid);
-  add(i1, i2, i3, centroid);
-  const double tol = std::max(eps, 1e-7 * (hi - lo).norm());
+  add(t[0], t[1], t[2]);
+  add(t[0], t[1], t[3]);
+  add(t[0], t[2], t[3]);
+  add(t[1], t[2], t[3]);
   for (int i = 0; i < int(p.size()); ++i) {
-    if (i == i0 || i == i1 || i == i2 || i == i3) continue;
+    if (std::find(t.begin(), t.end(), i) != t.end()) continue;
     std::vector<int> visible;
     for (int f = 0; f < int(faces.size()); ++f)
       if (faces[f].alive && faces[f].n.dot(p[i]) - faces[f].d > tol) visible.push_back(f);
     if (visible.empty()) continue;
-    // Directed edges of visible faces; an edge whose reverse is not among them is on the horizon.
     std::map<std::pair<int, int>, int> vis_edges;
     for (int f : visible)
       for (int k = 0; k < 3; ++k) vis_edges[{faces[f].v[k], faces[f].v[(k + 1) % 3]}] = f;
@@ -95,7 +94,13 @@ DrawHull convexHull(const std::vector<Eigen::Vector3d>& input) {
       faces.push_back(makeFace(p, e.first, e.second, i));
     }
   }
-  // Compact: keep only used vertices.
+  return faces;
+}
+
+// The live faces with only their vertices, and the feature edges between faces that are not
+// coplanar (the edges a figure draws).
+DrawHull compactHull(const std::vector<Eigen::Vector3d>& p, const std::vector<Face>& faces) {
+  DrawHull out;
   std::vector<int> remap(p.size(), -1);
   for (const auto& f : faces) {
     if (!f.alive) continue;
@@ -121,6 +126,22 @@ DrawHull convexHull(const std::vector<Eigen::Vector3d>& input) {
       out.edges.push_back({e.first, e.second, f, it->second});
   }
   return out;
+}
+
+}  // namespace
+
+DrawHull convexHull(const std::vector<Eigen::Vector3d>& input) {
+  if (input.size() < 4) return {};
+  Eigen::Vector3d lo = input[0], hi = input[0];
+  for (const auto& q : input) {
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  const double eps = std::max(1e-9, 1e-9 * (hi - lo).norm());
+  const std::vector<Eigen::Vector3d> p = distinctPoints(input, eps);
+  std::array<int, 4> t;
+  if (p.size() < 4 || !initialTetrahedron(p, eps, t)) return {};
+  return compactHull(p, hullFaces(p, t, std::max(eps, 1e-7 * (hi - lo).norm())));
 }
 
 DrawHull obstacleHull(const Obstacle& o, int segments) {
