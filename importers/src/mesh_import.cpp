@@ -455,6 +455,48 @@ struct Builder {
     return made;
   }
 
+  // A closed non-convex piece as convex parts by CGAL's Nef decomposition, within the face and
+  // time budgets; true when it was decomposed (the piece reported), else `why` not.
+  bool decompose(const TriangleSoup& s, int index, PieceReport& r, std::string& why) {
+    if (s.triangles.size() > opt.nef_max_faces) {
+      why = std::to_string(s.triangles.size()) + " triangles exceed the Nef limit of " +
+            std::to_string(opt.nef_max_faces);
+      return false;
+    }
+    if (nef_seconds >= opt.nef_time_limit) {
+      why = "Nef time budget of " + fmt(opt.nef_time_limit) + " s used up";
+      return false;
+    }
+    const double t0 = threadCpuSeconds();
+    const auto dec = importers_detail::decomposeClosedPiece(s);
+    nef_seconds += threadCpuSeconds() - t0;
+    result.nef_seconds = nef_seconds;
+    if (!dec.ok) {
+      why = dec.error;
+      return false;
+    }
+    std::vector<Polytope> parts;
+    for (const auto& pts : dec.parts)
+      if (auto h = importers_detail::convexHull(pts, flatTol(pts))) parts.push_back(std::move(*h));
+    // Parts of an exact decomposition are interior-disjoint: merge only exactly convex unions.
+    const std::size_t slivers = dec.parts.size() - parts.size();
+    mergeConvex(parts, 1e-6, 1e-6);
+    if (parts.empty()) {
+      why = "decomposition gave only flat parts";
+      return false;
+    }
+    r.kind = PieceKind::Decomposition;
+    // Slivers (volume < 1e-8 diag^3) lie along the other parts' faces; the coverage check
+    // confirms nothing of the surface was lost with them.
+    if (slivers > 0) r.note = std::to_string(slivers) + " sliver parts dropped";
+    for (auto& h : parts) add("piece_" + std::to_string(index) + "_" + std::to_string(r.obstacles++), std::move(h));
+    for (const auto& t : s.triangles) keep(s, t);
+    ++result.decompositions;
+    result.decomposition_parts += r.obstacles;
+    result.pieces.push_back(r);
+    return true;
+  }
+
   void piece(const TriangleSoup& s, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, int index) {
     PieceReport r;
     r.index = index;
@@ -492,41 +534,7 @@ struct Builder {
 
     if (hull && r.closed) {
       std::string why;
-      if (s.triangles.size() > opt.nef_max_faces) {
-        why = std::to_string(s.triangles.size()) + " triangles exceed the Nef limit of " +
-              std::to_string(opt.nef_max_faces);
-      } else if (nef_seconds >= opt.nef_time_limit) {
-        why = "Nef time budget of " + fmt(opt.nef_time_limit) + " s used up";
-      } else {
-        const double t0 = threadCpuSeconds();
-        const auto dec = importers_detail::decomposeClosedPiece(s);
-        nef_seconds += threadCpuSeconds() - t0;
-        result.nef_seconds = nef_seconds;
-        if (dec.ok) {
-          std::vector<Polytope> parts;
-          for (const auto& pts : dec.parts)
-            if (auto h = importers_detail::convexHull(pts, flatTol(pts))) parts.push_back(std::move(*h));
-          // Parts of an exact decomposition are interior-disjoint: merge only exactly convex unions.
-          const std::size_t slivers = dec.parts.size() - parts.size();
-          mergeConvex(parts, 1e-6, 1e-6);
-          if (!parts.empty()) {
-            r.kind = PieceKind::Decomposition;
-            // Slivers (volume < 1e-8 diag^3) lie along the other parts' faces; the coverage check
-            // below confirms nothing of the surface was lost with them.
-            if (slivers > 0) r.note = std::to_string(slivers) + " sliver parts dropped";
-            for (auto& h : parts)
-              add("piece_" + std::to_string(index) + "_" + std::to_string(r.obstacles++), std::move(h));
-            for (const auto& t : s.triangles) keep(s, t);
-            ++result.decompositions;
-            result.decomposition_parts += r.obstacles;
-            result.pieces.push_back(r);
-            return;
-          }
-          why = "decomposition gave only flat parts";
-        } else {
-          why = dec.error;
-        }
-      }
+      if (decompose(s, index, r, why)) return;
       r.note = "closed but not convex; Nef decomposition skipped (" + why + "), used slabs";
       result.warnings.push_back("piece_" + std::to_string(index) + ": " + r.note);
     } else if (!r.closed) {
