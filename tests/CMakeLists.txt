@@ -54,3 +54,9 @@ foreach(t test_integration test_golden)
     add_dependencies(${t} vleader)
   endif()
 endforeach()
+
+# A statistics batch on a real single-node Slurm started by the test itself (label `slurm`;
+# skipped when Debian's slurm-wlm and munge are not installed: scripts/setup installs them).
+add_test(NAME SlurmStats.ArrayBatchMatchesTheLocalBatch
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_stats_test.sh $<TARGET_FILE:vleader> ${PROJECT_SOURCE_DIR})
+set_tests_properties(SlurmStats.ArrayBatchMatchesTheLocalBatch PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 900)

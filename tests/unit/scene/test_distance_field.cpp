@@ -4,7 +4,7 @@
 //  - boxes and spheres are closed form in the library too, so only rounding separates them from the
 //    reference: 1e-9 m at coordinates of ~100 m (~1e5 ulps of slack, still far below any use);
 //  - convex hulls go through GJK (libccd, tolerance 1e-9) plus a witness projection: the 1e-6 m target
-//    of the brief (DEPENDENCIES.md: ~1e-6 m at tolerance 1e-9) bounds it;
+//    of docs/dependencies.md (~1e-6 m at tolerance 1e-9) bounds it;
 //  - gradients: central differences with h = 1e-4 m. Truncation is O(h^2 / d) <= 1e-7 for d >= 0.1 m;
 //    GJK noise of ~1e-9 m gives ~1e-5 in the quotient; 1e-4 covers both (about h^(1/3) * 1e-3).
 
