@@ -1,15 +1,18 @@
 name: large_formation
 description: "Thesis 6.5 (table 5): ten followers on two levels; of the initial trajectory's two maneuvers the optimiser keeps one and replaces the other by a curve"
 
-# The Z course of 6.1 (scenarios/rotation_maneuver.yaml) without the block ahead of its second
-# leg: the first turn faces block_b, with block_a on its inside, so the formation cannot swing
-# wide and keeps the maneuver; at the second turn nothing stands ahead, the formation has room to
-# curve, and the optimiser replaces that maneuver by a curve (thesis figure 23). Ten followers
-# (r = ±0.25 m: two levels, table 5), bounding radius 0.9 m.
+# The Z course of 6.1 (scenarios/rotation_maneuver.yaml), its corridor 3 m wide at the first turn,
+# without the block ahead of its second leg and with block_b ending at y = 4: the first turn faces
+# block_b 1.5 m ahead, with block_a on its inside, so no curve fits and the optimiser keeps the
+# maneuver; at the second turn nothing stands ahead or on the inside (the nearest corner is 2.1 m
+# off), the formation has room to curve, and the optimiser replaces that maneuver by a curve
+# (thesis figure 23) — the same from starts moved by 0.1 mm, 1 mm or 1 cm
+# (scripts/perturbation-probe). Ten followers (r = ±0.25 m: two levels, table 5), bounding
+# radius 0.9 m.
 map:
   obstacles:
-    - {name: block_a, type: box, center: [1.3, 6.4, 1.5], size: [8.6, 8.0, 3.0]}
-    - {name: block_b, type: box, center: [14.7, 0.1, 1.5], size: [8.6, 11.0, 3.0]}
+    - {name: block_a, type: box, center: [1.75, 5.95, 1.5], size: [9.5, 8.9, 3.0]}
+    - {name: block_b, type: box, center: [14.25, -0.7, 1.5], size: [9.5, 9.4, 3.0]}
 
 start: {position: [0, 0, 1.5], yaw: 0}
 goal: {position: [16, 8, 1.5], tolerance: 0.3}

@@ -1,13 +1,15 @@
 name: obstacle_avoidance
 description: "Thesis 6.2 (table 2): a sharp turn flown as a rotation maneuver, a gap narrower than the formation, an obstacle discovered in flight"
 
-# The first turn of the 6.1 course (scenarios/rotation_maneuver.yaml): east 8 m, then north 8 m
-# between block_a (inside the turn), block_b (ahead of the first leg) and block_c (beyond the
-# goal), where the optimiser keeps the initial trajectory's maneuver. On the second leg two walls
+# The first turn of the statistics' Z course (scenarios/statistics.yaml, a corridor 4.8 m wide):
+# east 8 m, then north 8 m between block_a (inside the turn), block_b (ahead of the first leg) and
+# block_c (beyond the goal), where the optimiser keeps the initial trajectory's maneuver. On the second leg two walls
 # at y = 4 leave a gap 1.2 m clear: the formation is 0.8 m wide between follower centres (1.4 m
 # with the robots and the safety distance), so the followers leave their offsets to pass
-# (thesis 6.2, figure 17). 2.3 m beyond the gap a pillar stands on the leader's path, sensed
-# only within 2 m: the leader re-plans around it when it is discovered.
+# (thesis 6.2, figure 17). 2.3 m beyond the gap a wide pillar stands across the leader's path,
+# sensed only within 2 m: the leader re-plans around it when it is discovered, on its east side,
+# where 0.6 m less detour is needed than on its west (a pillar centred on the path left the side
+# to round-off: the flights from starts moved by 0.1 mm went either way, some with maneuvers).
 # The thesis flies the gap before the maneuver; a gap before this corner let the formation cut
 # the corner on a diagonal (no maneuver), so the maneuver comes first here.
 map:
@@ -19,7 +21,7 @@ map:
     - {name: block_c, type: box, center: [8.0, 11.65, 1.5], size: [22.0, 2.5, 3.0]}
     # Discovered in flight (within 2 m) on the leader's path beyond the gap: the leader re-plans
     # around it (thesis 6.2, figure 17).
-    - {name: surprise, type: box, center: [7.8, 6.3, 1.5], size: [0.5, 0.5, 3.0], discovered_within: 2.0}
+    - {name: surprise, type: box, center: [7.6, 6.3, 1.5], size: [1.2, 0.5, 3.0], discovered_within: 2.0}
 
 start: {position: [0, 0, 1.5], yaw: 0}
 goal: {position: [8, 8, 1.5], tolerance: 0.3}

@@ -1,18 +1,19 @@
 name: rotation_maneuver
 description: "Thesis 6.1 (table 1): a Z course whose two sharp turns the optimiser keeps as rotation maneuvers"
 
-# The course of the thesis' statistics (6.6, scenarios/statistics.yaml) without its random boxes:
-# east 8 m, north 8 m, east 8 m (20-30 s of flight) between three blocks that leave a Z corridor
-# 4.8 m wide. Each turn faces a block (block_b ahead of the first leg, block_c ahead of the
-# second) and the other block keeps the formation from turning early, so the formation cannot
-# swing wide: a curve round a corner costs about as much as a maneuver, and the optimiser, with
-# α free in every element, keeps both maneuvers (thesis figures 13 and 14). docs/statistics.md
-# explains the course and the weights.
+# The Z course of the thesis' statistics (6.6, scenarios/statistics.yaml), east 8 m, north 8 m,
+# east 8 m (20-30 s of flight), with its three blocks moved in to leave a corridor 3 m wide (1.5 m
+# either side of every leg; the statistics course's 4.8 m let a curve take most of each turn).
+# Each turn faces a block (block_b ahead of the first leg, block_c ahead of the second) and the
+# other block keeps the formation from turning early, so no curve fits a corner: the optimiser,
+# with α free in every element, keeps both maneuvers (thesis figures 13 and 14), 66° and 58°, the
+# same from starts moved by 0.1 mm, 1 mm or 1 cm (scripts/perturbation-probe). docs/statistics.md
+# explains the weights.
 map:
   obstacles:
-    - {name: block_a, type: box, center: [1.3, 6.4, 1.5], size: [8.6, 8.0, 3.0]}
-    - {name: block_b, type: box, center: [14.7, 0.1, 1.5], size: [8.6, 11.0, 3.0]}
-    - {name: block_c, type: box, center: [8.0, 11.65, 1.5], size: [22.0, 2.5, 3.0]}
+    - {name: block_a, type: box, center: [1.75, 5.95, 1.5], size: [9.5, 8.9, 3.0]}
+    - {name: block_b, type: box, center: [14.25, 0.55, 1.5], size: [9.5, 11.9, 3.0]}
+    - {name: block_c, type: box, center: [8.0, 11.2, 1.5], size: [22.0, 3.4, 3.0]}
 
 start: {position: [0, 0, 1.5], yaw: 0}
 goal: {position: [16, 8, 1.5], tolerance: 0.3}
@@ -36,7 +37,7 @@ planner:
   dt: 0.25
   dt_max: 2.5
   # A global plan runs to its KKT test (vleader plan: `not_converged` otherwise); at rotation
-  # weight 1000 this course's needs ~270 iterations.
+  # weight 1000 this course's needs ~210 iterations.
   max_iterations: 400
   # Every accepted SQP iterate keeps the obstacle and formation rows, as the thesis' CFSQP does
   # (thesis 4.2), and the followers' desired positions are constrained too.

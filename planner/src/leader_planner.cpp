@@ -221,7 +221,10 @@ void LeaderPlanner::tryManeuvers(const LeaderProblemSetup& st, NlpSolverOptions 
   const double amin = S.rotation_penalty.alpha_min;
   std::vector<std::vector<ControlElement>> sources{plan.elements};
   if (!plan.feasible) sources.push_back(guess);
-  // A candidate needs to be judged, not polished: it stops on a feasible plateau, at half the cap.
+  // A candidate needs to be judged, not polished: it stops on a feasible plateau, at half the cap
+  // (the winner is polished after).
+  const NlpSolverOptions full = o;
+  LeaderProblemSetup winner;
   o.warm_start = true;
   o.stop_on_stall = true;
   o.max_iterations = std::max(1, o.max_iterations / 2);
@@ -244,10 +247,30 @@ void LeaderPlanner::tryManeuvers(const LeaderProblemSetup& st, NlpSolverOptions 
       inserted += countManeuvers(c.elements) > countManeuvers(plan.elements);
       plan = std::move(c);
       hessian_ = std::move(hessian);
+      winner = sc;
     }
+  if (!winner.alpha_free.empty() && !usable(plan.summary.status)) polishCandidate(winner, full, plan);
   if (tried > 0)
     plan.summary.message += "; insert_maneuvers: " + std::to_string(inserted) + " of " + std::to_string(tried) +
                             " turns kept as maneuvers";
+}
+
+// A candidate that won stopped on a feasible plateau: solved on from there with the plan's own
+// options, so that the plan it becomes ends at a KKT point like any other (or says it did not).
+void LeaderPlanner::polishCandidate(const LeaderProblemSetup& st, NlpSolverOptions o, LeaderPlan& plan) {
+  o.warm_start = true;
+  LeaderProblemSetup sp = st;
+  std::vector<ControlElement> elements = plan.elements;
+  Eigen::MatrixXd hessian = hessian_;
+  const SolveSummary s = solveAndSnap(sp, o, elements, hessian);
+  plan.summary.solve_ms += s.solve_ms;
+  plan.summary.iterations += s.iterations;
+  LeaderPlan polished = judge(sp, elements);
+  polished.feasible = polished.feasible && s.max_violation < 1e-3;
+  if (!polished.feasible || polished.terms.total > plan.terms.total) return;
+  polished.summary = candidateSummary(s, plan.summary);
+  plan = std::move(polished);
+  hessian_ = std::move(hessian);
 }
 
 void LeaderPlanner::tryArcs(LeaderProblemSetup st, NlpSolverOptions o, LeaderPlan& plan) {

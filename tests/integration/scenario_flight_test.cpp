@@ -338,9 +338,10 @@ TEST(ScenarioFlight, ObstacleAvoidanceTurnsWithAManeuverDeformsInTheGapAndReplan
       if (std::abs(track[k][1] - 4.0) < 0.5) worst_in_gap = std::max(worst_in_gap, dev[k].second);
   }
   EXPECT_GT(worst_in_gap, 0.1);
-  // The reaction: the same flight without the discovered obstacle flies straight on; with it the
-  // leader's path moves by more than the obstacle's size (0.5 m) plus the safety distance (1.31 m
-  // measured).
+  // The reaction: the same flight without the discovered obstacle flies straight on near x = 8;
+  // with it the leader passes the pillar's east face (x = 8.2) at its radius plus the safety
+  // distance (0.35 m), at least 0.55 m off the plain path (0.61–0.98 m measured from starts moved
+  // by 0 to 1 cm).
   std::ifstream in(scenario("obstacle_avoidance"));
   std::ostringstream without;
   for (std::string line; std::getline(in, line);)
@@ -352,7 +353,7 @@ TEST(ScenarioFlight, ObstacleAvoidanceTurnsWithAManeuverDeformsInTheGapAndReplan
   double moved = 0.0;
   for (size_t k = 0; k < std::min(a.size(), b.size()); ++k)
     moved = std::max(moved, std::hypot(a[k][0] - b[k][0], a[k][1] - b[k][1]));
-  EXPECT_GT(moved, 0.65);
+  EXPECT_GT(moved, 0.5);
 }
 
 TEST(ScenarioFlight, SlalomFliesAHighlyCurvedPathWithAManeuver) {

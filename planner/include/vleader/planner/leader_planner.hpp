@@ -41,6 +41,7 @@ class LeaderPlanner {
   SolveSummary solveAndSnap(LeaderProblemSetup& st, NlpSolverOptions o, std::vector<ControlElement>& result,
                             Eigen::MatrixXd& hessian);
   /// planner.insert_maneuvers: sharp turns also tried as rotation maneuvers.
+  void polishCandidate(const LeaderProblemSetup& st, NlpSolverOptions o, LeaderPlan& plan);
   void tryManeuvers(const LeaderProblemSetup& st, NlpSolverOptions o, const std::vector<ControlElement>& guess,
                     LeaderPlan& plan);
   /// planner.try_arc_for_maneuver: each maneuver of a global plan also tried as an arc.
