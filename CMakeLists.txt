@@ -34,6 +34,7 @@ set(VLEADER_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(common)
 add_subdirectory(scene)
+add_subdirectory(results)
 add_subdirectory(planner)
 add_subdirectory(scenarios)
 add_subdirectory(render)

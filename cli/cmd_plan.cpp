@@ -6,11 +6,17 @@
 
 #include "command.hpp"
 #include "figures_hook.hpp"
-#include "result_files.hpp"
+#include "scene_of.hpp"
 #include "solver_option.hpp"
 #include "vleader/common/atomic_file.hpp"
+#include "vleader/planner/initial_trajectory.hpp"
 #include "vleader/planner/leader_planner.hpp"
 #include "vleader/scenarios/scenario_loader.hpp"
+#include "vleader/results/metrics_file.hpp"
+#include "vleader/results/mrs_trajectory_file.hpp"
+#include "vleader/results/result_directory.hpp"
+#include "vleader/results/scene_file.hpp"
+#include "vleader/results/trajectory_file.hpp"
 #include "vleader/scenarios/scenario_setup.hpp"
 
 namespace vleader::cli {
@@ -18,25 +24,22 @@ namespace {
 
 std::vector<TrajectoryRow> rowsOf(const std::string& robot, const std::vector<TimedSample>& samples) {
   std::vector<TrajectoryRow> rows;
-  for (const auto& s : samples) rows.push_back({s.t, robot, s.pose, s.vt, s.vn, s.omega});
+  for (const auto& s : samples) rows.push_back({s.t, robot, s.pose.position, s.pose.yaw, s.vt, s.vn, s.omega});
   return rows;
 }
 
-nlohmann::json planMetrics(const Scenario& s, const LeaderPlan& p) {
-  nlohmann::json m;
-  m["reached_goal"] = p.reached_goal;
-  m["time_of_flight"] = timeOfFlight(p.elements, 0.0, s.limits.accel_max, s.planner.migration_time);
-  m["min_obstacle_distance"] =
-      p.clearance.obstacle >= 0 ? nlohmann::json(p.clearance.min_clearance) : nlohmann::json(nullptr);
-  m["rotation_maneuvers"] = countManeuvers(p.elements);
-  m["curvature"] = trajectoryCurvature(p.elements);
-  m["feasible"] = p.feasible;
-  m["elements"] = p.elements.size();
-  m["objective"] = {{"total", p.terms.total},         {"obstacle", p.terms.obstacle},
-                    {"curvature", p.terms.curvature}, {"length", p.terms.length},
-                    {"time", p.terms.time},           {"goal", p.terms.goal},
-                    {"rotation", p.terms.rotation}};
-  return m;
+PlanOutcome planOutcome(const Scenario& s, const LeaderPlan& p) {
+  PlanOutcome o;
+  o.reached_goal = p.reached_goal;
+  o.time_of_flight = timeOfFlight(p.elements, 0.0, s.limits.accel_max, s.planner.migration_time);
+  if (p.clearance.obstacle >= 0) o.min_obstacle_distance = p.clearance.min_clearance;
+  o.rotation_maneuvers = countManeuvers(p.elements);
+  o.curvature = trajectoryCurvature(p.elements);
+  o.feasible = p.feasible;
+  o.elements = static_cast<int>(p.elements.size());
+  o.objective = {p.terms.total, p.terms.obstacle, p.terms.curvature, p.terms.length,
+                 p.terms.time,  p.terms.goal,     p.terms.rotation};
+  return o;
 }
 
 std::string upper(std::string text) {
@@ -76,22 +79,20 @@ int runPlan(const std::string& scenario_path, const std::string& out_dir, bool f
   fs::create_directories(out_dir);
   ResultDirectory out(out_dir);
   writeTrajectoryCsv(out.file("trajectory.csv"), rows);
-  writeSceneJson(out.file("scene.json"), s, {});
-  nlohmann::json m = planMetrics(s, plan);
+  writeSceneJson(out.file("scene.json"), sceneFile(s, {}));
+  PlanMetrics m;
+  m.plan = planOutcome(s, plan);
+  m.initial = planOutcome(s, before);
   // A feasible plan the solver did not bring to a KKT point (iteration or time cap, a plateau,
   // a numerical failure) is written, but is no success.
   const bool converged = usable(plan.summary.status);
-  const std::string status = !plan.feasible ? "failed" : converged ? "success" : "not_converged";
-  m["status"] = status;
-  m["solver_status"] = toString(plan.summary.status);
-  m["iterations"] = plan.summary.iterations;
-  m["leader_solve_ms"] = timeStats({plan.summary.solve_ms});
-  m["follower_solve_ms"] = nullptr;
-  m["min_inter_robot_distance"] = nullptr;
-  m["steps"] = 1;
-  m["initial"] = planMetrics(s, before);
-  m["message"] = plan.summary.message;
-  writeJson(out.file("metrics.json"), m);
+  m.status = !plan.feasible ? "failed" : converged ? "success" : "not_converged";
+  m.solver_status = toString(plan.summary.status);
+  m.iterations = plan.summary.iterations;
+  m.message = plan.summary.message;
+  m.leader_solve_ms = SolveTimes::of({plan.summary.solve_ms});
+  writeMetricsJson(out.file("metrics.json"), m);
+  const std::string& status = m.status;
   writeMrsTrajectory(out.file("mrs/leader.txt"), rows, "leader");
   out.removeStale();
   if (figures) renderFiguresFor(out_dir, s.render, g);

@@ -1,7 +1,8 @@
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 # NLopt 2.7 (libnlopt-dev) for SLSQP, the dense SQP backend of small problems.
 find_package(NLopt REQUIRED)
-vleader_module(NAME planner DEPS vleader::scene PRIVATE_DEPS PkgConfig::IPOPT NLopt::nlopt)
+# results: the flight logs (FlightResult) are the result files' row types.
+vleader_module(NAME planner DEPS vleader::scene vleader::results PRIVATE_DEPS PkgConfig::IPOPT NLopt::nlopt)
 # OMPL (1.5) gives variables, not a target; private to the one file that finds initial paths.
 find_package(ompl REQUIRED)
 target_include_directories(vleader_planner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})

@@ -31,9 +31,10 @@ function(vleader_test_folder dir name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT ${_timeout} ${_env})
 endfunction()
 
-set(_all vleader::common vleader::scene vleader::planner vleader::scenarios vleader::render vleader::importers)
+set(_all vleader::common vleader::scene vleader::results vleader::planner vleader::scenarios vleader::render vleader::importers)
 vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/unit/common test_common vleader::common)
 vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/unit/scene test_scene vleader::scene)
+vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/unit/results test_results vleader::results)
 vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/unit/planner test_planner vleader::planner)
 # The QP solver of the SQP backend is private to planner/ and tested on its own.
 target_include_directories(test_planner PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)

@@ -9,6 +9,7 @@
 #include "vleader/planner/follower_problem.hpp"
 #include "vleader/planner/initial_trajectory.hpp"
 #include "vleader/planner/leader_planner.hpp"
+#include "vleader/results/robot_name.hpp"
 #include "vleader/scene/distance_field.hpp"
 #include "vleader/common/constants.hpp"
 
@@ -74,11 +75,11 @@ std::vector<ControlElement> shifted(const std::vector<ControlElement>& plan, dou
 
 double speed(const ControlElement& c) { return std::hypot(c.vt, c.vn); }
 
-FlightEvent event(const char* type, double t, int robot, std::string message) {
-  FlightEvent e;
+Event event(EventType type, double t, int robot, std::string message) {
+  Event e;
   e.type = type;
   e.t = t;
-  e.robot = robot;
+  if (robot > 0) e.robot = robotName(robot);
   e.message = std::move(message);
   return e;
 }
@@ -199,7 +200,7 @@ bool ClosedLoop::refreshKnown() {
       changed = true;
       R.discovered_at[i] = t;
       if (!S.obstacles[i].knownFromStart() && t > 0.0) {
-        FlightEvent e = event("discovery", t, 0, "obstacle '" + S.obstacles[i].name + "' discovered");
+        Event e = event(EventType::Discovery, t, 0, "obstacle '" + S.obstacles[i].name + "' discovered");
         e.obstacle = S.obstacles[i].name;
         R.events.push_back(e);
       }
@@ -237,7 +238,7 @@ bool ClosedLoop::measureFormation() {
     std::snprintf(buf, sizeof buf,
                   "f%d farther than %.2f m from its desired position for %.2f s (now %.2f m)", i + 1,
                   S.break_distance, t - f.far_since, dev);
-    FlightEvent e = event("formation_broken", t, i + 1, buf);
+    Event e = event(EventType::FormationBroken, t, i + 1, buf);
     e.distance = dev;
     e.bound = S.break_distance;
     e.duration = t - f.far_since;
@@ -254,7 +255,7 @@ bool ClosedLoop::measureFormation() {
 void ClosedLoop::trackDeviation(int i, double dev) {
   Follower& f = followers[i];
   if (f.deviation_event >= 0) {
-    FlightEvent& e = R.events[f.deviation_event];
+    Event& e = R.events[f.deviation_event];
     e.duration = t - e.t;
     e.distance = std::max(e.distance, dev);
   }
@@ -264,7 +265,7 @@ void ClosedLoop::trackDeviation(int i, double dev) {
   }
   if (f.deviation_event >= 0) return;
   f.deviation_event = static_cast<int>(R.events.size());
-  FlightEvent e = event("deviation", t, i + 1, "");
+  Event e = event(EventType::Deviation, t, i + 1, "");
   e.distance = dev;
   e.bound = S.follower.max_deviation;
   R.events.push_back(e);
@@ -346,7 +347,7 @@ void ClosedLoop::migrateLeader(bool timed_out) {
   // A formation squeezed at the hover (a narrow passage) must not pull the leader in: the radius is
   // never below the formation's own d_max/2 + r_s, so the leader stays in front of it (thesis 5.1).
   circle.radius = std::max(circle.radius, S.formation.circle_radius);
-  FlightEvent e = event("rotation_maneuver", t, 0, "");
+  Event e = event(EventType::RotationManeuver, t, 0, "");
   e.alpha = alpha;
   e.center = circle.center;
   e.radius = circle.radius;
@@ -401,11 +402,11 @@ void ClosedLoop::replanLeader() {
   if (adopted) {
     if (force_replan)
       R.events.push_back(
-          event("replan", t, 0, std::string("leader re-planned: ") + toString(lp.summary.status)));
+          event(EventType::Replan, t, 0, std::string("leader re-planned: ") + toString(lp.summary.status)));
     plan = lp.elements;
   } else if (!current.feasible && current.clearance.min_clearance < S.safety_distance) {
     R.events.push_back(event(
-        "fallback", t, 0, "leader plan infeasible and re-plan failed (" + lp.summary.message + "): hover"));
+        EventType::Fallback, t, 0, "leader plan infeasible and re-plan failed (" + lp.summary.message + "): hover"));
     ++R.leader_fallbacks;
     // Hover: stop here and try again next step, as the re-plan it was (after a discovery, with
     // the maneuver search; logged when it succeeds).
@@ -434,12 +435,12 @@ void ClosedLoop::restartPlanFromHere() {
   plan = layOutExtendedVector(legs, S.leader, S.limits, &variable);
   M = variable;
   failed_replans = 0;
-  R.events.push_back(event("replan", t, 0, "leader re-plans from a fresh straight leg to the goal"));
+  R.events.push_back(event(EventType::Replan, t, 0, "leader re-plans from a fresh straight leg to the goal"));
 }
 
 // The objective of the plan the leader flies on, at every re-plan (thesis figure 21).
 void ClosedLoop::logLeaderObjective(const LeaderTerms& lt) {
-  R.objectives.push_back({t, 0, lt.total, lt.obstacle, 0.0, lt.curvature, 0.0, 0.0});
+  R.objectives.push_back({t, robotName(0), lt.total, lt.obstacle, 0.0, lt.curvature, 0.0, 0.0});
 }
 
 // Predicted leader poses at t + kΔt (k = 1..Nf) along its plan.
@@ -541,19 +542,19 @@ std::vector<ControlElement> ClosedLoop::solveFollower(
     next = guess;
     ++R.follower_fallbacks;
     R.events.push_back(
-        event("fallback", t, i + 1,
+        event(EventType::Fallback, t, i + 1,
               "follower solve " + std::string(toString(sum.status)) + ": shifted previous plan"));
   } else {
     next = safestPlan(fp, {fp.elements(sum.x), guess, brakingPlan(f.control, S.limits, Nf, dt)});
     ++R.follower_fallbacks;
     ++R.follower_solver_failures;
-    R.events.push_back(event("solver_failure", t, i + 1,
+    R.events.push_back(event(EventType::SolverFailure, t, i + 1,
                              "follower solve " + std::string(toString(sum.status)) + ", violation " +
                                  std::to_string(sum.max_violation)));
   }
   const FollowerTerms ft = fp.terms(fp.pack(next));
   R.objectives.push_back(
-      {t, i + 1, ft.total, ft.obstacle, ft.formation, ft.curvature, ft.control, deviation(i)});
+      {t, robotName(i + 1), ft.total, ft.obstacle, ft.formation, ft.curvature, ft.control, deviation(i)});
   return next;
 }
 
@@ -590,10 +591,12 @@ void ClosedLoop::apply(bool hovering) {
 }
 
 void ClosedLoop::log() {
-  R.rows.push_back({t, 0, leader, leader_control.vt, leader_control.vn, leader_control.omega});
+  R.rows.push_back(
+      {t, robotName(0), leader.position, leader.yaw, leader_control.vt, leader_control.vn, leader_control.omega});
   for (int i = 0; i < n; ++i) {
     const auto& f = followers[i];
-    R.rows.push_back({t, i + 1, f.pose, f.control.vt, f.control.vn, f.control.omega});
+    R.rows.push_back(
+        {t, robotName(i + 1), f.pose.position, f.pose.yaw, f.control.vt, f.control.vn, f.control.omega});
   }
 }
 

@@ -36,9 +36,9 @@ std::vector<Eigen::Vector3d> positions(const RobotTrack& t) {
 }
 
 // The last sample at or before `t` (the first one when t precedes the track).
-const TrajectorySample& sampleAt(const RobotTrack& track, double t) {
+const TrajectoryRow& sampleAt(const RobotTrack& track, double t) {
   const auto it = std::upper_bound(track.samples.begin(), track.samples.end(), t,
-                                   [](double v, const TrajectorySample& s) { return v < s.t; });
+                                   [](double v, const TrajectoryRow& s) { return v < s.t; });
   return it == track.samples.begin() ? track.samples.front() : *(it - 1);
 }
 
@@ -174,7 +174,7 @@ SceneContent flightContent(const ResultData& d, const FigureOptions& opt) {
                 times.end());
     const double size = std::max(0.75 * d.scene.robot_radius, 0.011 * ext);
     for (double t : times) {
-      const TrajectorySample* ls = leader ? &sampleAt(*leader, t) : nullptr;
+      const TrajectoryRow* ls = leader ? &sampleAt(*leader, t) : nullptr;
       for (const auto* f : followers) {
         const auto& fs = sampleAt(*f, t);
         if (ls) s.segments.push_back({ls->position, fs.position, kLink, 0.8, LineStyle::Solid});
@@ -210,13 +210,11 @@ SceneContent flightContent(const ResultData& d, const FigureOptions& opt) {
 
 std::string flightTitle(const ResultData& d, const std::string& view) {
   std::string t = "Formation flight, " + view;
-  const auto tof = d.metrics.find("time_of_flight");
-  const auto dmin = d.metrics.find("min_obstacle_distance");
-  if (tof != d.metrics.end()) t += "  (time of flight " + fmt("%.1f", tof->second) + " s";
-  if (tof != d.metrics.end() && dmin != d.metrics.end())
-    t += ", min. obstacle distance " + fmt("%.2f", dmin->second) + " m";
-  if (tof != d.metrics.end()) t += ")";
-  return t;
+  if (!d.metrics) return t;
+  t += "  (time of flight " + fmt("%.1f", d.metrics->timeOfFlight()) + " s";
+  if (const auto dmin = d.metrics->minObstacleDistance())
+    t += ", min. obstacle distance " + fmt("%.2f", *dmin) + " m";
+  return t + ")";
 }
 
 std::string writeCanvas(const Canvas& c, const std::string& path) {

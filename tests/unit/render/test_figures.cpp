@@ -58,7 +58,7 @@ TEST(Figures, WithoutOptionalFilesOnlyTheFlightViews) {
   vr::RobotTrack f1;
   f1.robot = "f1";
   for (int i = 0; i < 10; ++i) {
-    vr::TrajectorySample s;
+    vleader::TrajectoryRow s;
     s.t = i;
     s.position = {double(i), 0.5 * i, 1};
     f1.samples.push_back(s);

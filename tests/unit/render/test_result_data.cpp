@@ -117,12 +117,14 @@ TEST_F(ResultDir, EventsAndObjectives) {
   const auto d = vr::readResultDirectory(dir.string());
   ASSERT_TRUE(d.events);
   ASSERT_EQ(d.events->size(), 3u);
-  EXPECT_EQ((*d.events)[0].type, vr::EventType::RotationManeuver);
+  EXPECT_EQ((*d.events)[0].type, vleader::EventType::RotationManeuver);
   EXPECT_DOUBLE_EQ((*d.events)[0].radius, 0.6);
   EXPECT_EQ((*d.events)[1].obstacle, "b");
-  EXPECT_EQ((*d.events)[2].type, vr::EventType::Fallback);
+  EXPECT_EQ((*d.events)[2].type, vleader::EventType::Fallback);
   ASSERT_TRUE(d.objectives);
-  EXPECT_DOUBLE_EQ((*d.objectives)[0].samples[0].extra.at("extra"), 7);
+  // An older file without `deviation`, and a column vleader does not know: both read.
+  EXPECT_DOUBLE_EQ((*d.objectives)[0].samples[0].formation, 0.2);
+  EXPECT_DOUBLE_EQ((*d.objectives)[0].samples[0].deviation, 0.0);
   write("events.json", R"({"events":[{"type":"rotation_maneuver","t":3}]})");
   try {
     vr::readResultDirectory(dir.string());

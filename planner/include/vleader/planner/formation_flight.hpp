@@ -13,6 +13,9 @@
 #include "vleader/planner/control_element.hpp"
 #include "vleader/planner/formation_geometry.hpp"
 #include "vleader/planner/planner_settings.hpp"
+#include "vleader/results/events_file.hpp"
+#include "vleader/results/objectives_file.hpp"
+#include "vleader/results/trajectory_file.hpp"
 #include "vleader/scene/obstacle.hpp"
 
 namespace vleader {
@@ -47,38 +50,6 @@ struct FlightSetup {
   double max_hover_time = 8.0;     ///< a hover that does not settle by then migrates anyway [s]
 };
 
-/// One robot's logged state: robot 0 is the leader, i ≥ 1 follower i.
-struct FlightRow {
-  double t = 0.0;
-  int robot = 0;
-  Pose pose;
-  double vt = 0, vn = 0, omega = 0;
-};
-
-struct ObjectiveRow {
-  double t = 0.0;
-  int robot = 0;
-  double total = 0, obstacle = 0, formation = 0, curvature = 0, control = 0;
-  double deviation = 0;  ///< |position − desired position| now [m] (thesis 6.2: the formation deforms)
-};
-
-struct FlightEvent {
-  /// rotation_maneuver, discovery, replan, solver_failure, fallback, deviation, formation_broken
-  std::string type;
-  double t = 0.0;
-  int robot = 0;
-  std::string message;
-  // rotation_maneuver
-  double alpha = 0.0, radius = 0.0, hover_time = 0.0;
-  Eigen::Vector3d center = Eigen::Vector3d::Zero(), leader_before = Eigen::Vector3d::Zero(),
-                  leader_after = Eigen::Vector3d::Zero();
-  // discovery
-  std::string obstacle;
-  // deviation (one per episode beyond the deviation bound: t its start, distance its largest
-  // deviation, duration until back within the bound), formation_broken (bound: the break distance)
-  double distance = 0.0, bound = 0.0, duration = 0.0;
-};
-
 /// How a flight ended. ReachedGoal: the leader within the goal tolerance and every follower
 /// settled in place. NotSettled: the leader at the goal but the followers still moving after the
 /// settle time. FormationBroken: a follower far from its place (FlightSetup::break_distance, or out
@@ -91,9 +62,11 @@ struct FlightResult {
   double time_of_flight = 0.0;
   int steps = 0;
   int rotation_maneuvers = 0;
-  std::vector<FlightRow> rows;
+  /// The logs as the result files hold them (vleader/results): every robot at every step, the
+  /// objective of every solve, the events in time order.
+  std::vector<TrajectoryRow> rows;
   std::vector<ObjectiveRow> objectives;
-  std::vector<FlightEvent> events;
+  std::vector<Event> events;
   std::vector<double> leader_solve_ms, follower_solve_ms;
   std::vector<double> discovered_at;  ///< per obstacle; +inf when never discovered
   /// Measured on the executed trajectories every Δt/10, against all obstacles (known or not).

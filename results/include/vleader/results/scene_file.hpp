@@ -1,0 +1,38 @@
+#pragma once
+// scene.json (docs/outputs.md): the obstacles as flown, with the time each became known, and the
+// sizes and places the figures draw. A box is written as the convex hull of its corners, so a
+// reader needs only the convex and sphere cases.
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vleader/scene/obstacle.hpp"
+
+namespace vleader {
+
+struct SceneFile {
+  std::string scenario;  ///< the scenario's name
+  /// Obstacle::discovered_at is when it became known in the flight (none: known from the start,
+  /// or never discovered); discovered_within is not written.
+  std::vector<Obstacle> obstacles;
+  double robot_radius = 0.0;
+  double safety_distance = 0.0;
+  double min_separation = 0.0;
+  std::optional<Eigen::Vector3d> start, goal;  ///< always written; optional in files read
+  std::optional<double> goal_tolerance;
+};
+
+/// The obstacles as scene.json records them: each with discovered_at set to `discovered_at[i]` (its
+/// discovery time in the flight; 0 when the list is shorter, as for a plan) unless it was known from
+/// the start or never discovered (not finite).
+std::vector<Obstacle> obstaclesAsFlown(const std::vector<Obstacle>& obstacles,
+                                       const std::vector<double>& discovered_at);
+
+void writeSceneJson(const std::string& path, const SceneFile& scene);
+
+/// Throws InputError naming the file and the key path of a bad value (line: of a JSON syntax error).
+SceneFile readSceneJson(const std::string& path);
+
+}  // namespace vleader

@@ -1,0 +1,62 @@
+#include "vleader/results/mrs_trajectory_file.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <ostream>
+
+#include "csv_table.hpp"
+#include "number_text.hpp"
+#include "vleader/common/atomic_file.hpp"
+
+namespace vleader {
+
+using namespace results_detail;
+
+bool operator==(const MrsTrajectoryPoint& a, const MrsTrajectoryPoint& b) {
+  return a.position == b.position && a.heading == b.heading;
+}
+
+void writeMrsTrajectory(const std::string& path, const std::vector<TrajectoryRow>& all, const std::string& robot,
+                        double step) {
+  std::vector<const TrajectoryRow*> rows;
+  for (const auto& r : all)
+    if (r.robot == robot) rows.push_back(&r);
+  writeFileAtomically(path, [&](std::ostream& o) {
+    if (rows.empty()) return;
+    const double t_end = rows.back()->t;
+    size_t i = 0;
+    for (int k = 0;; ++k) {
+      const double t = rows.front()->t + k * step;
+      if (t > t_end + 1e-9) break;
+      while (i + 1 < rows.size() && rows[i + 1]->t <= t) ++i;
+      const TrajectoryRow& a = *rows[i];
+      const TrajectoryRow& b = i + 1 < rows.size() ? *rows[i + 1] : a;
+      const double w = b.t > a.t ? std::clamp((t - a.t) / (b.t - a.t), 0.0, 1.0) : 0.0;
+      const Eigen::Vector3d p = (1 - w) * a.position + w * b.position;
+      const double yaw = a.yaw + w * std::remainder(b.yaw - a.yaw, 2 * M_PI);
+      putFixed(o, p.x(), "%.4f");
+      o << ',';
+      putFixed(o, p.y(), "%.4f");
+      o << ',';
+      putFixed(o, p.z(), "%.4f");
+      o << ',';
+      putFixed(o, std::remainder(yaw, 2 * M_PI), "%.4f");
+      o << '\n';
+    }
+  });
+}
+
+std::vector<MrsTrajectoryPoint> readMrsTrajectory(const std::string& path) {
+  const CsvTable csv = readCsvTable(path, false);
+  const char* names[] = {"x", "y", "z", "heading"};
+  std::vector<MrsTrajectoryPoint> out;
+  for (const auto& [line, f] : csv.rows) {
+    if (f.size() != 4) fail(path, line, "expected 4 fields (x,y,z,heading), found " + std::to_string(f.size()));
+    double v[4];
+    for (int k = 0; k < 4; ++k) v[k] = parseNumber(f[std::size_t(k)], path, line, names[k]);
+    out.push_back({{v[0], v[1], v[2]}, v[3]});
+  }
+  return out;
+}
+
+}  // namespace vleader

@@ -1,0 +1,104 @@
+#include "vleader/results/scene_file.hpp"
+
+#include <cmath>
+
+#include "json_reader.hpp"
+
+namespace vleader {
+
+using namespace results_detail;
+
+namespace {
+
+json obstacleJson(const Obstacle& o) {
+  json j;
+  j["name"] = o.name;
+  if (o.shape == ObstacleShape::Sphere) {
+    j["type"] = "sphere";
+    j["center"] = toJson(o.center);
+    j["radius"] = o.radius;
+  } else {
+    j["type"] = "convex";
+    json v = json::array();
+    for (const auto& p : o.vertices()) v.push_back(toJson(p));
+    j["vertices"] = v;
+  }
+  j["discovered_at"] = o.discovered_at ? json(*o.discovered_at) : json(nullptr);
+  return j;
+}
+
+Obstacle readObstacle(const JsonReader& in, const json& o, std::size_t i) {
+  const std::string key = "obstacles[" + std::to_string(i) + "]";
+  if (!o.is_object()) in.fail("expected an object", key);
+  Obstacle ob;
+  if (auto it = o.find("name"); it != o.end() && it->is_string()) ob.name = it->get<std::string>();
+  if (ob.name.empty()) ob.name = "obstacle" + std::to_string(i);
+  const std::string t = in.string(o, "type", key);
+  if (t == "convex") {
+    const json& v = in.member(o, "vertices", key);
+    if (!v.is_array() || v.size() < 4) in.fail("expected at least 4 vertices", key + ".vertices");
+    ob.shape = ObstacleShape::Convex;
+    for (std::size_t k = 0; k < v.size(); ++k)
+      ob.points.push_back(in.vec3(v[k], key + ".vertices[" + std::to_string(k) + "]"));
+  } else if (t == "sphere") {
+    ob.shape = ObstacleShape::Sphere;
+    ob.center = in.vec3(o, "center", key);
+    ob.radius = in.number(o, "radius", key);
+    if (ob.radius <= 0) in.fail("radius must be positive", key + ".radius");
+  } else {
+    in.fail("unknown obstacle type '" + t + "' (convex or sphere)", key + ".type");
+  }
+  if (const json* d = in.optional(o, "discovered_at")) ob.discovered_at = in.number(*d, key + ".discovered_at");
+  return ob;
+}
+
+}  // namespace
+
+std::vector<Obstacle> obstaclesAsFlown(const std::vector<Obstacle>& obstacles,
+                                       const std::vector<double>& discovered_at) {
+  std::vector<Obstacle> out;
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    Obstacle o = obstacles[i];
+    const double t = i < discovered_at.size() ? discovered_at[i] : 0.0;
+    o.discovered_at.reset();
+    if (!obstacles[i].knownFromStart() && std::isfinite(t)) o.discovered_at = t;
+    o.discovered_within.reset();
+    out.push_back(std::move(o));
+  }
+  return out;
+}
+
+void writeSceneJson(const std::string& path, const SceneFile& s) {
+  json obs = json::array();
+  for (const auto& o : s.obstacles) obs.push_back(obstacleJson(o));
+  json j;
+  j["obstacles"] = obs;
+  j["robot_radius"] = s.robot_radius;
+  j["safety_distance"] = s.safety_distance;
+  j["min_separation"] = s.min_separation;
+  j["start"] = s.start ? toJson(*s.start) : json(nullptr);
+  j["goal"] = s.goal ? toJson(*s.goal) : json(nullptr);
+  j["goal_tolerance"] = s.goal_tolerance ? json(*s.goal_tolerance) : json(nullptr);
+  j["scenario"] = s.scenario;
+  writeJsonFile(path, j);
+}
+
+SceneFile readSceneJson(const std::string& path) {
+  const json j = parseJsonObjectFile(path);
+  const JsonReader in{path};
+  SceneFile s;
+  const json& obs = in.member(j, "obstacles", "");
+  if (!obs.is_array()) in.fail("expected an array", "obstacles");
+  for (std::size_t i = 0; i < obs.size(); ++i) s.obstacles.push_back(readObstacle(in, obs[i], i));
+  if (const json* n = in.optional(j, "scenario")) s.scenario = in.string(*n, "scenario");
+  for (auto [name, out] : {std::pair<const char*, double*>{"robot_radius", &s.robot_radius},
+                           {"safety_distance", &s.safety_distance},
+                           {"min_separation", &s.min_separation}})
+    if (const json* v = in.optional(j, name)) *out = in.number(*v, name);
+  if (const json* v = in.optional(j, "start")) s.start = in.vec3(*v, "start");
+  if (const json* v = in.optional(j, "goal")) s.goal = in.vec3(*v, "goal");
+  if (const json* v = in.optional(j, "goal_tolerance")) s.goal_tolerance = in.number(*v, "goal_tolerance");
+  return s;
+}
+
+}  // namespace vleader
