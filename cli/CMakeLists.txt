@@ -1,8 +1,7 @@
 find_package(CLI11 CONFIG REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
 file(GLOB _cli_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(vleader ${_cli_src})
 target_include_directories(vleader PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vleader PRIVATE vleader::common vleader::scene vleader::results vleader::planner vleader::scenarios
-  vleader::render vleader::importers CLI11::CLI11 nlohmann_json::nlohmann_json)
+  vleader::render vleader::importers CLI11::CLI11)
 vleader_warnings(vleader)

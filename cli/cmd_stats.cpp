@@ -7,11 +7,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <mutex>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -37,56 +35,6 @@ namespace {
 namespace fs = std::filesystem;
 
 InputError usage(const std::string& what) { return InputError(InputLocation{}, what); }
-
-std::string joinLines(const std::string& header, const std::vector<StatsRunResult>& results,
-                      std::string (*line)(const StatsRunResult&)) {
-  std::string out = header + "\n";
-  for (const auto& r : results) out += line(r) + "\n";
-  return out;
-}
-
-/// What a directory's batch is: resume and merge check it.
-struct Batch {
-  std::string scenario;  ///< absolute path
-  int runs = 0;
-  std::vector<double> weights;
-  std::uint64_t seed = 1;
-  StatsShard shard;
-
-  nlohmann::json toJson() const {
-    nlohmann::json w = nlohmann::json::array();
-    for (double x : weights) w.push_back(formatWeight(x));
-    return {{"scenario", scenario},
-            {"runs", runs},
-            {"weights", w},
-            {"seed", seed},
-            {"shard", std::to_string(shard.index) + "/" + std::to_string(shard.count)}};
-  }
-  static Batch fromFile(const std::string& path) {
-    Batch b;
-    try {
-      const auto j = nlohmann::json::parse(readFile(path));
-      b.scenario = j.at("scenario").get<std::string>();
-      b.runs = j.at("runs").get<int>();
-      for (const auto& w : j.at("weights")) b.weights.push_back(std::stod(w.get<std::string>()));
-      b.seed = j.at("seed").get<std::uint64_t>();
-      b.shard = parseShard(j.at("shard").get<std::string>());
-    } catch (const InputError&) {
-      throw;
-    } catch (const std::exception& e) {
-      throw InputError(InputLocation{path, "", 0, 0}, std::string("not a stats batch file: ") + e.what());
-    }
-    return b;
-  }
-  /// Same batch apart from the shard.
-  bool sameBatch(const Batch& o) const {
-    if (scenario != o.scenario || runs != o.runs || seed != o.seed || weights.size() != o.weights.size())
-      return false;
-    for (std::size_t i = 0; i < weights.size(); ++i)
-      if (formatWeight(weights[i]) != formatWeight(o.weights[i])) return false;
-    return true;
-  }
-};
 
 // --- figures (thesis figures 24-27) ---------------------------------------------------------
 
@@ -131,7 +79,7 @@ std::vector<Eigen::Vector3d> pathPoints(const Pose& start, const std::vector<Con
 
 /// Four runs (0-3, or the first four of a shard) at the middle weight, solved again: a run is a
 /// pure function of (seed, run, weight), so this is the run of runs.csv.
-void writeExamples(const std::string& path, const Scenario& s, const Batch& b, const std::vector<int>& runs) {
+void writeExamples(const std::string& path, const Scenario& s, const StatsBatch& b, const std::vector<int>& runs) {
   const StatsProblem problem = prepareStatistics(s);
   const double weight = b.weights[b.weights.size() / 2];
   LeaderPlanner planner;
@@ -165,20 +113,18 @@ void writeExamples(const std::string& path, const Scenario& s, const Batch& b, c
 // --- outputs ------------------------------------------------------------------------------------
 
 /// runs.csv, timing.csv, table.md, table.csv and the figures; returns the count of infeasible runs.
-int writeOutputs(const std::string& dir, const Batch& b, std::vector<StatsRunResult> results, bool figures,
+int writeOutputs(const std::string& dir, const StatsBatch& b, std::vector<StatsRunResult> results, bool figures,
                  const GlobalOptions& g) {
   sortStatsResults(results);
   // The table is computed from the values as written, so a resumed or merged batch (which reads
   // them back) gives the same bytes as one computed in one go.
-  const std::string runs_csv = joinLines(runsCsvHeader(), results, runsCsvLine);
-  auto timing = results;
-  results = parseRunsCsv(runs_csv, dir + "/runs.csv");
-  writeFileAtomically(dir + "/runs.csv", runs_csv);
-  writeFileAtomically(dir + "/timing.csv", joinLines(timingCsvHeader(), timing, timingCsvLine));
+  const auto timing = results;
+  results = writeRunsCsv(dir + "/runs.csv", results);
+  writeTimingCsv(dir + "/timing.csv", timing);
   const auto table = statsTable(results, b.weights);
-  writeFileAtomically(dir + "/table.csv", statsTableCsv(table));
-  writeFileAtomically(dir + "/table.md", statsTableMarkdown(table));
-  writeFileAtomically(dir + "/batch.json", b.toJson().dump(2) + "\n");
+  writeStatsTableCsv(dir + "/table.csv", table);
+  writeStatsTableMarkdown(dir + "/table.md", table);
+  writeBatchJson(dir + "/batch.json", b);
   if (figures) {
 #if VLEADER_STATS_FIGURES
     writeBoxPlot(dir + "/box_min_obstacle_distance.png", "Minimal distance to obstacles", "distance [m]",
@@ -239,15 +185,16 @@ struct StatsArgs {
   bool no_figures = false;
 };
 
-int runStats(const StatsArgs& a, const GlobalOptions& g) {
-  // Argument checks first: a bad argument never loads or writes anything.
+// The batch's options: the arguments over the scenario's statistics block. Arguments are checked
+// before the scenario is loaded, so a bad argument never loads or writes anything.
+StatsOptions statsOptions(const StatsArgs& a, Scenario& s) {
   StatsOptions o;
   if (a.runs && *a.runs < 1) throw usage("--runs must be at least 1, got " + std::to_string(*a.runs));
   if (a.jobs && *a.jobs < 1) throw usage("--jobs must be at least 1, got " + std::to_string(*a.jobs));
   if (a.weights) o.weights = parseWeights(*a.weights);
   if (a.shard) o.shard = parseShard(*a.shard);
 
-  const Scenario s = loadScenario(a.scenario);
+  s = loadScenario(a.scenario);
   if (!s.statistics)
     throw InputError(InputLocation{a.scenario, "statistics", 0, 0},
                      "the scenario has no 'statistics' block (random obstacles, weights, runs)");
@@ -256,8 +203,31 @@ int runStats(const StatsArgs& a, const GlobalOptions& g) {
   o.jobs = a.jobs.value_or(std::max(1u, std::thread::hardware_concurrency()));
   o.seed = a.seed.value_or(s.simulation.seed);
   if (const std::string e = o.validate(); !e.empty()) throw usage(e);
+  return o;
+}
 
-  Batch b;
+// Resume: the finished runs of the same batch, from the partial file of an interrupted call or
+// the runs.csv of a finished one. A directory of another batch is refused.
+std::vector<StatsRunResult> resumedRuns(const std::string& dir, const StatsBatch& b) {
+  const std::string batch_file = dir + "/batch.json", partial_file = dir + "/runs.partial.csv";
+  const bool has_partial = fs::exists(partial_file), has_runs = fs::exists(dir + "/runs.csv");
+  if (!has_partial && !has_runs) return {};
+  if (!fs::exists(batch_file))
+    throw usage(dir + " holds results without batch.json; choose another output directory");
+  const StatsBatch old = readBatchJson(batch_file);
+  if (!old.sameBatch(b) || old.shard.index != b.shard.index || old.shard.count != b.shard.count)
+    throw usage(dir + " holds a different batch (scenario, runs, weights, seed or shard differ: see " + batch_file +
+                "); choose another output directory or delete it");
+  if (has_partial) return readRunsCsv(partial_file);
+  auto done = readRunsCsv(dir + "/runs.csv");
+  if (fs::exists(dir + "/timing.csv")) readTimingCsv(dir + "/timing.csv", done);
+  return done;
+}
+
+int runStats(const StatsArgs& a, const GlobalOptions& g) {
+  Scenario s;
+  StatsOptions o = statsOptions(a, s);
+  StatsBatch b;
   b.scenario = fs::absolute(a.scenario).lexically_normal().string();
   b.runs = o.runs;
   b.weights = o.weights;
@@ -267,42 +237,18 @@ int runStats(const StatsArgs& a, const GlobalOptions& g) {
   const std::string dir = a.out;
   checkOutputDirectory(dir);
   fs::create_directories(dir);
-  const std::string batch_file = dir + "/batch.json";
   const std::string partial_file = dir + "/runs.partial.csv";
-
-  // Resume: the finished runs of the same batch, from the partial file of an interrupted call or
-  // the runs.csv of a finished one.
-  std::vector<StatsRunResult> done;
-  const bool has_partial = fs::exists(partial_file), has_runs = fs::exists(dir + "/runs.csv");
-  if (has_partial || has_runs) {
-    if (!fs::exists(batch_file))
-      throw usage(dir + " holds results without batch.json; choose another output directory");
-    const Batch old = Batch::fromFile(batch_file);
-    if (!old.sameBatch(b) || old.shard.index != b.shard.index || old.shard.count != b.shard.count)
-      throw usage(dir + " holds a different batch (scenario, runs, weights, seed or shard differ: see " +
-                  batch_file + "); choose another output directory or delete it");
-    if (has_partial) {
-      done = parseRunsCsv(readFile(partial_file, kMaxLargeInputBytes), partial_file);
-    } else {
-      done = parseRunsCsv(readFile(dir + "/runs.csv", kMaxLargeInputBytes), dir + "/runs.csv");
-      if (fs::exists(dir + "/timing.csv"))
-        applyTimingCsv(readFile(dir + "/timing.csv", kMaxLargeInputBytes), dir + "/timing.csv", done);
-    }
-  }
-  writeFileAtomically(batch_file, b.toJson().dump(2) + "\n");
+  const std::vector<StatsRunResult> done = resumedRuns(dir, b);
+  writeBatchJson(dir + "/batch.json", b);
   for (const auto& r : done) o.skip.emplace_back(r.run, r.weight);
-  // The partial file rewritten with what is kept (drops a line cut by an interruption), then
-  // appended and flushed as runs finish.
-  writeFileAtomically(partial_file, joinLines(partialCsvHeader(), done, partialCsvLine));
-  std::ofstream partial(partial_file, std::ios::app);
-  if (!partial) throw std::runtime_error("cannot append to " + partial_file);
+  PartialRunsFile partial(partial_file, done);
 
   if (!done.empty())
     info(g, "stats: resuming, " + std::to_string(done.size()) + " runs already done in " + dir);
   ProgressBar bar(g.progress(), static_cast<int>(done.size()));
   const auto t0 = std::chrono::steady_clock::now();
   auto fresh = runStatistics(s, o, [&](const StatsRunResult& r, int finished, int total) {
-    partial << partialCsvLine(r) << "\n" << std::flush;
+    partial.append(r);
     bar.update(finished, total);
   });
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -318,8 +264,7 @@ int runStats(const StatsArgs& a, const GlobalOptions& g) {
 
   std::ostringstream msg;
   msg.precision(1);
-  msg << std::fixed << "stats: " << fresh.size() << " runs solved in " << wall << " s on " << o.jobs
-      << " jobs";
+  msg << std::fixed << "stats: " << fresh.size() << " runs solved in " << wall << " s on " << o.jobs << " jobs";
   if (!done.empty()) msg << " (" << done.size() << " resumed)";
   msg << ", " << infeasible << " infeasible of " << all.size() << "; results in " << dir;
   info(g, msg.str());
@@ -351,21 +296,20 @@ struct MergeArgs {
 };
 
 int runMerge(const MergeArgs& a, const GlobalOptions& g) {
-  std::optional<Batch> batch;
+  std::optional<StatsBatch> batch;
   std::vector<StatsRunResult> all;
   std::map<std::pair<int, std::string>, std::string> seen;  // (run, weight) -> directory
   for (const auto& dir : a.dirs) {
     const std::string runs_file = dir + "/runs.csv";
     if (!fs::exists(dir + "/batch.json") || !fs::exists(runs_file))
       throw usage(dir + " is not a finished stats directory (no batch.json or runs.csv)");
-    const Batch b = Batch::fromFile(dir + "/batch.json");
+    const StatsBatch b = readBatchJson(dir + "/batch.json");
     if (batch && !batch->sameBatch(b))
       throw usage(dir + " belongs to a different batch than " + a.dirs.front() +
                   " (scenario, runs, weights or seed differ)");
     if (!batch) batch = b;
-    auto results = parseRunsCsv(readFile(runs_file, kMaxLargeInputBytes), runs_file);
-    if (fs::exists(dir + "/timing.csv"))
-      applyTimingCsv(readFile(dir + "/timing.csv", kMaxLargeInputBytes), dir + "/timing.csv", results);
+    auto results = readRunsCsv(runs_file);
+    if (fs::exists(dir + "/timing.csv")) readTimingCsv(dir + "/timing.csv", results);
     for (const auto& r : results) {
       const auto key = std::make_pair(r.run, formatWeight(r.weight));
       const auto [it, fresh] = seen.emplace(key, dir);
@@ -375,7 +319,7 @@ int runMerge(const MergeArgs& a, const GlobalOptions& g) {
       all.push_back(r);
     }
   }
-  Batch b = *batch;
+  StatsBatch b = *batch;
   b.shard = StatsShard{};
   std::vector<std::string> missing;
   for (int run = 0; run < b.runs; ++run)

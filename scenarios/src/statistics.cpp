@@ -102,26 +102,6 @@ StatsRunResult roundTripped(const StatsRunResult& r) { return parseLine(partialC
 
 }  // namespace
 
-StatsShard parseShard(const std::string& text) {
-  const auto slash = text.find('/');
-  auto bad = [&](const std::string& why) {
-    return optionError("--shard", "expected K/N with 1 <= K <= N (e.g. 2/3), got '" + text + "': " + why);
-  };
-  if (slash == std::string::npos) throw bad("no '/'");
-  auto number = [&](const std::string& part) {
-    if (part.empty() || part.size() > 9 || part.find_first_not_of("0123456789") != std::string::npos)
-      throw bad("'" + part + "' is not a positive integer");
-    return std::stoi(part);
-  };
-  StatsShard s;
-  s.index = number(text.substr(0, slash));
-  s.count = number(text.substr(slash + 1));
-  if (s.count < 1) throw bad("N must be at least 1");
-  if (s.index < 1) throw bad("K must be at least 1");
-  if (s.index > s.count) throw bad("K must not exceed N");
-  return s;
-}
-
 std::vector<double> parseWeights(const std::string& text) {
   std::vector<double> w;
   std::string item;

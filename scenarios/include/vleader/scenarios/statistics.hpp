@@ -12,6 +12,9 @@
 
 #include "vleader/planner/control_element.hpp"
 #include "vleader/planner/formation_geometry.hpp"
+#include "vleader/results/stats_batch_file.hpp"
+#include "vleader/results/stats_runs_file.hpp"
+#include "vleader/results/stats_table_file.hpp"
 #include "vleader/scenarios/scenario.hpp"
 #include "vleader/scene/obstacle.hpp"
 
@@ -19,16 +22,6 @@ namespace vleader {
 
 class LeaderPlanner;
 
-/// A slice of a batch: the runs with index % count == index - 1 (index is 1-based, as Slurm's
-/// SLURM_ARRAY_TASK_ID with --array=1-N).
-struct StatsShard {
-  int index = 1;
-  int count = 1;
-  bool contains(int run) const { return run % count == index - 1; }
-};
-
-/// Parses "K/N" with 1 <= K <= N; throws InputError at key `--shard` otherwise.
-StatsShard parseShard(const std::string& text);
 /// Parses "0,25,50" (finite, non-negative, no duplicates, at least one); InputError at `--weights`.
 std::vector<double> parseWeights(const std::string& text);
 
@@ -73,20 +66,6 @@ struct RandomObstacles {
 RandomObstacles randomObstacles(const StatisticsSpec& spec, const StatsProblem& problem, double robot_radius,
                                 std::uint64_t run_seed, int max_tries = 10000);
 
-/// One optimisation of a batch.
-struct StatsRunResult {
-  int run = 0;
-  double weight = 0.0;
-  std::uint64_t seed = 0;              ///< statsRunSeed(batch seed, run)
-  std::string status;                  ///< solver status ("success", ...), or "no_placement"
-  bool feasible = false;               ///< LeaderPlan::feasible and the goal reached
-  double time_of_flight = 0.0;         ///< [s], hover times included
-  int rotation_maneuvers = 0;          ///< |α| > 0.05 rad
-  double min_obstacle_distance = 0.0;  ///< robot surface to the nearest obstacle [m]
-  double curvature = 0.0;              ///< Σ |ω_j| Δt_j [rad]
-  double solve_ms = 0.0;
-};
-
 /// A run in full, for the examples figure: its boxes, the initial and the optimised elements.
 struct StatsRunDetail {
   StatsRunResult result;
@@ -126,43 +105,9 @@ std::vector<StatsRunResult> runStatistics(const Scenario& s, const StatsOptions&
 /// Sorts by run, then weight.
 void sortStatsResults(std::vector<StatsRunResult>& results);
 
-/// Table 6 per weight. Runs with more than two maneuvers are counted in maneuvers_2 ("two or more").
-struct StatsTableColumn {
-  double weight = 0.0;
-  int runs = 0;
-  int feasible = 0;
-  int maneuvers_2 = 0, maneuvers_1 = 0, maneuvers_0 = 0;
-  int maneuvers_more = 0;  ///< of maneuvers_2, those with more than two
-  /// Averages over the feasible runs (NaN when there are none).
-  double avg_time_of_flight = 0.0, avg_min_obstacle_distance = 0.0, avg_curvature = 0.0;
-};
-/// One column per weight in the order of `weights` (weights with no results get an empty column).
+/// Table 6 (stats_table_file.hpp): one column per weight in the order of `weights` (weights with
+/// no results get an empty column).
 std::vector<StatsTableColumn> statsTable(const std::vector<StatsRunResult>& results,
                                          const std::vector<double>& weights);
-
-// Text formats (docs/statistics.md). Fixed precision, so equal results give equal bytes.
-
-/// A weight as written: shortest of up to 6 decimals ("0", "25", "12.5").
-std::string formatWeight(double w);
-/// runs.csv: run,weight,seed,status,feasible,time_of_flight,rotation_maneuvers,
-/// min_obstacle_distance,curvature (no timing: that differs from run to run).
-std::string runsCsvHeader();
-std::string runsCsvLine(const StatsRunResult& r);
-/// timing.csv: run,weight,solve_ms.
-std::string timingCsvHeader();
-std::string timingCsvLine(const StatsRunResult& r);
-/// runs.partial.csv (resume): the runs.csv columns then solve_ms.
-std::string partialCsvHeader();
-std::string partialCsvLine(const StatsRunResult& r);
-
-/// Parses runs.csv or runs.partial.csv text. A last line without its newline (an interrupted write)
-/// is ignored; any other malformed line throws InputError naming `file` and the line.
-std::vector<StatsRunResult> parseRunsCsv(const std::string& text, const std::string& file);
-/// Parses timing.csv and sets solve_ms of the matching results.
-void applyTimingCsv(const std::string& text, const std::string& file, std::vector<StatsRunResult>& results);
-
-/// table.csv and table.md in Table 6's layout (rows: maneuver counts, averages; columns: weights).
-std::string statsTableCsv(const std::vector<StatsTableColumn>& table);
-std::string statsTableMarkdown(const std::vector<StatsTableColumn>& table);
 
 }  // namespace vleader
