@@ -44,7 +44,9 @@ class Malformed : public ResultsDir {
       ADD_FAILURE() << name << ": no error";
     } catch (const vleader::InputError& e) {
       EXPECT_EQ(e.where().file, path(name));
-      if (line) EXPECT_EQ(e.where().line, line) << e.what();
+      if (line) {
+        EXPECT_EQ(e.where().line, line) << e.what();
+      }
       EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
     }
   }

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "results_dir.hpp"
+#include "vleader/common/input_error.hpp"
 #include "vleader/results/stats_batch_file.hpp"
 #include "vleader/results/stats_runs_file.hpp"
 #include "vleader/results/stats_table_file.hpp"
@@ -13,7 +14,14 @@
 using namespace vleader;
 
 namespace {
+
 using StatsFiles = ResultsDir;
+
+StatsRunResult runResult(int run, double weight, int maneuvers, double tof) {
+  const std::uint64_t seed = 0x9e3779b97f4a7c15ULL + static_cast<std::uint64_t>(run);
+  return {run, weight, seed, "success", true, tof, maneuvers, 1.0 + run, 0.5 * maneuvers, 12.345};
+}
+
 }  // namespace
 
 TEST_F(StatsFiles, StatsRunsAndTiming) {
@@ -98,4 +106,55 @@ TEST_F(Malformed, StatsFiles) {
               [](const std::string& p) { readBatchJson(p); }, 0, "shard");
   expectError("batch.json", R"({"scenario":"s","runs":3,"weights":[0],"seed":1,"shard":"1/1"})",
               [](const std::string& p) { readBatchJson(p); }, 0, "weights[0]");
+}
+
+TEST(StatsShardArg, ParsesKOverN) {
+  const StatsShard s = parseShard("2/3");
+  EXPECT_EQ(s.index, 2);
+  EXPECT_EQ(s.count, 3);
+  EXPECT_FALSE(s.contains(0));
+  EXPECT_TRUE(s.contains(1));
+  EXPECT_TRUE(s.contains(4));
+  EXPECT_NO_THROW(parseShard("3/3"));
+  EXPECT_NO_THROW(parseShard("1/1"));
+  for (const char* bad : {"4/3", "0/3", "1/0", "-1/3", "a/b", "1/", "/3", "3", "", "1/3/4", " 1/3"})
+    EXPECT_THROW(parseShard(bad), InputError) << bad;
+  try {
+    parseShard("4/3");
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().key_path, "--shard");
+    EXPECT_NE(std::string(e.what()).find("4/3"), std::string::npos);
+  }
+}
+
+TEST(StatsShardArg, ShardsPartitionTheRuns) {
+  for (int run = 0; run < 20; ++run) {
+    int owners = 0;
+    for (int k = 1; k <= 3; ++k) owners += StatsShard{k, 3}.contains(run) ? 1 : 0;
+    EXPECT_EQ(owners, 1);
+  }
+}
+
+TEST(StatsFormats, LinesRoundTripAndTimingIsSeparate) {
+  const StatsRunResult r = runResult(3, 12.5, 2, 28.123456789);
+  const std::string line = runsCsvLine(r);
+  EXPECT_EQ(line.find("12.345"), std::string::npos) << "runs.csv must not carry timing";
+  const auto parsed = parseRunsCsv(runsCsvHeader() + "\n" + line + "\n", "runs.csv");
+  ASSERT_EQ(parsed.size(), 1u);
+  EXPECT_EQ(runsCsvLine(parsed[0]), line);
+  EXPECT_EQ(parsed[0].seed, r.seed);
+  EXPECT_EQ(formatWeight(12.5), "12.5");
+  EXPECT_EQ(formatWeight(1000), "1000");
+  EXPECT_EQ(formatWeight(0), "0");
+  const auto partial = parseRunsCsv(partialCsvHeader() + "\n" + partialCsvLine(r) + "\n", "runs.partial.csv");
+  ASSERT_EQ(partial.size(), 1u);
+  EXPECT_DOUBLE_EQ(partial[0].solve_ms, 12.345);
+}
+
+TEST(StatsFormats, InterruptedLastLineIsDropped) {
+  const std::string text = partialCsvHeader() + "\n" + partialCsvLine(runResult(0, 0, 2, 28)) + "\n" +
+                           partialCsvLine(runResult(1, 0, 2, 28)).substr(0, 10);
+  EXPECT_EQ(parseRunsCsv(text, "runs.partial.csv").size(), 1u);
+  EXPECT_THROW(parseRunsCsv("bad,header\n", "x.csv"), InputError);
+  EXPECT_THROW(parseRunsCsv(runsCsvHeader() + "\n1,2,3\n", "x.csv"), InputError);
 }

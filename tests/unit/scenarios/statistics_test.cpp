@@ -179,33 +179,6 @@ TEST(StatsGeneratorLimits, ReportsWhenBoxesCannotBePlaced) {
   EXPECT_EQ(r.tries, 100);
 }
 
-TEST(StatsShardArg, ParsesKOverN) {
-  const StatsShard s = parseShard("2/3");
-  EXPECT_EQ(s.index, 2);
-  EXPECT_EQ(s.count, 3);
-  EXPECT_FALSE(s.contains(0));
-  EXPECT_TRUE(s.contains(1));
-  EXPECT_TRUE(s.contains(4));
-  EXPECT_NO_THROW(parseShard("3/3"));
-  EXPECT_NO_THROW(parseShard("1/1"));
-  for (const char* bad : {"4/3", "0/3", "1/0", "-1/3", "a/b", "1/", "/3", "3", "", "1/3/4", " 1/3"})
-    EXPECT_THROW(parseShard(bad), InputError) << bad;
-  try {
-    parseShard("4/3");
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.where().key_path, "--shard");
-    EXPECT_NE(std::string(e.what()).find("4/3"), std::string::npos);
-  }
-}
-
-TEST(StatsShardArg, ShardsPartitionTheRuns) {
-  for (int run = 0; run < 20; ++run) {
-    int owners = 0;
-    for (int k = 1; k <= 3; ++k) owners += StatsShard{k, 3}.contains(run) ? 1 : 0;
-    EXPECT_EQ(owners, 1);
-  }
-}
-
 TEST(StatsWeightsArg, ParsesAndRejects) {
   EXPECT_EQ(parseWeights("0,25,1000"), (std::vector<double>{0, 25, 1000}));
   EXPECT_EQ(parseWeights(" 12.5 "), (std::vector<double>{12.5}));
@@ -242,30 +215,6 @@ StatsRunResult result(int run, double weight, int maneuvers, double tof, bool fe
   r.curvature = 0.5 * maneuvers;
   r.solve_ms = 12.345;
   return r;
-}
-
-TEST(StatsFormats, LinesRoundTripAndTimingIsSeparate) {
-  const StatsRunResult r = result(3, 12.5, 2, 28.123456789);
-  const std::string line = runsCsvLine(r);
-  EXPECT_EQ(line.find("12.345"), std::string::npos) << "runs.csv must not carry timing";
-  const auto parsed = parseRunsCsv(runsCsvHeader() + "\n" + line + "\n", "runs.csv");
-  ASSERT_EQ(parsed.size(), 1u);
-  EXPECT_EQ(runsCsvLine(parsed[0]), line);
-  EXPECT_EQ(parsed[0].seed, r.seed);
-  EXPECT_EQ(formatWeight(12.5), "12.5");
-  EXPECT_EQ(formatWeight(1000), "1000");
-  EXPECT_EQ(formatWeight(0), "0");
-  const auto partial = parseRunsCsv(partialCsvHeader() + "\n" + partialCsvLine(r) + "\n", "runs.partial.csv");
-  ASSERT_EQ(partial.size(), 1u);
-  EXPECT_DOUBLE_EQ(partial[0].solve_ms, 12.345);
-}
-
-TEST(StatsFormats, InterruptedLastLineIsDropped) {
-  const std::string text = partialCsvHeader() + "\n" + partialCsvLine(result(0, 0, 2, 28)) + "\n" +
-                           partialCsvLine(result(1, 0, 2, 28)).substr(0, 10);
-  EXPECT_EQ(parseRunsCsv(text, "runs.partial.csv").size(), 1u);
-  EXPECT_THROW(parseRunsCsv("bad,header\n", "x.csv"), InputError);
-  EXPECT_THROW(parseRunsCsv(runsCsvHeader() + "\n1,2,3\n", "x.csv"), InputError);
 }
 
 TEST(StatsTable, CountsManeuversTwoOrMoreAndAveragesFeasibleRuns) {
