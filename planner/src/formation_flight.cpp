@@ -555,6 +555,10 @@ std::vector<ControlElement> ClosedLoop::solveFollower(
   const FollowerTerms ft = fp.terms(fp.pack(next));
   R.objectives.push_back(
       {t, robotName(i + 1), ft.total, ft.obstacle, ft.formation, ft.curvature, ft.control, deviation(i)});
+  // The deviation the follower starts this step from counts too: after a migration the leader's
+  // path, and with it the desired position, has moved since the last measurement.
+  R.follower_max_deviation[i] = std::max(R.follower_max_deviation[i], deviation(i));
+  R.max_deviation = std::max(R.max_deviation, deviation(i));
   return next;
 }
 

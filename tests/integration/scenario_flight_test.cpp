@@ -310,7 +310,10 @@ TEST(ScenarioFlight, ObstacleAvoidanceTurnsWithAManeuverDeformsInTheGapAndReplan
   const auto flown = flownManeuvers(dir);
   ASSERT_GE(flown.size(), 1u);
   ASSERT_LE(flown.size(), 2u);
-  EXPECT_LT(std::hypot(flown[0].x - 8.0, flown[0].y), 2.0);
+  // At the first corner: the migration circle's centre within the junction of the two legs, the
+  // square the 4.8 m corridor makes round (8, 0).
+  EXPECT_LE(std::abs(flown[0].x - 8.0), 2.4);
+  EXPECT_LE(std::abs(flown[0].y), 2.4);
   for (const auto& f : flown) EXPECT_GE(std::abs(f.alpha), kAlphaMin) << f.t;
   EXPECT_GE(m["min_obstacle_distance"].get<double>(), 0.15);  // safety distance of obstacle_avoidance.yaml
   EXPECT_GE(m["min_inter_robot_distance"].get<double>(), 0.3);
