@@ -1,28 +1,17 @@
 #pragma once
-// Internal: convex polytopes (hull, planes, distances) used by the pipeline and the coverage check.
+// Internal: the importers' hull of a point set (CGAL, with their own flatness and sliver rules);
+// its planes, distances and inside test are the scene's Polytope.
 
 #include <Eigen/Core>
-#include <array>
 #include <optional>
 #include <vector>
 
+#include "vleader/scene/polytope.hpp"
 #include "vleader/scene/triangle.hpp"
 
 namespace vleader::importers_detail {
 
-struct Polytope {
-  std::vector<Eigen::Vector3d> vertices;      ///< hull vertices
-  std::vector<std::array<int, 3>> triangles;  ///< outward oriented
-  std::vector<Eigen::Vector4d> planes;        ///< (n, -n·p0), n unit and outward, one per triangle
-  Eigen::Vector3d min, max;                   ///< bounding box
-  double area = 0.0;
-  double volume = 0.0;
-
-  /// Max signed plane distance: <= 0 inside; a lower bound of the distance outside.
-  double planeDistance(const Eigen::Vector3d& p) const;
-  /// Euclidean distance to the solid (0 inside).
-  double distance(const Eigen::Vector3d& p) const;
-};
+using vleader::Polytope;  // scene/polytope.hpp
 
 /// The hull (CGAL convex_hull_3); nullopt when the points span less than 3 dimensions
 /// (thinner than `flat_tolerance`).

@@ -19,6 +19,7 @@
 #include "convex_geometry.hpp"
 #include "triangle_soup.hpp"
 #include "vleader/common/input_error.hpp"
+#include "vleader/scene/obstacle_geometry.hpp"
 
 namespace vleader {
 
@@ -556,19 +557,18 @@ struct Builder {
   }
 };
 
-// Worst distance of `points` to the union of `hulls` (0 when covered).
+// Worst distance of `points` to the union of `hulls` and `solids` (0 when covered).
 double worstDistance(const std::vector<Eigen::Vector3d>& points, const std::vector<Polytope>& hulls,
-                     Eigen::Vector3d* worst_point) {
+                     Eigen::Vector3d* worst_point, const std::vector<ObstacleGeometry>& solids = {}) {
   double worst = 0.0;
   for (const auto& p : points) {
     double best = std::numeric_limits<double>::infinity();
+    for (const auto& s : solids) best = std::min(best, std::max(0.0, s.signedDistance(p).distance));
     // Cheap pass: a hull whose box holds the point and whose planes all have it inside.
     for (const auto& h : hulls) {
+      if (best == 0.0) break;
       if ((p.array() < h.min.array() - 1e-9).any() || (p.array() > h.max.array() + 1e-9).any()) continue;
-      if (h.planeDistance(p) <= 1e-9) {
-        best = 0.0;
-        break;
-      }
+      if (h.planeDistance(p) <= 1e-9) best = 0.0;
     }
     if (best > 0.0) {
       for (const auto& h : hulls) {
@@ -681,30 +681,18 @@ ImportResult importMesh(const std::string& path, const ImportOptions& options) {
 
 double worstUncoveredDistance(const std::vector<Eigen::Vector3d>& points,
                               const std::vector<Obstacle>& obstacles, Eigen::Vector3d* worst_point) {
+  // Convex obstacles as the pipeline's hulls (with their cheap box and plane passes); the other
+  // shapes by their exact distance (an inscribed polytope of a sphere would under-report).
   std::vector<Polytope> hulls;
+  std::vector<ObstacleGeometry> solids;
   for (const auto& o : obstacles) {
-    std::vector<Eigen::Vector3d> pts = o.points;
-    if (o.shape == ObstacleShape::Box) {
-      pts.clear();
-      const Eigen::Matrix3d R = Eigen::AngleAxisd(o.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-      for (int i = 0; i < 8; ++i) {
-        const Eigen::Vector3d s((i & 1) ? 0.5 : -0.5, (i & 2) ? 0.5 : -0.5, (i & 4) ? 0.5 : -0.5);
-        pts.push_back(o.center + R * s.cwiseProduct(o.size));
-      }
-    } else if (o.shape == ObstacleShape::Sphere) {
-      // An inscribed octahedron would under-report; a sphere is handled exactly below.
-      continue;
+    if (o.shape != ObstacleShape::Convex) {
+      solids.emplace_back(o);
+    } else if (auto h = importers_detail::convexHull(o.points, 1e-12)) {
+      hulls.push_back(std::move(*h));
     }
-    if (auto h = importers_detail::convexHull(pts, 1e-12)) hulls.push_back(std::move(*h));
   }
-  std::vector<Eigen::Vector3d> rest;
-  for (const auto& p : points) {
-    bool in_sphere = false;
-    for (const auto& o : obstacles)
-      if (o.shape == ObstacleShape::Sphere && (p - o.center).norm() <= o.radius) in_sphere = true;
-    if (!in_sphere) rest.push_back(p);
-  }
-  return worstDistance(rest, hulls, worst_point);
+  return worstDistance(points, hulls, worst_point, solids);
 }
 
 std::string mapYaml(const ImportResult& r, const ImportOptions& o, const std::string& map_name) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include "vleader/common/constants.hpp"
+#include "vleader/scene/box.hpp"
 
 namespace vleader::render::detail {
 namespace {
@@ -148,15 +149,8 @@ DrawHull obstacleHull(const Obstacle& o, int segments) {
   switch (o.shape) {
     case ObstacleShape::Convex:
       return convexHull(o.points);
-    case ObstacleShape::Box: {
-      std::vector<Eigen::Vector3d> corners;
-      const Eigen::Matrix3d rot = Eigen::AngleAxisd(o.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-      for (int k = 0; k < 8; ++k) {
-        const Eigen::Vector3d s((k & 1) ? 0.5 : -0.5, (k & 2) ? 0.5 : -0.5, (k & 4) ? 0.5 : -0.5);
-        corners.push_back(o.center + rot * s.cwiseProduct(o.size));
-      }
-      return convexHull(corners);
-    }
+    case ObstacleShape::Box:
+      return convexHull(OrientedBox(o.center, o.size, o.yaw).corners());
     case ObstacleShape::Sphere: {
       // A UV sphere with no feature edges: its outline comes from shading, not lines.
       DrawHull h;

@@ -23,6 +23,7 @@
 #include "vleader/common/atomic_file.hpp"
 #include "vleader/common/input_error.hpp"
 #include "vleader/common/constants.hpp"
+#include "vleader/scene/obstacle_geometry.hpp"
 
 namespace vleader {
 namespace {
@@ -828,38 +829,16 @@ void readStatistics(const Value& v, StatisticsSpec& st) {
   m.integer("runs", st.runs, 1, 10000000);
 }
 
-/// Clearance of a point from a box or sphere; for a convex point set only "inside" (< 0) is
-/// decided, by its supporting planes (brute force, so small sets only; the distance service
-/// checks the rest at run time).
+/// Signed clearance of a point from an obstacle (the scene's exact distance, thesis 5.4.1). Convex
+/// point sets of more than 40 points (docs/scenario-format.md), and hulls too thin for the scene,
+/// are left to the run's distance field, so that loading a large imported map computes no hulls.
 std::optional<double> clearance(const Obstacle& o, const Eigen::Vector3d& p) {
-  if (o.shape == ObstacleShape::Sphere) return (p - o.center).norm() - o.radius;
-  if (o.shape == ObstacleShape::Box) {
-    const double c = std::cos(o.yaw), s = std::sin(o.yaw);
-    const Eigen::Vector3d d = p - o.center;
-    const Eigen::Vector3d local(c * d.x() + s * d.y(), -s * d.x() + c * d.y(), d.z());
-    const Eigen::Vector3d excess = local.cwiseAbs() - o.size / 2;
-    if ((excess.array() <= 0.0).all()) return excess.maxCoeff();
-    return excess.cwiseMax(0.0).norm();
+  if (o.shape == ObstacleShape::Convex && o.points.size() > 40) return std::nullopt;
+  try {
+    return ObstacleGeometry(o).signedDistance(p).distance;
+  } catch (const std::invalid_argument&) {
+    return std::nullopt;
   }
-  const auto& q = o.points;
-  if (q.size() > 40) return std::nullopt;
-  for (size_t i = 0; i < q.size(); ++i)
-    for (size_t j = i + 1; j < q.size(); ++j)
-      for (size_t k = j + 1; k < q.size(); ++k) {
-        Eigen::Vector3d n = (q[j] - q[i]).cross(q[k] - q[i]);
-        if (n.norm() < 1e-12) continue;
-        n.normalize();
-        double lo = 0.0, hi = 0.0;
-        for (const auto& x : q) {
-          const double d = (x - q[i]).dot(n);
-          lo = std::min(lo, d), hi = std::max(hi, d);
-        }
-        const double eps = 1e-9;
-        const double dp = (p - q[i]).dot(n);
-        if (lo > -eps && dp < -eps) return -dp;  // p beyond a supporting plane, opposite the points: outside
-        if (hi < eps && dp > eps) return dp;
-      }
-  return -1.0;  // inside every supporting plane
 }
 
 void checkNotInside(const Source& src, const std::string& key, const YAML::Mark& mark,

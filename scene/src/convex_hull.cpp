@@ -142,16 +142,4 @@ double ConvexHull::volume() const {
   return six_v / 6.0;
 }
 
-bool ConvexHull::contains(const Eigen::Vector3d& p, double tolerance) const {
-  if (triangles.empty()) return false;
-  for (const auto& t : triangles) {
-    const Eigen::Vector3d& a = vertices[t[0]];
-    const Eigen::Vector3d n = (vertices[t[1]] - a).cross(vertices[t[2]] - a);
-    const double len = n.norm();
-    if (len == 0.0) continue;  // a sliver from fanning adds no half-space
-    if (n.dot(p - a) / len > tolerance) return false;
-  }
-  return true;
-}
-
 }  // namespace vleader

@@ -26,12 +26,14 @@
 #include <cstdint>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
-#include "obstacle_geometry.hpp"
+#include "vleader/scene/box.hpp"
 #include "vleader/scene/convex_hull.hpp"
-#include "vleader/scene/triangle.hpp"
+#include "vleader/scene/obstacle_geometry.hpp"
+#include "vleader/scene/polytope.hpp"
 
 namespace vleader {
 namespace {
@@ -53,74 +55,19 @@ constexpr std::size_t kExactFaceLimit = 48;
 // Below this separation the direction (p - witness) is noise; the face normal is used instead.
 constexpr double kDirectionFloor = 1e-12;
 
-struct PointDistance {
-  double distance = kInf;
-  Eigen::Vector3d witness = Eigen::Vector3d::Zero();
-  Eigen::Vector3d gradient = Eigen::Vector3d::Zero();
-};
-
-/// One obstacle prepared for queries.
+/// One obstacle prepared for queries: its solid, and its FCL object for the broad phase (and
+/// for GJK on large hulls).
 struct Body {
-  ObstacleShape shape = ObstacleShape::Convex;
-  Eigen::Vector3d center = Eigen::Vector3d::Zero();        // box, sphere
-  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // box: local -> world
-  Eigen::Vector3d half = Eigen::Vector3d::Zero();          // box: half edge lengths
-  double radius = 0.0;                                     // sphere
-  // Convex: outward unit normals and offsets of the hull's face planes (n . x <= d inside).
-  std::vector<Eigen::Vector3d> normals;
-  std::vector<double> offsets;
-  std::vector<std::array<Eigen::Vector3d, 3>> triangles;  // corners of face i (same order)
+  ObstacleGeometry geometry;
   std::unique_ptr<fcl::CollisionObjectd> object;
 };
-
-PointDistance boxDistance(const Body& b, const Eigen::Vector3d& p) {
-  const Eigen::Vector3d q = b.rotation.transpose() * (p - b.center);
-  const Eigen::Vector3d clamped = q.cwiseMax(-b.half).cwiseMin(b.half);
-  PointDistance r;
-  const Eigen::Vector3d out = q - clamped;
-  const double d = out.norm();
-  if (d > 0.0) {
-    r.distance = d;
-    r.witness = b.center + b.rotation * clamped;
-    r.gradient = b.rotation * (out / d);
-    return r;
-  }
-  // Inside or on the surface: the nearest face is the one with the largest (|q_i| - h_i).
-  int axis = 0;
-  double best = -kInf;
-  for (int i = 0; i < 3; ++i) {
-    const double s = std::abs(q[i]) - b.half[i];
-    if (s > best) {
-      best = s;
-      axis = i;
-    }
-  }
-  const double sign = q[axis] >= 0.0 ? 1.0 : -1.0;
-  Eigen::Vector3d w = q;
-  w[axis] = sign * b.half[axis];
-  r.distance = best;
-  r.witness = b.center + b.rotation * w;
-  r.gradient = b.rotation.col(axis) * sign;
-  return r;
-}
-
-PointDistance sphereDistance(const Body& b, const Eigen::Vector3d& p) {
-  const Eigen::Vector3d v = p - b.center;
-  const double n = v.norm();
-  PointDistance r;
-  // At the centre every direction is a least-penetration direction; +Z is as good as any.
-  r.gradient = n > 0.0 ? Eigen::Vector3d(v / n) : Eigen::Vector3d::UnitZ();
-  r.distance = n - b.radius;
-  r.witness = b.center + b.radius * r.gradient;
-  return r;
-}
 
 // GJK's distance is accurate to ~1e-9 m but its witness can slide ~4e-6 m along the surface (libccd's
 // barycentric step), which would show in the gradient. The exact witness is the projection of p onto
 // the face or edge GJK landed on: take the planes through the GJK witness and, when they are one or two
 // distinct planes, project onto them. The projection is kept only if it is on the hull and not
 // farther than GJK's answer, so a wrong guess can never make the result worse.
-void polishWitness(const Body& b, const Eigen::Vector3d& p, PointDistance& r) {
+void polishWitness(const Polytope& b, const Eigen::Vector3d& p, SurfaceDistance& r) {
   constexpr double kOnPlane = 1e-7;   // the GJK witness is on its planes to ~1e-14 m
   constexpr double kParallel = 1e-9;  // 1 - cos(angle) below which two face normals are one plane
   constexpr double kOnHull = 1e-9;
@@ -162,43 +109,9 @@ void polishWitness(const Body& b, const Eigen::Vector3d& p, PointDistance& r) {
   r.distance = d;
 }
 
-PointDistance convexDistance(const Body& b, const Eigen::Vector3d& p) {
-  std::size_t face = 0;
-  double s = -kInf;
-  for (std::size_t i = 0; i < b.normals.size(); ++i) {
-    const double si = b.normals[i].dot(p) - b.offsets[i];
-    if (si > s) {
-      s = si;
-      face = i;
-    }
-  }
-  PointDistance r;
-  if (s <= 0.0) {
-    r.distance = s;
-    r.witness = p - s * b.normals[face];
-    r.gradient = b.normals[face];
-    return r;
-  }
-
-  if (b.triangles.size() <= kExactFaceLimit) {
-    // Outside: the nearest point of the solid is on a face whose plane p is in front of.
-    double best2 = kInf;
-    for (std::size_t i = 0; i < b.triangles.size(); ++i) {
-      if (b.normals[i].dot(p) - b.offsets[i] <= 0.0) continue;
-      const auto& t = b.triangles[i];
-      const Eigen::Vector3d w = closestPointOnTriangle(p, t[0], t[1], t[2]);
-      const double d2 = (p - w).squaredNorm();
-      if (d2 < best2) {
-        best2 = d2;
-        r.witness = w;
-      }
-    }
-    r.distance = std::sqrt(best2);
-    const Eigen::Vector3d v = p - r.witness;
-    r.gradient = r.distance > kDirectionFloor ? Eigen::Vector3d(v / r.distance) : b.normals[face];
-    return r;
-  }
-
+// A hull with more than kExactFaceLimit triangles and p outside it: FCL GJK against a probe sphere.
+SurfaceDistance gjkDistance(const Body& b, const Polytope& hull, std::size_t face, const Eigen::Vector3d& p) {
+  SurfaceDistance r;
   // Outside: GJK between the hull and a probe sphere. The probe is a local object, so concurrent
   // queries share nothing mutable; the solver is created inside fcl::distance per call.
   static const auto probe = std::make_shared<fcl::Sphered>(kProbeRadius);
@@ -213,79 +126,69 @@ PointDistance convexDistance(const Body& b, const Eigen::Vector3d& p) {
 
   r.witness = result.nearest_points[0];
   r.distance = result.min_distance + kProbeRadius;
-  polishWitness(b, p, r);
+  polishWitness(hull, p, r);
   const Eigen::Vector3d v = p - r.witness;
   const double n = v.norm();
-  r.gradient = n > kDirectionFloor ? Eigen::Vector3d(v / n) : b.normals[face];
+  r.gradient = n > kDirectionFloor ? Eigen::Vector3d(v / n) : hull.normals[face];
   return r;
 }
 
-PointDistance pointDistance(const Body& b, const Eigen::Vector3d& p) {
-  switch (b.shape) {
-    case ObstacleShape::Box:
-      return boxDistance(b, p);
-    case ObstacleShape::Sphere:
-      return sphereDistance(b, p);
-    case ObstacleShape::Convex:
-      return convexDistance(b, p);
-  }
-  return {};
+// Closed forms and small hulls: the solid's own exact distance; large hulls outside: GJK, whose
+// cost grows with the number of vertices more slowly than the face pass.
+SurfaceDistance pointDistance(const Body& b, const Eigen::Vector3d& p) {
+  const Polytope* hull = b.geometry.polytope();
+  if (!hull || hull->triangles.size() <= kExactFaceLimit) return b.geometry.signedDistance(p);
+  const auto [face, s] = hull->farthestPlane(p);
+  if (s <= 0.0) return hull->signedDistance(p);
+  return gjkDistance(b, *hull, face, p);
 }
 
+// FCL's copy of a hull, every triangle kept (GJK walks the vertices, the faces only bound it).
+std::shared_ptr<fcl::Convexd> fclConvex(const ConvexHull& hull) {
+  auto vertices = std::make_shared<std::vector<fcl::Vector3d>>(hull.vertices.begin(), hull.vertices.end());
+  auto faces = std::make_shared<std::vector<int>>();
+  faces->reserve(hull.triangles.size() * 4);
+  for (const auto& t : hull.triangles) faces->insert(faces->end(), {3, t[0], t[1], t[2]});
+  return std::make_shared<fcl::Convexd>(vertices, static_cast<int>(hull.triangles.size()), faces);
+}
+
+// The solid and the FCL geometry that bounds it in the broad phase (closed forms for boxes and
+// spheres, the hull for GJK).
 Body makeBody(const Obstacle& o, int index) {
-  Body b;
-  b.shape = o.shape;
-  std::shared_ptr<fcl::CollisionGeometryd> geometry;
+  std::optional<ObstacleGeometry> geometry;
+  std::shared_ptr<fcl::CollisionGeometryd> shape;
   fcl::Transform3d pose = fcl::Transform3d::Identity();
   try {
-    scene_detail::validate(o);
     switch (o.shape) {
       case ObstacleShape::Box:
-        b.center = o.center;
-        b.rotation = scene_detail::yawRotation(o.yaw);
-        b.half = 0.5 * o.size;
-        geometry = std::make_shared<fcl::Boxd>(o.size);
-        pose.linear() = b.rotation;
+        shape = std::make_shared<fcl::Boxd>(o.size);
+        pose.linear() = yawRotation(o.yaw);
         pose.translation() = o.center;
         break;
       case ObstacleShape::Sphere:
-        b.center = o.center;
-        b.radius = o.radius;
-        geometry = std::make_shared<fcl::Sphered>(o.radius);
+        shape = std::make_shared<fcl::Sphered>(o.radius);
         pose.translation() = o.center;
         break;
       case ObstacleShape::Convex: {
         const ConvexHull hull = computeConvexHull(o.points);
-        auto vertices =
-            std::make_shared<std::vector<fcl::Vector3d>>(hull.vertices.begin(), hull.vertices.end());
-        auto faces = std::make_shared<std::vector<int>>();
-        faces->reserve(hull.triangles.size() * 4);
-        for (const auto& t : hull.triangles) {
-          const Eigen::Vector3d& a = hull.vertices[t[0]];
-          const Eigen::Vector3d n = (hull.vertices[t[1]] - a).cross(hull.vertices[t[2]] - a);
-          const double len = n.norm();
-          faces->insert(faces->end(), {3, t[0], t[1], t[2]});
-          if (len == 0.0) continue;  // a sliver carries no half-space
-          b.normals.push_back(n / len);
-          b.offsets.push_back(b.normals.back().dot(a));
-          b.triangles.push_back({a, hull.vertices[t[1]], hull.vertices[t[2]]});
-        }
-        geometry = std::make_shared<fcl::Convexd>(vertices, static_cast<int>(hull.triangles.size()), faces);
+        shape = fclConvex(hull);
+        geometry.emplace(Polytope(hull));
         break;
       }
     }
+    if (!geometry) geometry.emplace(o);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument("obstacle " + std::to_string(index) + " '" + o.name + "': " + e.what());
   }
-  geometry->computeLocalAABB();
-  b.object = std::make_unique<fcl::CollisionObjectd>(geometry, pose);
+  shape->computeLocalAABB();
+  Body b{std::move(*geometry), std::make_unique<fcl::CollisionObjectd>(shape, pose)};
   b.object->computeAABB();
   // The index rides in the user-data pointer; nothing dereferences it.
   b.object->setUserData(reinterpret_cast<void*>(static_cast<std::intptr_t>(index)));
   return b;
 }
 
-DistanceResult toResult(const PointDistance& pd, double radius, int index) {
+DistanceResult toResult(const SurfaceDistance& pd, double radius, int index) {
   DistanceResult r;
   r.distance = pd.distance - radius;
   r.witness = pd.witness;
@@ -317,7 +220,7 @@ bool broadPhaseCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, vo
   auto* data = static_cast<BroadPhaseData*>(cdata);
   const fcl::CollisionObjectd* obj = (o1 == data->query) ? o2 : o1;
   const int index = static_cast<int>(reinterpret_cast<std::intptr_t>(obj->getUserData()));
-  const PointDistance pd = pointDistance((*data->bodies)[index], data->center);
+  const SurfaceDistance pd = pointDistance((*data->bodies)[index], data->center);
   if (pd.distance - data->radius < data->best.distance) data->best = toResult(pd, data->radius, index);
   // The tree prunes subtrees whose AABB distance is not below `bound`. AABB distances are >= 0 and
   // exactly 0 for every obstacle the sphere may penetrate, so a negative best distance must not

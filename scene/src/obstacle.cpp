@@ -2,12 +2,12 @@
 
 #include "vleader/scene/obstacle.hpp"
 
-#include <Eigen/Geometry>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
 
-#include "obstacle_geometry.hpp"
+#include "obstacle_validation.hpp"
+#include "vleader/scene/box.hpp"
 #include "vleader/scene/convex_hull.hpp"
 
 namespace vleader {
@@ -25,14 +25,6 @@ const char* toString(ObstacleShape shape) {
 }
 
 namespace scene_detail {
-
-Eigen::Matrix3d yawRotation(double yaw) {
-  const double c = std::cos(yaw);
-  const double s = std::sin(yaw);
-  Eigen::Matrix3d r;
-  r << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
-  return r;
-}
 
 void validate(const Obstacle& o) {
   const std::string who = std::string(toString(o.shape)) + " obstacle '" + o.name + "': ";
@@ -61,19 +53,8 @@ void validate(const Obstacle& o) {
 
 std::vector<Eigen::Vector3d> Obstacle::vertices() const {
   switch (shape) {
-    case ObstacleShape::Box: {
-      const Eigen::Matrix3d r = scene_detail::yawRotation(yaw);
-      const Eigen::Vector3d h = 0.5 * size;
-      std::vector<Eigen::Vector3d> corners;
-      corners.reserve(8);
-      // Corner k has the sign pattern of the bits of k (bit 0: x, bit 1: y, bit 2: z).
-      for (int k = 0; k < 8; ++k) {
-        const Eigen::Vector3d local((k & 1) ? h.x() : -h.x(), (k & 2) ? h.y() : -h.y(),
-                                    (k & 4) ? h.z() : -h.z());
-        corners.push_back(center + r * local);
-      }
-      return corners;
-    }
+    case ObstacleShape::Box:
+      return OrientedBox(center, size, yaw).corners();
     case ObstacleShape::Convex:
       return computeConvexHull(points).vertices;
     case ObstacleShape::Sphere:

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "vleader/scene/convex_hull.hpp"
+#include "vleader/scene/polytope.hpp"
 
 namespace vleader {
 namespace {
@@ -47,14 +48,14 @@ TEST(ConvexHull, CubeWithInteriorPoints) {
     }
 }
 
-TEST(ConvexHull, ContainsWithTolerance) {
-  const ConvexHull h = computeConvexHull(unitCube());
+TEST(ConvexHull, ItsPolytopeContainsWithTolerance) {
+  const Polytope h(computeConvexHull(unitCube()));
   EXPECT_TRUE(h.contains({0.5, 0.5, 0.5}));
   EXPECT_TRUE(h.contains({1.0, 0.5, 0.5}));  // on a face
   EXPECT_FALSE(h.contains({1.001, 0.5, 0.5}));
   EXPECT_TRUE(h.contains({1.001, 0.5, 0.5}, 0.01));
   EXPECT_FALSE(h.contains({-0.5, -0.5, -0.5}));
-  EXPECT_FALSE(ConvexHull{}.contains({0, 0, 0}));
+  EXPECT_FALSE(Polytope{}.contains({0, 0, 0}));
   EXPECT_EQ(ConvexHull{}.volume(), 0.0);
 }
 
@@ -70,7 +71,8 @@ TEST(ConvexHull, RandomPointsAreAllInside) {
   EXPECT_EQ(static_cast<int>(h.vertices.size()) - static_cast<int>(h.triangles.size()) / 2, 2);
   expectOutwardTriangles(h);
   // Input points lie on or inside; 1e-9 m absorbs rounding of the face normals at ~100 m.
-  for (const auto& p : pts) EXPECT_TRUE(h.contains(p, 1e-9));
+  const Polytope solid(h);
+  for (const auto& p : pts) EXPECT_TRUE(solid.contains(p, 1e-9));
   EXPECT_GT(h.volume(), 0.0);
 }
 

@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "vleader/scene/convex_hull.hpp"
+#include "vleader/scene/polytope.hpp"
 #include "vleader/scene/distance_field.hpp"
 
 namespace vleader {
@@ -58,7 +59,7 @@ Eigen::Vector3d closestOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3
   return best;
 }
 
-/// Brute force over the hull's triangles; the sign from ConvexHull::contains.
+/// Brute force over the hull's triangles; the sign from Polytope::contains.
 double hullReference(const ConvexHull& h, const Eigen::Vector3d& p, Eigen::Vector3d* witness = nullptr) {
   double best = INFINITY;
   for (const auto& t : h.triangles) {
@@ -68,7 +69,7 @@ double hullReference(const ConvexHull& h, const Eigen::Vector3d& p, Eigen::Vecto
       if (witness) *witness = w;
     }
   }
-  return h.contains(p) ? -best : best;
+  return Polytope(h).contains(p) ? -best : best;
 }
 
 /// Largest signed face-plane distance: 0 for a point on the hull's surface.

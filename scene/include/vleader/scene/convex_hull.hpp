@@ -10,8 +10,7 @@ namespace vleader {
 struct ConvexHull {
   std::vector<Eigen::Vector3d> vertices;        ///< hull vertices only
   std::vector<std::array<int, 3>> triangles;    ///< outward-oriented (counter-clockwise seen from outside)
-  double volume() const;
-  bool contains(const Eigen::Vector3d& p, double tolerance = 0.0) const;
+  double volume() const;  ///< its planes, distance and inside test: Polytope (polytope.hpp)
 };
 
 /// Throws InputError-free std::invalid_argument when the points are fewer than 4 or (nearly)

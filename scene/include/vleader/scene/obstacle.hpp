@@ -1,7 +1,7 @@
 #pragma once
 // Obstacles of the map (thesis 4.6, 5.4): convex polyhedra (any point set -> its hull; the
 // thesis' 8-point boxes are one case), boxes and spheres. Each may be unknown to the
-// planners until it is discovered (thesis 6.2).
+// planners until it is discovered (thesis 6.2). Their geometry: obstacle_geometry.hpp.
 
 #include <Eigen/Core>
 #include <optional>

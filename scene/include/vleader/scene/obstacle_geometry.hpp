@@ -1,0 +1,34 @@
+#pragma once
+// One obstacle's solid prepared for distance queries: the table from an obstacle's shape to the
+// class that measures it (thesis 5.4.1: the obstacle terms need the signed distance and its
+// gradient). A new shape is one class (box.hpp, ball.hpp, polytope.hpp) and one entry here.
+
+#include <Eigen/Core>
+#include <variant>
+
+#include "vleader/scene/ball.hpp"
+#include "vleader/scene/box.hpp"
+#include "vleader/scene/obstacle.hpp"
+#include "vleader/scene/polytope.hpp"
+#include "vleader/scene/surface_distance.hpp"
+
+namespace vleader {
+
+class ObstacleGeometry {
+ public:
+  /// Throws std::invalid_argument for non-finite or non-positive dimensions and for points whose
+  /// hull has no volume (a convex obstacle's hull is computed here).
+  explicit ObstacleGeometry(const Obstacle& o);
+  /// A convex obstacle whose hull the caller has already computed.
+  explicit ObstacleGeometry(Polytope hull) : solid_(std::move(hull)) {}
+
+  SurfaceDistance signedDistance(const Eigen::Vector3d& p) const;
+
+  /// The hull of a convex obstacle; nullptr for the other shapes.
+  const Polytope* polytope() const { return std::get_if<Polytope>(&solid_); }
+
+ private:
+  std::variant<Polytope, OrientedBox, Ball> solid_;
+};
+
+}  // namespace vleader

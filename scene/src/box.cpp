@@ -1,0 +1,64 @@
+// Boxes turned about +Z: corners and the closed-form signed distance (exact, and cheaper than
+// GJK; thesis 5.4.1 uses GJK for general polyhedra).
+
+#include "vleader/scene/box.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace vleader {
+
+Eigen::Matrix3d yawRotation(double yaw) {
+  const double c = std::cos(yaw);
+  const double s = std::sin(yaw);
+  Eigen::Matrix3d r;
+  r << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
+  return r;
+}
+
+OrientedBox::OrientedBox(const Eigen::Vector3d& center, const Eigen::Vector3d& size, double yaw)
+    : center_(center), rotation_(yawRotation(yaw)), half_(0.5 * size) {}
+
+std::vector<Eigen::Vector3d> OrientedBox::corners() const {
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(8);
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Vector3d local((k & 1) ? half_.x() : -half_.x(), (k & 2) ? half_.y() : -half_.y(),
+                                (k & 4) ? half_.z() : -half_.z());
+    out.push_back(center_ + rotation_ * local);
+  }
+  return out;
+}
+
+SurfaceDistance OrientedBox::signedDistance(const Eigen::Vector3d& p) const {
+  const Eigen::Vector3d q = rotation_.transpose() * (p - center_);
+  const Eigen::Vector3d clamped = q.cwiseMax(-half_).cwiseMin(half_);
+  SurfaceDistance r;
+  const Eigen::Vector3d out = q - clamped;
+  const double d = out.norm();
+  if (d > 0.0) {
+    r.distance = d;
+    r.witness = center_ + rotation_ * clamped;
+    r.gradient = rotation_ * (out / d);
+    return r;
+  }
+  // Inside or on the surface: the nearest face is the one with the largest (|q_i| - h_i).
+  int axis = 0;
+  double best = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 3; ++i) {
+    const double s = std::abs(q[i]) - half_[i];
+    if (s > best) {
+      best = s;
+      axis = i;
+    }
+  }
+  const double sign = q[axis] >= 0.0 ? 1.0 : -1.0;
+  Eigen::Vector3d w = q;
+  w[axis] = sign * half_[axis];
+  r.distance = best;
+  r.witness = center_ + rotation_ * w;
+  r.gradient = rotation_.col(axis) * sign;
+  return r;
+}
+
+}  // namespace vleader

@@ -1,0 +1,97 @@
+// Convex polytopes: planes, signed distance and inside test (thesis 5.4).
+
+#include "vleader/scene/polytope.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <limits>
+
+#include "vleader/scene/convex_hull.hpp"
+#include "vleader/scene/triangle.hpp"
+
+namespace vleader {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Below this separation the direction (p - witness) is noise; the face normal is used instead.
+constexpr double kDirectionFloor = 1e-12;
+
+}  // namespace
+
+Polytope::Polytope(std::vector<Eigen::Vector3d> points, const std::vector<std::array<int, 3>>& faces)
+    : vertices(std::move(points)) {
+  if (vertices.empty()) return;
+  min = max = vertices.front();
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const auto& v : vertices) {
+    min = min.cwiseMin(v);
+    max = max.cwiseMax(v);
+    sum += v;
+  }
+  // Volume as tetrahedra from the centroid to each face: every term is positive for a convex hull.
+  const Eigen::Vector3d centroid = sum / double(vertices.size());
+  for (const auto& t : faces) {
+    const Eigen::Vector3d& a = vertices[t[0]];
+    const Eigen::Vector3d n = (vertices[t[1]] - a).cross(vertices[t[2]] - a);
+    const double twice_area = n.norm();
+    if (twice_area == 0.0) continue;  // a sliver (fanned coplanar points) carries no half-space
+    triangles.push_back(t);
+    normals.push_back(n / twice_area);
+    offsets.push_back(normals.back().dot(a));
+    area += 0.5 * twice_area;
+    volume += (a - centroid).dot(normals.back()) * 0.5 * twice_area / 3.0;
+  }
+}
+
+Polytope::Polytope(const ConvexHull& hull) : Polytope(hull.vertices, hull.triangles) {}
+
+std::pair<std::size_t, double> Polytope::farthestPlane(const Eigen::Vector3d& p) const {
+  std::size_t face = 0;
+  double s = -kInf;
+  for (std::size_t i = 0; i < normals.size(); ++i) {
+    const double si = normals[i].dot(p) - offsets[i];
+    if (si > s) {
+      s = si;
+      face = i;
+    }
+  }
+  return {face, s};
+}
+
+SurfaceDistance Polytope::signedDistance(const Eigen::Vector3d& p) const {
+  const auto [face, s] = farthestPlane(p);
+  SurfaceDistance r;
+  if (normals.empty()) return r;
+  if (s <= 0.0) {
+    r.distance = s;
+    r.witness = p - s * normals[face];
+    r.gradient = normals[face];
+    return r;
+  }
+  double best2 = kInf;
+  for (std::size_t i = 0; i < triangles.size(); ++i) {
+    if (normals[i].dot(p) - offsets[i] <= 0.0) continue;
+    const auto& t = triangles[i];
+    const Eigen::Vector3d w = closestPointOnTriangle(p, vertices[t[0]], vertices[t[1]], vertices[t[2]]);
+    const double d2 = (p - w).squaredNorm();
+    if (d2 < best2) {
+      best2 = d2;
+      r.witness = w;
+    }
+  }
+  r.distance = std::sqrt(best2);
+  const Eigen::Vector3d v = p - r.witness;
+  r.gradient = r.distance > kDirectionFloor ? Eigen::Vector3d(v / r.distance) : normals[face];
+  return r;
+}
+
+double Polytope::distance(const Eigen::Vector3d& p) const {
+  return std::max(0.0, signedDistance(p).distance);
+}
+
+bool Polytope::contains(const Eigen::Vector3d& p, double tolerance) const {
+  return !normals.empty() && planeDistance(p) <= tolerance;
+}
+
+}  // namespace vleader
