@@ -1,7 +1,7 @@
 // Signed distance to the known obstacles (thesis 5.4.1: GJK; docs/architecture.md).
 //
 // Broad phase: FCL's dynamic AABB tree over every obstacle. Narrow phase per obstacle:
-//  - box and sphere: closed form (exact, and cheaper than GJK);
+//  - box, sphere and cylinder: closed form (exact, and cheaper than GJK);
 //  - convex hull, query point outside: for hulls of up to kExactFaceLimit triangles, the nearest
 //    point of the faces visible from the point (exact, ~5× faster than GJK for the 12-triangle slabs
 //    of imported maps); for larger hulls FCL GJK (libccd) against a probe sphere of negligible radius;
@@ -16,6 +16,7 @@
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/convex.h>
+#include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/distance.h>
 
@@ -152,8 +153,8 @@ std::shared_ptr<fcl::Convexd> fclConvex(const ConvexHull& hull) {
   return std::make_shared<fcl::Convexd>(vertices, static_cast<int>(hull.triangles.size()), faces);
 }
 
-// The solid and the FCL geometry that bounds it in the broad phase (closed forms for boxes and
-// spheres, the hull for GJK).
+// The solid and the FCL geometry that bounds it in the broad phase (closed forms for boxes,
+// spheres and cylinders; the hull for GJK).
 Body makeBody(const Obstacle& o, int index) {
   std::optional<ObstacleGeometry> geometry;
   std::shared_ptr<fcl::CollisionGeometryd> shape;
@@ -167,6 +168,10 @@ Body makeBody(const Obstacle& o, int index) {
         break;
       case ObstacleShape::Sphere:
         shape = std::make_shared<fcl::Sphered>(o.radius);
+        pose.translation() = o.center;
+        break;
+      case ObstacleShape::Cylinder:  // FCL's cylinder is centred, its axis along local +Z
+        shape = std::make_shared<fcl::Cylinderd>(o.radius, o.length);
         pose.translation() = o.center;
         break;
       case ObstacleShape::Convex: {

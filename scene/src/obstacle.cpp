@@ -20,6 +20,8 @@ const char* toString(ObstacleShape shape) {
       return "box";
     case ObstacleShape::Sphere:
       return "sphere";
+    case ObstacleShape::Cylinder:
+      return "cylinder";
   }
   return "unknown";
 }
@@ -43,6 +45,12 @@ void validate(const Obstacle& o) {
         throw std::invalid_argument(who + "radius must be finite and > 0");
       }
       break;
+    case ObstacleShape::Cylinder:
+      if (!o.center.allFinite()) throw std::invalid_argument(who + "centre must be finite");
+      if (!std::isfinite(o.radius) || o.radius <= 0.0 || !std::isfinite(o.length) || o.length <= 0.0) {
+        throw std::invalid_argument(who + "radius and length must be finite and > 0");
+      }
+      break;
     case ObstacleShape::Convex:
       // The hull computation reports too few, degenerate or non-finite points itself.
       break;
@@ -58,16 +66,28 @@ std::vector<Eigen::Vector3d> Obstacle::vertices() const {
     case ObstacleShape::Convex:
       return computeConvexHull(points).vertices;
     case ObstacleShape::Sphere:
+    case ObstacleShape::Cylinder:
       return {};
   }
   return {};
 }
 
-Obstacle makeBox(std::string name, const Eigen::Vector3d& center, const Eigen::Vector3d& size, double yaw) {
+namespace {
+
+// The fields every solid given by its centre has; the caller adds its own and validates.
+Obstacle centred(std::string name, ObstacleShape shape, const Eigen::Vector3d& center, double radius = 0.0) {
   Obstacle o;
   o.name = std::move(name);
-  o.shape = ObstacleShape::Box;
+  o.shape = shape;
   o.center = center;
+  o.radius = radius;
+  return o;
+}
+
+}  // namespace
+
+Obstacle makeBox(std::string name, const Eigen::Vector3d& center, const Eigen::Vector3d& size, double yaw) {
+  Obstacle o = centred(std::move(name), ObstacleShape::Box, center);
   o.size = size;
   o.yaw = yaw;
   scene_detail::validate(o);
@@ -75,11 +95,14 @@ Obstacle makeBox(std::string name, const Eigen::Vector3d& center, const Eigen::V
 }
 
 Obstacle makeSphere(std::string name, const Eigen::Vector3d& center, double radius) {
-  Obstacle o;
-  o.name = std::move(name);
-  o.shape = ObstacleShape::Sphere;
-  o.center = center;
-  o.radius = radius;
+  Obstacle o = centred(std::move(name), ObstacleShape::Sphere, center, radius);
+  scene_detail::validate(o);
+  return o;
+}
+
+Obstacle makeCylinder(std::string name, const Eigen::Vector3d& center, double radius, double length) {
+  Obstacle o = centred(std::move(name), ObstacleShape::Cylinder, center, radius);
+  o.length = length;
   scene_detail::validate(o);
   return o;
 }
@@ -98,6 +121,10 @@ Aabb bounds(const Obstacle& o) {
     case ObstacleShape::Sphere:
       box.extend(o.center - Eigen::Vector3d::Constant(o.radius));
       box.extend(o.center + Eigen::Vector3d::Constant(o.radius));
+      break;
+    case ObstacleShape::Cylinder:
+      box.extend(o.center - Eigen::Vector3d(o.radius, o.radius, 0.5 * o.length));
+      box.extend(o.center + Eigen::Vector3d(o.radius, o.radius, 0.5 * o.length));
       break;
     case ObstacleShape::Box:
       for (const auto& v : o.vertices()) box.extend(v);

@@ -8,13 +8,15 @@
 namespace vleader {
 namespace {
 
-std::variant<Polytope, OrientedBox, Ball> solidOf(const Obstacle& o) {
+std::variant<Polytope, OrientedBox, Ball, UprightCylinder> solidOf(const Obstacle& o) {
   scene_detail::validate(o);
   switch (o.shape) {
     case ObstacleShape::Box:
       return OrientedBox(o.center, o.size, o.yaw);
     case ObstacleShape::Sphere:
       return Ball(o.center, o.radius);
+    case ObstacleShape::Cylinder:
+      return UprightCylinder(o.center, o.radius, o.length);
     case ObstacleShape::Convex:
       break;
   }

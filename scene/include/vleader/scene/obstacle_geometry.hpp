@@ -1,13 +1,14 @@
 #pragma once
 // One obstacle's solid prepared for distance queries: the table from an obstacle's shape to the
 // class that measures it (thesis 5.4.1: the obstacle terms need the signed distance and its
-// gradient). A new shape is one class (box.hpp, ball.hpp, polytope.hpp) and one entry here.
+// gradient). A new shape is one class (box.hpp, ball.hpp, cylinder.hpp, polytope.hpp) and one entry here.
 
 #include <Eigen/Core>
 #include <variant>
 
 #include "vleader/scene/ball.hpp"
 #include "vleader/scene/box.hpp"
+#include "vleader/scene/cylinder.hpp"
 #include "vleader/scene/obstacle.hpp"
 #include "vleader/scene/polytope.hpp"
 #include "vleader/scene/surface_distance.hpp"
@@ -28,7 +29,7 @@ class ObstacleGeometry {
   const Polytope* polytope() const { return std::get_if<Polytope>(&solid_); }
 
  private:
-  std::variant<Polytope, OrientedBox, Ball> solid_;
+  std::variant<Polytope, OrientedBox, Ball, UprightCylinder> solid_;
 };
 
 }  // namespace vleader
