@@ -393,15 +393,70 @@ bool spansVolume(const std::vector<Eigen::Vector3d>& pts) {
   return dplane > 1e-6 * extent;
 }
 
+// The obstacle types and the keys of each (docs/scenario-format.md, "Obstacles"): a new shape is
+// one row here and one branch of readShape.
+struct ShapeKeys {
+  const char* type;
+  ObstacleShape shape;
+  std::vector<std::string> keys;
+};
+const std::vector<ShapeKeys>& shapeKeys() {
+  static const std::vector<ShapeKeys> table = {
+      {"box", ObstacleShape::Box, {"center", "size", "yaw"}},
+      {"sphere", ObstacleShape::Sphere, {"center", "radius"}},
+      {"convex", ObstacleShape::Convex, {"vertices"}},
+      {"cylinder", ObstacleShape::Cylinder, {"center", "radius", "length"}}};
+  return table;
+}
+
+// The keys of the obstacle's shape (the mapping's other keys are checked by the caller).
+void readShape(const Mapping& m, const Value& v, Obstacle& o) {
+  switch (o.shape) {
+    case ObstacleShape::Box: {
+      o.center = m.require("center").vec3();
+      const Value size = m.require("size");
+      o.size = size.vec3();
+      for (int i = 0; i < 3; ++i)
+        if (!(o.size[i] > 0.0 && o.size[i] <= kMaxSize))
+          fail(v.source(), size.path() + "[" + std::to_string(i) + "]", size.mark(),
+               "box edge lengths must be > 0 and at most 1e5 m, got " + Fmt::fmt(o.size[i]));
+      m.number("yaw", o.yaw);
+      m.range("yaw", o.yaw, -kMaxAngle, kMaxAngle);
+      return;
+    }
+    case ObstacleShape::Sphere:
+    case ObstacleShape::Cylinder:
+      o.center = m.require("center").vec3();
+      o.radius = m.require("radius").number();
+      m.positiveAtMost("radius", o.radius, kMaxSize);
+      if (o.shape == ObstacleShape::Cylinder) {
+        o.length = m.require("length").number();
+        m.positiveAtMost("length", o.length, kMaxSize);
+      }
+      return;
+    case ObstacleShape::Convex: {
+      const Value verts = m.require("vertices");
+      for (const auto& p : verts.list(kMaxPoints)) o.points.push_back(p.vec3());
+      if (o.points.size() < 4)
+        verts.fail("a convex obstacle needs at least 4 points, got " + std::to_string(o.points.size()));
+      if (!spansVolume(o.points))
+        verts.fail("the points of a convex obstacle are degenerate (all on one plane)");
+      return;
+    }
+  }
+}
+
 ReadObstacle readObstacle(const Value& v) {
-  const Mapping head(v, {"name", "type", "center", "size", "yaw", "radius", "vertices", "discovered_at",
-                         "discovered_within"});
-  const std::string type = head.require("type").word({"box", "sphere", "convex"});
+  const Mapping head(v, {"name", "type", "center", "size", "yaw", "radius", "length", "vertices",
+                         "discovered_at", "discovered_within"});
+  std::vector<std::string> types;
+  for (const auto& row : shapeKeys()) types.push_back(row.type);
+  const std::string type = head.require("type").word(types);
+  const auto row = std::find_if(shapeKeys().begin(), shapeKeys().end(),
+                                [&](const ShapeKeys& r) { return r.type == type; });
   std::vector<std::string> keys = {"name", "type", "discovered_at", "discovered_within"};
-  if (type == "box") keys.insert(keys.end(), {"center", "size", "yaw"});
-  if (type == "sphere") keys.insert(keys.end(), {"center", "radius"});
-  if (type == "convex") keys.push_back("vertices");
-  for (const auto& k : {"center", "size", "yaw", "radius", "vertices"})
+  keys.insert(keys.end(), row->keys.begin(), row->keys.end());
+  for (const auto& k : {"center", "size", "yaw", "radius", "length", "vertices"})
     if (head.has(k) && std::find(keys.begin(), keys.end(), k) == keys.end())
       head.failAt(k, std::string("key '") + k + "' does not apply to a " + type + " obstacle");
   const Mapping m(v, keys);
@@ -417,31 +472,8 @@ ReadObstacle readObstacle(const Value& v) {
     if (o.name.find('\n') != std::string::npos) n->fail("an obstacle name must be one line");
     r.named = true;
   }
-  if (type == "box") {
-    o.shape = ObstacleShape::Box;
-    o.center = m.require("center").vec3();
-    const Value size = m.require("size");
-    o.size = size.vec3();
-    for (int i = 0; i < 3; ++i)
-      if (!(o.size[i] > 0.0 && o.size[i] <= kMaxSize))
-        fail(v.source(), size.path() + "[" + std::to_string(i) + "]", size.mark(),
-             "box edge lengths must be > 0 and at most 1e5 m, got " + Fmt::fmt(o.size[i]));
-    m.number("yaw", o.yaw);
-    m.range("yaw", o.yaw, -kMaxAngle, kMaxAngle);
-  } else if (type == "sphere") {
-    o.shape = ObstacleShape::Sphere;
-    o.center = m.require("center").vec3();
-    o.radius = m.require("radius").number();
-    m.positiveAtMost("radius", o.radius, kMaxSize);
-  } else {
-    o.shape = ObstacleShape::Convex;
-    const Value verts = m.require("vertices");
-    for (const auto& p : verts.list(kMaxPoints)) o.points.push_back(p.vec3());
-    if (o.points.size() < 4)
-      verts.fail("a convex obstacle needs at least 4 points, got " + std::to_string(o.points.size()));
-    if (!spansVolume(o.points))
-      verts.fail("the points of a convex obstacle are degenerate (all on one plane)");
-  }
+  o.shape = row->shape;
+  readShape(m, v, o);
   if (m.has("discovered_at") && m.has("discovered_within"))
     m.failAt("discovered_within", "give either discovered_at or discovered_within, not both");
   if (auto t = m.get("discovered_at")) {

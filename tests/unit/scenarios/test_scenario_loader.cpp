@@ -363,6 +363,56 @@ TEST(ScenarioLoaderErrors, StatisticsWeightsMustBeDistinct) {
   expectError(kMinimal + stats, "statistics.weights[2]", "weights:", "listed twice");
 }
 
+// --- cylinders (Gazebo's <cylinder>: radius and length, upright) ------------------------------
+
+TEST(ScenarioLoaderCylinder, ReadsCentreRadiusAndLength) {
+  const Scenario s = loadScenarioFromString(
+      kMinimal + "map:\n  obstacles:\n    - {name: post, type: cylinder, center: [3, 2, 1], radius: 0.4,"
+                 " length: 2, discovered_within: 1.5}\n",
+      "test.yaml", ".");
+  ASSERT_EQ(s.obstacles.size(), 1u);
+  const Obstacle& o = s.obstacles[0];
+  EXPECT_EQ(o.shape, ObstacleShape::Cylinder);
+  EXPECT_EQ(o.name, "post");
+  EXPECT_TRUE(o.center.isApprox(Eigen::Vector3d(3, 2, 1)));
+  EXPECT_DOUBLE_EQ(o.radius, 0.4);
+  EXPECT_DOUBLE_EQ(o.length, 2.0);
+  EXPECT_DOUBLE_EQ(*o.discovered_within, 1.5);
+}
+
+TEST(ScenarioLoaderCylinder, ErrorsNameFileKeyAndLine) {
+  const std::string head = kMinimal + "map:\n  obstacles:\n    - {type: sphere, center: [3, 3, 1], radius: 0.5}\n";
+  expectError(head + "    - {type: cylinder, center: [3, -3, 1], radius: 0.5}\n", "map.obstacles[1].length", "",
+              "required");
+  expectError(head + "    - {type: cylinder, center: [3, -3, 1], radius: 0, length: 1}\n",
+              "map.obstacles[1].radius", "radius: 0, length", "must be > 0");
+  expectError(head + "    - {type: cylinder, center: [3, -3, 1], radius: 0.5,\n       length: -2}\n",
+              "map.obstacles[1].length", "length: -2", "must be > 0");
+  expectError(head + "    - {type: cylinder, center: [3, -3, 1], radius: 0.5, length: 2e5}\n",
+              "map.obstacles[1].length", "length: 2e5", "at most 100000");
+  expectError(head + "    - {type: cylinder, center: [3, -3, 1], radius: 0.5, length: 1, size: [1, 1, 1]}\n",
+              "map.obstacles[1].size", "size", "does not apply to a cylinder");
+  expectError(head + "    - {type: cylinder, center: [3, -3, 1], radius: 0.5, length: \"1\"}\n",
+              "map.obstacles[1].length", "length", "expected a number");
+  expectError(kMinimal + "map:\n  obstacles:\n    - {type: sphere, center: [3, 3, 1], radius: 0.5, length: 1}\n",
+              "map.obstacles[0].length", "length", "does not apply to a sphere");
+  expectError(kMinimal + "map:\n  obstacles:\n    - {type: cylinder, center: [3, 3, 1], radius: 0.5, lenght: 1}\n",
+              "map.obstacles[0].lenght", "lenght", "did you mean 'length'");
+}
+
+TEST(ScenarioLoaderCylinder, StartNearOrInsideACylinder) {
+  // The start (0, 0, 1.5) is 0.1 m from the side: closer than robot_radius 0.15.
+  expectError(kMinimal + "map:\n  obstacles:\n    - {name: c, type: cylinder, center: [0.6, 0, 1], radius: 0.5, length: 2}\n",
+              "start.position", "start:", "from obstacle 'c', less than robot_radius");
+  // Inside, by the cap: the start is 0.5 m below the top.
+  expectError(kMinimal + "map:\n  obstacles:\n    - {name: c, type: cylinder, center: [0, 0, 0], radius: 1, length: 4}\n",
+              "start.position", "start:", "inside obstacle 'c'");
+  // 0.2 m above the top is clear.
+  EXPECT_NO_THROW(loadScenarioFromString(
+      kMinimal + "map:\n  obstacles:\n    - {type: cylinder, center: [0, 0, 0.3], radius: 1, length: 2}\n",
+      "test.yaml", "."));
+}
+
 TEST(ScenarioLoaderErrors, KeyNotForThisShape) {
   const std::string yaml =
       kMinimal + "map:\n  obstacles:\n    - {type: sphere, center: [3, 3, 1], size: [1, 1, 1]}\n";
