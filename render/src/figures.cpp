@@ -55,10 +55,7 @@ double sceneExtent(const ResultData& d) {
   for (const auto& t : d.tracks)
     for (const auto& s : t.samples) b.extend(s.position);
   for (const auto& o : d.scene.obstacles) {
-    if (o.shape == ObstacleShape::Sphere) {
-      b.extend(o.center + Eigen::Vector3d::Constant(o.radius));
-      b.extend(o.center - Eigen::Vector3d::Constant(o.radius));
-    }
+    if (o.shape == ObstacleShape::Sphere || o.shape == ObstacleShape::Cylinder) b.extend(bounds(o));
     for (const auto& p : o.points) b.extend(p);
   }
   if (b.empty()) return 1.0;
@@ -96,7 +93,8 @@ void addObstacles(SceneContent& s, const ResultData& d) {
         for (const auto& v : so.hull.vertices) h.extend(v);
         return h;
       }();
-      const Aabb& use = o.shape == ObstacleShape::Sphere || hb.empty() ? b : hb;
+      const bool round = o.shape == ObstacleShape::Sphere || o.shape == ObstacleShape::Cylinder;
+      const Aabb& use = round || hb.empty() ? b : hb;
       if (!use.empty()) {
         const double cx = (use.min.x() + use.max.x()) / 2, cy = (use.min.y() + use.max.y()) / 2;
         SceneLabel l;

@@ -129,6 +129,79 @@ DrawHull compactHull(const std::vector<Eigen::Vector3d>& p, const std::vector<Fa
   return out;
 }
 
+DrawHull ballMesh(const Obstacle& o, int segments) {
+  // A UV sphere with no feature edges: its outline comes from shading, not lines.
+  DrawHull h;
+  const int rings = std::max(4, segments / 2);
+  h.vertices.push_back(o.center + Eigen::Vector3d(0, 0, -o.radius));
+  for (int r = 1; r < rings; ++r) {
+    const double phi = -kPi / 2 + kPi * r / rings;
+    for (int s = 0; s < segments; ++s) {
+      const double th = 2 * kPi * s / segments;
+      h.vertices.push_back(o.center + o.radius * Eigen::Vector3d(std::cos(phi) * std::cos(th),
+                                                                 std::cos(phi) * std::sin(th),
+                                                                 std::sin(phi)));
+    }
+  }
+  h.vertices.push_back(o.center + Eigen::Vector3d(0, 0, o.radius));
+  const int top = int(h.vertices.size()) - 1;
+  auto ring = [&](int r, int s) { return 1 + (r - 1) * segments + (s % segments); };
+  for (int s = 0; s < segments; ++s) h.triangles.push_back({0, ring(1, s + 1), ring(1, s)});
+  for (int r = 1; r + 1 < rings; ++r)
+    for (int s = 0; s < segments; ++s) {
+      h.triangles.push_back({ring(r, s), ring(r, s + 1), ring(r + 1, s + 1)});
+      h.triangles.push_back({ring(r, s), ring(r + 1, s + 1), ring(r + 1, s)});
+    }
+  for (int s = 0; s < segments; ++s)
+    h.triangles.push_back({top, ring(rings - 1, s), ring(rings - 1, s + 1)});
+  for (const auto& t : h.triangles) {
+    const Eigen::Vector3d c = (h.vertices[t[0]] + h.vertices[t[1]] + h.vertices[t[2]]) / 3.0;
+    h.normals.push_back((c - o.center).normalized());
+  }
+  return h;
+}
+
+// An upright cylinder as an n-sided prism: side quads (two triangles, the normal of the facet's
+// middle), a fan on each cap. The rims are feature edges; the side edges are drawn only where
+// they outline the side, so the figure shows a round pillar, not a polygonal one.
+DrawHull cylinderMesh(const Obstacle& o, int n) {
+  DrawHull h;
+  const double half = 0.5 * o.length;
+  for (int k = 0; k < 2; ++k)
+    for (int s = 0; s < n; ++s) {
+      const double th = 2 * kPi * s / n;
+      h.vertices.push_back(o.center + Eigen::Vector3d(o.radius * std::cos(th), o.radius * std::sin(th),
+                                                      k ? half : -half));
+    }
+  h.vertices.push_back(o.center - Eigen::Vector3d(0, 0, half));
+  h.vertices.push_back(o.center + Eigen::Vector3d(0, 0, half));
+  const int bottom = 2 * n, top = 2 * n + 1;
+  auto b = [n](int s) { return s % n; };
+  auto t = [n](int s) { return n + s % n; };
+  // Triangles 2s, 2s+1: the side quad s; 2n + s: the bottom fan; 3n + s: the top fan.
+  for (int s = 0; s < n; ++s) {
+    const double mid = 2 * kPi * (s + 0.5) / n;
+    const Eigen::Vector3d radial(std::cos(mid), std::sin(mid), 0.0);
+    h.triangles.push_back({b(s), b(s + 1), t(s + 1)});
+    h.triangles.push_back({b(s), t(s + 1), t(s)});
+    h.normals.insert(h.normals.end(), {radial, radial});
+  }
+  for (int s = 0; s < n; ++s) {
+    h.triangles.push_back({bottom, b(s + 1), b(s)});
+    h.normals.push_back(-Eigen::Vector3d::UnitZ());
+  }
+  for (int s = 0; s < n; ++s) {
+    h.triangles.push_back({top, t(s), t(s + 1)});
+    h.normals.push_back(Eigen::Vector3d::UnitZ());
+  }
+  for (int s = 0; s < n; ++s) {
+    h.edges.push_back({b(s), b(s + 1), 2 * s, 2 * n + s});
+    h.edges.push_back({t(s), t(s + 1), 2 * s + 1, 3 * n + s});
+    h.edges.push_back({b(s), t(s), 2 * ((s + n - 1) % n), 2 * s + 1, true});
+  }
+  return h;
+}
+
 }  // namespace
 
 DrawHull convexHull(const std::vector<Eigen::Vector3d>& input) {
@@ -151,37 +224,10 @@ DrawHull obstacleHull(const Obstacle& o, int segments) {
       return convexHull(o.points);
     case ObstacleShape::Box:
       return convexHull(OrientedBox(o.center, o.size, o.yaw).corners());
-    case ObstacleShape::Sphere: {
-      // A UV sphere with no feature edges: its outline comes from shading, not lines.
-      DrawHull h;
-      const int rings = std::max(4, segments / 2);
-      h.vertices.push_back(o.center + Eigen::Vector3d(0, 0, -o.radius));
-      for (int r = 1; r < rings; ++r) {
-        const double phi = -kPi / 2 + kPi * r / rings;
-        for (int s = 0; s < segments; ++s) {
-          const double th = 2 * kPi * s / segments;
-          h.vertices.push_back(o.center + o.radius * Eigen::Vector3d(std::cos(phi) * std::cos(th),
-                                                                     std::cos(phi) * std::sin(th),
-                                                                     std::sin(phi)));
-        }
-      }
-      h.vertices.push_back(o.center + Eigen::Vector3d(0, 0, o.radius));
-      const int top = int(h.vertices.size()) - 1;
-      auto ring = [&](int r, int s) { return 1 + (r - 1) * segments + (s % segments); };
-      for (int s = 0; s < segments; ++s) h.triangles.push_back({0, ring(1, s + 1), ring(1, s)});
-      for (int r = 1; r + 1 < rings; ++r)
-        for (int s = 0; s < segments; ++s) {
-          h.triangles.push_back({ring(r, s), ring(r, s + 1), ring(r + 1, s + 1)});
-          h.triangles.push_back({ring(r, s), ring(r + 1, s + 1), ring(r + 1, s)});
-        }
-      for (int s = 0; s < segments; ++s)
-        h.triangles.push_back({top, ring(rings - 1, s), ring(rings - 1, s + 1)});
-      for (const auto& t : h.triangles) {
-        const Eigen::Vector3d c = (h.vertices[t[0]] + h.vertices[t[1]] + h.vertices[t[2]]) / 3.0;
-        h.normals.push_back((c - o.center).normalized());
-      }
-      return h;
-    }
+    case ObstacleShape::Sphere:
+      return ballMesh(o, segments);
+    case ObstacleShape::Cylinder:
+      return cylinderMesh(o, 2 * segments);
   }
   return {};
 }

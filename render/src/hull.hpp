@@ -16,17 +16,19 @@ struct DrawHull {
   std::vector<std::array<int, 3>> triangles;  ///< outward (counter-clockwise seen from outside)
   std::vector<Eigen::Vector3d> normals;       ///< per triangle, unit
   struct Edge {
-    int a, b;          ///< vertex indices
-    int face0, face1;  ///< adjacent triangles
+    int a, b;                 ///< vertex indices
+    int face0, face1;         ///< adjacent triangles
+    bool silhouette = false;  ///< on a round surface: drawn only where it outlines it (one face seen)
   };
-  std::vector<Edge> edges;  ///< feature edges only
+  std::vector<Edge> edges;  ///< feature edges (and a round solid's silhouette candidates) only
 };
 
 /// Hull of a point set; empty when the points span no volume.
 DrawHull convexHull(const std::vector<Eigen::Vector3d>& points);
 
 /// The drawable hull of an obstacle: box corners from centre/size/yaw, convex point sets, spheres
-/// as a tessellated ball (`sphere_segments` around).
-DrawHull obstacleHull(const Obstacle& o, int sphere_segments = 24);
+/// as a tessellated ball (`segments` around), cylinders as a prism of 2 × `segments` sides whose
+/// rims are edges and whose side edges are silhouettes.
+DrawHull obstacleHull(const Obstacle& o, int segments = 24);
 
 }  // namespace vleader::render::detail

@@ -204,7 +204,7 @@ void drawTopView(Canvas& c, const Style& st, const SceneContent& s, const Rect& 
   for (std::size_t i : order) {
     const auto& o = s.obstacles[i];
     std::vector<P> outline;
-    if (o.source.shape == ObstacleShape::Sphere) {
+    if (o.source.shape == ObstacleShape::Sphere || o.source.shape == ObstacleShape::Cylinder) {
       outline = projectAll(circlePoints(o.source.center, o.source.radius, 64), proj);
     } else {
       std::vector<Eigen::Vector2d> pts;
@@ -452,7 +452,9 @@ void drawObstacles3d(Canvas& c, const Style& st, const SceneContent& s, const Ca
       return o.hull.normals[f].dot(cam.weye - v) > 0;
     };
     for (const auto& e : o.hull.edges) {
-      const bool front = facing(e.face0) || facing(e.face1);
+      const bool f0 = facing(e.face0), f1 = facing(e.face1);
+      if (e.silhouette && f0 == f1) continue;  // inside the round side's outline: no line there
+      const bool front = f0 || f1;
       const double w = (front ? 1.3 : 0.8) * st.line * thin;
       const Color col = front ? o.edge : o.edge.withAlpha(0.35f);
       c.line(prj(o.hull.vertices[e.a]), prj(o.hull.vertices[e.b]), w, col, dashFor(o.edge_style, w));

@@ -14,7 +14,7 @@
 namespace vleader::render::detail {
 
 struct SceneObstacle {
-  Obstacle source;  ///< spheres are drawn as circles in the top view
+  Obstacle source;  ///< spheres and cylinders are drawn as circles in the top view
   DrawHull hull;
   Color fill = colors::kObstacle;
   Color edge = colors::kObstacleEdge;

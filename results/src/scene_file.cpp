@@ -17,6 +17,11 @@ json obstacleJson(const Obstacle& o) {
     j["type"] = "sphere";
     j["center"] = toJson(o.center);
     j["radius"] = o.radius;
+  } else if (o.shape == ObstacleShape::Cylinder) {
+    j["type"] = "cylinder";
+    j["center"] = toJson(o.center);
+    j["radius"] = o.radius;
+    j["length"] = o.length;
   } else {
     j["type"] = "convex";
     json v = json::array();
@@ -45,8 +50,15 @@ Obstacle readObstacle(const JsonReader& in, const json& o, std::size_t i) {
     ob.center = in.vec3(o, "center", key);
     ob.radius = in.number(o, "radius", key);
     if (ob.radius <= 0) in.fail("radius must be positive", key + ".radius");
+  } else if (t == "cylinder") {
+    ob.shape = ObstacleShape::Cylinder;
+    ob.center = in.vec3(o, "center", key);
+    ob.radius = in.number(o, "radius", key);
+    ob.length = in.number(o, "length", key);
+    if (ob.radius <= 0) in.fail("radius must be positive", key + ".radius");
+    if (ob.length <= 0) in.fail("length must be positive", key + ".length");
   } else {
-    in.fail("unknown obstacle type '" + t + "' (convex or sphere)", key + ".type");
+    in.fail("unknown obstacle type '" + t + "' (convex, sphere or cylinder)", key + ".type");
   }
   if (const json* d = in.optional(o, "discovered_at")) ob.discovered_at = in.number(*d, key + ".discovered_at");
   return ob;

@@ -432,6 +432,44 @@ TEST(ScenarioFlight, OfficeFliesFromRoomToRoomOnTheImportedMap) {
   }
 }
 
+// Round pillars (cylinder obstacles, tests/data/scenarios/cylinder_pillars.yaml) flown end to end:
+// validated, flown with clearance (the planners see the field's exact cylinder distance), written
+// to scene.json as cylinders and drawn from it again by `vleader render`.
+TEST(ScenarioFlight, CylinderPillarsAreFlownAroundAndOver) {
+  const std::string file = std::string(VLEADER_TEST_DATA) + "/scenarios/cylinder_pillars.yaml";
+  ASSERT_EQ(runVleader("validate " + file), 0);
+  const std::string dir = outDir("run_cylinders");
+  std::string out;
+  ASSERT_EQ(runVleader("run " + file + " -o " + dir, &out), 0) << out;
+  const auto m = readJson(dir + "/metrics.json");
+  EXPECT_EQ(m["status"].get<std::string>(), "success");
+  const double clearance = m["min_obstacle_distance"].get<double>();
+  EXPECT_GE(clearance, 0.2);  // safety_distance
+  // The followers' logged positions keep that clearance by the analytic cylinder distance too.
+  const auto j = readJson(dir + "/scene.json");
+  ASSERT_EQ(j["obstacles"].size(), 4u);
+  for (const std::string robot : {"f1", "f2"})
+    for (const auto& p : leaderTrack(dir, robot))
+      for (const auto& o : j["obstacles"]) {
+        ASSERT_EQ(o["type"].get<std::string>(), "cylinder");
+        const double side = std::hypot(p[0] - o["center"][0].get<double>(), p[1] - o["center"][1].get<double>()) -
+                            o["radius"].get<double>();
+        const double cap = std::abs(p[2] - o["center"][2].get<double>()) - o["length"].get<double>() / 2;
+        const double d = side > 0 || cap > 0 ? std::hypot(std::max(side, 0.0), std::max(cap, 0.0)) : std::max(side, cap);
+        EXPECT_GE(d - 0.15, clearance - 1e-9) << robot;  // robot_radius 0.15
+      }
+  // The leader flies over the drum (top at z = 1, axis at (9, -0.7)) on its way to the goal.
+  EXPECT_LT(closestApproach(leaderTrack(dir), 9.0, -0.7), 0.4);
+  EXPECT_FALSE(j["obstacles"][2]["discovered_at"].is_null());  // pillar_3, sensed within 2 m
+  const std::string again = outDir("render_cylinders");
+  fs::create_directories(again);
+  for (const char* f : {"scene.json", "trajectory.csv", "metrics.json", "events.json"})
+    fs::copy_file(dir + "/" + f, again + "/" + f);
+  ASSERT_EQ(runVleader("render " + again, &out), 0) << out;
+  EXPECT_TRUE(fs::exists(again + "/figures/flight_3d.png"));
+  EXPECT_TRUE(fs::exists(again + "/figures/flight_top.png"));
+}
+
 // Outputs depend on the inputs only: the office (846 hulls from CGAL, whose vertex order once
 // followed the heap layout) flown into a short and a long output path writes the same files.
 TEST(ScenarioFlight, OutputsDoNotDependOnTheOutputPath) {
