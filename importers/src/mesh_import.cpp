@@ -20,6 +20,7 @@
 #include "triangle_soup.hpp"
 #include "vleader/common/input_error.hpp"
 #include "vleader/scene/obstacle_geometry.hpp"
+#include "vleader/scene/polygon.hpp"
 
 namespace vleader {
 
@@ -254,34 +255,6 @@ Eigen::Vector3d triNormal(const TriangleSoup& s, const std::array<int, 3>& t, do
   return n.normalized();
 }
 
-double cross2(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
-}
-
-double hullArea2d(std::vector<Eigen::Vector2d> p) {
-  if (p.size() < 3) return 0.0;
-  std::sort(p.begin(), p.end(),
-            [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
-  std::vector<Eigen::Vector2d> h(2 * p.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && cross2(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  for (std::size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
-    while (k >= t && cross2(h[k - 2], h[k - 1], p[i - 1]) <= 0) --k;
-    h[k++] = p[i - 1];
-  }
-  h.resize(k - 1);
-  double a = 0.0;
-  for (std::size_t i = 0; i < h.size(); ++i) {
-    const auto& u = h[i];
-    const auto& v = h[(i + 1) % h.size()];
-    a += u.x() * v.y() - u.y() * v.x();
-  }
-  return 0.5 * std::abs(a);
-}
-
 struct Patch {
   std::vector<int> triangles;
   Eigen::Vector3d normal;
@@ -334,7 +307,7 @@ std::vector<Patch> planarPatches(const TriangleSoup& s, double tol) {
           std::vector<Eigen::Vector2d> trial = pts2;
           add_points(nb, trial);
           const double union_area = patch.area + areas[nb];
-          if (hullArea2d(trial) - union_area > 0.02 * union_area + 1e-12) continue;
+          if (polygonArea(convexHull2d(trial)) - union_area > 0.02 * union_area + 1e-12) continue;
           used[nb] = true;
           pts2 = std::move(trial);
           patch.triangles.push_back(nb);

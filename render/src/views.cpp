@@ -6,6 +6,7 @@
 #include <functional>
 #include <numeric>
 #include "vleader/common/constants.hpp"
+#include "vleader/scene/polygon.hpp"
 
 namespace vleader::render::detail {
 namespace {
@@ -49,29 +50,6 @@ Bounds3 contentBounds(const SceneContent& s) {
     b.add(Eigen::Vector3d(1, 1, 1));
   }
   return b;
-}
-
-// Andrew's monotone chain; counter-clockwise.
-std::vector<Eigen::Vector2d> hull2d(std::vector<Eigen::Vector2d> pts) {
-  std::sort(pts.begin(), pts.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
-  if (pts.size() < 3) return pts;
-  std::vector<Eigen::Vector2d> h(2 * pts.size());
-  std::size_t k = 0;
-  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
-  };
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    while (k >= 2 && cross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
-    h[k++] = pts[i];
-  }
-  for (std::size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
-    while (k >= t && cross(h[k - 2], h[k - 1], pts[i - 1]) <= 0) --k;
-    h[k++] = pts[i - 1];
-  }
-  h.resize(k - 1);
-  return h;
 }
 
 std::vector<Eigen::Vector3d> circlePoints(const Eigen::Vector3d& c, double r, int n) {
@@ -209,7 +187,7 @@ void drawTopView(Canvas& c, const Style& st, const SceneContent& s, const Rect& 
     } else {
       std::vector<Eigen::Vector2d> pts;
       for (const auto& v : o.hull.vertices) pts.push_back(v.head<2>());
-      for (const auto& q : hull2d(pts)) outline.push_back(proj(Eigen::Vector3d(q.x(), q.y(), 0)));
+      for (const auto& q : convexHull2d(pts)) outline.push_back(proj(Eigen::Vector3d(q.x(), q.y(), 0)));
     }
     if (outline.size() < 3) continue;
     c.polygon(outline, o.fill.withAlpha(std::min(1.f, o.fill.a * 1.6f)));
