@@ -17,8 +17,9 @@ UprightCylinder::UprightCylinder(const Eigen::Vector3d& center, double radius, d
 SurfaceDistance UprightCylinder::signedDistance(const Eigen::Vector3d& p) const {
   const Eigen::Vector3d q = p - center_;
   const double rho = std::hypot(q.x(), q.y());
-  const Eigen::Vector3d u = rho > 0.0 ? Eigen::Vector3d(q.x() / rho, q.y() / rho, 0.0) : Eigen::Vector3d::UnitX();
-  const double side = rho - radius_;                 // > 0: beyond the round side
+  const Eigen::Vector3d u =
+      rho > 0.0 ? Eigen::Vector3d(q.x() / rho, q.y() / rho, 0.0) : Eigen::Vector3d::UnitX();
+  const double side = rho - radius_;                  // > 0: beyond the round side
   const double cap = std::abs(q.z()) - half_length_;  // > 0: above the top or below the bottom
   const double zsign = q.z() >= 0.0 ? 1.0 : -1.0;
   SurfaceDistance r;

@@ -452,10 +452,12 @@ TEST(ScenarioFlight, CylinderPillarsAreFlownAroundAndOver) {
     for (const auto& p : leaderTrack(dir, robot))
       for (const auto& o : j["obstacles"]) {
         ASSERT_EQ(o["type"].get<std::string>(), "cylinder");
-        const double side = std::hypot(p[0] - o["center"][0].get<double>(), p[1] - o["center"][1].get<double>()) -
-                            o["radius"].get<double>();
+        const double side =
+            std::hypot(p[0] - o["center"][0].get<double>(), p[1] - o["center"][1].get<double>()) -
+            o["radius"].get<double>();
         const double cap = std::abs(p[2] - o["center"][2].get<double>()) - o["length"].get<double>() / 2;
-        const double d = side > 0 || cap > 0 ? std::hypot(std::max(side, 0.0), std::max(cap, 0.0)) : std::max(side, cap);
+        const double d =
+            side > 0 || cap > 0 ? std::hypot(std::max(side, 0.0), std::max(cap, 0.0)) : std::max(side, cap);
         EXPECT_GE(d - 0.15, clearance - 1e-9) << robot;  // robot_radius 0.15
       }
   // The leader flies over the drum (top at z = 1, axis at (9, -0.7)) on its way to the goal.

@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "vleader/common/input_error.hpp"
 #include "vleader/render/image.hpp"
 #include "vleader/render/plot.hpp"
-#include "vleader/common/input_error.hpp"
 #include "vleader/render/result_data.hpp"
 
 namespace vr = vleader::render;

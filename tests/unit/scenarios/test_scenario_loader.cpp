@@ -381,9 +381,10 @@ TEST(ScenarioLoaderCylinder, ReadsCentreRadiusAndLength) {
 }
 
 TEST(ScenarioLoaderCylinder, ErrorsNameFileKeyAndLine) {
-  const std::string head = kMinimal + "map:\n  obstacles:\n    - {type: sphere, center: [3, 3, 1], radius: 0.5}\n";
-  expectError(head + "    - {type: cylinder, center: [3, -3, 1], radius: 0.5}\n", "map.obstacles[1].length", "",
-              "required");
+  const std::string head =
+      kMinimal + "map:\n  obstacles:\n    - {type: sphere, center: [3, 3, 1], radius: 0.5}\n";
+  expectError(head + "    - {type: cylinder, center: [3, -3, 1], radius: 0.5}\n", "map.obstacles[1].length",
+              "", "required");
   expectError(head + "    - {type: cylinder, center: [3, -3, 1], radius: 0, length: 1}\n",
               "map.obstacles[1].radius", "radius: 0, length", "must be > 0");
   expectError(head + "    - {type: cylinder, center: [3, -3, 1], radius: 0.5,\n       length: -2}\n",
@@ -394,19 +395,25 @@ TEST(ScenarioLoaderCylinder, ErrorsNameFileKeyAndLine) {
               "map.obstacles[1].size", "size", "does not apply to a cylinder");
   expectError(head + "    - {type: cylinder, center: [3, -3, 1], radius: 0.5, length: \"1\"}\n",
               "map.obstacles[1].length", "length", "expected a number");
-  expectError(kMinimal + "map:\n  obstacles:\n    - {type: sphere, center: [3, 3, 1], radius: 0.5, length: 1}\n",
-              "map.obstacles[0].length", "length", "does not apply to a sphere");
-  expectError(kMinimal + "map:\n  obstacles:\n    - {type: cylinder, center: [3, 3, 1], radius: 0.5, lenght: 1}\n",
-              "map.obstacles[0].lenght", "lenght", "did you mean 'length'");
+  expectError(
+      kMinimal + "map:\n  obstacles:\n    - {type: sphere, center: [3, 3, 1], radius: 0.5, length: 1}\n",
+      "map.obstacles[0].length", "length", "does not apply to a sphere");
+  expectError(
+      kMinimal + "map:\n  obstacles:\n    - {type: cylinder, center: [3, 3, 1], radius: 0.5, lenght: 1}\n",
+      "map.obstacles[0].lenght", "lenght", "did you mean 'length'");
 }
 
 TEST(ScenarioLoaderCylinder, StartNearOrInsideACylinder) {
   // The start (0, 0, 1.5) is 0.1 m from the side: closer than robot_radius 0.15.
-  expectError(kMinimal + "map:\n  obstacles:\n    - {name: c, type: cylinder, center: [0.6, 0, 1], radius: 0.5, length: 2}\n",
+  expectError(kMinimal +
+                  "map:\n  obstacles:\n    - {name: c, type: cylinder, center: [0.6, 0, 1], radius: 0.5, "
+                  "length: 2}\n",
               "start.position", "start:", "from obstacle 'c', less than robot_radius");
   // Inside, by the cap: the start is 0.5 m below the top.
-  expectError(kMinimal + "map:\n  obstacles:\n    - {name: c, type: cylinder, center: [0, 0, 0], radius: 1, length: 4}\n",
-              "start.position", "start:", "inside obstacle 'c'");
+  expectError(
+      kMinimal +
+          "map:\n  obstacles:\n    - {name: c, type: cylinder, center: [0, 0, 0], radius: 1, length: 4}\n",
+      "start.position", "start:", "inside obstacle 'c'");
   // 0.2 m above the top is clear.
   EXPECT_NO_THROW(loadScenarioFromString(
       kMinimal + "map:\n  obstacles:\n    - {type: cylinder, center: [0, 0, 0.3], radius: 1, length: 2}\n",

@@ -93,8 +93,8 @@ TEST(Cylinder, RandomPointsMatchTheAnalyticDistance) {
     const Eigen::Vector3d p = kCenter + Eigen::Vector3d(u(rng), u(rng), u(rng));
     const Eigen::Vector3d q = p - kCenter;
     const double side = std::hypot(q.x(), q.y()) - 0.5, cap = std::abs(q.z()) - 1.0;
-    const double analytic = (side > 0 || cap > 0) ? std::hypot(std::max(side, 0.0), std::max(cap, 0.0))
-                                                  : std::max(side, cap);
+    const double analytic =
+        (side > 0 || cap > 0) ? std::hypot(std::max(side, 0.0), std::max(cap, 0.0)) : std::max(side, cap);
     const DistanceResult r = f.query(p);
     ASSERT_NEAR(r.distance, analytic, 1e-12) << p.transpose();
     EXPECT_NEAR(r.gradient.norm(), 1.0, 1e-12);
