@@ -1,7 +1,9 @@
 #pragma once
 // A small incremental 3D convex hull for drawing obstacles (render must not wait for, or depend
-// on, the scene module's CGAL hull): triangles plus the "feature" edges between non-coplanar
-// faces, so a box shows its 12 edges and no triangulation diagonals.
+// on, the scene module's CGAL hull: its other triangulation of coplanar faces reorders the
+// translucent faces and changes every 3D figure, up to 87 of 255 per channel in the office's):
+// triangles plus the "feature" edges between non-coplanar faces, so a box shows its 12 edges and
+// no triangulation diagonals. Boxes' corners come from the scene's OrientedBox.
 
 #include <Eigen/Core>
 #include <array>

@@ -53,9 +53,6 @@ constexpr double kGjkTolerance = 1e-9;
 // whose cost grows with the number of vertices more slowly.
 constexpr std::size_t kExactFaceLimit = 48;
 
-// Below this separation the direction (p - witness) is noise; the face normal is used instead.
-constexpr double kDirectionFloor = 1e-12;
-
 /// One obstacle prepared for queries: its solid, and its FCL object for the broad phase (and
 /// for GJK on large hulls).
 struct Body {
@@ -130,7 +127,7 @@ SurfaceDistance gjkDistance(const Body& b, const Polytope& hull, std::size_t fac
   polishWitness(hull, p, r);
   const Eigen::Vector3d v = p - r.witness;
   const double n = v.norm();
-  r.gradient = n > kDirectionFloor ? Eigen::Vector3d(v / n) : hull.normals[face];
+  r.gradient = n > Polytope::kDirectionFloor ? Eigen::Vector3d(v / n) : hull.normals[face];
   return r;
 }
 

@@ -14,9 +14,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Below this separation the direction (p - witness) is noise; the face normal is used instead.
-constexpr double kDirectionFloor = 1e-12;
-
 }  // namespace
 
 Polytope::Polytope(std::vector<Eigen::Vector3d> points, const std::vector<std::array<int, 3>>& faces)

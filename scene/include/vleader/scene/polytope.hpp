@@ -17,6 +17,10 @@ namespace vleader {
 struct ConvexHull;
 
 struct Polytope {
+  /// [m] below this separation the direction (p - witness) is noise: the gradient is then the face
+  /// normal (the distance field's GJK branch uses the same rule).
+  static constexpr double kDirectionFloor = 1e-12;
+
   std::vector<Eigen::Vector3d> vertices;
   std::vector<std::array<int, 3>> triangles;  ///< outward; triangles of zero area are dropped
   std::vector<Eigen::Vector3d> normals;       ///< unit, outward, one per triangle
