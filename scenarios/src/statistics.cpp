@@ -15,6 +15,7 @@
 #include "vleader/planner/kinematics.hpp"
 #include "vleader/planner/leader_planner.hpp"
 #include "vleader/scenarios/scenario_setup.hpp"
+#include "vleader/scene/box.hpp"
 #include "vleader/scene/distance_field.hpp"
 #include "vleader/common/constants.hpp"
 
@@ -43,12 +44,6 @@ std::uint64_t splitmix64(std::uint64_t x) {
 double uniform01(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * 0x1.0p-53; }
 
 double uniform(std::mt19937_64& g, double lo, double hi) { return lo + (hi - lo) * uniform01(g); }
-
-/// Distance from a point to an axis-aligned box (0 inside).
-double pointBoxDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& center,
-                        const Eigen::Vector3d& half) {
-  return ((p - center).cwiseAbs() - half).cwiseMax(0.0).norm();
-}
 
 /// Horizontal distance from a point to a box's footprint (0 above or below it).
 double footprintDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& center, const Eigen::Vector3d& half) {
@@ -183,8 +178,9 @@ bool acceptable(const StatisticsSpec& spec, const StatsProblem& problem, double 
                 const Eigen::Vector3d& center, const Eigen::Vector3d& half,
                 const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& placed) {
   const auto& clear = problem.initial_path;
+  const OrientedBox box(center, 2.0 * half, 0.0);
   if (!std::all_of(clear.begin(), clear.end(),
-                   [&](const Eigen::Vector3d& p) { return pointBoxDistance(p, center, half) >= need; }))
+                   [&](const Eigen::Vector3d& p) { return box.signedDistance(p).distance >= need; }))
     return false;
   if (std::any_of(placed.begin(), placed.end(),
                   [&](const auto& b) { return boxesOverlap(center, half, b.first, b.second); }))
