@@ -83,6 +83,18 @@ TEST_F(RoundTrip, MrsTrajectory) {
   EXPECT_TRUE(readMrsTrajectory(path("mrs/none.txt")).empty());
 }
 
+TEST_F(RoundTrip, SceneCylinder) {
+  SceneFile s;
+  s.obstacles.push_back(makeCylinder("post", {1, 2, 1.5}, 0.25, 3.0));
+  writeSceneJson(path("scene.json"), s);
+  const SceneFile r = readSceneJson(path("scene.json"));
+  ASSERT_EQ(r.obstacles.size(), 1u);
+  EXPECT_EQ(r.obstacles[0].shape, ObstacleShape::Cylinder);
+  EXPECT_EQ(r.obstacles[0].center, s.obstacles[0].center);
+  EXPECT_EQ(r.obstacles[0].radius, 0.25);
+  EXPECT_EQ(r.obstacles[0].length, 3.0);
+}
+
 TEST_F(RoundTrip, Scene) {
   SceneFile s;
   s.scenario = "demo";

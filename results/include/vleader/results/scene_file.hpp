@@ -1,7 +1,7 @@
 #pragma once
 // scene.json (docs/outputs.md): the obstacles as flown, with the time each became known, and the
 // sizes and places the figures draw. A box is written as the convex hull of its corners, so a
-// reader needs only the convex and sphere cases.
+// reader needs only the convex, sphere and cylinder cases.
 
 #include <Eigen/Core>
 #include <optional>
