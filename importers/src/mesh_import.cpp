@@ -19,6 +19,8 @@
 #include "convex_geometry.hpp"
 #include "triangle_soup.hpp"
 #include "vleader/common/input_error.hpp"
+#include "vleader/scene/obstacle_geometry.hpp"
+#include "vleader/scene/polygon.hpp"
 
 namespace vleader {
 
@@ -253,34 +255,6 @@ Eigen::Vector3d triNormal(const TriangleSoup& s, const std::array<int, 3>& t, do
   return n.normalized();
 }
 
-double cross2(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
-}
-
-double hullArea2d(std::vector<Eigen::Vector2d> p) {
-  if (p.size() < 3) return 0.0;
-  std::sort(p.begin(), p.end(),
-            [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
-  std::vector<Eigen::Vector2d> h(2 * p.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && cross2(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  for (std::size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
-    while (k >= t && cross2(h[k - 2], h[k - 1], p[i - 1]) <= 0) --k;
-    h[k++] = p[i - 1];
-  }
-  h.resize(k - 1);
-  double a = 0.0;
-  for (std::size_t i = 0; i < h.size(); ++i) {
-    const auto& u = h[i];
-    const auto& v = h[(i + 1) % h.size()];
-    a += u.x() * v.y() - u.y() * v.x();
-  }
-  return 0.5 * std::abs(a);
-}
-
 struct Patch {
   std::vector<int> triangles;
   Eigen::Vector3d normal;
@@ -333,7 +307,7 @@ std::vector<Patch> planarPatches(const TriangleSoup& s, double tol) {
           std::vector<Eigen::Vector2d> trial = pts2;
           add_points(nb, trial);
           const double union_area = patch.area + areas[nb];
-          if (hullArea2d(trial) - union_area > 0.02 * union_area + 1e-12) continue;
+          if (polygonArea(convexHull2d(trial)) - union_area > 0.02 * union_area + 1e-12) continue;
           used[nb] = true;
           pts2 = std::move(trial);
           patch.triangles.push_back(nb);
@@ -556,19 +530,18 @@ struct Builder {
   }
 };
 
-// Worst distance of `points` to the union of `hulls` (0 when covered).
+// Worst distance of `points` to the union of `hulls` and `solids` (0 when covered).
 double worstDistance(const std::vector<Eigen::Vector3d>& points, const std::vector<Polytope>& hulls,
-                     Eigen::Vector3d* worst_point) {
+                     Eigen::Vector3d* worst_point, const std::vector<ObstacleGeometry>& solids = {}) {
   double worst = 0.0;
   for (const auto& p : points) {
     double best = std::numeric_limits<double>::infinity();
+    for (const auto& s : solids) best = std::min(best, std::max(0.0, s.signedDistance(p).distance));
     // Cheap pass: a hull whose box holds the point and whose planes all have it inside.
     for (const auto& h : hulls) {
+      if (best == 0.0) break;
       if ((p.array() < h.min.array() - 1e-9).any() || (p.array() > h.max.array() + 1e-9).any()) continue;
-      if (h.planeDistance(p) <= 1e-9) {
-        best = 0.0;
-        break;
-      }
+      if (h.planeDistance(p) <= 1e-9) best = 0.0;
     }
     if (best > 0.0) {
       for (const auto& h : hulls) {
@@ -681,30 +654,18 @@ ImportResult importMesh(const std::string& path, const ImportOptions& options) {
 
 double worstUncoveredDistance(const std::vector<Eigen::Vector3d>& points,
                               const std::vector<Obstacle>& obstacles, Eigen::Vector3d* worst_point) {
+  // Convex obstacles as the pipeline's hulls (with their cheap box and plane passes); the other
+  // shapes by their exact distance (an inscribed polytope of a sphere would under-report).
   std::vector<Polytope> hulls;
+  std::vector<ObstacleGeometry> solids;
   for (const auto& o : obstacles) {
-    std::vector<Eigen::Vector3d> pts = o.points;
-    if (o.shape == ObstacleShape::Box) {
-      pts.clear();
-      const Eigen::Matrix3d R = Eigen::AngleAxisd(o.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-      for (int i = 0; i < 8; ++i) {
-        const Eigen::Vector3d s((i & 1) ? 0.5 : -0.5, (i & 2) ? 0.5 : -0.5, (i & 4) ? 0.5 : -0.5);
-        pts.push_back(o.center + R * s.cwiseProduct(o.size));
-      }
-    } else if (o.shape == ObstacleShape::Sphere) {
-      // An inscribed octahedron would under-report; a sphere is handled exactly below.
-      continue;
+    if (o.shape != ObstacleShape::Convex) {
+      solids.emplace_back(o);
+    } else if (auto h = importers_detail::convexHull(o.points, 1e-12)) {
+      hulls.push_back(std::move(*h));
     }
-    if (auto h = importers_detail::convexHull(pts, 1e-12)) hulls.push_back(std::move(*h));
   }
-  std::vector<Eigen::Vector3d> rest;
-  for (const auto& p : points) {
-    bool in_sphere = false;
-    for (const auto& o : obstacles)
-      if (o.shape == ObstacleShape::Sphere && (p - o.center).norm() <= o.radius) in_sphere = true;
-    if (!in_sphere) rest.push_back(p);
-  }
-  return worstDistance(rest, hulls, worst_point);
+  return worstDistance(points, hulls, worst_point, solids);
 }
 
 std::string mapYaml(const ImportResult& r, const ImportOptions& o, const std::string& map_name) {

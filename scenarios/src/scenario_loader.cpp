@@ -23,6 +23,7 @@
 #include "vleader/common/atomic_file.hpp"
 #include "vleader/common/input_error.hpp"
 #include "vleader/common/constants.hpp"
+#include "vleader/scene/obstacle_geometry.hpp"
 
 namespace vleader {
 namespace {
@@ -392,15 +393,70 @@ bool spansVolume(const std::vector<Eigen::Vector3d>& pts) {
   return dplane > 1e-6 * extent;
 }
 
+// The obstacle types and the keys of each (docs/scenario-format.md, "Obstacles"): a new shape is
+// one row here and one branch of readShape.
+struct ShapeKeys {
+  const char* type;
+  ObstacleShape shape;
+  std::vector<std::string> keys;
+};
+const std::vector<ShapeKeys>& shapeKeys() {
+  static const std::vector<ShapeKeys> table = {
+      {"box", ObstacleShape::Box, {"center", "size", "yaw"}},
+      {"sphere", ObstacleShape::Sphere, {"center", "radius"}},
+      {"convex", ObstacleShape::Convex, {"vertices"}},
+      {"cylinder", ObstacleShape::Cylinder, {"center", "radius", "length"}}};
+  return table;
+}
+
+// The keys of the obstacle's shape (the mapping's other keys are checked by the caller).
+void readShape(const Mapping& m, const Value& v, Obstacle& o) {
+  switch (o.shape) {
+    case ObstacleShape::Box: {
+      o.center = m.require("center").vec3();
+      const Value size = m.require("size");
+      o.size = size.vec3();
+      for (int i = 0; i < 3; ++i)
+        if (!(o.size[i] > 0.0 && o.size[i] <= kMaxSize))
+          fail(v.source(), size.path() + "[" + std::to_string(i) + "]", size.mark(),
+               "box edge lengths must be > 0 and at most 1e5 m, got " + Fmt::fmt(o.size[i]));
+      m.number("yaw", o.yaw);
+      m.range("yaw", o.yaw, -kMaxAngle, kMaxAngle);
+      return;
+    }
+    case ObstacleShape::Sphere:
+    case ObstacleShape::Cylinder:
+      o.center = m.require("center").vec3();
+      o.radius = m.require("radius").number();
+      m.positiveAtMost("radius", o.radius, kMaxSize);
+      if (o.shape == ObstacleShape::Cylinder) {
+        o.length = m.require("length").number();
+        m.positiveAtMost("length", o.length, kMaxSize);
+      }
+      return;
+    case ObstacleShape::Convex: {
+      const Value verts = m.require("vertices");
+      for (const auto& p : verts.list(kMaxPoints)) o.points.push_back(p.vec3());
+      if (o.points.size() < 4)
+        verts.fail("a convex obstacle needs at least 4 points, got " + std::to_string(o.points.size()));
+      if (!spansVolume(o.points))
+        verts.fail("the points of a convex obstacle are degenerate (all on one plane)");
+      return;
+    }
+  }
+}
+
 ReadObstacle readObstacle(const Value& v) {
-  const Mapping head(v, {"name", "type", "center", "size", "yaw", "radius", "vertices", "discovered_at",
-                         "discovered_within"});
-  const std::string type = head.require("type").word({"box", "sphere", "convex"});
+  const Mapping head(v, {"name", "type", "center", "size", "yaw", "radius", "length", "vertices",
+                         "discovered_at", "discovered_within"});
+  std::vector<std::string> types;
+  for (const auto& row : shapeKeys()) types.push_back(row.type);
+  const std::string type = head.require("type").word(types);
+  const auto row = std::find_if(shapeKeys().begin(), shapeKeys().end(),
+                                [&](const ShapeKeys& r) { return r.type == type; });
   std::vector<std::string> keys = {"name", "type", "discovered_at", "discovered_within"};
-  if (type == "box") keys.insert(keys.end(), {"center", "size", "yaw"});
-  if (type == "sphere") keys.insert(keys.end(), {"center", "radius"});
-  if (type == "convex") keys.push_back("vertices");
-  for (const auto& k : {"center", "size", "yaw", "radius", "vertices"})
+  keys.insert(keys.end(), row->keys.begin(), row->keys.end());
+  for (const auto& k : {"center", "size", "yaw", "radius", "length", "vertices"})
     if (head.has(k) && std::find(keys.begin(), keys.end(), k) == keys.end())
       head.failAt(k, std::string("key '") + k + "' does not apply to a " + type + " obstacle");
   const Mapping m(v, keys);
@@ -416,31 +472,8 @@ ReadObstacle readObstacle(const Value& v) {
     if (o.name.find('\n') != std::string::npos) n->fail("an obstacle name must be one line");
     r.named = true;
   }
-  if (type == "box") {
-    o.shape = ObstacleShape::Box;
-    o.center = m.require("center").vec3();
-    const Value size = m.require("size");
-    o.size = size.vec3();
-    for (int i = 0; i < 3; ++i)
-      if (!(o.size[i] > 0.0 && o.size[i] <= kMaxSize))
-        fail(v.source(), size.path() + "[" + std::to_string(i) + "]", size.mark(),
-             "box edge lengths must be > 0 and at most 1e5 m, got " + Fmt::fmt(o.size[i]));
-    m.number("yaw", o.yaw);
-    m.range("yaw", o.yaw, -kMaxAngle, kMaxAngle);
-  } else if (type == "sphere") {
-    o.shape = ObstacleShape::Sphere;
-    o.center = m.require("center").vec3();
-    o.radius = m.require("radius").number();
-    m.positiveAtMost("radius", o.radius, kMaxSize);
-  } else {
-    o.shape = ObstacleShape::Convex;
-    const Value verts = m.require("vertices");
-    for (const auto& p : verts.list(kMaxPoints)) o.points.push_back(p.vec3());
-    if (o.points.size() < 4)
-      verts.fail("a convex obstacle needs at least 4 points, got " + std::to_string(o.points.size()));
-    if (!spansVolume(o.points))
-      verts.fail("the points of a convex obstacle are degenerate (all on one plane)");
-  }
+  o.shape = row->shape;
+  readShape(m, v, o);
   if (m.has("discovered_at") && m.has("discovered_within"))
     m.failAt("discovered_within", "give either discovered_at or discovered_within, not both");
   if (auto t = m.get("discovered_at")) {
@@ -828,38 +861,16 @@ void readStatistics(const Value& v, StatisticsSpec& st) {
   m.integer("runs", st.runs, 1, 10000000);
 }
 
-/// Clearance of a point from a box or sphere; for a convex point set only "inside" (< 0) is
-/// decided, by its supporting planes (brute force, so small sets only; the distance service
-/// checks the rest at run time).
+/// Signed clearance of a point from an obstacle (the scene's exact distance, thesis 5.4.1). Convex
+/// point sets of more than 40 points (docs/scenario-format.md), and hulls too thin for the scene,
+/// are left to the run's distance field, so that loading a large imported map computes no hulls.
 std::optional<double> clearance(const Obstacle& o, const Eigen::Vector3d& p) {
-  if (o.shape == ObstacleShape::Sphere) return (p - o.center).norm() - o.radius;
-  if (o.shape == ObstacleShape::Box) {
-    const double c = std::cos(o.yaw), s = std::sin(o.yaw);
-    const Eigen::Vector3d d = p - o.center;
-    const Eigen::Vector3d local(c * d.x() + s * d.y(), -s * d.x() + c * d.y(), d.z());
-    const Eigen::Vector3d excess = local.cwiseAbs() - o.size / 2;
-    if ((excess.array() <= 0.0).all()) return excess.maxCoeff();
-    return excess.cwiseMax(0.0).norm();
+  if (o.shape == ObstacleShape::Convex && o.points.size() > 40) return std::nullopt;
+  try {
+    return ObstacleGeometry(o).signedDistance(p).distance;
+  } catch (const std::invalid_argument&) {
+    return std::nullopt;
   }
-  const auto& q = o.points;
-  if (q.size() > 40) return std::nullopt;
-  for (size_t i = 0; i < q.size(); ++i)
-    for (size_t j = i + 1; j < q.size(); ++j)
-      for (size_t k = j + 1; k < q.size(); ++k) {
-        Eigen::Vector3d n = (q[j] - q[i]).cross(q[k] - q[i]);
-        if (n.norm() < 1e-12) continue;
-        n.normalize();
-        double lo = 0.0, hi = 0.0;
-        for (const auto& x : q) {
-          const double d = (x - q[i]).dot(n);
-          lo = std::min(lo, d), hi = std::max(hi, d);
-        }
-        const double eps = 1e-9;
-        const double dp = (p - q[i]).dot(n);
-        if (lo > -eps && dp < -eps) return -dp;  // p beyond a supporting plane, opposite the points: outside
-        if (hi < eps && dp > eps) return dp;
-      }
-  return -1.0;  // inside every supporting plane
 }
 
 void checkNotInside(const Source& src, const std::string& key, const YAML::Mark& mark,
