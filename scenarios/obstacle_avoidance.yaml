@@ -45,6 +45,7 @@ planner:
   horizon_variable: 10
   dt: 0.25
   dt_max: 2.5
+  max_iterations: 400  # the global plan (vleader plan) runs to its KKT test, as 6.1's
   feasible_iterates: true
   formation_rows: true
   weights: {obstacle: 450, curvature: 150, length: 15, time: 150, goal: 1500, smoothness: 7.5}

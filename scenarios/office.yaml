@@ -29,6 +29,7 @@ planner:
   horizon_fixed: 6
   horizon_variable: 10
   dt: 0.25
+  max_iterations: 400  # the global plan (vleader plan) runs to its KKT test: ~250 iterations here
 
 initial:
   type: auto

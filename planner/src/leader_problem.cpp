@@ -206,6 +206,8 @@ void LeaderProblem::layOutRows() {
       for (int c = 0; c < kElementVars * (j + 1); ++c) structure_.emplace_back(row, c);
   }
   num_obstacle_rows_ = row;
+  row_element_.clear();
+  for (int j = 0; j < E; ++j) row_element_.insert(row_element_.end(), element_candidates_[j].size(), j);
   std::vector<int> element_row(E + 1, 0);
   for (int j = 0; j < E; ++j)
     element_row[j + 1] = element_row[j] + static_cast<int>(element_candidates_[j].size());
@@ -334,6 +336,8 @@ void LeaderProblem::sampleLeader(const std::vector<ControlElement>& elements, bo
   const int E = numElements(), K = setup_.settings.samples_per_element;
   sc.poses.resize(num_samples_);
   sc.alpha_sum.resize(num_samples_);
+  sc.post_poses.resize(E);
+  sc.migrates.resize(E);
   if (jacobian) {
     sc.jp.resize(32 * static_cast<size_t>(num_samples_));
     sc.jac_post.resize(postOffset(E));
@@ -362,6 +366,8 @@ void LeaderProblem::sampleLeader(const std::vector<ControlElement>& elements, bo
       std::copy(Js, Js + 4 * (before + 1), sc.jac_post.data() + postOffset(j));
     }
     state = migrate(state, e.alpha, migration);
+    sc.post_poses[j] = state;
+    sc.migrates[j] = e.alpha != 0.0;
     alpha_sum += e.alpha;
     if (j == 0) {  // the start pose (after a first-element migration) is sample 0: J4 = I
       sc.poses[0] = state;
@@ -486,12 +492,19 @@ double LeaderProblem::penaltyPoint(double clearance, double& lse_sum) const {
 }
 
 // The leader's own sample s: its penalty points and the soft-min entries of the obstacle rows it
-// feeds.
+// feeds. The rows of an element that starts here with a migration (thesis 5.2.2) take the start
+// after it instead: the leader stands there, on the migration circle, and the element's first
+// sample is a fraction of it later (the fine clearance check found a plan 8 cm inside the safety
+// distance just after a 25° migration that every row met). Sample −1 − j marks that entry.
 void LeaderProblem::queryLeaderSample(int s, bool deriv, double& lse_sum) const {
   Scratch& sc = scratch_;
   const Pose& P = sc.poses[s];
   double* ws = deriv ? &sc.sample_weight[4 * s] : nullptr;
-  const int slot0 = slot_begin_[s];
+  const int slot0 = slot_begin_[s], K = setup_.settings.samples_per_element;
+  // The element that starts at this sample: its rows' entry is its start after its migration,
+  // a query of its own where α ≠ 0 (at α = 0 the same point, but its derivative in α is not 0).
+  const int starts = s > 0 && s % K == 0 && s / K < numElements() ? s / K : -1;
+  const bool moved = starts >= 0 && sc.migrates[starts];
   for (size_t ci = 0; ci < candidates_[s].size(); ++ci) {
     const int oi = candidates_[s][ci];
     const DistanceResult dr = setup_.field->queryOne(oi, P.position, setup_.robot_radius);
@@ -502,11 +515,14 @@ void LeaderProblem::queryLeaderSample(int s, bool deriv, double& lse_sum) const 
     }
     for (int r : slot_rows_[slot0 + ci]) {
       if (r < 0) break;
+      const bool after = row_element_[r] == starts;
+      const DistanceResult d =
+          after && moved ? setup_.field->queryOne(oi, sc.post_poses[starts].position, setup_.robot_radius) : dr;
       SoftMinEntry& en = sc.entries[row_entry_begin_[r] + sc.row_count[r]++];
-      en.distance = dr.distance;
-      en.sample = s;
-      if (deriv) en.gradient = dr.gradient;
-      sc.row_dmin[r] = std::min(sc.row_dmin[r], dr.distance);
+      en.distance = d.distance;
+      en.sample = after ? -1 - starts : s;
+      if (deriv) en.gradient = d.gradient;
+      sc.row_dmin[r] = std::min(sc.row_dmin[r], d.distance);
     }
   }
 }
@@ -586,11 +602,16 @@ void LeaderProblem::obstacleRows(NlpEvaluation& out, bool deriv, size_t& jv) con
       if (!deriv) continue;
       double* row = out.jac_values.data() + jv;
       std::fill(row, row + cols, 0.0);
-      // The element's samples factor through Jpost(j), its start sample through Jpost(j − 1).
+      // The element's samples factor through Jpost(j), its start sample through Jpost(j − 1) (or,
+      // after a migration, Jpost(j) itself).
       double u[2][4] = {};
       for (int q = 0; q < count; ++q) {
         const double w = en[q].weight / sum;
         const Eigen::Vector3d& g = en[q].gradient;
+        if (en[q].sample < 0) {  // the start after j's migration: its Jacobian is Jpost(j)'s
+          for (int a = 0; a < 3; ++a) u[1][a] += w * g[a];
+          continue;
+        }
         const double lam[4] = {w * g[0], w * g[1], w * g[2], 0.0};
         covector(en[q].sample, lam, u[elementOfSample(en[q].sample) - j + 1], row);
       }

@@ -77,23 +77,24 @@ TEST(InsertManeuvers, ATurnTooSharpForAnArcEndsAsAManeuverAtTheTurn) {
   LeaderPlanner planner;
   const LeaderPlan plan = planner.solve(c.setup, arc, false);
   ASSERT_TRUE(plan.feasible) << plan.summary.message << ", clearance " << plan.clearance.min_clearance;
-  // One maneuver turns the formation left by about 90°, at the corner: the leader is within the
-  // corner square (x ∈ [3.1, 4.9], y ∈ [−0.9, 0.9]) when it starts. (A maneuver below α_min may
-  // be left elsewhere by the iteration cap: this plan needs 330 iterations to converge, and then
-  // cuts the corner 2 cm inside the safety distance between its samples; the 200 iterations of
-  // the default stop at the feasible plan with a 0.5 rad correction near the goal.)
-  int at_corner = 0;
+  // The converged plan (a KKT point, not an iteration cap) turns the formation left by one
+  // maneuver, at the corner: the leader is within the corner square (x ∈ [3.1, 4.9],
+  // y ∈ [−0.9, 0.9]) when it starts. The maneuver takes what the arcs of ω_max = 0.18 rad/s cannot
+  // (about 25° here); the rest of the 90° is curved. (Until its rows covered the leader's start
+  // after a migration, this plan's converged form passed 8 cm inside the safety distance just
+  // after the maneuver, and the test relied on the iteration cap to stop at a 85° one.)
+  EXPECT_TRUE(usable(plan.summary.status)) << plan.summary.message;
+  int at_corner = 0, elsewhere = 0;
   Pose p = c.setup.start;
   for (const auto& e : plan.elements) {
-    if (std::abs(e.alpha) >= c.setup.settings.rotation_penalty.alpha_min) {
-      EXPECT_NEAR(e.alpha, M_PI / 2, 0.35);
-      EXPECT_GT(p.position.x(), 3.1);
-      EXPECT_LT(p.position.y(), 0.9);
-      ++at_corner;
+    if (std::abs(e.alpha) > kManeuverThreshold) {
+      const bool corner = p.position.x() > 3.1 && p.position.x() < 4.9 && std::abs(p.position.y()) < 0.9;
+      (corner && e.alpha > 0.0 ? at_corner : elsewhere)++;
     }
     p = endPose(p, {e}, c.setup.formation.migration);
   }
   EXPECT_EQ(at_corner, 1) << plan.summary.message;
+  EXPECT_EQ(elsewhere, 0) << plan.summary.message;
 }
 
 // From the maneuver guess (feasible), every accepted SQP iterate satisfies every obstacle and

@@ -130,6 +130,7 @@ class LeaderProblem : public NlpProblem {
   std::vector<int> slot_begin_;                     ///< per sample (+1 at the end): its first slot
   std::vector<std::array<int, 2>> slot_rows_;       ///< per slot: obstacle rows it feeds (−1: none)
   std::vector<int> row_entry_begin_;                ///< per obstacle row (+1): its soft-min entries
+  std::vector<int> row_element_;                    ///< per obstacle row: its element
   std::vector<Eigen::Vector3d> box_min_, box_max_;  ///< per obstacle: its axis-aligned bounds
 
   // Scratch reused across evaluations: the solver calls evaluate thousands of times, and fresh
@@ -143,6 +144,8 @@ class LeaderProblem : public NlpProblem {
   };
   struct Scratch {
     std::vector<Pose> poses;            ///< per sample
+    std::vector<Pose> post_poses;       ///< per element: its start after its migration
+    std::vector<char> migrates;         ///< per element: α ≠ 0
     std::vector<double> alpha_sum;      ///< per sample: Σ α of elements 0..element(s)
     std::vector<double> jp;             ///< per sample: propagate's 4 × 8 Jacobian (sample 0: [I 0])
     std::vector<double> jac_post;       ///< per element j: 4 × (5j + 1), the state's after j's migration
