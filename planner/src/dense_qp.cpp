@@ -158,8 +158,7 @@ class GoldfarbIdnani {
       u_.head(q_) -= t * r_;
       up += t;
       if (!dependent && t2 <= t1) {
-        // Rotate d so that only its first q + 1 entries are non-zero; J follows (J ← J Gᵀ).
-        for (int i = n_ - 1; i > q_; --i) rotateColumns(i - 1, i, d_[i - 1], d_[i], &d_);
+        reflectTail();
         R_.col(q_).head(q_ + 1) = d_.head(q_ + 1);
         active_.push_back(p);
         u_[q_] = up;
@@ -171,18 +170,36 @@ class GoldfarbIdnani {
     }
   }
 
-  // Givens rotation G with G·[a; b] = [h; 0], applied to J's columns i, j (and to v's entries).
-  void rotateColumns(int i, int j, double a, double b, Eigen::VectorXd* v) {
+  // Makes d's entries beyond q zero but for the first, d[q] = ±|d_tail|, with one Householder
+  // reflection P = I − τ v vᵀ of J's columns q..n−1 (J ← J P, orthogonal): the add step's O(n²)
+  // work as two matrix–vector products instead of n − q − 1 Givens rotations of two columns each.
+  void reflectTail() {
+    const int free = n_ - q_;
+    if (free <= 1) return;
+    auto tail = d_.tail(free);
+    const double norm = tail.norm();
+    if (norm == 0.0) return;
+    const double beta = tail[0] > 0.0 ? -norm : norm;  // the sign that avoids cancellation in v₀
+    v_ = tail;
+    v_[0] -= beta;
+    const double tau = 2.0 / v_.squaredNorm();
+    auto cols = J_.rightCols(free);
+    w_.noalias() = cols * v_;
+    cols.noalias() -= (tau * w_) * v_.transpose();
+    if (beta < 0.0) cols.col(0) *= -1.0;  // R's diagonal stays positive, as with rotations
+    tail.setZero();
+    tail[0] = std::abs(beta);
+  }
+
+  // Givens rotation G with G·[a; b] = [h; 0] (a, b entries of R: far from overflow in a²), applied
+  // to J's columns i, j.
+  void rotateColumns(int i, int j, double a, double b) {
     if (b == 0.0) return;
-    const double h = std::hypot(a, b), c = a / h, s = b / h;
+    const double h = std::sqrt(a * a + b * b), c = a / h, s = b / h;
     for (int r = 0; r < n_; ++r) {
       const double ji = J_(r, i), jj = J_(r, j);
       J_(r, i) = c * ji + s * jj;
       J_(r, j) = -s * ji + c * jj;
-    }
-    if (v) {
-      (*v)[i] = h;
-      (*v)[j] = 0.0;
     }
   }
 
@@ -200,14 +217,14 @@ class GoldfarbIdnani {
     for (int j = k; j < q_; ++j) {
       const double a = R_(j, j), b = R_(j + 1, j);
       if (b == 0.0) continue;
-      const double h = std::hypot(a, b), c = a / h, s = b / h;
+      const double h = std::sqrt(a * a + b * b), c = a / h, s = b / h;
       for (int col = j; col < q_; ++col) {
         const double rj = R_(j, col), rj1 = R_(j + 1, col);
         R_(j, col) = c * rj + s * rj1;
         R_(j + 1, col) = -s * rj + c * rj1;
       }
       R_(j + 1, j) = 0.0;
-      rotateColumns(j, j + 1, a, b, nullptr);
+      rotateColumns(j, j + 1, a, b);
     }
   }
 
@@ -217,7 +234,7 @@ class GoldfarbIdnani {
   int q_ = 0;
   int iterations_ = 0, max_iterations_ = 0;
   Eigen::MatrixXd Ct_, J_, R_;
-  Eigen::VectorXd x_, u_, d_, z_, r_;
+  Eigen::VectorXd x_, u_, d_, z_, r_, v_, w_;
   std::vector<double> row_norm_;
   std::vector<Constraint> active_;
   std::vector<char> active_lo_, active_hi_;

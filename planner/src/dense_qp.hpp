@@ -6,8 +6,9 @@
 //
 // Solved by the dual active-set method of Goldfarb and Idnani (Math. Programming 27, 1983): it
 // starts at the unconstrained minimum and adds the most violated constraint at a time, keeping
-// the factorisation Jᵀ N = [R; 0] (J = L⁻ᵀQ, H = LLᵀ) up to date with Givens rotations, so a
-// QP with n variables and q active constraints costs O(n³ + q n²) — no more than the Cholesky
+// the factorisation Jᵀ N = [R; 0] (J = L⁻ᵀQ, H = LLᵀ) up to date (a Householder reflection per
+// added constraint, Givens rotations per dropped one), so a QP with n variables and q active
+// constraints costs O(n³ + q n²) — no more than the Cholesky
 // factorisation for the few active rows of an SQP step. Infinite bounds (|bound| ≥ 1e19) are
 // absent; c_l = c_u is an equality.
 

@@ -136,10 +136,12 @@ NlpSolverOptions solverOptions(const LeaderSettings& settings, bool warm) {
   return o;
 }
 
-// In feasible-iterate mode α moves at most max_alpha_step per SQP iteration (thesis 4.2: the
-// iterates stay feasible, so a maneuver shrinks or grows only as far as the path allows).
+// α moves at most max_alpha_step per SQP iteration. In feasible-iterate mode (thesis 4.2) a
+// maneuver then shrinks or grows only as far as the path allows; in every mode the step limit is
+// α's trust region beyond the rotation penalty's funnel, where the penalty is linear, the hover
+// time constant in α and the structured quasi-Newton model knows little of α (a plan of the
+// L-corner test flipped a maneuver to −π in one step and settled there at twice the cost).
 void limitAlphaSteps(const LeaderProblemSetup& st, NlpSolverOptions& o) {
-  if (!st.settings.feasible_iterates) return;
   o.max_step.setZero(kElementVars * (st.fixed_elements + st.variable_elements));
   for (int j = 0; j * kElementVars < o.max_step.size(); ++j) o.max_step[kElementVars * j + kAlpha] = st.settings.max_alpha_step;
 }

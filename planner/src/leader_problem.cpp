@@ -308,19 +308,27 @@ void LeaderProblem::evaluate(const Eigen::VectorXd& x, bool derivatives, NlpEval
   evaluateImpl(x, derivatives, out, nullptr);
 }
 
-// d²/dα² of w_rot·pen(α) + w_time·s(α)·hover (the terms of the objective in α alone), their
-// convex parts: s(α) = α²/(α² + ε²) has s'' = 2ε²(ε² − 3α²)/(α² + ε²)³.
-bool LeaderProblem::curvatureHint(const Eigen::VectorXd& x, Eigen::VectorXd& diagonal) const {
+// The terms of the objective in α alone, w_rot·pen(α) + w_time·s(α)·hover (hover taken as fixed):
+// their α-derivative and the convex part of their second derivative; s(α) = α²/(α² + ε²) has
+// s'' = 2ε²(ε² − 3α²)/(α² + ε²)³.
+bool LeaderProblem::separableTerms(const Eigen::VectorXd& x, Eigen::VectorXd& gradient,
+                                   Eigen::VectorXd& curvature) const {
   const auto& S = setup_.settings;
   const int E = numElements();
-  diagonal.setZero(kElementVars * E);
+  gradient.setZero(kElementVars * E);
+  curvature.setZero(kElementVars * E);
   const double e2 = kManeuverEps * kManeuverEps;
   for (int j = 0; j < E; ++j) {
     const double a = x[kElementVars * j + kAlpha], a2 = a * a, den = a2 + e2;
     const double vprev = j == 0 ? setup_.current.vt : x[kElementVars * (j - 1) + kVt];
+    const double hover = hoverTime(vprev, x[kElementVars * j + kVt]);
     const double s2 = std::max(0.0, 2.0 * e2 * (e2 - 3.0 * a2) / (den * den * den));
-    diagonal[kElementVars * j + kAlpha] = S.weights.rotation * rotationPenaltyConvexCurvature(a, S.rotation_penalty) +
-                                          S.weights.time * s2 * hoverTime(vprev, x[kElementVars * j + kVt]);
+    double dsa, drot;
+    maneuverIndicator(a, &dsa);
+    rotationPenaltySmooth(a, S.rotation_penalty, &drot);
+    gradient[kElementVars * j + kAlpha] = S.weights.time * dsa * hover + S.weights.rotation * drot;
+    curvature[kElementVars * j + kAlpha] =
+        S.weights.rotation * rotationPenaltyConvexCurvature(a, S.rotation_penalty) + S.weights.time * s2 * hover;
   }
   return true;
 }

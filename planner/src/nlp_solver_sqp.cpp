@@ -1,10 +1,12 @@
 // The active-set SQP backend (private): a line-search SQP in the manner of Powell (1978) and
 // Han: each iteration solves the QP of a damped-BFGS model of the Lagrangian and the linearised
 // constraints with the Goldfarb–Idnani dual method (dense_qp.hpp), then backtracks on the L1
-// merit function with Powell's per-constraint penalty weights (floored). Two things set it apart from
-// SLSQP for our MPC problems: the quasi-Newton matrix can be handed in and taken out (the
+// merit function with Powell's per-constraint penalty weights (floored). Three things set it apart
+// from SLSQP for our MPC problems: the quasi-Newton matrix can be handed in and taken out (the
 // receding horizon shifts it to the next step instead of relearning the curvature from the
-// identity), and variables fixed by their bounds (Δt of the fixed elements) leave the QP.
+// identity), variables fixed by their bounds (Δt of the fixed elements) leave the QP, and terms of
+// the objective in one variable each (the rotation penalty's funnel) are modelled apart from the
+// secant matrix (model()).
 //
 // Stopping test: the scaled KKT conditions at the current iterate with the QP's multipliers
 // (y for the rows, z for the bounds). The QP's own optimality gives ∇f − Jᵀy − z = B d, so the
@@ -80,6 +82,7 @@ class ActiveSetSqp {
  private:
   struct Iterate {
     Eigen::VectorXd x, gf, viol;  // gf: gradient over the free variables; viol: per row
+    Eigen::VectorXd sg, sh;       // the separable terms' gradient and convex curvature (free)
     Eigen::MatrixXd J;            // Jacobian over the free columns
     NlpEvaluation e;
   };
@@ -87,7 +90,8 @@ class ActiveSetSqp {
   void evaluate(Iterate& it, bool derivatives);
   void restart();
   bool moveStartInside();
-  void applyCurvatureHint();
+  Eigen::MatrixXd model() const;
+  void raiseDiagonal();
   bool solveSubproblem(DenseQpResult& r, double& sigma);
   KktResidual kkt(const DenseQpResult& r) const;
   bool kktMet(const KktResidual& k, double tol) const {
@@ -116,7 +120,12 @@ class ActiveSetSqp {
   Eigen::VectorXd xl_, xu_, gl_, gu_;
   std::vector<int> free_, column_;
   std::vector<char> kept_;  // feasible-iterate mode: rows met once, kept met
-  Eigen::MatrixXd B_;       // damped-BFGS model of the Lagrangian's Hessian (free variables)
+  // Damped-BFGS model of the Lagrangian's Hessian over the free variables, less the separable
+  // terms' curvature (model() adds it back at the current iterate).
+  Eigen::MatrixXd B_;
+  bool separable_ = false;   // the problem has separable terms (NlpProblem::separableTerms)
+  bool structured_ = false;   // ... modelled apart from B_ (a cold start: model())
+  Eigen::VectorXd sep_curv_;  // their curvature: exact at a restart, then each one's own secant
   int since_restart_ = 0;
   bool cold_ = false;  // no matrix handed in: the first is a restart
   // A cold start and its first QP step, until the first step has been verified (retakeFirstStep).
@@ -153,6 +162,14 @@ void ActiveSetSqp::evaluate(Iterate& it, bool derivatives) {
     const int c = column_[structure[k].second];
     if (c >= 0) it.J(structure[k].first, c) += it.e.jac_values[k];
   }
+  it.sg.setZero(nf);
+  it.sh.setZero(nf);
+  Eigen::VectorXd g, h;
+  if (!separable_ || !p_.separableTerms(it.x, g, h) || g.size() != n_ || h.size() != n_) return;
+  for (int k = 0; k < nf; ++k) {
+    it.sg[k] = g[free_[k]];
+    it.sh[k] = std::max(0.0, h[free_[k]]);
+  }
 }
 
 // Restarts scale the identity so that the first step's steepest-descent part is at most
@@ -175,22 +192,34 @@ void ActiveSetSqp::restart() {
   }
   sigma = std::max(1e-6, sigma / kRestartStep);
   B_ = (sigma * size.cwiseAbs2().cwiseInverse()).asDiagonal();
-  applyCurvatureHint();
+  sep_curv_ = cur_.sh;
+  if (!structured_) raiseDiagonal();
   since_restart_ = 0;
 }
 
-// The problem's known curvature (NlpProblem::curvatureHint) raises B's diagonal: the rotation
-// penalty's funnel at α = 0 has curvature w·b² ~ 10⁷, which a scaled identity does not know, so
-// its first steps threw α out of the funnel and the line search spent its backtracks on them.
-// Each diagonal entry becomes the larger of the two: a positive semidefinite change, so a learnt
-// matrix stays positive definite.
-void ActiveSetSqp::applyCurvatureHint() {
-  Eigen::VectorXd hint;
-  if (!p_.curvatureHint(cur_.x, hint) || hint.size() != n_) return;
-  for (size_t k = 0; k < free_.size(); ++k) {
-    const double h = hint[free_[k]];
-    if (h > B_(k, k)) B_(k, k) = h;
-  }
+// The QP's Hessian. On a cold start with separable terms (NlpProblem::separableTerms) it is the
+// structured model of Dennis, Gay and Welsch (1981): B_ learns only the rest of the Lagrangian
+// (lagrangianChange() takes the separable gradient's change out of each secant pair), and the
+// separable terms add their own diagonal, exact at a restart and then each variable's own
+// secant (updateHessian()). Why: the rotation penalty's funnel at α = 0 has curvature w·b² ~ 10⁸
+// that vanishes a few mrad away. A BFGS matrix that learnt it from one pair kept it, and its
+// couplings to the other variables, after α had moved on: on the corridor α oscillated at
+// ±1e-5 about the funnel's bottom for ~70 iterations (stationarity ~1), and the plan took 241
+// iterations; structured, 113 (docs/performance.md). A warm start keeps the handed-in matrix
+// whole (it was learnt with the terms in), its diagonal raised to their curvature
+// (raiseDiagonal()), so a receding horizon's maneuvers keep the stiffness they were planned with.
+Eigen::MatrixXd ActiveSetSqp::model() const {
+  Eigen::MatrixXd H = B_;
+  if (structured_) H.diagonal() += sep_curv_;
+  return H;
+}
+
+// Each diagonal entry the larger of B's and the separable terms' curvature: a positive
+// semidefinite change, so a learnt matrix stays positive definite (a scaled identity alone
+// does not know the funnel and threw α out of it).
+void ActiveSetSqp::raiseDiagonal() {
+  if (!separable_) return;
+  for (int k = 0; k < B_.rows(); ++k) B_(k, k) = std::max(B_(k, k), cur_.sh[k]);
 }
 
 void ActiveSetSqp::setUp(const Eigen::VectorXd& x0) {
@@ -206,6 +235,8 @@ void ActiveSetSqp::setUp(const Eigen::VectorXd& x0) {
     }
   const int nf = static_cast<int>(free_.size());
   best_.tolerance = std::max(o_.constraint_tolerance, 1e-6);
+  Eigen::VectorXd g, h;
+  separable_ = p_.separableTerms(x0, g, h);
   cur_.x = x0.cwiseMax(xl_).cwiseMin(xu_);
   evaluate(cur_, true);
   mu_.setZero(m_);
@@ -214,11 +245,13 @@ void ActiveSetSqp::setUp(const Eigen::VectorXd& x0) {
   // A handed-in matrix has learnt the problem already; without one the first is a restart (an
   // unscaled identity took the office plan to a worse local minimum).
   cold_ = !(hessian_ && hessian_->rows() == n_ && hessian_->cols() == n_);
+  structured_ = separable_ && cold_;
   if (!cold_) {
     B_.resize(nf, nf);
     for (int a = 0; a < nf; ++a)
       for (int b = 0; b < nf; ++b) B_(a, b) = (*hessian_)(free_[a], free_[b]);
-    applyCurvatureHint();
+    sep_curv_ = cur_.sh;
+    raiseDiagonal();
   } else {
     restart();
     if (moveStartInside()) {
@@ -261,7 +294,7 @@ bool ActiveSetSqp::moveStartInside() {
 // multipliers, which follow the price (a feedback that blew the merit up to 1e30 on the office map).
 bool ActiveSetSqp::solveSubproblem(DenseQpResult& r, double& sigma) {
   const int nf = static_cast<int>(free_.size());
-  qp_.H = B_;
+  qp_.H = model();
   qp_.g = cur_.gf;
   qp_.C = cur_.J;
   qp_.c_l.resize(m_);
@@ -288,7 +321,7 @@ bool ActiveSetSqp::solveSubproblem(DenseQpResult& r, double& sigma) {
   const double price = 1e3 * std::max(1.0, cur_.gf.lpNorm<Eigen::Infinity>());
   DenseQp el;
   el.H.setZero(nf + 1, nf + 1);
-  el.H.topLeftCorner(nf, nf) = B_;
+  el.H.topLeftCorner(nf, nf) = qp_.H;
   el.H(nf, nf) = 1.0;
   el.g.resize(nf + 1);
   el.g << cur_.gf, price;
@@ -447,8 +480,13 @@ void ActiveSetSqp::recordDecrease(double phi0, double phit) {
 }
 
 // Damped BFGS update of the Lagrangian's Hessian (Powell 1978) with the QP's multipliers y;
-// trial_ holds the accepted point with its derivatives.
+// trial_ holds the accepted point with its derivatives. Structured: the separable terms'
+// curvature becomes each variable's secant Δg_k / s_k (≥ 0: beyond the funnel their curvature is
+// concave or 0), and B_ the rest's.
 void ActiveSetSqp::updateHessian(const Eigen::VectorXd& step, const Eigen::VectorXd& y) {
+  if (structured_)
+    for (int k = 0; k < step.size(); ++k)
+      if (step[k] != 0.0) sep_curv_[k] = std::max(0.0, (trial_.sg[k] - cur_.sg[k]) / step[k]);
   Eigen::VectorXd yv = lagrangianChange(y);
   double sy = step.dot(yv);
   const Eigen::VectorXd Bs = B_ * step;
@@ -473,7 +511,8 @@ Eigen::VectorXd ActiveSetSqp::moved() const {
 }
 
 Eigen::VectorXd ActiveSetSqp::lagrangianChange(const Eigen::VectorXd& y) const {
-  return (trial_.gf - trial_.J.transpose() * y) - (cur_.gf - cur_.J.transpose() * y);
+  if (!structured_) return (trial_.gf - trial_.J.transpose() * y) - (cur_.gf - cur_.J.transpose() * y);
+  return (trial_.gf - trial_.sg - trial_.J.transpose() * y) - (cur_.gf - cur_.sg - cur_.J.transpose() * y);
 }
 
 void ActiveSetSqp::keepStart(const DenseQpResult& r) {
@@ -529,9 +568,10 @@ bool ActiveSetSqp::plateau(bool merit_small) {
 
 SolveSummary ActiveSetSqp::finish(SolveStatus status, const char* stopped_by, int iterations) {
   if (hessian_) {
+    const Eigen::MatrixXd H = model();
     hessian_->setIdentity(n_, n_);
     for (size_t a = 0; a < free_.size(); ++a)
-      for (size_t b = 0; b < free_.size(); ++b) (*hessian_)(free_[a], free_[b]) = B_(a, b);
+      for (size_t b = 0; b < free_.size(); ++b) (*hessian_)(free_[a], free_[b]) = H(a, b);
   }
   SolveSummary s;
   s.status = status;

@@ -64,8 +64,9 @@ class LeaderProblem : public NlpProblem {
               Eigen::VectorXd& g_u) const override;
   const std::vector<std::pair<int, int>>& jacobianStructure() const override { return structure_; }
   void evaluate(const Eigen::VectorXd& x, bool derivatives, NlpEvaluation& out) const override;
-  /// The α entries: the rotation penalty's and the hover time's convex curvature (thesis 5.3).
-  bool curvatureHint(const Eigen::VectorXd& x, Eigen::VectorXd& diagonal) const override;
+  /// The α entries: the rotation penalty's and the hover time's gradient and convex curvature
+  /// (thesis 5.3).
+  bool separableTerms(const Eigen::VectorXd& x, Eigen::VectorXd& gradient, Eigen::VectorXd& curvature) const override;
 
   int numElements() const { return setup_.fixed_elements + setup_.variable_elements; }
   const LeaderProblemSetup& setup() const { return setup_; }

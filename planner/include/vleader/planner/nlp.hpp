@@ -32,12 +32,14 @@ class NlpProblem {
   virtual const std::vector<std::pair<int, int>>& jacobianStructure() const = 0;
   /// Fills `out` at x; `derivatives` false may skip grad and jac_values.
   virtual void evaluate(const Eigen::VectorXd& x, bool derivatives, NlpEvaluation& out) const = 0;
-  /// Optional second-order information for quasi-Newton methods: a diagonal the Hessian of the
-  /// Lagrangian is known to have at least (convex separable terms, e.g. a penalty's funnel),
-  /// n entries ≥ 0. vleader's SQP starts its matrix from it. false: none.
-  virtual bool curvatureHint(const Eigen::VectorXd& x, Eigen::VectorXd& diagonal) const {
+  /// Optional second-order information for quasi-Newton methods: objective terms that each depend
+  /// on one variable (a penalty's funnel), known exactly. `gradient`: their gradient; `curvature`:
+  /// the convex part of their second derivative (n entries ≥ 0). vleader's SQP models these terms
+  /// exactly and learns only the rest of the Lagrangian's curvature. false: none.
+  virtual bool separableTerms(const Eigen::VectorXd& x, Eigen::VectorXd& gradient, Eigen::VectorXd& curvature) const {
     (void)x;
-    (void)diagonal;
+    (void)gradient;
+    (void)curvature;
     return false;
   }
 };

@@ -62,9 +62,9 @@ struct LeaderSettings {
   /// penalty's funnel at α = 0 keeps a gradient method from creating a maneuver by itself).
   bool insert_maneuvers = true;
   /// vleader's SQP keeps every accepted iterate feasible for the inequality rows it has met once
-  /// (thesis 4.2: CFSQP's property), with α moving at most `max_alpha_step` per iteration.
+  /// (thesis 4.2: CFSQP's property).
   bool feasible_iterates = false;
-  double max_alpha_step = 0.25;  ///< [rad]
+  double max_alpha_step = 0.25;  ///< [rad] the largest change of an α in one SQP iteration
   /// The followers' desired positions get obstacle rows too: the formation may deform (thesis 6.2)
   /// but no desired position comes more than `formation_deformation` inside the safety distance.
   /// Off by default: the rows make global plans 4–7× slower, and the followers' own problems hold
