@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <tuple>
 
 namespace {
 
@@ -509,5 +510,50 @@ TEST(ScenarioFlight, BadScenariosExitTwoWithAMessage) {
             2);
   EXPECT_NE(out.find("goal"), std::string::npos) << out;
 }
+
+// The behaviour a thesis figure stands for is the course's, not one trajectory's: the same
+// maneuvers from starts moved east by 0.1 mm and 1 cm (scripts/perturbation-probe flies 1 mm too;
+// docs/thesis-experiments.md, "How robust the behaviour is"). Before the courses had margins a
+// tenth of a millimetre changed 6.1 and 6.4, and a change of round-off in the QP flipped 6.2, 6.5.
+struct RobustCourse {
+  const char* name;
+  int maneuvers;
+};
+
+void PrintTo(const RobustCourse& c, std::ostream* os) { *os << c.name; }
+
+class ThesisCourse : public ::testing::TestWithParam<std::tuple<RobustCourse, double>> {};
+
+TEST_P(ThesisCourse, FliesTheSameManeuversFromAStartMovedAside) {
+  const auto [course, shift] = GetParam();
+  std::string text = readText(scenario(course.name));
+  const std::string start = "start: {position: [0, ";
+  ASSERT_NE(text.find(start), std::string::npos) << course.name << " starts elsewhere";
+  std::ostringstream moved;
+  moved.precision(17);
+  moved << "start: {position: [" << shift << ", ";
+  text.replace(text.find(start), start.size(), moved.str());
+  const std::string dir = outDir(std::string("robust_") + course.name + (shift < 1e-3 ? "_a" : "_b"));
+  const std::string file = dir + ".yaml";
+  std::ofstream(file) << text;
+  std::string out;
+  const int rc = runVleader("run " + file + " -o " + dir + " --no-figures", &out);
+  ASSERT_EQ(rc, 0) << out;
+  const auto m = readJson(dir + "/metrics.json");
+  EXPECT_EQ(m["status"], "success");
+  const auto flown = flownManeuvers(dir);
+  EXPECT_EQ(static_cast<int>(flown.size()), course.maneuvers) << course.name << " from x = " << shift;
+  for (const auto& f : flown) EXPECT_GE(std::abs(f.alpha), kAlphaMin) << f.t;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Starts, ThesisCourse,
+    ::testing::Combine(::testing::Values(RobustCourse{"rotation_maneuver", 2}, RobustCourse{"obstacle_avoidance", 1},
+                                         RobustCourse{"corridor", 0}, RobustCourse{"slalom", 1},
+                                         RobustCourse{"large_formation", 1}),
+                       ::testing::Values(1e-4, 1e-2)),
+    [](const auto& test) {
+      return std::string(std::get<0>(test.param).name) + (std::get<1>(test.param) < 1e-3 ? "_0_1mm" : "_1cm");
+    });
 
 }  // namespace
