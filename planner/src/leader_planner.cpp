@@ -227,6 +227,7 @@ void LeaderPlanner::tryManeuvers(const LeaderProblemSetup& st, NlpSolverOptions 
   // (the winner is polished after).
   const NlpSolverOptions full = o;
   LeaderProblemSetup winner;
+  bool candidate_won = false;
   o.warm_start = true;
   o.stop_on_stall = true;
   o.max_iterations = std::max(1, o.max_iterations / 2);
@@ -250,8 +251,9 @@ void LeaderPlanner::tryManeuvers(const LeaderProblemSetup& st, NlpSolverOptions 
       plan = std::move(c);
       hessian_ = std::move(hessian);
       winner = sc;
+      candidate_won = true;
     }
-  if (!winner.alpha_free.empty() && !usable(plan.summary.status)) polishCandidate(winner, full, plan);
+  if (candidate_won && !usable(plan.summary.status)) polishCandidate(winner, full, plan);
   if (tried > 0)
     plan.summary.message += "; insert_maneuvers: " + std::to_string(inserted) + " of " + std::to_string(tried) +
                             " turns kept as maneuvers";
