@@ -141,7 +141,7 @@ class LeaderProblem : public NlpProblem {
     Eigen::Vector3d gradient;  ///< d distance / d position at the sample
     double distance;
     double weight;  ///< e^{−k(d − d_min)}
-    int sample;
+    int sample;     ///< the sample it was queried at; −1 − j: element j's start after its migration
   };
   struct Scratch {
     std::vector<Pose> poses;            ///< per sample
