@@ -61,3 +61,9 @@ endforeach()
 add_test(NAME SlurmStats.ArrayBatchMatchesTheLocalBatch
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_stats_test.sh $<TARGET_FILE:vleader> ${PROJECT_SOURCE_DIR})
 set_tests_properties(SlurmStats.ArrayBatchMatchesTheLocalBatch PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 900)
+
+# Every shipped scenario's results byte for byte against recorded digests (label `outputs`;
+# skipped on a CPU whose libm kernels differ from the recording machine's).
+add_test(NAME Outputs.MatchTheRecordedDigests
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/outputs/output_digest_test.sh $<TARGET_FILE:vleader> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Outputs.MatchTheRecordedDigests PROPERTIES LABELS outputs SKIP_RETURN_CODE 77 TIMEOUT 600)
