@@ -35,9 +35,8 @@ SolveSummary solveAround(NlpSolver& solver, const LeaderProblemSetup& st, NlpSol
   for (int round = 0; round < kCandidateRounds; ++round) {
     const std::vector<ControlElement> round_start = elements;
     solver.setOptions(o);
-    solver.setHessianGuess(hessian);
-    total = solver.solve(*problem, packElements(elements));
-    hessian = solver.lastHessian();
+    total = solver.solve(*problem, WarmStart{packElements(elements), hessian});
+    hessian = std::move(total.hessian);
     ms += total.solve_ms;
     iterations += total.iterations;
     elements = unpackElements(total.x);

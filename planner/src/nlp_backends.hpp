@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "vleader/planner/nlp.hpp"
 
@@ -34,6 +35,18 @@ struct BestFeasible {
     return maxViolation(problem, final_x) > tolerance || !(last.f <= f) ? x : final_x;
   }
 };
+
+/// One solver method behind NlpSolver: solves a problem from a warm start with validated options.
+/// A backend may keep state between solves (Ipopt's application); it is used by one thread.
+class NlpBackend {
+ public:
+  virtual ~NlpBackend() = default;
+  virtual SolveSummary solve(const NlpProblem& problem, const WarmStart& start, const NlpSolverOptions& options) = 0;
+};
+
+/// The backend of an algorithm (nlp_solver.cpp); Ipopt's in nlp_solver_ipopt.cpp.
+std::unique_ptr<NlpBackend> makeNlpBackend(NlpAlgorithm algorithm);
+std::unique_ptr<NlpBackend> makeIpoptBackend();
 
 /// NLopt's SLSQP: dense SQP with a BFGS Hessian, for small problems (nlp_solver_slsqp.cpp).
 SolveSummary solveSlsqp(const NlpProblem& problem, const Eigen::VectorXd& x0,

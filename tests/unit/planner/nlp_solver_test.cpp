@@ -148,9 +148,8 @@ TEST(SqpKktTest, ATinyStepFarFromTheOptimumIsNotSuccess) {
   o.max_iterations = 2;
   o.sqp_retry = false;
   NlpSolver solver(o);
-  solver.setHessianGuess(1e8 * Eigen::Matrix2d::Identity());
   const IllScaledQuadratic p;
-  const SolveSummary s = solver.solve(p, Eigen::Vector2d(3.0, 1.0));
+  const SolveSummary s = solver.solve(p, WarmStart{Eigen::Vector2d(3.0, 1.0), 1e8 * Eigen::Matrix2d::Identity()});
   EXPECT_FALSE(usable(s.status)) << s.message;
   EXPECT_GT(s.kkt.stationarity, 0.5);  // |∇f − 0| / |∇f| = 1 at any non-stationary point
   EXPECT_EQ(s.stopped_by, "iteration cap");

@@ -83,6 +83,9 @@ struct SolveSummary {
   double solve_ms = 0.0;
   std::string message;
   Eigen::VectorXd x;
+  /// vleader's SQP: its quasi-Newton matrix at the end (n × n), for the next solve's WarmStart;
+  /// empty for the other backends.
+  Eigen::MatrixXd hessian;
 };
 
 /// Which method solves the problem (all real solvers; docs/performance.md says when which).
@@ -92,7 +95,7 @@ enum class NlpAlgorithm {
   Slsqp,
   /// vleader's own line-search SQP (dense, ≲ 300 variables): damped BFGS, Goldfarb–Idnani QP,
   /// L1 merit; its quasi-Newton matrix can be carried from one MPC step to the next
-  /// (NlpSolver::setHessianGuess), and variables fixed by their bounds leave the QP.
+  /// (WarmStart::hessian), and variables fixed by their bounds leave the QP.
   Sqp
 };
 
@@ -125,9 +128,18 @@ struct NlpSolverOptions {
   std::string validate() const;  ///< empty when valid
 };
 
-/// Ipopt with a limited-memory Hessian, vleader's SQP or SLSQP (options.algorithm); the Ipopt application is
-/// created once and reused across solves (docs/dependencies.md: ~5 ms fixed overhead otherwise). Not thread-safe:
-/// one solver per thread.
+/// Where a solve starts: the point and, for vleader's SQP, the quasi-Newton matrix a previous
+/// solve of a similar problem ended with (SolveSummary::hessian; an MPC step hands it to the
+/// next). Other backends use x only.
+struct WarmStart {
+  Eigen::VectorXd x;
+  Eigen::MatrixXd hessian;  ///< n × n, symmetric positive definite; empty: a cold start
+};
+
+/// Ipopt with a limited-memory Hessian, vleader's SQP or SLSQP (options.algorithm). Each
+/// backend is made on first use and kept: the Ipopt application only when Ipopt runs (first
+/// choice or retry), then reused across solves (docs/dependencies.md: ~5 ms fixed overhead
+/// otherwise). Not thread-safe: one solver per thread.
 class NlpSolver {
  public:
   explicit NlpSolver(NlpSolverOptions options = {});
@@ -135,22 +147,15 @@ class NlpSolver {
   NlpSolver(const NlpSolver&) = delete;
   NlpSolver& operator=(const NlpSolver&) = delete;
 
-  SolveSummary solve(const NlpProblem& problem, const Eigen::VectorXd& x0);
+  SolveSummary solve(const NlpProblem& problem, const WarmStart& start);
+  SolveSummary solve(const NlpProblem& problem, const Eigen::VectorXd& x0);  ///< a cold start at x0
   const NlpSolverOptions& options() const { return options_; }
   void setOptions(const NlpSolverOptions& options);
 
-  /// Sqp only: the quasi-Newton matrix (n × n, symmetric positive definite) the next
-  /// solve starts from instead of the identity; used once. Empty: the identity.
-  void setHessianGuess(Eigen::MatrixXd hessian) { hessian_guess_ = std::move(hessian); }
-  /// Sqp only: the quasi-Newton matrix at the end of the last solve (empty otherwise).
-  const Eigen::MatrixXd& lastHessian() const { return last_hessian_; }
-
  private:
-  SolveSummary solveInteriorPoint(const NlpProblem& problem, const Eigen::VectorXd& x0);
   struct Impl;
   NlpSolverOptions options_;
   std::unique_ptr<Impl> impl_;
-  Eigen::MatrixXd hessian_guess_, last_hessian_;
 };
 
 /// Largest violation of bounds and constraints at x (0 when feasible).

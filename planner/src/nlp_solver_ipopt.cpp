@@ -1,0 +1,219 @@
+// The Ipopt backend (private): an Ipopt::TNLP over vleader::NlpProblem, and the Ipopt
+// application, created once per backend and reused across solves (docs/dependencies.md: ~5 ms of
+// fixed overhead otherwise).
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "nlp_backends.hpp"
+
+namespace vleader {
+
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+class TnlpAdapter : public Ipopt::TNLP {
+ public:
+  TnlpAdapter(const NlpProblem& p, const Eigen::VectorXd& x0) : p_(p), x0_(x0) {
+    p_.bounds(xl_, xu_, gl_, gu_);
+    best_ = x0;
+  }
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
+    n = p_.numVariables();
+    m = p_.numConstraints();
+    nnz_jac = static_cast<Index>(p_.jacobianStructure().size());
+    nnz_h = 0;
+    style = C_STYLE;
+    return true;
+  }
+  bool get_bounds_info(Index n, Number* xl, Number* xu, Index m, Number* gl, Number* gu) override {
+    for (Index i = 0; i < n; ++i) {
+      xl[i] = xl_[i];
+      xu[i] = xu_[i];
+    }
+    for (Index i = 0; i < m; ++i) {
+      gl[i] = gl_[i];
+      gu[i] = gu_[i];
+    }
+    return true;
+  }
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*, Index,
+                          bool init_lambda, Number*) override {
+    if (init_z || init_lambda) return false;
+    // Start strictly inside the bounds (Ipopt pushes otherwise, and we control how).
+    for (Index i = 0; i < n; ++i) x[i] = std::clamp(x0_[i], xl_[i], xu_[i]);
+    return init_x;
+  }
+  bool eval_f(Index n, const Number* x, bool new_x, Number& f) override {
+    if (!update(n, x, new_x)) return false;
+    f = eval_.f;
+    return std::isfinite(f);
+  }
+  bool eval_grad_f(Index n, const Number* x, bool new_x, Number* g) override {
+    if (!update(n, x, new_x)) return false;
+    for (Index i = 0; i < n; ++i) g[i] = eval_.grad[i];
+    return true;
+  }
+  bool eval_g(Index n, const Number* x, bool new_x, Index m, Number* g) override {
+    if (!update(n, x, new_x)) return false;
+    for (Index i = 0; i < m; ++i) g[i] = eval_.g[i];
+    return eval_.g.allFinite();
+  }
+  bool eval_jac_g(Index n, const Number* x, bool new_x, Index, Index nele, Index* irow, Index* jcol,
+                  Number* values) override {
+    if (values == nullptr) {
+      const auto& s = p_.jacobianStructure();
+      for (Index k = 0; k < nele; ++k) {
+        irow[k] = s[k].first;
+        jcol[k] = s[k].second;
+      }
+      return true;
+    }
+    if (!update(n, x, new_x)) return false;
+    for (Index k = 0; k < nele; ++k) values[k] = eval_.jac_values[k];
+    return true;
+  }
+  bool eval_h(Index, const Number*, bool, Number, Index, const Number*, bool, Index, Index*, Index*,
+              Number*) override {
+    return false;  // limited-memory Hessian
+  }
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number inf_pr, Number, Number, Number,
+                             Number, Number, Number, Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    (void)inf_pr;
+    return true;
+  }
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index,
+                         const Number*, const Number*, Number obj, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    best_ = Eigen::Map<const Eigen::VectorXd>(x, n);
+    final_obj_ = obj;
+  }
+
+  Eigen::VectorXd best_;
+  double final_obj_ = 0.0;
+
+ private:
+  bool update(Index n, const Number* x, bool new_x) {
+    if (new_x || !have_) {
+      x_ = Eigen::Map<const Eigen::VectorXd>(x, n);
+      p_.evaluate(x_, true, eval_);
+      have_ = true;
+      best.offer(x_, eval_, xl_, xu_, gl_, gu_);
+    }
+    return std::isfinite(eval_.f);
+  }
+
+ public:
+  BestFeasible best;
+
+ private:
+  const NlpProblem& p_;
+  Eigen::VectorXd x0_, xl_, xu_, gl_, gu_, x_;
+  NlpEvaluation eval_;
+  bool have_ = false;
+};
+
+SolveStatus mapStatus(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded:
+      return SolveStatus::Success;
+    case Ipopt::Solved_To_Acceptable_Level:
+      return SolveStatus::AcceptableLevel;
+    case Ipopt::Infeasible_Problem_Detected:
+      return SolveStatus::Infeasible;
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return SolveStatus::MaxIterations;
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return SolveStatus::MaxTime;
+    case Ipopt::Restoration_Failed:
+    case Ipopt::Error_In_Step_Computation:
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+    case Ipopt::Diverging_Iterates:
+    case Ipopt::Invalid_Number_Detected:
+      return SolveStatus::NumericalFailure;
+    case Ipopt::Invalid_Problem_Definition:
+    case Ipopt::Invalid_Option:
+    case Ipopt::Not_Enough_Degrees_Of_Freedom:
+      return SolveStatus::InvalidProblem;
+    default:
+      return SolveStatus::Other;
+  }
+}
+
+// Limited-memory Hessian (the problems give first derivatives only), adaptive barrier.
+class IpoptBackend final : public NlpBackend {
+ public:
+  IpoptBackend() : app_(IpoptApplicationFactory()) {
+    auto o = app_->Options();
+    o->SetIntegerValue("print_level", 0);  // the library stays quiet
+    o->SetStringValue("sb", "yes");        // no banner
+    o->SetStringValue("hessian_approximation", "limited-memory");
+    o->SetIntegerValue("limited_memory_max_history", 20);
+    o->SetStringValue("mu_strategy", "adaptive");
+    // MUMPS' default workspace (mumps_mem_percent 1000 %) is allocated and freed at every
+    // factorisation; for our small sparse systems it dominated the solve time.
+    o->SetIntegerValue("mumps_mem_percent", 5);
+    app_->Initialize();
+  }
+
+  SolveSummary solve(const NlpProblem& problem, const WarmStart& start, const NlpSolverOptions& options) override {
+    const auto t0 = std::chrono::steady_clock::now();
+    applyOptions(options);
+    const Eigen::VectorXd& x0 = start.x;
+    Ipopt::SmartPtr<TnlpAdapter> tnlp = new TnlpAdapter(problem, x0);
+    const Ipopt::ApplicationReturnStatus rs = app_->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
+    SolveSummary s;
+    s.status = mapStatus(rs);
+    s.x = tnlp->best_;
+    if (s.x.size() != x0.size()) s.x = x0;
+    // Not converged, or converged to a worse or infeasible point: the best feasible iterate wins.
+    s.x = tnlp->best.choose(problem, s.x);
+    if (IsValid(app_->Statistics())) s.iterations = app_->Statistics()->IterationCount();
+    NlpEvaluation e;
+    problem.evaluate(s.x, false, e);
+    s.cost = e.f;
+    s.max_violation = maxViolation(problem, s.x);
+    s.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    s.message = std::string("ipopt: ") + toString(s.status) + " after " + std::to_string(s.iterations) +
+                " iterations, max violation " + std::to_string(s.max_violation);
+    s.stopped_by = "ipopt";
+    return s;
+  }
+
+ private:
+  void applyOptions(const NlpSolverOptions& options) {
+    auto o = app_->Options();
+    o->SetIntegerValue("max_iter", options.max_iterations);
+    o->SetNumericValue("tol", options.tolerance);
+    // `acceptable` is a KKT level (Ipopt's scaled NLP error), never mere stagnation.
+    o->SetNumericValue("acceptable_tol", options.acceptable_tolerance);
+    o->SetIntegerValue("acceptable_iter", 5);
+    o->SetNumericValue("constr_viol_tol", options.constraint_tolerance);
+    o->SetNumericValue("acceptable_constr_viol_tol", options.constraint_tolerance);
+    o->SetNumericValue("max_cpu_time", options.max_cpu_time);
+    o->SetNumericValue("bound_relax_factor", options.bound_relax);
+    o->SetStringValue("derivative_test", options.check_derivatives ? "first-order" : "none");
+    // A warm start is near the optimum: little push off the bounds, a small initial barrier.
+    const bool warm = options.warm_start;
+    o->SetNumericValue("bound_push", warm ? 1e-6 : 1e-2);
+    o->SetNumericValue("bound_frac", warm ? 1e-6 : 1e-2);
+    o->SetNumericValue("mu_init", warm ? 1e-3 : 1e-1);
+  }
+
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
+};
+
+}  // namespace
+
+std::unique_ptr<NlpBackend> makeIpoptBackend() { return std::make_unique<IpoptBackend>(); }
+
+}  // namespace vleader
