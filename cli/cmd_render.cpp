@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "command.hpp"
+#include "vleader/common/figure_defaults.hpp"
 #include "vleader/render/figures.hpp"
 #include "vleader/render/result_data.hpp"
 
@@ -13,10 +14,10 @@ namespace {
 
 struct RenderArgs {
   std::string dir;
-  int width = 1280;
-  int height = 800;
-  double azimuth = -60.0;
-  double elevation = 28.0;
+  int width = kFigureWidth;  // a scenario's render defaults: `run` drew the same
+  int height = kFigureHeight;
+  double azimuth = kFigureAzimuthDeg;
+  double elevation = kFigureElevationDeg;
   int snapshots = 5;
 };
 

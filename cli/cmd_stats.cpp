@@ -1,8 +1,6 @@
 // `vleader stats SCENARIO -o DIR` (thesis 6.6, Table 6, figures 24-27) and `vleader stats-merge`.
 // Output files and the resume rule: docs/statistics.md.
 
-#include <unistd.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -22,12 +20,7 @@
 #include "vleader/scenarios/scenario_loader.hpp"
 #include "vleader/scenarios/statistics.hpp"
 
-#if __has_include("vleader/render/plot.hpp")
-#include "vleader/render/plot.hpp"
-#define VLEADER_STATS_FIGURES 1
-#else
-#define VLEADER_STATS_FIGURES 0
-#endif
+#include "vleader/render/stats_figures.hpp"
 
 namespace vleader::cli {
 namespace {
@@ -38,77 +31,27 @@ InputError usage(const std::string& what) { return InputError(InputLocation{}, w
 
 // --- figures (thesis figures 24-27) ---------------------------------------------------------
 
-#if VLEADER_STATS_FIGURES
-void writeFigureAtomically(const render::FigureSpec& f, const std::string& path) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + ".png";
-  render::writeFigure(f, tmp);
-  fs::rename(tmp, path);
-}
-
-void writeBoxPlot(const std::string& path, const std::string& title, const std::string& y_label,
-                  const std::vector<StatsRunResult>& results, const std::vector<double>& weights,
-                  double (*value)(const StatsRunResult&)) {
-  render::BoxPlot p;
-  p.title = title;
-  p.x_label = "rotation maneuver penalty weight";
-  p.y_label = y_label;
-  p.whisker = 1.5;
-  for (double w : weights) {
-    render::BoxGroup g;
-    g.label = formatWeight(w);
-    for (const auto& r : results)
-      if (formatWeight(r.weight) == g.label && r.feasible && std::isfinite(value(r)))
-        g.values.push_back(value(r));
-    p.groups.push_back(std::move(g));
-  }
-  render::FigureSpec f;
-  f.width = 1280;
-  f.height = 800;
-  f.panels.push_back(p);
-  writeFigureAtomically(f, path);
-}
-
-std::vector<Eigen::Vector3d> pathPoints(const Pose& start, const std::vector<ControlElement>& elements,
-                                        const StatsProblem& problem, const Scenario& s) {
-  std::vector<Eigen::Vector3d> pts;
-  for (const auto& t : timedSamples(start, elements, problem.formation.migration, 0.05, 0.0,
-                                    s.limits.accel_max, s.planner.migration_time))
-    pts.push_back(t.pose.position);
-  return pts;
-}
-
 /// Four runs (0-3, or the first four of a shard) at the middle weight, solved again: a run is a
 /// pure function of (seed, run, weight), so this is the run of runs.csv.
 void writeExamples(const std::string& path, const Scenario& s, const StatsBatch& b, const std::vector<int>& runs) {
   const StatsProblem problem = prepareStatistics(s);
   const double weight = b.weights[b.weights.size() / 2];
   LeaderPlanner planner;
-  render::FigureSpec f;
-  f.width = 1600;
-  f.height = 1200;
-  f.columns = 2;
-  f.title = "Generated scenarios (rotation weight " + formatWeight(weight) + ")";
-  const Pose start{s.start.position, s.start.yaw};
+  std::vector<render::StatsExample> examples;
   for (int run : runs) {
     const StatsRunDetail d = solveStatsRun(s, problem, planner, b.seed, run, weight);
-    render::MapView v;
-    v.title =
-        "run " + std::to_string(run) + ": " + std::to_string(d.result.rotation_maneuvers) +
-        (d.result.rotation_maneuvers == 1 ? " maneuver" : " maneuvers");
-    v.obstacles = d.obstacles;
-    v.paths.push_back({"initial", pathPoints(start, problem.initial, problem, s), render::colors::kInitial,
-                       2.0, render::LineStyle::Solid});
-    if (!d.optimised.empty())
-      v.paths.push_back({"optimised", pathPoints(start, d.optimised, problem, s), render::colors::kOptimised,
-                         2.0, render::LineStyle::Solid});
-    v.points.push_back(
-        {"start", s.start.position, render::MarkerShape::FilledCircle, render::colors::kBlack});
-    v.points.push_back({"goal", s.goal, render::MarkerShape::Star, render::colors::kBlack});
-    f.panels.push_back(v);
+    render::StatsExample e;
+    e.run = run;
+    e.rotation_maneuvers = d.result.rotation_maneuvers;
+    e.obstacles = d.obstacles;
+    e.initial_path = statsLeaderPath(s, problem, problem.initial);
+    if (!d.optimised.empty()) e.optimised_path = statsLeaderPath(s, problem, d.optimised);
+    e.start = s.start.position;
+    e.goal = s.goal;
+    examples.push_back(std::move(e));
   }
-  writeFigureAtomically(f, path);
+  render::writeStatsExamples(path, weight, examples);
 }
-#endif
 
 // --- outputs ------------------------------------------------------------------------------------
 
@@ -126,13 +69,7 @@ int writeOutputs(const std::string& dir, const StatsBatch& b, std::vector<StatsR
   writeStatsTableMarkdown(dir + "/table.md", table);
   writeBatchJson(dir + "/batch.json", b);
   if (figures) {
-#if VLEADER_STATS_FIGURES
-    writeBoxPlot(dir + "/box_min_obstacle_distance.png", "Minimal distance to obstacles", "distance [m]",
-                 results, b.weights, [](const StatsRunResult& r) { return r.min_obstacle_distance; });
-    writeBoxPlot(dir + "/box_time_of_flight.png", "Time of flight", "time of flight [s]", results, b.weights,
-                 [](const StatsRunResult& r) { return r.time_of_flight; });
-    writeBoxPlot(dir + "/box_curvature.png", "Trajectory curvature", "curvature [rad]", results, b.weights,
-                 [](const StatsRunResult& r) { return r.curvature; });
+    render::writeStatsBoxPlots(dir, results, b.weights);
     std::vector<int> example_runs;
     for (const auto& r : results)
       if (example_runs.size() < 4 && (example_runs.empty() || example_runs.back() != r.run))
@@ -142,9 +79,6 @@ int writeOutputs(const std::string& dir, const StatsBatch& b, std::vector<StatsR
     } catch (const InputError& e) {
       info(g, std::string("stats: no examples figure: ") + e.what());
     }
-#else
-    info(g, "stats: this build has no plot primitives; figures skipped");
-#endif
   }
   int infeasible = 0;
   for (const auto& r : results) infeasible += r.feasible ? 0 : 1;

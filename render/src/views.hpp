@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "hull.hpp"
+#include "vleader/common/figure_defaults.hpp"
 #include "layout.hpp"
 
 namespace vleader::render::detail {
@@ -81,8 +82,8 @@ struct SceneContent {
 struct ViewOptions {
   std::string title;
   bool legend = true;
-  double azimuth_deg = -60;
-  double elevation_deg = 28;
+  double azimuth_deg = kFigureAzimuthDeg;
+  double elevation_deg = kFigureElevationDeg;
 };
 
 void drawTopView(Canvas& c, const Style& st, const SceneContent& scene, const Rect& area,

@@ -221,6 +221,16 @@ RandomObstacles randomObstacles(const StatisticsSpec& spec, const StatsProblem& 
   return out;
 }
 
+std::vector<Eigen::Vector3d> statsLeaderPath(const Scenario& s, const StatsProblem& problem,
+                                             const std::vector<ControlElement>& elements) {
+  std::vector<Eigen::Vector3d> pts;
+  const Pose start{s.start.position, s.start.yaw};
+  for (const auto& t : timedSamples(start, elements, problem.formation.migration, 0.05, 0.0, s.limits.accel_max,
+                                    s.planner.migration_time))
+    pts.push_back(t.pose.position);
+  return pts;
+}
+
 StatsRunDetail solveStatsRun(const Scenario& s, const StatsProblem& problem, LeaderPlanner& planner,
                              std::uint64_t seed, int run, double weight) {
   StatsRunDetail d;

@@ -6,15 +6,16 @@
 #include <vector>
 
 #include "vleader/render/result_data.hpp"
+#include "vleader/common/figure_defaults.hpp"
 #include "vleader/scene/obstacle.hpp"
 
 namespace vleader::render {
 
 struct FigureOptions {
-  int width = 1280;
-  int height = 800;
-  double azimuth_deg = -60.0;   ///< camera direction about +Z, from +X (matplotlib's azim)
-  double elevation_deg = 28.0;  ///< above the horizon
+  int width = kFigureWidth;
+  int height = kFigureHeight;
+  double azimuth_deg = kFigureAzimuthDeg;      ///< camera direction about +Z, from +X (matplotlib's azim)
+  double elevation_deg = kFigureElevationDeg;  ///< above the horizon
   int snapshots = 5;            ///< robot glyphs at this many evenly spaced times (plus maneuvers)
   // Which figures to draw (each still needs its data).
   bool flight_3d = true;
@@ -32,12 +33,12 @@ struct FigureOptions {
 std::vector<std::string> renderResultFigures(const ResultData& data, const FigureOptions& options,
                                              const std::string& out_dir);
 
-struct PreviewOptions {
-  int width = 1280;
-  int height = 640;
+struct PreviewOptions {  // two panels side by side: twice as wide as high
+  int width = kFigureWidth;
+  int height = kFigureWidth / 2;
   std::string title = "Imported map";
-  double azimuth_deg = -60.0;
-  double elevation_deg = 30.0;
+  double azimuth_deg = kFigureAzimuthDeg;
+  double elevation_deg = kFigureElevationDeg;
 };
 
 /// The import preview: top view and perspective of the hulls side by side, written to `png_path`.

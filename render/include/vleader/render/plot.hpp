@@ -9,6 +9,7 @@
 #include <variant>
 #include <vector>
 
+#include "vleader/common/figure_defaults.hpp"
 #include "vleader/render/image.hpp"
 #include "vleader/scene/obstacle.hpp"
 
@@ -118,16 +119,16 @@ struct MapView {
   Color obstacle_fill = colors::kObstacle;
   Color obstacle_edge = colors::kObstacleEdge;
   bool perspective = false;  ///< false: top view; true: 3D perspective
-  double azimuth_deg = -60.0;
-  double elevation_deg = 30.0;
+  double azimuth_deg = kFigureAzimuthDeg;
+  double elevation_deg = kFigureElevationDeg;
 };
 
 using Panel = std::variant<LinePlot, BoxPlot, MapView>;
 
 /// A figure: a title and panels laid out row by row in `columns` columns.
 struct FigureSpec {
-  int width = 1280;
-  int height = 800;
+  int width = kFigureWidth;
+  int height = kFigureHeight;
   std::string title;
   int columns = 1;
   std::vector<Panel> panels;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "vleader/common/figure_defaults.hpp"
 #include "vleader/planner/formation.hpp"
 #include "vleader/planner/planner_settings.hpp"
 #include "vleader/scene/obstacle.hpp"
@@ -55,9 +56,9 @@ struct SimulationSpec {
 };
 
 struct RenderSpec {
-  int width = 1600, height = 1000;
+  int width = kFigureWidth, height = kFigureHeight;
   std::vector<std::string> views = {"perspective", "top"};
-  double azimuth_deg = -60.0, elevation_deg = 35.0;
+  double azimuth_deg = kFigureAzimuthDeg, elevation_deg = kFigureElevationDeg;
 };
 
 /// What a random obstacle of the statistical analysis is placed near (thesis 6.6: where it can

@@ -78,6 +78,11 @@ struct StatsRunDetail {
 StatsRunDetail solveStatsRun(const Scenario& s, const StatsProblem& problem, LeaderPlanner& planner,
                              std::uint64_t seed, int run, double weight);
 
+/// The leader's path along `elements` from the scenario's start, sampled every 0.05 s with the
+/// migrations of its maneuvers (for figures).
+std::vector<Eigen::Vector3d> statsLeaderPath(const Scenario& s, const StatsProblem& problem,
+                                             const std::vector<ControlElement>& elements);
+
 struct StatsOptions {
   int runs = 300;
   std::vector<double> weights = {0, 25, 50, 75, 150, 300, 1000};
