@@ -216,7 +216,8 @@ FormationGeometry prepareFormation(const FormationSpec& spec) {
                                   std::to_string(c.norm()) +
                                   " m from the migration circle's centre must exceed half " +
                                   "the largest follower distance " + std::to_string(half) +
-                                  " m, with the centre behind the leader (p > 0)");
+                                  " m, with the centre behind the leader (p > 0); or give formation." +
+                                  "safety_radius r_s to place the leader d_max/2 + r_s ahead of the centre");
   }
   g.circle_radius = c.norm();
   g.migration.center_offset = c;

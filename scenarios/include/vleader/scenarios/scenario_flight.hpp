@@ -1,0 +1,22 @@
+#pragma once
+// A scenario's closed-loop flight: its inputs from the scenario, and its outcome judged against
+// the scenario's rules (`vleader run`, the benchmarks).
+
+#include "vleader/planner/formation_flight.hpp"
+#include "vleader/results/metrics_file.hpp"
+#include "vleader/scenarios/scenario.hpp"
+
+namespace vleader {
+
+/// The closed loop's inputs: start and goal checked against every obstacle, the formation, the
+/// initial trajectory built and checked against the obstacles known at the start (InputError
+/// naming the scenario's key otherwise), the settings copied.
+FlightSetup scenarioFlightSetup(const Scenario& s);
+
+/// metrics.json of a flight (docs/outputs.md). `status` is "success" only when the formation
+/// reached the goal in place with clearance (leader and followers, 1 mm of round-off) and
+/// separation kept; a flight that reached the goal but broke one says which
+/// (`clearance_violated`, `separation_violated`); one that did not, why it ended.
+FlightMetrics scenarioFlightMetrics(const Scenario& s, const FlightResult& r);
+
+}  // namespace vleader

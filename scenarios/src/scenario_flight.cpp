@@ -1,0 +1,71 @@
+#include "vleader/scenarios/scenario_flight.hpp"
+
+#include "vleader/scenarios/scenario_setup.hpp"
+#include "vleader/scene/distance_field.hpp"
+
+namespace vleader {
+
+FlightSetup scenarioFlightSetup(const Scenario& s) {
+  const DistanceField all(s.obstacles);
+  checkStartAndGoal(s, all);
+  FlightSetup fs;
+  fs.formation = scenarioFormation(s);
+  // The initial trajectory must avoid the obstacles known at the start.
+  const DistanceField known_field(obstaclesKnownAtStart(s));
+  fs.initial = scenarioInitialTrajectory(s, fs.formation, known_field, &fs.variable_elements);
+  checkInitialTrajectory(s, fs.formation, known_field, fs.initial);
+  fs.start = Pose{s.start.position, s.start.yaw};
+  fs.goal = s.goal;
+  fs.goal_tolerance = s.goal_tolerance;
+  fs.obstacles = s.obstacles;
+  fs.leader = s.planner;
+  fs.follower = s.follower;
+  fs.limits = s.limits;
+  fs.robot_radius = s.robot_radius;
+  fs.safety_distance = s.safety_distance;
+  fs.min_separation = s.min_separation;
+  fs.max_time = s.simulation.max_time;
+  fs.settle_speed = s.simulation.goal_settle_speed;
+  fs.settle_time = s.simulation.goal_settle_time;
+  fs.break_distance = s.simulation.formation_break_distance;
+  fs.break_time = s.simulation.formation_break_time;
+  return fs;
+}
+
+FlightMetrics scenarioFlightMetrics(const Scenario& s, const FlightResult& r) {
+  const bool reached = r.status == FlightStatus::ReachedGoal;
+  const bool clear = r.min_obstacle_distance >= s.safety_distance - 1e-3 &&
+                     r.min_leader_obstacle_distance >= s.safety_distance - 1e-3;
+  const bool separated = r.min_inter_robot_distance >= s.min_separation - 1e-3;
+  FlightMetrics m;
+  m.status = reached && clear && separated
+                 ? "success"
+                 : (reached ? (clear ? "separation_violated" : "clearance_violated") : toString(r.status));
+  m.status_message = r.status_message;
+  m.reached_goal = reached;
+  m.time_of_flight = r.time_of_flight;
+  m.steps = r.steps;
+  m.min_obstacle_distance = r.min_obstacle_distance;
+  m.min_leader_obstacle_distance = r.min_leader_obstacle_distance;
+  m.min_inter_robot_distance = r.min_inter_robot_distance;
+  m.max_deviation = r.follower_max_deviation;
+  m.max_formation_deviation = r.max_deviation;
+  m.deviation_bound = s.follower.max_deviation;
+  m.formation_break_distance = s.simulation.formation_break_distance;
+  m.formation_break_time = s.simulation.formation_break_time;
+  m.final_leader_goal_distance = r.final_leader_goal_distance;
+  m.final_formation_goal_distance = r.final_formation_goal_distance;
+  m.rotation_maneuvers = r.rotation_maneuvers;
+  m.curvature = r.curvature;
+  m.leader_solve_ms = SolveTimes::of(r.leader_solve_ms);
+  m.follower_solve_ms = SolveTimes::of(r.follower_solve_ms);
+  m.leader_solves = static_cast<int>(r.leader_solve_ms.size());
+  m.leader_fallbacks = r.leader_fallbacks;
+  m.follower_fallbacks = r.follower_fallbacks;
+  m.follower_solver_failures = r.follower_solver_failures;
+  m.safety_distance = s.safety_distance;
+  m.min_separation = s.min_separation;
+  return m;
+}
+
+}  // namespace vleader
