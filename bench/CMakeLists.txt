@@ -10,3 +10,8 @@ foreach(b ${_benches})
     VLEADER_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
   vleader_warnings(${n})
 endforeach()
+
+# The scaling figure of docs/performance.md from scripts/scaling-benchmark's CSV (not a benchmark).
+add_executable(scaling_plot ${CMAKE_CURRENT_SOURCE_DIR}/scaling_plot.cpp)
+target_link_libraries(scaling_plot PRIVATE vleader::render)
+vleader_warnings(scaling_plot)
