@@ -15,3 +15,5 @@ endforeach()
 add_executable(scaling_plot ${CMAKE_CURRENT_SOURCE_DIR}/scaling_plot.cpp)
 target_link_libraries(scaling_plot PRIVATE vleader::render)
 vleader_warnings(scaling_plot)
+# bench_scaling's generated scenarios are the long-flight test's too.
+target_include_directories(bench_scaling PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
