@@ -1,5 +1,7 @@
 #include "vleader/planner/follower_problem.hpp"
 
+#include "smooth_terms.hpp"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -21,12 +23,6 @@ constexpr double kMinNorm = 1e-9;    // robots closer than this: no direction fo
 
 // Element variable of each follower variable (column 5j + kElementVar[q] -> 3j + q).
 constexpr int kElementVar[kFollowerVars] = {kVt, kVn, kOmega};
-
-double smoothAbs(double v, double eps, double* d) {
-  const double r = std::sqrt(v * v + eps * eps);
-  if (d) *d = v / r;
-  return r - eps;
-}
 
 // Row counts, in the order of the constraint vector.
 struct Layout {
@@ -91,8 +87,8 @@ class FollowerEvaluation {
     const auto& W = setup_.settings.weights;
     obstacleRows();
     separationRows();
-    const double obstacle_term = std::log1p(lse_sum_) / kSmoothMaxK;
-    if (deriv_) out_.grad += (W.obstacle / (1.0 + lse_sum_)) * lse_grad_;
+    const double obstacle_term = smooth_max_.value();
+    if (deriv_) out_.grad += smooth_max_.gradientScale(W.obstacle) * lse_grad_;
     const double formation = deviationRows();
     accelerationRows();
     double curvature = 0.0, control = 0.0;
@@ -118,15 +114,13 @@ class FollowerEvaluation {
   // Element-end samples: P_k at t = Δt·k, k = 1..N (sample index kK − 1).
   int endSample(int j) const { return j * L_.K + L_.K - 1; }
 
-  // Smooth maximum M = (1/k) ln(1 + Σ (e^{k p_i} − 1)) of the penalties, as the leader's (thesis
-  // 4.4), with the other robots counted as obstacles (thesis 4.5).
+  // The smooth maximum of the penalties, as the leader's (thesis 4.4; smooth_terms.hpp), with the
+  // other robots counted as obstacles (thesis 4.5).
   void addPenalty(double clearance, const Eigen::RowVectorXd* dclear, int cols) {
     double dp = 0.0;
     const double p = obstaclePenalty(clearance, setup_.settings.detection_distance, setup_.safety_distance, &dp);
-    if (p <= 0.0) return;
-    const double ek = std::exp(kSmoothMaxK * p);
-    lse_sum_ += ek - 1.0;
-    if (deriv_ && dclear && dp != 0.0) lse_grad_.head(cols) += (ek * dp) * dclear->head(cols).transpose();
+    const double f = smooth_max_.add(p, dp);  // e^{k p} dp/dc; 0 when p ≤ 0 or dp = 0
+    if (deriv_ && dclear && f != 0.0) lse_grad_.head(cols) += f * dclear->head(cols).transpose();
   }
 
   // Obstacle clearance rows, one per sample (thesis 4.5: as the leader's), and their penalties.
@@ -201,7 +195,7 @@ class FollowerEvaluation {
   }
 
   // Acceleration limits between consecutive elements (and from `current`), as the leader's
-  // without the maneuver relaxation: g = a Δt ∓ (u_j − u_{j−1}) ≥ 0.
+  // without the maneuver relaxation (smooth_terms.hpp): g = a Δt ∓ (u_j − u_{j−1}) ≥ 0.
   void accelerationRows() {
     const auto& Lim = setup_.limits;
     const double accel[kFollowerVars] = {Lim.accel_max, Lim.accel_max, Lim.omega_accel_max};
@@ -211,8 +205,8 @@ class FollowerEvaluation {
         const double prev = j == 0 ? cur0[q] : x_[kFollowerVars * (j - 1) + q];
         const double delta = x_[kFollowerVars * j + q] - prev;
         for (int side = 0; side < 2; ++side) {
-          const double sign = side == 0 ? -1.0 : 1.0;
-          out_.g[L_.accel + 6 * j + 2 * q + side] = accel[q] * setup_.dt + sign * delta;
+          const double sign = accelerationSign(side);
+          out_.g[L_.accel + 6 * j + 2 * q + side] = accelerationRow(accel[q], setup_.dt, 0.0, 0.0, side, delta);
           if (deriv_) {
             if (j > 0) out_.jac_values[jv_++] = -sign;  // column 3(j−1)+q, then 3j+q
             out_.jac_values[jv_++] = sign;
@@ -250,7 +244,7 @@ class FollowerEvaluation {
   Eigen::Matrix<double, 3, Eigen::Dynamic> Jpos_;
   Eigen::RowVectorXd drow_;
   Eigen::VectorXd lse_grad_;  // Σ e^{k p_i} dp_i/dx
-  double lse_sum_ = 0.0;
+  SmoothMax smooth_max_{kSmoothMaxK};
   Eigen::Index jv_ = 0;
 };
 

@@ -1,5 +1,7 @@
 #include "vleader/planner/kinematics.hpp"
 
+#include "trajectory_chain.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -119,101 +121,152 @@ Pose migrate(const Pose& pose, double alpha, const MigrationModel& model) {
 
 namespace {
 
-// Migration at element j's start (thesis 5.2.2), with the state Jacobian's chain: the position
-// rows gain dP/dθ · (yaw row); α_j enters position and yaw.
-void migrateWithJacobian(Pose& state, double alpha, int j, const MigrationModel& migration,
-                         Eigen::MatrixXd* Jstate) {
-  if (Jstate) {
-    const Eigen::Vector2d c = migration.center_offset;
-    const Eigen::Vector2d dP_dtheta = (Eigen::Matrix2d::Identity() - rot(alpha)) * drot(state.yaw) * c;
-    const Eigen::Vector2d dP_dalpha = -drot(alpha) * rot(state.yaw) * c;
-    Jstate->row(0) += dP_dtheta.x() * Jstate->row(3);
-    Jstate->row(1) += dP_dtheta.y() * Jstate->row(3);
-    (*Jstate)(0, kElementVars * j + kAlpha) += dP_dalpha.x();
-    (*Jstate)(1, kElementVars * j + kAlpha) += dP_dalpha.y();
-    (*Jstate)(3, kElementVars * j + kAlpha) += 1.0;
+// Migration at element j's start (thesis 5.2.2) in the state Jacobian Js (4 × n, column-major):
+// the position rows gain dP/dθ · (yaw row) over the columns the state depends on (elements
+// 0..j−1), α_j enters position and yaw. Then Jpost(j) is Js's first 5j + 1 columns.
+void migrateJacobian(const Pose& state, double alpha, int j, const MigrationModel& migration, double* Js) {
+  const int before = kElementVars * j;  // columns the state depends on before element j
+  const Eigen::Vector2d c = migration.center_offset;
+  const Eigen::Vector2d dP_dtheta = (Eigen::Matrix2d::Identity() - rot(alpha)) * drot(state.yaw) * c;
+  const Eigen::Vector2d dP_dalpha = -drot(alpha) * rot(state.yaw) * c;
+  for (int k = 0; k < before; ++k) {
+    Js[4 * k] += dP_dtheta.x() * Js[4 * k + 3];
+    Js[4 * k + 1] += dP_dtheta.y() * Js[4 * k + 3];
   }
-  state = migrate(state, alpha, migration);
+  Js[4 * (before + kAlpha)] += dP_dalpha.x();
+  Js[4 * (before + kAlpha) + 1] += dP_dalpha.y();
+  Js[4 * (before + kAlpha) + 3] += 1.0;
 }
 
-// d pose / d x of a pose propagated by τ = frac · Δt_j within element j: propagate's Jacobian Jp
-// chained with the element start's state Jacobian, plus element j's own columns.
-template <typename Block>
-void chainPropagation(const Eigen::Matrix<double, 4, 8>& Jp, const Eigen::MatrixXd& Jstate, int j, double frac,
-                      Block&& block) {
-  block = Jp.leftCols<4>() * Jstate;
-  block.col(kElementVars * j + kVt) += Jp.col(4);
-  block.col(kElementVars * j + kVn) += Jp.col(5);
-  block.col(kElementVars * j + kOmega) += Jp.col(6);
-  block.col(kElementVars * j + kDt) += Jp.col(7) * frac;
+// The state Jacobian at element j's end from propagate's Jacobian there (jp, 4 × 8 column-major:
+// J(r, i) = jp[4i + r]): Js = J4 · Jpost(j) on Jpost's columns, propagate's own columns in element
+// j's (v_t, v_n, ω, Δt) columns (thesis 4.3; the end is fraction 1 of the element).
+void endJacobian(const double* jp, const double* P, int j, double* Js) {
+  const int before = kElementVars * j;
+  for (int q = 0; q <= before; ++q)
+    for (int r = 0; r < 4; ++r)
+      Js[4 * q + r] =
+          jp[r] * P[4 * q] + jp[4 + r] * P[4 * q + 1] + jp[8 + r] * P[4 * q + 2] + jp[12 + r] * P[4 * q + 3];
+  for (int r = 0; r < 4; ++r) {
+    Js[4 * (before + kVt) + r] = jp[16 + r];
+    Js[4 * (before + kVn) + r] = jp[20 + r];
+    Js[4 * (before + kOmega) + r] = jp[24 + r];
+    Js[4 * (before + kDt) + r] = jp[28 + r];
+  }
+}
+
+// Sizes the chain's buffers for E elements (resize, so a reused chain allocates once).
+void prepareChain(int E, const ChainOptions& opt, TrajectoryChain& chain) {
+  const int K = opt.samples_per_element;
+  const int S = E * K + (opt.include_start ? 1 : 0);
+  chain.samples_per_element = K;
+  chain.include_start = opt.include_start;
+  chain.poses.resize(S);
+  chain.alpha_sum.resize(S);
+  chain.post_poses.resize(E);
+  chain.migrates.resize(E);
+  if (!opt.jacobian) return;
+  chain.jp.resize(32 * static_cast<size_t>(S));
+  chain.jac_post.resize(postOffset(E));
+  chain.jac_state.assign(4 * static_cast<size_t>(kElementVars) * E, 0.0);
 }
 
 }  // namespace
 
-SampledTrajectory sampleTrajectory(const Pose& start, const std::vector<ControlElement>& elements,
-                                   const MigrationModel& migration, const SamplingOptions& opt) {
-  const int E = static_cast<int>(elements.size());
-  const int K = opt.samples_per_element;
-  const int S = E * K + (opt.include_start ? 1 : 0);
-  SampledTrajectory out;
-  out.poses.reserve(S);
-  out.element.reserve(S);
-  out.time.reserve(S);
-  out.alpha_sum.reserve(S);
-  out.has_jacobian = opt.jacobian;
-  if (opt.jacobian) out.jacobian.setZero(4 * S, kElementVars * E);
-
-  // State and its Jacobian (4 × 5E) with respect to all variables.
+// Forward mode along the elements: migration at each element's start (thesis 5.2.2), then the
+// samples of the closed-form motion (thesis 4.3), the element's end starting the next element.
+void sampleChain(const Pose& start, const std::vector<ControlElement>& elements, const MigrationModel& migration,
+                 const ChainOptions& opt, TrajectoryChain& chain) {
+  const int E = static_cast<int>(elements.size()), K = opt.samples_per_element;
+  prepareChain(E, opt, chain);
+  double* Js = chain.jac_state.data();  // 4 × n column-major; columns past the current element stay 0
   Pose state = start;
-  Eigen::MatrixXd Jstate;
-  if (opt.jacobian) Jstate.setZero(4, kElementVars * E);
-  double t0 = 0.0, alpha_sum = 0.0;
-  int row = 0;
+  double alpha_sum = 0.0;
   Eigen::Matrix<double, 4, 8> Jp;
-  auto push = [&](const Pose& p, int j, double t) {
-    out.poses.push_back(p);
-    out.element.push_back(j);
-    out.time.push_back(t);
-    out.alpha_sum.push_back(alpha_sum);
-    row += 4;
-  };
-
+  int s = 0;
   for (int j = 0; j < E; ++j) {
     const ControlElement& e = elements[j];
     if (opt.migrations) {
-      migrateWithJacobian(state, e.alpha, j, migration, opt.jacobian ? &Jstate : nullptr);
+      if (opt.jacobian) migrateJacobian(state, e.alpha, j, migration, Js);
+      state = migrate(state, e.alpha, migration);
       alpha_sum += e.alpha;
     }
-    if (j == 0 && opt.include_start) {
-      if (opt.jacobian) out.jacobian.middleRows(row, 4) = Jstate;
-      push(state, 0, 0.0);
-    }
-    for (int k = 1; k <= K; ++k) {
-      const double frac = static_cast<double>(k) / K;
-      const double tau = e.dt * frac;
-      Pose p;
+    if (opt.jacobian) std::copy(Js, Js + 4 * (kElementVars * j + 1), chain.jac_post.data() + postOffset(j));
+    chain.post_poses[j] = state;
+    chain.migrates[j] = opt.migrations && e.alpha != 0.0;
+    if (j == 0 && opt.include_start) {  // the start pose (after a first-element migration): J4 = I
+      chain.poses[0] = state;
+      chain.alpha_sum[0] = alpha_sum;
       if (opt.jacobian) {
-        p = propagate(state, e.vt, e.vn, e.omega, tau, Jp);
-        chainPropagation(Jp, Jstate, j, frac, out.jacobian.middleRows(row, 4));
-      } else {
-        p = propagate(state, e.vt, e.vn, e.omega, tau);
+        Jp.setZero();
+        Jp.leftCols<4>().setIdentity();
+        std::copy(Jp.data(), Jp.data() + 32, chain.jp.data());
       }
-      push(p, j, t0 + tau);
+      ++s;
     }
-    // The element's end is its last sample (k = K, frac = 1).
+    for (int k = 1; k <= K; ++k, ++s) {
+      const double tau = e.dt * (static_cast<double>(k) / K);
+      if (opt.jacobian) {
+        chain.poses[s] = propagate(state, e.vt, e.vn, e.omega, tau, Jp);
+        std::copy(Jp.data(), Jp.data() + 32, chain.jp.data() + 32 * s);
+      } else {
+        chain.poses[s] = propagate(state, e.vt, e.vn, e.omega, tau);
+      }
+      chain.alpha_sum[s] = alpha_sum;
+    }
+    // The element's end is its last sample (fraction 1); its Jacobian starts the next element.
     if (K > 0) {
-      state = out.poses.back();
-      if (opt.jacobian) Jstate = out.jacobian.middleRows(row - 4, 4);
+      state = chain.poses[s - 1];
+      if (opt.jacobian) endJacobian(chain.jpOf(s - 1), chain.postOf(j), j, Js);
     } else if (opt.jacobian) {
-      const Pose p = propagate(state, e.vt, e.vn, e.omega, e.dt, Jp);
-      Eigen::MatrixXd Jn(4, kElementVars * E);
-      chainPropagation(Jp, Jstate, j, 1.0, Jn);
-      Jstate = Jn;
-      state = p;
+      state = propagate(state, e.vt, e.vn, e.omega, e.dt, Jp);
+      endJacobian(Jp.data(), chain.postOf(j), j, Js);
     } else {
       state = propagate(state, e.vt, e.vn, e.omega, e.dt);
     }
-    t0 += e.dt;
+  }
+}
+
+// The chain's factors multiplied out per sample: J4(s) · Jpost(j) on Jpost's columns (the same
+// sums as the chain's own step), plus the sample's own columns.
+SampledTrajectory sampleTrajectory(const Pose& start, const std::vector<ControlElement>& elements,
+                                   const MigrationModel& migration, const SamplingOptions& opt) {
+  TrajectoryChain chain;
+  sampleChain(start, elements, migration,
+              {opt.samples_per_element, opt.include_start, opt.migrations, opt.jacobian}, chain);
+  const int E = static_cast<int>(elements.size()), S = static_cast<int>(chain.poses.size());
+  SampledTrajectory out;
+  out.poses = chain.poses;
+  out.alpha_sum = chain.alpha_sum;
+  out.element.resize(S);
+  out.time.resize(S);
+  out.has_jacobian = opt.jacobian;
+  if (opt.jacobian) out.jacobian.setZero(4 * S, kElementVars * E);
+  std::vector<double> t0(E, 0.0);  // each element's start time
+  for (int j = 1; j < E; ++j) t0[j] = t0[j - 1] + elements[j - 1].dt;
+  for (int s = 0; s < S; ++s) {
+    const int j = chain.elementOf(s);
+    const bool start_sample = opt.include_start && s == 0;
+    const double frac = start_sample ? 0.0 : chain.fractionOf(s);
+    out.element[s] = j;
+    out.time[s] = start_sample ? 0.0 : t0[j] + elements[j].dt * frac;
+    if (!opt.jacobian) continue;
+    auto block = out.jacobian.middleRows(4 * s, 4);
+    const double* P = chain.postOf(j);
+    if (start_sample) {
+      for (int r = 0; r < 4; ++r) block(r, kAlpha) = P[r];
+      continue;
+    }
+    const double* jp = chain.jpOf(s);
+    for (int q = 0; q <= kElementVars * j; ++q)
+      for (int r = 0; r < 4; ++r)
+        block(r, q) = jp[r] * P[4 * q] + jp[4 + r] * P[4 * q + 1] + jp[8 + r] * P[4 * q + 2] + jp[12 + r] * P[4 * q + 3];
+    for (int r = 0; r < 4; ++r) {
+      block(r, kElementVars * j + kVt) += jp[16 + r];
+      block(r, kElementVars * j + kVn) += jp[20 + r];
+      block(r, kElementVars * j + kOmega) += jp[24 + r];
+      block(r, kElementVars * j + kDt) += jp[28 + r] * frac;
+    }
   }
   return out;
 }

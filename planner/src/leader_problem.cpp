@@ -5,6 +5,9 @@
 #include <limits>
 #include <stdexcept>
 
+#include "leader_data.hpp"
+#include "smooth_terms.hpp"
+#include "trajectory_chain.hpp"
 #include "vleader/planner/rotation_penalty.hpp"
 #include "vleader/scene/distance_field.hpp"
 #include "vleader/common/constants.hpp"
@@ -28,12 +31,6 @@ constexpr double kFormationReach = 1.0;  // [m]
 // now, near an obstacle) is bounded by its reference value less this: no worse than now.
 constexpr double kFormationSlack = 0.02;  // [m]
 
-double smoothAbs(double v, double eps, double* d) {
-  const double r = std::sqrt(v * v + eps * eps);
-  if (d) *d = v / r;
-  return r - eps;
-}
-
 Eigen::Matrix2d rot2(double a) {
   Eigen::Matrix2d r;
   r << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
@@ -53,9 +50,6 @@ std::vector<int> elementsOfSample(int s, int K, int E) {
   if ((s - 1) % K == K - 1 && j + 1 < E) return {j, j + 1};
   return {j};
 }
-
-// Start of element j's post-migration state Jacobian (4 × (5j + 1)) in Scratch::jac_post.
-size_t postOffset(int j) { return 4 * (static_cast<size_t>(kElementVars) * j * (j - 1) / 2 + j); }
 
 }  // namespace
 
@@ -297,15 +291,37 @@ void LeaderProblem::bounds(Eigen::VectorXd& xl, Eigen::VectorXd& xu, Eigen::Vect
   }
 }
 
-LeaderTerms LeaderProblem::terms(const Eigen::VectorXd& x) const {
+void LeaderDataDeleter::operator()(LeaderData* data) const { delete data; }
+
+LeaderDataPtr LeaderProblem::createData() const { return LeaderDataPtr(new LeaderData()); }
+
+namespace {
+
+// The data object of the NlpProblem overrides: one per thread (the rule in leader_problem.hpp).
+// Its contents never outlive one evaluation, so every LeaderProblem a thread evaluates may share it.
+LeaderData& threadData() {
+  thread_local LeaderData data;
+  return data;
+}
+
+}  // namespace
+
+LeaderTerms LeaderProblem::terms(const Eigen::VectorXd& x) const { return terms(x, threadData()); }
+
+LeaderTerms LeaderProblem::terms(const Eigen::VectorXd& x, LeaderData& data) const {
   LeaderTerms t;
   NlpEvaluation e;
-  evaluateImpl(x, false, e, &t);
+  evaluateImpl(x, false, e, &t, data);
   return t;
 }
 
 void LeaderProblem::evaluate(const Eigen::VectorXd& x, bool derivatives, NlpEvaluation& out) const {
-  evaluateImpl(x, derivatives, out, nullptr);
+  evaluateImpl(x, derivatives, out, nullptr, threadData());
+}
+
+void LeaderProblem::evaluate(const Eigen::VectorXd& x, bool derivatives, NlpEvaluation& out,
+                             LeaderData& data) const {
+  evaluateImpl(x, derivatives, out, nullptr, data);
 }
 
 // The terms of the objective in α alone, w_rot·pen(α) + w_time·s(α)·hover (hover taken as fixed):
@@ -333,139 +349,12 @@ bool LeaderProblem::separableTerms(const Eigen::VectorXd& x, Eigen::VectorXd& gr
   return true;
 }
 
-// The chain rule of sampleTrajectory (kinematics.cpp; keep the two alike), factored: sample s of
-// element j has d(x, y, z, yaw)_s/dx = J4(s) · Jpost(j) + (its own columns), J4 being the first
-// four columns of propagate's Jacobian and Jpost(j) the state's after j's migration. Keeping the
-// factors instead of the product per sample (the library builds full 4 × n blocks, zeros past the
-// sample's element) lets every consumer contract with J4 first: a 4-vector per sample, then one
-// pass over Jpost(j) per element instead of one per sample. The derivative tests check it.
-void LeaderProblem::sampleLeader(const std::vector<ControlElement>& elements, bool jacobian) const {
-  Scratch& sc = scratch_;
-  const int E = numElements(), K = setup_.settings.samples_per_element;
-  sc.poses.resize(num_samples_);
-  sc.alpha_sum.resize(num_samples_);
-  sc.post_poses.resize(E);
-  sc.migrates.resize(E);
-  if (jacobian) {
-    sc.jp.resize(32 * static_cast<size_t>(num_samples_));
-    sc.jac_post.resize(postOffset(E));
-    sc.jac_state.assign(4 * static_cast<size_t>(kElementVars) * E, 0.0);
-  }
-  double* Js = sc.jac_state.data();  // 4 × n column-major; columns past the current element stay 0
-  const MigrationModel& migration = setup_.formation.migration;
-  const Eigen::Vector2d c = migration.center_offset;
-  Pose state = setup_.start;
-  double alpha_sum = 0.0;
-  Eigen::Matrix<double, 4, 8> Jp;
-  int s = 0;
-  for (int j = 0; j < E; ++j) {
-    const ControlElement& e = elements[j];
-    const int before = kElementVars * j;  // columns the state depends on before element j
-    if (jacobian) {                       // migration at the element's start (thesis 5.2.2)
-      const Eigen::Vector2d dP_dtheta = (Eigen::Matrix2d::Identity() - rot2(e.alpha)) * drot2(state.yaw) * c;
-      const Eigen::Vector2d dP_dalpha = -drot2(e.alpha) * rot2(state.yaw) * c;
-      for (int k = 0; k < before; ++k) {
-        Js[4 * k] += dP_dtheta.x() * Js[4 * k + 3];
-        Js[4 * k + 1] += dP_dtheta.y() * Js[4 * k + 3];
-      }
-      Js[4 * (before + kAlpha)] += dP_dalpha.x();
-      Js[4 * (before + kAlpha) + 1] += dP_dalpha.y();
-      Js[4 * (before + kAlpha) + 3] += 1.0;
-      std::copy(Js, Js + 4 * (before + 1), sc.jac_post.data() + postOffset(j));
-    }
-    state = migrate(state, e.alpha, migration);
-    sc.post_poses[j] = state;
-    sc.migrates[j] = e.alpha != 0.0;
-    alpha_sum += e.alpha;
-    if (j == 0) {  // the start pose (after a first-element migration) is sample 0: J4 = I
-      sc.poses[0] = state;
-      sc.alpha_sum[0] = alpha_sum;
-      if (jacobian) {
-        Jp.setZero();
-        Jp.leftCols<4>().setIdentity();
-        std::copy(Jp.data(), Jp.data() + 32, sc.jp.data());
-      }
-      ++s;
-    }
-    if (K < 1) break;  // no samples past the start
-    for (int k = 1; k <= K; ++k, ++s) {
-      const double tau = e.dt * (static_cast<double>(k) / K);
-      if (jacobian) {
-        sc.poses[s] = propagate(state, e.vt, e.vn, e.omega, tau, Jp);
-        std::copy(Jp.data(), Jp.data() + 32, sc.jp.data() + 32 * s);
-      } else {
-        sc.poses[s] = propagate(state, e.vt, e.vn, e.omega, tau);
-      }
-      sc.alpha_sum[s] = alpha_sum;
-    }
-    // The element's end is its last sample (fraction 1); its Jacobian starts the next element.
-    state = sc.poses[s - 1];
-    if (jacobian) {
-      const double* jp = sc.jp.data() + 32 * (s - 1);  // column-major: J(r, i) = jp[4i + r]
-      const double* P = sc.jac_post.data() + postOffset(j);
-      for (int q = 0; q <= before; ++q)
-        for (int r = 0; r < 4; ++r)
-          Js[4 * q + r] = jp[r] * P[4 * q] + jp[4 + r] * P[4 * q + 1] + jp[8 + r] * P[4 * q + 2] +
-                          jp[12 + r] * P[4 * q + 3];
-      for (int r = 0; r < 4; ++r) {
-        Js[4 * (before + kVt) + r] = jp[16 + r];
-        Js[4 * (before + kVn) + r] = jp[20 + r];
-        Js[4 * (before + kOmega) + r] = jp[24 + r];
-        Js[4 * (before + kDt) + r] = jp[28 + r];
-      }
-    }
-  }
-}
-
-// Row value −(1/k) ln(e^{−k cap} + Σ_e e^{−k d_e}) ≤ min(cap, min d_e): conservative like the
-// obstacle rows, continuous as entries come within reach (they enter at d ≈ cap). Entries come
-// from element j's samples, so the Jacobian factors through Jpost(j), plus every α up to j (Σα
-// turns the offsets, thesis 5.2.3).
-void LeaderProblem::formationRows(NlpEvaluation& out, bool deriv, size_t& jv) const {
-  Scratch& sc = scratch_;
-  const int F = static_cast<int>(setup_.formation.offsets.size()), K = setup_.settings.samples_per_element;
-  const double cap = setup_.safety_distance + kFormationReach;
-  const int first_row = formationConstraintIndex();
-  for (int r = 0; r < num_formation_rows_; ++r) {
-    const int j = r / F, cols = kElementVars * (j + 1);
-    auto& en = sc.formation_entries[r];
-    double dmin = cap;
-    for (const auto& e : en) dmin = std::min(dmin, e.distance);
-    double sum = std::exp(-kSoftMinK * (cap - dmin));
-    for (const auto& e : en) sum += std::exp(-kSoftMinK * (e.distance - dmin));
-    out.g[first_row + r] = dmin - std::log(sum) / kSoftMinK;
-    if (!deriv) continue;
-    double* row = out.jac_values.data() + jv;
-    std::fill(row, row + cols, 0.0);
-    jv += cols;
-    double u[4] = {0.0, 0.0, 0.0, 0.0}, alpha = 0.0;
-    for (const auto& e : en) {
-      const double w = std::exp(-kSoftMinK * (e.distance - dmin)) / sum;
-      const double lam[4] = {w * e.lam[0], w * e.lam[1], w * e.lam[2], w * e.lam[3]};
-      // covector's own columns of the sample's element (j), its J4ᵀλ into u.
-      const double* jp = sc.jp.data() + 32 * e.sample;
-      auto dot = [&](int i) {
-        return jp[4 * i] * lam[0] + jp[4 * i + 1] * lam[1] + jp[4 * i + 2] * lam[2] + jp[4 * i + 3] * lam[3];
-      };
-      for (int i = 0; i < 4; ++i) u[i] += dot(i);
-      const double frac = static_cast<double>((e.sample - 1) % K + 1) / K;
-      double* own = row + kElementVars * j;
-      own[kVt] += dot(4);
-      own[kVn] += dot(5);
-      own[kOmega] += dot(6);
-      own[kDt] += dot(7) * frac;
-      alpha += w * e.dA;
-    }
-    const double* P = sc.jac_post.data() + postOffset(j);
-    for (int k = 0; k <= kElementVars * j; ++k, P += 4) row[k] += u[0] * P[0] + u[1] * P[1] + u[2] * P[2] + u[3] * P[3];
-    for (int i = 0; i <= j; ++i) row[kElementVars * i + kAlpha] += alpha;
-  }
-}
 
 // λᵀ d(x, y, z, yaw)_s/dx = (J4(s)ᵀλ)ᵀ Jpost(e) + λᵀ (own columns of e), e the sample's element
-// (sampleLeader): adds J4(s)ᵀλ to e's 4-vector u and the own columns to row.
-void LeaderProblem::covector(int s, const double* lam, double* u, double* row) const {
-  const double* jp = scratch_.jp.data() + 32 * s;  // column-major 4 × 8
+// (the factored chain rule, trajectory_chain.hpp): adds J4(s)ᵀλ to e's 4-vector u and the own
+// columns to row.
+void LeaderProblem::covector(const LeaderData& d, int s, const double* lam, double* u, double* row) const {
+  const double* jp = d.chain.jpOf(s);  // column-major 4 × 8
   auto dot = [&](int i) {
     return jp[4 * i] * lam[0] + jp[4 * i + 1] * lam[1] + jp[4 * i + 2] * lam[2] + jp[4 * i + 3] * lam[3];
   };
@@ -481,22 +370,50 @@ void LeaderProblem::covector(int s, const double* lam, double* u, double* row) c
 }
 
 // row[k] += u · Jpost(e)[:, k] over Jpost(e)'s 5e + 1 columns.
-void LeaderProblem::applyPost(int e, const double* u, double* row) const {
-  const double* P = scratch_.jac_post.data() + postOffset(e);
+void LeaderProblem::applyPost(const LeaderData& d, int e, const double* u, double* row) const {
+  const double* P = d.chain.postOf(e);
   for (int k = 0; k <= kElementVars * e; ++k, P += 4) row[k] += u[0] * P[0] + u[1] * P[1] + u[2] * P[2] + u[3] * P[3];
 }
 
-// Smooth maximum of the obstacle penalties (thesis 4.4), M = (1/k) ln(1 + Σ (e^{k p_i} − 1)): 0
-// when every penalty is 0, → max p_i. dM/dx = Σ e^{k p_i} dp_i/dx / (k (1 + Σ)): the factor
-// e^{k p_i} dp_i/dc is returned per point (and accumulated per sample), divided by 1 + Σ at the
-// end (obstacleGradient).
-double LeaderProblem::penaltyPoint(double clearance, double& lse_sum) const {
+// Row value −(1/k) ln(e^{−k cap} + Σ_e e^{−k d_e}) ≤ min(cap, min d_e) (thesis 6.2's deformed
+// formation; the soft minimum of smooth_terms.hpp): conservative like the obstacle rows,
+// continuous as entries come within reach (they enter at d ≈ cap). Entries come from element j's
+// samples, so the Jacobian factors through Jpost(j), plus every α up to j (Σα turns the offsets,
+// thesis 5.2.3).
+void LeaderProblem::formationRows(LeaderData& d, NlpEvaluation& out, bool deriv, size_t& jv) const {
+  const int F = static_cast<int>(setup_.formation.offsets.size());
+  const double cap = setup_.safety_distance + kFormationReach;
+  const int first_row = formationConstraintIndex();
+  for (int r = 0; r < num_formation_rows_; ++r) {
+    const int j = r / F, cols = kElementVars * (j + 1);
+    auto& en = d.formation_entries[r];
+    const SoftMin m = softMin(
+        kSoftMinK, cap, static_cast<int>(en.size()), [&](int q) { return en[q].distance; },
+        [&](int q, double w) { en[q].weight = w; });
+    out.g[first_row + r] = m.value();
+    if (!deriv) continue;
+    double* row = out.jac_values.data() + jv;
+    std::fill(row, row + cols, 0.0);
+    jv += cols;
+    double u[4] = {0.0, 0.0, 0.0, 0.0}, alpha = 0.0;
+    for (const auto& e : en) {
+      const double w = e.weight / m.sum;
+      const double lam[4] = {w * e.lam[0], w * e.lam[1], w * e.lam[2], w * e.lam[3]};
+      covector(d, e.sample, lam, u, row);  // the sample's element is j: its own columns, J4ᵀλ into u
+      alpha += w * e.dA;
+    }
+    applyPost(d, j, u, row);
+    for (int i = 0; i <= j; ++i) row[kElementVars * i + kAlpha] += alpha;
+  }
+}
+
+// One point of the obstacle term, the smooth maximum of the penalties (thesis 4.4,
+// smooth_terms.hpp): returns its e^{k p} dp/dc, accumulated per sample and divided by 1 + Σ at
+// the end (obstacleGradient).
+double LeaderProblem::penaltyPoint(double clearance, SmoothMax& smooth_max) const {
   double dp = 0.0;
   const double p = obstaclePenalty(clearance, setup_.settings.detection_distance, setup_.safety_distance, &dp);
-  if (p <= 0.0) return 0.0;
-  const double ek = std::exp(kSmoothMaxK * p);
-  lse_sum += ek - 1.0;
-  return ek * dp;
+  return smooth_max.add(p, dp);
 }
 
 // The leader's own sample s: its penalty points and the soft-min entries of the obstacle rows it
@@ -504,33 +421,31 @@ double LeaderProblem::penaltyPoint(double clearance, double& lse_sum) const {
 // after it instead: the leader stands there, on the migration circle, and the element's first
 // sample is a fraction of it later (the fine clearance check found a plan 8 cm inside the safety
 // distance just after a 25° migration that every row met). Sample −1 − j marks that entry.
-void LeaderProblem::queryLeaderSample(int s, bool deriv, double& lse_sum) const {
-  Scratch& sc = scratch_;
-  const Pose& P = sc.poses[s];
-  double* ws = deriv ? &sc.sample_weight[4 * s] : nullptr;
+void LeaderProblem::queryLeaderSample(LeaderData& d, int s, bool deriv, SmoothMax& smooth_max) const {
+  const Pose& P = d.chain.poses[s];
+  double* ws = deriv ? &d.sample_weight[4 * s] : nullptr;
   const int slot0 = slot_begin_[s], K = setup_.settings.samples_per_element;
   // The element that starts at this sample: its rows' entry is its start after its migration,
   // a query of its own where α ≠ 0 (at α = 0 the same point, but its derivative in α is not 0).
   const int starts = s > 0 && s % K == 0 && s / K < numElements() ? s / K : -1;
-  const bool moved = starts >= 0 && sc.migrates[starts];
+  const bool moved = starts >= 0 && d.chain.migrates[starts];
   for (size_t ci = 0; ci < candidates_[s].size(); ++ci) {
     const int oi = candidates_[s][ci];
     const DistanceResult dr = setup_.field->queryOne(oi, P.position, setup_.robot_radius);
     if (penalized_[s][ci]) {
-      const double f = penaltyPoint(dr.distance, lse_sum);
+      const double f = penaltyPoint(dr.distance, smooth_max);
       if (deriv)
         for (int a = 0; a < 3; ++a) ws[a] += f * dr.gradient[a];
     }
     for (int r : slot_rows_[slot0 + ci]) {
       if (r < 0) break;
       const bool after = row_element_[r] == starts;
-      const DistanceResult d =
-          after && moved ? setup_.field->queryOne(oi, sc.post_poses[starts].position, setup_.robot_radius) : dr;
-      SoftMinEntry& en = sc.entries[row_entry_begin_[r] + sc.row_count[r]++];
-      en.distance = d.distance;
+      const DistanceResult q =
+          after && moved ? setup_.field->queryOne(oi, d.chain.post_poses[starts].position, setup_.robot_radius) : dr;
+      LeaderData::SoftMinEntry& en = d.entries[row_entry_begin_[r] + d.row_count[r]++];
+      en.distance = q.distance;
       en.sample = after ? -1 - starts : s;
-      if (deriv) en.gradient = d.gradient;
-      sc.row_dmin[r] = std::min(sc.row_dmin[r], d.distance);
+      if (deriv) en.gradient = q.gradient;
     }
   }
 }
@@ -538,17 +453,16 @@ void LeaderProblem::queryLeaderSample(int s, bool deriv, double& lse_sum) const 
 // The followers' desired positions at sample s, straight-formation approximation (thesis 5.2.3)
 // with the offsets rotated by the maneuvers so far: D = P + R(θ−A)(d − c) + R(θ)c + r ẑ. Feeds
 // the formation rows' entries and (settings.include_followers) the penalty points.
-void LeaderProblem::queryFollowers(int s, bool deriv, double& lse_sum) const {
-  Scratch& sc = scratch_;
+void LeaderProblem::queryFollowers(LeaderData& d, int s, bool deriv, SmoothMax& smooth_max) const {
   const auto& S = setup_.settings;
   const double D = S.detection_distance;
   const bool rows_f = num_formation_rows_ > 0;
   const double fcap = setup_.safety_distance + kFormationReach;
   const int F = static_cast<int>(setup_.formation.offsets.size());
   const Eigen::Vector2d c = setup_.formation.migration.center_offset;
-  const Pose& P = sc.poses[s];
-  double* ws = deriv ? &sc.sample_weight[4 * s] : nullptr;
-  const double A = sc.alpha_sum[s];  // Σ α of elements 0..element(s)
+  const Pose& P = d.chain.poses[s];
+  double* ws = deriv ? &d.sample_weight[4 * s] : nullptr;
+  const double A = d.chain.alpha_sum[s];  // Σ α of elements 0..element(s)
   const double th = P.yaw;
   const int j = elementOfSample(s);
   const Eigen::Matrix2d R_rel = rot2(th - A);
@@ -572,41 +486,38 @@ void LeaderProblem::queryFollowers(int s, bool deriv, double& lse_sum) const {
       const DistanceResult fr = setup_.field->queryOne(oi, Dp, setup_.robot_radius);
       const Eigen::Vector2d g2 = fr.gradient.head<2>();
       if (rows_f && s > 0 && fr.distance < fcap)  // sample 0 is the current state: no row
-        sc.formation_entries[j * F + fi].push_back(
-            {{fr.gradient[0], fr.gradient[1], fr.gradient[2], g2.dot(dth)}, g2.dot(dA), fr.distance, s});
+        d.formation_entries[j * F + fi].push_back(
+            {{fr.gradient[0], fr.gradient[1], fr.gradient[2], g2.dot(dth)}, g2.dot(dA), fr.distance, 0.0, s});
       if (!S.include_followers || fr.distance >= D) continue;
-      const double f = penaltyPoint(fr.distance, lse_sum);
+      const double f = penaltyPoint(fr.distance, smooth_max);
       if (!deriv || f == 0.0) continue;
       for (int a = 0; a < 3; ++a) ws[a] += f * fr.gradient[a];
       ws[3] += f * g2.dot(dth);
-      sc.alpha_weight[j] += f * g2.dot(dA);  // D depends on every α up to element j
+      d.alpha_weight[j] += f * g2.dot(dA);  // D depends on every α up to element j
     }
   }
 }
 
-// Per (element, obstacle): soft-min over the element's samples (its start and its K samples),
-// −(1/k) ln Σ e^{−k d_s} ≤ min d_s, so the constraint is conservative by at most ln(K+1)/k.
-void LeaderProblem::obstacleRows(NlpEvaluation& out, bool deriv, size_t& jv) const {
-  Scratch& sc = scratch_;
+// Per (element, obstacle) (thesis 4.4's clearance constraint): the soft minimum over the
+// element's samples (its start and its K samples; smooth_terms.hpp), −(1/k) ln Σ e^{−k d_s} ≤
+// min d_s, so the constraint is conservative by at most ln(K+1)/k.
+void LeaderProblem::obstacleRows(LeaderData& d, NlpEvaluation& out, bool deriv, size_t& jv) const {
   int orow = 0;
   for (int j = 0; j < numElements(); ++j)
     for (size_t ec = 0; ec < element_candidates_[j].size(); ++ec, ++orow) {
       const int cols = kElementVars * (j + 1);
-      const int count = sc.row_count[orow];
-      SoftMinEntry* en = sc.entries.data() + row_entry_begin_[orow];
+      const int count = d.row_count[orow];
+      LeaderData::SoftMinEntry* en = d.entries.data() + row_entry_begin_[orow];
       if (count == 0) {  // no sample of this element near it (cannot happen by construction)
         out.g[orow] = 1e6;
         if (deriv)
           for (int k = 0; k < cols; ++k) out.jac_values[jv++] = 0.0;
         continue;
       }
-      const double dmin = sc.row_dmin[orow];
-      double sum = 0.0;
-      for (int q = 0; q < count; ++q) {
-        en[q].weight = std::exp(-kSoftMinK * (en[q].distance - dmin));
-        sum += en[q].weight;
-      }
-      out.g[orow] = dmin - std::log(sum) / kSoftMinK - setup_.safety_distance - kSampleMargin;
+      const SoftMin m = softMin(
+          kSoftMinK, std::numeric_limits<double>::infinity(), count, [&](int q) { return en[q].distance; },
+          [&](int q, double w) { en[q].weight = w; });
+      out.g[orow] = m.value() - setup_.safety_distance - kSampleMargin;
       if (!deriv) continue;
       double* row = out.jac_values.data() + jv;
       std::fill(row, row + cols, 0.0);
@@ -614,47 +525,45 @@ void LeaderProblem::obstacleRows(NlpEvaluation& out, bool deriv, size_t& jv) con
       // after a migration, Jpost(j) itself).
       double u[2][4] = {};
       for (int q = 0; q < count; ++q) {
-        const double w = en[q].weight / sum;
+        const double w = en[q].weight / m.sum;
         const Eigen::Vector3d& g = en[q].gradient;
         if (en[q].sample < 0) {  // the start after j's migration: its Jacobian is Jpost(j)'s
           for (int a = 0; a < 3; ++a) u[1][a] += w * g[a];
           continue;
         }
         const double lam[4] = {w * g[0], w * g[1], w * g[2], 0.0};
-        covector(en[q].sample, lam, u[elementOfSample(en[q].sample) - j + 1], row);
+        covector(d, en[q].sample, lam, u[elementOfSample(en[q].sample) - j + 1], row);
       }
-      for (int e = std::max(0, j - 1); e <= j; ++e) applyPost(e, u[e - j + 1], row);
+      for (int e = std::max(0, j - 1); e <= j; ++e) applyPost(d, e, u[e - j + 1], row);
       jv += cols;
     }
 }
 
-// The obstacle term's gradient from the per-sample weights the queries accumulated.
-void LeaderProblem::obstacleGradient(double lse_sum, NlpEvaluation& out) const {
-  Scratch& sc = scratch_;
+// The obstacle term's gradient (thesis 4.4) from the per-sample weights the queries accumulated.
+void LeaderProblem::obstacleGradient(LeaderData& d, const SmoothMax& smooth_max, NlpEvaluation& out) const {
   const int E = numElements(), n = kElementVars * E;
-  const double scale = setup_.settings.weights.obstacle / (1.0 + lse_sum);
-  sc.u.assign(4 * static_cast<size_t>(E), 0.0);
-  sc.row.assign(n, 0.0);
+  const double scale = smooth_max.gradientScale(setup_.settings.weights.obstacle);
+  d.u.assign(4 * static_cast<size_t>(E), 0.0);
+  d.row.assign(n, 0.0);
   for (int s = 0; s < num_samples_; ++s) {
-    const double* ws = &sc.sample_weight[4 * s];
+    const double* ws = &d.sample_weight[4 * s];
     if (ws[0] == 0.0 && ws[1] == 0.0 && ws[2] == 0.0 && ws[3] == 0.0) continue;
-    covector(s, ws, &sc.u[4 * elementOfSample(s)], sc.row.data());
+    covector(d, s, ws, &d.u[4 * elementOfSample(s)], d.row.data());
   }
-  for (int e = 0; e < E; ++e) applyPost(e, &sc.u[4 * e], sc.row.data());
+  for (int e = 0; e < E; ++e) applyPost(d, e, &d.u[4 * e], d.row.data());
   double later = 0.0;  // Σ over elements j ≥ i: α_i enters every later Σα
   for (int i = E - 1; i >= 0; --i) {
-    later += sc.alpha_weight[i];
-    sc.row[kElementVars * i + kAlpha] += later;
+    later += d.alpha_weight[i];
+    d.row[kElementVars * i + kAlpha] += later;
   }
-  for (int k = 0; k < n; ++k) out.grad[k] += scale * sc.row[k];
+  for (int k = 0; k < n; ++k) out.grad[k] += scale * d.row[k];
 }
 
-// The goal rows (the end position within the tolerance box) and the goal term |p_end − goal|²;
-// returns the term.
-double LeaderProblem::goalRowsAndTerm(NlpEvaluation& out, bool deriv, size_t& jv) const {
-  Scratch& sc = scratch_;
+// The goal rows (the end position within the tolerance box, thesis 4.4) and the goal term
+// |p_end − goal|²; returns the term.
+double LeaderProblem::goalRowsAndTerm(LeaderData& d, NlpEvaluation& out, bool deriv, size_t& jv) const {
   const int n = numVariables(), s_end = num_samples_ - 1, e_end = elementOfSample(s_end);
-  const Eigen::Vector3d eg = sc.poses.back().position - setup_.goal;
+  const Eigen::Vector3d eg = d.chain.poses.back().position - setup_.goal;
   for (int r = 0; r < 3; ++r) out.g[num_obstacle_rows_ + r] = eg[r];
   if (!deriv) return eg.squaredNorm();
   for (int r = 0; r < 3; ++r) {
@@ -662,21 +571,21 @@ double LeaderProblem::goalRowsAndTerm(NlpEvaluation& out, bool deriv, size_t& jv
     std::fill(row, row + n, 0.0);
     double lam[4] = {0.0, 0.0, 0.0, 0.0}, u[4] = {0.0, 0.0, 0.0, 0.0};
     lam[r] = 1.0;
-    covector(s_end, lam, u, row);
-    applyPost(e_end, u, row);
+    covector(d, s_end, lam, u, row);
+    applyPost(d, e_end, u, row);
     jv += n;
   }
   const double lam[4] = {2.0 * eg[0], 2.0 * eg[1], 2.0 * eg[2], 0.0};
   double u[4] = {0.0, 0.0, 0.0, 0.0};
-  sc.row.assign(n, 0.0);
-  covector(s_end, lam, u, sc.row.data());
-  applyPost(e_end, u, sc.row.data());
-  for (int k = 0; k < n; ++k) out.grad[k] += setup_.settings.weights.goal * sc.row[k];
+  d.row.assign(n, 0.0);
+  covector(d, s_end, lam, u, d.row.data());
+  applyPost(d, e_end, u, d.row.data());
+  for (int k = 0; k < n; ++k) out.grad[k] += setup_.settings.weights.goal * d.row[k];
   return eg.squaredNorm();
 }
 
-// Acceleration limits between consecutive elements, relaxed across a maneuver's hover:
-// g = a τ + V s(α) ∓ Δ ≥ 0 per channel (v_t, v_n, ω) and side.
+// Acceleration limits between consecutive elements (thesis 4.4), relaxed across a maneuver's
+// hover (smooth_terms.hpp): g = a τ + V s(α) ∓ Δ ≥ 0 per channel (v_t, v_n, ω) and side.
 void LeaderProblem::accelerationRows(const std::vector<ControlElement>& elements, NlpEvaluation& out, bool deriv,
                                      size_t& jv) const {
   const auto& Lim = setup_.limits;
@@ -698,8 +607,8 @@ void LeaderProblem::accelerationRows(const std::vector<ControlElement>& elements
     const int first = kElementVars * std::max(0, j - 1), last = kElementVars * (j + 1);
     for (int q = 0; q < 3; ++q) {
       for (int side = 0; side < 2; ++side) {
-        const double sign = side == 0 ? -1.0 : 1.0;
-        out.g[base + 6 * j + 2 * q + side] = ch[q].accel * tau + ch[q].relax * sa + sign * ch[q].delta;
+        const double sign = accelerationSign(side);
+        out.g[base + 6 * j + 2 * q + side] = accelerationRow(ch[q].accel, tau, ch[q].relax, sa, side, ch[q].delta);
         if (!deriv) continue;
         double* row = out.jac_values.data() + jv;  // columns first .. last−1 (elements j−1 and j)
         std::fill(row, row + (last - first), 0.0);
@@ -715,42 +624,97 @@ void LeaderProblem::accelerationRows(const std::vector<ControlElement>& elements
   }
 }
 
-// Curvature Σ|ω_j|Δt_j (the total heading change, thesis 6.6's curvature), length, time of
-// flight with every maneuver's hover, and the rotation penalty (thesis 5.3): into t and the
-// gradient.
+namespace {
+
+// One element's share of an objective term: its value and the weighted partial derivatives the
+// gradient takes from it (w the term's weight). elementTerms adds the shares in one fixed order.
+struct ElementShare {
+  double value = 0.0;
+  double d_alpha = 0.0, d_vt = 0.0, d_vn = 0.0, d_omega = 0.0, d_dt = 0.0;
+  double d_prev_vt = 0.0;  ///< v_t of the element before (the hover's deceleration)
+};
+
+// Curvature |ω|Δt, |ω| smoothed (thesis 4.4; Σ over the elements is the total heading change,
+// thesis 6.6's curvature).
+ElementShare curvatureShare(const ControlElement& e, double w) {
+  ElementShare c;
+  double dabs;
+  const double aw = smoothAbs(e.omega, kAbsEps, &dabs);
+  c.value = aw * e.dt;
+  c.d_omega = w * dabs * e.dt;
+  c.d_dt = w * aw;
+  return c;
+}
+
+// Length |v|Δt, the speed's norm smoothed (thesis 4.4).
+ElementShare lengthShare(const ControlElement& e, double w) {
+  ElementShare l;
+  const double sp = std::sqrt(e.vt * e.vt + e.vn * e.vn + kSpeedEps * kSpeedEps);
+  l.value = sp * e.dt;
+  l.d_vt = w * e.vt / sp * e.dt;
+  l.d_vn = w * e.vn / sp * e.dt;
+  l.d_dt = w * sp;
+  return l;
+}
+
+// Time: the element's Δt and a maneuver's hover s(α)·hover (thesis 5.3: the formation hovers
+// while the virtual leader migrates); the value is the hover's share (the caller adds Δt).
+// `hover` = |v_prev|/a + migration time + |v_t|/a.
+ElementShare timeShare(const ControlElement& e, double vprev, double hover, double accel, double w) {
+  ElementShare t;
+  double dsa;
+  const double sa = LeaderProblem::maneuverIndicator(e.alpha, &dsa);
+  t.value = sa * hover;
+  t.d_dt = w;
+  t.d_alpha = w * dsa * hover;
+  t.d_vt = w * sa * (e.vt >= 0 ? 1.0 : -1.0) / accel;
+  t.d_prev_vt = w * sa * (vprev >= 0 ? 1.0 : -1.0) / accel;
+  return t;
+}
+
+// The rotation penalty pen(α) (thesis 5.3).
+ElementShare rotationShare(const ControlElement& e, const RotationPenaltyParams& params, double w) {
+  ElementShare r;
+  double drot;
+  r.value = rotationPenaltySmooth(e.alpha, params, &drot);
+  r.d_alpha = w * drot;
+  return r;
+}
+
+}  // namespace
+
+// The element-wise terms — curvature, length, time of flight with every maneuver's hover, the
+// rotation penalty (thesis 4.4, 5.3) — into t and the gradient. The shares' partials are summed
+// in this order per variable (the order the recorded results were computed in).
 void LeaderProblem::elementTerms(const std::vector<ControlElement>& elements, bool deriv, NlpEvaluation& out,
                                  LeaderTerms& t) const {
   const auto& S = setup_.settings;
   const auto& W = S.weights;
   for (int j = 0; j < numElements(); ++j) {
     const ControlElement& e = elements[j];
-    double dabs;
-    const double aw = smoothAbs(e.omega, kAbsEps, &dabs);
-    t.curvature += aw * e.dt;
-    const double sp = std::sqrt(e.vt * e.vt + e.vn * e.vn + kSpeedEps * kSpeedEps);
-    t.length += sp * e.dt;
-    t.time += e.dt;
-    double dsa;
-    const double sa = maneuverIndicator(e.alpha, &dsa);
     const double vprev = j == 0 ? setup_.current.vt : elements[j - 1].vt;
-    const double hover = hoverTime(vprev, e.vt);
-    t.time += sa * hover;
-    double drot;
-    t.rotation += rotationPenaltySmooth(e.alpha, S.rotation_penalty, &drot);
+    const ElementShare c = curvatureShare(e, W.curvature), l = lengthShare(e, W.length);
+    const ElementShare tm = timeShare(e, vprev, hoverTime(vprev, e.vt), setup_.limits.accel_max, W.time);
+    const ElementShare r = rotationShare(e, S.rotation_penalty, W.rotation);
+    t.curvature += c.value;
+    t.length += l.value;
+    t.time += e.dt;
+    t.time += tm.value;
+    t.rotation += r.value;
     if (!deriv) continue;
     auto g = out.grad.segment<kElementVars>(kElementVars * j);
-    g[kOmega] += W.curvature * dabs * e.dt;
-    g[kDt] += W.curvature * aw + W.length * sp + W.time;
-    g[kVt] += W.length * e.vt / sp * e.dt;
-    g[kVn] += W.length * e.vn / sp * e.dt;
-    g[kAlpha] += W.time * dsa * hover + W.rotation * drot;
-    const double acc = setup_.limits.accel_max;
-    g[kVt] += W.time * sa * (e.vt >= 0 ? 1.0 : -1.0) / acc;
-    if (j > 0) out.grad[kElementVars * (j - 1) + kVt] += W.time * sa * (vprev >= 0 ? 1.0 : -1.0) / acc;
+    g[kOmega] += c.d_omega;
+    g[kDt] += c.d_dt + l.d_dt + tm.d_dt;
+    g[kVt] += l.d_vt;
+    g[kVn] += l.d_vn;
+    g[kAlpha] += tm.d_alpha + r.d_alpha;
+    g[kVt] += tm.d_vt;
+    if (j > 0) out.grad[kElementVars * (j - 1) + kVt] += tm.d_prev_vt;
   }
 }
 
-// Σ of squared differences of consecutive elements' v_t, v_n, ω, Δt.
+// Smoothness: Σ of squared differences of consecutive elements' v_t, v_n, ω, Δt. Not the thesis':
+// a small regulariser that makes the optimum unique (LeaderWeights::smoothness says why).
 double LeaderProblem::smoothnessTerm(const Eigen::VectorXd& x, bool deriv, NlpEvaluation& out) const {
   const double w = setup_.settings.weights.smoothness;
   double smooth = 0.0;
@@ -768,43 +732,42 @@ double LeaderProblem::smoothnessTerm(const Eigen::VectorXd& x, bool deriv, NlpEv
 }
 
 // The objective (thesis 4.4, 5.3) and the constraint rows, in structure order: obstacle rows,
-// goal rows, acceleration rows, formation rows.
-void LeaderProblem::evaluateImpl(const Eigen::VectorXd& x, bool deriv, NlpEvaluation& out,
-                                 LeaderTerms* terms) const {
+// goal rows, acceleration rows, formation rows. Writes only `out`, `terms` and `d`.
+void LeaderProblem::evaluateImpl(const Eigen::VectorXd& x, bool deriv, NlpEvaluation& out, LeaderTerms* terms,
+                                 LeaderData& d) const {
   const int E = numElements(), n = kElementVars * E;
   const auto elements = unpackElements(x);
   const auto& W = setup_.settings.weights;
-  Scratch& sc = scratch_;
-  sampleLeader(elements, deriv);
+  ChainOptions co;
+  co.samples_per_element = setup_.settings.samples_per_element;
+  co.jacobian = deriv;
+  sampleChain(setup_.start, elements, setup_.formation.migration, co, d.chain);
   out.g.setZero(numConstraints());
   if (deriv) {
     out.grad.setZero(n);
     out.jac_values.resize(static_cast<Eigen::Index>(structure_.size()));  // every entry is written
   }
-  sc.row_count.assign(num_obstacle_rows_, 0);
-  sc.row_dmin.assign(num_obstacle_rows_, 1e300);
-  sc.entries.resize(row_entry_begin_.back());
+  d.row_count.assign(num_obstacle_rows_, 0);
+  d.entries.resize(row_entry_begin_.back());
   if (deriv) {
-    sc.sample_weight.assign(4 * static_cast<size_t>(num_samples_), 0.0);
-    sc.alpha_weight.assign(E, 0.0);
+    d.sample_weight.assign(4 * static_cast<size_t>(num_samples_), 0.0);
+    d.alpha_weight.assign(E, 0.0);
   }
-  if (num_formation_rows_ > 0) {
-    sc.formation_entries.resize(num_formation_rows_);
-    for (auto& fe : sc.formation_entries) fe.clear();
-  }
-  double lse_sum = 0.0;
+  d.formation_entries.resize(num_formation_rows_);
+  for (auto& fe : d.formation_entries) fe.clear();
+  SmoothMax smooth_max(kSmoothMaxK);
   for (int s = 0; s < num_samples_; ++s) {
-    queryLeaderSample(s, deriv, lse_sum);
-    if (setup_.settings.include_followers || num_formation_rows_ > 0) queryFollowers(s, deriv, lse_sum);
+    queryLeaderSample(d, s, deriv, smooth_max);
+    if (setup_.settings.include_followers || num_formation_rows_ > 0) queryFollowers(d, s, deriv, smooth_max);
   }
   size_t jv = 0;  // running index into jac_values (rows in structure order)
-  obstacleRows(out, deriv, jv);
+  obstacleRows(d, out, deriv, jv);
   LeaderTerms t;
-  t.obstacle = std::log1p(lse_sum) / kSmoothMaxK;
-  if (deriv) obstacleGradient(lse_sum, out);
-  t.goal = goalRowsAndTerm(out, deriv, jv);
+  t.obstacle = smooth_max.value();
+  if (deriv) obstacleGradient(d, smooth_max, out);
+  t.goal = goalRowsAndTerm(d, out, deriv, jv);
   accelerationRows(elements, out, deriv, jv);
-  if (num_formation_rows_ > 0) formationRows(out, deriv, jv);
+  if (num_formation_rows_ > 0) formationRows(d, out, deriv, jv);
   elementTerms(elements, deriv, out, t);
   const double smooth = smoothnessTerm(x, deriv, out);
   out.f = W.obstacle * t.obstacle + W.curvature * t.curvature + W.length * t.length + W.time * t.time +

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <memory>
 #include <vector>
 
 #include "vleader/planner/control_element.hpp"
@@ -14,6 +15,15 @@
 namespace vleader {
 
 class DistanceField;
+class SmoothMax;
+
+/// What one evaluation writes (samples, Jacobian factors, soft-min entries): opaque here,
+/// planner/src/leader_data.hpp. Made by LeaderProblem::createData.
+struct LeaderData;
+struct LeaderDataDeleter {
+  void operator()(LeaderData* data) const;
+};
+using LeaderDataPtr = std::unique_ptr<LeaderData, LeaderDataDeleter>;
 
 struct LeaderProblemSetup {
   Pose start;
@@ -48,6 +58,16 @@ struct LeaderTerms {
 /// obstacles within detection distance + `candidate_margin` of its samples (plus the formation's
 /// bounding radius for the followers' positions). The planner re-solves with fresh candidates if a
 /// result strays near an obstacle that was not one.
+///
+/// Evaluation is stateless (the model of Crocoddyl's calc/createData): the problem is read-only
+/// after construction and an evaluation writes only into a LeaderData, so several threads may
+/// evaluate one problem at once. `evaluate(x, d, out, data)` takes the data object explicitly
+/// (one per thread, from createData()). The NlpProblem overrides (`evaluate(x, d, out)`,
+/// `terms(x)`) keep the interface every backend and the follower share unchanged and use one data
+/// object per thread (thread_local in leader_problem.cpp, shared by every LeaderProblem that
+/// thread evaluates): an evaluation rewrites every buffer before reading it, so the data object
+/// carries nothing from one evaluation, or one problem, to the next. Only a re-entrant call (an
+/// evaluation from inside an evaluation on the same thread) would need a data object of its own.
 class LeaderProblem : public NlpProblem {
  public:
   /// `kept_rows`: per element, obstacles that get a constraint row whatever the reference says
@@ -63,7 +83,12 @@ class LeaderProblem : public NlpProblem {
   void bounds(Eigen::VectorXd& x_l, Eigen::VectorXd& x_u, Eigen::VectorXd& g_l,
               Eigen::VectorXd& g_u) const override;
   const std::vector<std::pair<int, int>>& jacobianStructure() const override { return structure_; }
+  /// Evaluates with this thread's data object (the class comment says why that is safe).
   void evaluate(const Eigen::VectorXd& x, bool derivatives, NlpEvaluation& out) const override;
+  /// The stateless form: writes only `out` and `data` (one data object per concurrent caller).
+  void evaluate(const Eigen::VectorXd& x, bool derivatives, NlpEvaluation& out, LeaderData& data) const;
+  /// A data object for evaluate (sized on first use; reusable across evaluations and problems).
+  LeaderDataPtr createData() const;
   /// The α entries: the rotation penalty's and the hover time's gradient and convex curvature
   /// (thesis 5.3).
   bool separableTerms(const Eigen::VectorXd& x, Eigen::VectorXd& gradient, Eigen::VectorXd& curvature) const override;
@@ -71,6 +96,7 @@ class LeaderProblem : public NlpProblem {
   int numElements() const { return setup_.fixed_elements + setup_.variable_elements; }
   const LeaderProblemSetup& setup() const { return setup_; }
   LeaderTerms terms(const Eigen::VectorXd& x) const;
+  LeaderTerms terms(const Eigen::VectorXd& x, LeaderData& data) const;
 
   /// Smooth maneuver indicator s(α) = α²/(α² + ε²), ε = 0.05 rad (the counting threshold).
   static double maneuverIndicator(double alpha, double* derivative = nullptr);
@@ -87,29 +113,29 @@ class LeaderProblem : public NlpProblem {
   int numSamples() const { return num_samples_; }
 
  private:
-  void evaluateImpl(const Eigen::VectorXd& x, bool derivatives, NlpEvaluation& out, LeaderTerms* terms) const;
-  /// sampleTrajectory's samples into scratch_: poses, Σα and the Jacobian's factors.
-  void sampleLeader(const std::vector<ControlElement>& elements, bool jacobian) const;
+  void evaluateImpl(const Eigen::VectorXd& x, bool derivatives, NlpEvaluation& out, LeaderTerms* terms,
+                    LeaderData& data) const;
   // The constructor's parts: candidate obstacles, the rows' widening, the row layout.
   void findCandidates(const std::vector<Pose>& ref_poses, double margin);
   void widenRows(const std::vector<std::vector<int>>& kept_rows, bool have_reference);
   void layOutRows();
   void setUpFormationRows(const std::vector<ControlElement>& reference);
-  /// Formation rows from the entries the follower loop collected (rows, then Jacobian values).
-  void formationRows(NlpEvaluation& out, bool deriv, size_t& jv) const;
   // The evaluation's parts, in the order evaluateImpl calls them (leader_problem.cpp). Rows are
-  // written in structure order; `jv` runs through the Jacobian values.
+  // written in structure order; `jv` runs through the Jacobian values; `d` is the evaluation's
+  // data (the samples and their Jacobian factors in d.chain).
   int elementOfSample(int s) const { return sample_cols_[s] / kElementVars - 1; }
-  void covector(int s, const double* lam, double* u, double* row) const;
-  void applyPost(int e, const double* u, double* row) const;
-  double penaltyPoint(double clearance, double& lse_sum) const;
-  void queryLeaderSample(int s, bool deriv, double& lse_sum) const;
-  void queryFollowers(int s, bool deriv, double& lse_sum) const;
-  void obstacleRows(NlpEvaluation& out, bool deriv, size_t& jv) const;
-  void obstacleGradient(double lse_sum, NlpEvaluation& out) const;
-  double goalRowsAndTerm(NlpEvaluation& out, bool deriv, size_t& jv) const;
+  void covector(const LeaderData& d, int s, const double* lam, double* u, double* row) const;
+  void applyPost(const LeaderData& d, int e, const double* u, double* row) const;
+  double penaltyPoint(double clearance, SmoothMax& smooth_max) const;
+  void queryLeaderSample(LeaderData& d, int s, bool deriv, SmoothMax& smooth_max) const;
+  void queryFollowers(LeaderData& d, int s, bool deriv, SmoothMax& smooth_max) const;
+  void obstacleRows(LeaderData& d, NlpEvaluation& out, bool deriv, size_t& jv) const;
+  void obstacleGradient(LeaderData& d, const SmoothMax& smooth_max, NlpEvaluation& out) const;
+  double goalRowsAndTerm(LeaderData& d, NlpEvaluation& out, bool deriv, size_t& jv) const;
   void accelerationRows(const std::vector<ControlElement>& elements, NlpEvaluation& out, bool deriv,
                         size_t& jv) const;
+  /// Formation rows from the entries the follower loop collected (rows, then Jacobian values).
+  void formationRows(LeaderData& d, NlpEvaluation& out, bool deriv, size_t& jv) const;
   void elementTerms(const std::vector<ControlElement>& elements, bool deriv, NlpEvaluation& out,
                     LeaderTerms& t) const;
   double smoothnessTerm(const Eigen::VectorXd& x, bool deriv, NlpEvaluation& out) const;
@@ -121,7 +147,6 @@ class LeaderProblem : public NlpProblem {
   std::vector<double> formation_lower_;  ///< per formation row: its lower bound
   std::vector<std::vector<int>> candidates_;  ///< per sample: obstacles queried there
   std::vector<std::vector<char>> penalized_;  ///< per sample and candidate: in the penalty term
-  std::vector<int> all_obstacles_;            ///< penalty candidates for followers' positions per sample
   std::vector<std::vector<int>> follower_candidates_;
   std::vector<std::vector<int>> element_candidates_;  ///< per element, sorted: one constraint row each
   std::vector<std::pair<int, int>> structure_;
@@ -133,44 +158,6 @@ class LeaderProblem : public NlpProblem {
   std::vector<int> row_entry_begin_;                ///< per obstacle row (+1): its soft-min entries
   std::vector<int> row_element_;                    ///< per obstacle row: its element
   std::vector<Eigen::Vector3d> box_min_, box_max_;  ///< per obstacle: its axis-aligned bounds
-
-  // Scratch reused across evaluations: the solver calls evaluate thousands of times, and fresh
-  // n-long rows per distance query were most of its cost. One instance is evaluated by one thread
-  // at a time, so a per-instance buffer needs no lock.
-  struct SoftMinEntry {
-    Eigen::Vector3d gradient;  ///< d distance / d position at the sample
-    double distance;
-    double weight;  ///< e^{−k(d − d_min)}
-    int sample;     ///< the sample it was queried at; −1 − j: element j's start after its migration
-  };
-  struct Scratch {
-    std::vector<Pose> poses;            ///< per sample
-    std::vector<Pose> post_poses;       ///< per element: its start after its migration
-    std::vector<char> migrates;         ///< per element: α ≠ 0
-    std::vector<double> alpha_sum;      ///< per sample: Σ α of elements 0..element(s)
-    std::vector<double> jp;             ///< per sample: propagate's 4 × 8 Jacobian (sample 0: [I 0])
-    std::vector<double> jac_post;       ///< per element j: 4 × (5j + 1), the state's after j's migration
-    std::vector<double> jac_state;      ///< 4 × n, the chain's running state Jacobian
-    std::vector<double> u;              ///< 4 per element: Σ J4ᵀλ of its samples
-    std::vector<double> row;            ///< n: one gradient being assembled
-    std::vector<SoftMinEntry> entries;  ///< row r's at row_entry_begin_[r] .. + row_count[r]
-    std::vector<int> row_count;
-    std::vector<double> row_dmin;
-    /// Σ e^{k p} dp/dc · dc/d(x, y, z, yaw) of the penalised points per sample (4 per sample):
-    /// chained with the sample's Jacobian once at the end, when the smooth maximum's Σ is known.
-    std::vector<double> sample_weight;
-    std::vector<double> alpha_weight;  ///< same for the followers' Σα dependence, per element
-    /// Formation rows' soft-min entries: a follower's desired position near one obstacle at one
-    /// sample; λ = d clearance / d(x, y, z, yaw) of the sample, dA = d clearance / d Σα.
-    struct FormationEntry {
-      double lam[4];
-      double dA;
-      double distance;
-      int sample;
-    };
-    std::vector<std::vector<FormationEntry>> formation_entries;  ///< per formation row
-  };
-  mutable Scratch scratch_;
 };
 
 /// Objective penalty of a clearance c (thesis 4.4): 0 beyond the detection distance D, rising
