@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <sstream>
 
 namespace vleader::test {
@@ -39,6 +40,10 @@ template <class A, class B>
   if (a.size() <= 64) s << "\nactual:\n" << a << "\nexpected:\n" << b;
   return ::testing::AssertionFailure() << s.str();
 }
+
+/// h = ε^(1/3): the central difference's step that balances its truncation (~h²) against its
+/// round-off (~ε/h); also a relative tolerance for derivatives checked with it.
+inline const double kCentralStep = std::cbrt(std::numeric_limits<double>::epsilon());
 
 /// Central finite-difference Jacobian of f: R^n -> R^m at x with step h·max(1,|x_i|).
 inline Eigen::MatrixXd numericJacobian(const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& f,

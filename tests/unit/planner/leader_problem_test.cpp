@@ -5,46 +5,19 @@
 #include <cmath>
 
 #include "compare.hpp"
-#include "vleader/scene/distance_field.hpp"
+#include "leader_fixture.hpp"
 
 namespace vleader {
 namespace {
 
 using test::compareMatrices;
+using test::LeaderFixture;
+using test::someX;
 using test::numericJacobian;
 using test::Tol;
 
-struct Fixture {
-  DistanceField field{
-      {makeBox("wall", {2.0, 1.2, 1.0}, {1.0, 0.4, 2.0}, 0.2), makeSphere("ball", {4.0, -0.9, 1.0}, 0.3)}};
-  LeaderProblemSetup setup() const {
-    LeaderProblemSetup s;
-    s.start = Pose{{0.0, 0.0, 1.0}, 0.1};
-    s.current = {0.0, 0.5, 0.0, 0.0, 0.25};
-    s.goal = {6.0, 0.5, 1.2};
-    s.fixed_elements = 3;
-    s.variable_elements = 3;
-    s.field = &field;
-    s.formation = prepareFormation({{{0.3, 0.3, 0}, {0.3, -0.3, 0}, {0.8, 0.3, 0.1}, {0.8, -0.3, 0}}, 0.2});
-    s.settings.dt = 0.25;
-    s.settings.samples_per_element = 3;
-    s.settings.detection_distance = 1.5;
-    s.settings.weights.curvature = 0.7;
-    s.settings.weights.length = 0.3;
-    s.settings.formation_rows = true;  // exercised by the derivative tests
-    return s;
-  }
-};
-
-Eigen::VectorXd someX() {
-  const std::vector<ControlElement> e = {{0.0, 0.6, 0.0, 0.1, 0.25},   {0.0, 0.7, 0.05, -0.2, 0.25},
-                                         {0.02, 0.8, 0.0, 0.05, 0.25}, {0.9, 0.7, 0.0, 0.3, 1.5},
-                                         {0.0, 0.8, 0.1, -0.4, 2.0},   {-0.3, 0.6, 0.0, 1e-6, 1.2}};
-  return packElements(e);
-}
-
 TEST(LeaderProblem, ObjectiveGradientMatchesFiniteDifferences) {
-  Fixture fx;
+  LeaderFixture fx;
   LeaderProblem p(fx.setup());
   const Eigen::VectorXd x = someX();
   NlpEvaluation e;
@@ -60,7 +33,7 @@ TEST(LeaderProblem, ObjectiveGradientMatchesFiniteDifferences) {
 }
 
 TEST(LeaderProblem, ConstraintJacobianMatchesFiniteDifferences) {
-  Fixture fx;
+  LeaderFixture fx;
   LeaderProblem p(fx.setup());
   const Eigen::VectorXd x = someX();
   NlpEvaluation e;
@@ -82,7 +55,7 @@ TEST(LeaderProblem, ConstraintJacobianMatchesFiniteDifferences) {
 }
 
 TEST(LeaderProblem, ManeuverMakesHoverTime) {
-  Fixture fx;
+  LeaderFixture fx;
   LeaderProblem p(fx.setup());
   Eigen::VectorXd x = someX();
   for (int j = 0; j < 6; ++j) x[5 * j + kAlpha] = 0.0;
