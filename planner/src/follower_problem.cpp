@@ -1,12 +1,11 @@
 #include "vleader/planner/follower_problem.hpp"
 
-#include "smooth_terms.hpp"
-
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <stdexcept>
 
+#include "smooth_terms.hpp"
 #include "vleader/planner/kinematics.hpp"
 #include "vleader/planner/leader_problem.hpp"
 #include "vleader/scene/distance_field.hpp"
@@ -18,7 +17,6 @@ namespace {
 
 constexpr int kFollowerVars = 3;     // [v_t, v_n, ω] per element (thesis 4.5: no α, fixed Δt)
 constexpr double kSmoothMaxK = 8.0;  // sharpness of the smooth maximum (thesis 4.4; the leader's is 3)
-constexpr double kAbsEps = 0.1;      // smoothing of |ω| [rad/s], as the leader's curvature term
 constexpr double kMinNorm = 1e-9;    // robots closer than this: no direction for the gradient [m]
 
 // Element variable of each follower variable (column 5j + kElementVar[q] -> 3j + q).
@@ -223,7 +221,7 @@ class FollowerEvaluation {
       const ControlElement& e = elements_[j];
       const ControlElement& r = setup_.reference[j];
       double dabs = 0.0;
-      curvature += smoothAbs(e.omega, kAbsEps, &dabs) * setup_.dt;
+      curvature += smoothAbs(e.omega, kOmegaSmoothing, &dabs) * setup_.dt;
       const Eigen::Vector3d du(e.vt - r.vt, e.vn - r.vn, e.omega - r.omega);
       control += du.squaredNorm();
       if (deriv_) {

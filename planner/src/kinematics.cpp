@@ -96,25 +96,10 @@ Pose propagate(const Pose& start, double vt, double vn, double omega, double tau
   return p;
 }
 
-namespace {
-
-Eigen::Matrix2d rot(double a) {
-  Eigen::Matrix2d r;
-  r << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
-  return r;
-}
-Eigen::Matrix2d drot(double a) {
-  Eigen::Matrix2d r;
-  r << -std::sin(a), -std::cos(a), std::cos(a), -std::sin(a);
-  return r;
-}
-
-}  // namespace
-
 Pose migrate(const Pose& pose, double alpha, const MigrationModel& model) {
-  const Eigen::Vector2d w = rot(pose.yaw) * model.center_offset;
+  const Eigen::Vector2d w = rot2(pose.yaw) * model.center_offset;
   Pose out = pose;
-  out.position.head<2>() += w - rot(alpha) * w;
+  out.position.head<2>() += w - rot2(alpha) * w;
   out.yaw = pose.yaw + alpha;
   return out;
 }
@@ -127,8 +112,8 @@ namespace {
 void migrateJacobian(const Pose& state, double alpha, int j, const MigrationModel& migration, double* Js) {
   const int before = kElementVars * j;  // columns the state depends on before element j
   const Eigen::Vector2d c = migration.center_offset;
-  const Eigen::Vector2d dP_dtheta = (Eigen::Matrix2d::Identity() - rot(alpha)) * drot(state.yaw) * c;
-  const Eigen::Vector2d dP_dalpha = -drot(alpha) * rot(state.yaw) * c;
+  const Eigen::Vector2d dP_dtheta = (Eigen::Matrix2d::Identity() - rot2(alpha)) * drot2(state.yaw) * c;
+  const Eigen::Vector2d dP_dalpha = -drot2(alpha) * rot2(state.yaw) * c;
   for (int k = 0; k < before; ++k) {
     Js[4 * k] += dP_dtheta.x() * Js[4 * k + 3];
     Js[4 * k + 1] += dP_dtheta.y() * Js[4 * k + 3];

@@ -21,8 +21,6 @@ constexpr double kSmoothMaxK = 3.0;     // sharpness of the smooth maximum of ob
 constexpr double kSampleMargin = 0.03;  // [m] between samples a path may pass closer than at them
 constexpr double kSoftMinK = 40.0;      // soft-min of distances: conservative by at most ln(K+1)/40 m
 constexpr double kPenaltyCap = 4.0;     // u = (D−c)/(D−s) capped: deep inside, the constraint rules
-constexpr double kAbsEps =
-    0.1;  // smoothing of |ω| [rad/s]: quadratic below ~0.1 rad/s, so ω = 0 is no stiff kink
 constexpr double kSpeedEps = 1e-3;  // smoothing of the speed norm [m/s]
 // Formation rows: entries farther than this beyond the safety distance leave the soft-min, which
 // always holds this value too (so a row without near obstacles is a constant, inactive row).
@@ -30,17 +28,6 @@ constexpr double kFormationReach = 1.0;  // [m]
 // A formation row already violated on the reference in the fixed horizon (the formation deformed
 // now, near an obstacle) is bounded by its reference value less this: no worse than now.
 constexpr double kFormationSlack = 0.02;  // [m]
-
-Eigen::Matrix2d rot2(double a) {
-  Eigen::Matrix2d r;
-  r << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
-  return r;
-}
-Eigen::Matrix2d drot2(double a) {
-  Eigen::Matrix2d r;
-  r << -std::sin(a), -std::cos(a), std::cos(a), -std::sin(a);
-  return r;
-}
 
 // The elements a sample belongs to: sample s > 0 is the end of element (s−1)/K and, at element
 // boundaries, the start of the next; sample 0 is the start of element 0.
@@ -360,8 +347,7 @@ void LeaderProblem::covector(const LeaderData& d, int s, const double* lam, doub
   };
   for (int i = 0; i < 4; ++i) u[i] += dot(i);
   if (s == 0) return;  // the start after migration has no own columns
-  const int K = setup_.settings.samples_per_element;
-  const double frac = static_cast<double>((s - 1) % K + 1) / K;
+  const double frac = d.chain.fractionOf(s);
   double* own = row + (sample_cols_[s] - kElementVars);
   own[kVt] += dot(4);
   own[kVn] += dot(5);
@@ -639,7 +625,7 @@ struct ElementShare {
 ElementShare curvatureShare(const ControlElement& e, double w) {
   ElementShare c;
   double dabs;
-  const double aw = smoothAbs(e.omega, kAbsEps, &dabs);
+  const double aw = smoothAbs(e.omega, kOmegaSmoothing, &dabs);
   c.value = aw * e.dt;
   c.d_omega = w * dabs * e.dt;
   c.d_dt = w * aw;

@@ -9,6 +9,10 @@
 
 namespace vleader {
 
+/// The smoothing of |ω| in both curvature terms [rad/s]: quadratic below ~0.1 rad/s, so ω = 0
+/// is no stiff kink.
+constexpr double kOmegaSmoothing = 0.1;
+
 /// |v| smoothed, √(v² + ε²) − ε: quadratic below ~ε, so v = 0 is no stiff kink for a gradient
 /// method (the curvature term Σ|ω_j|Δt_j, thesis 4.4 and 4.5). *d = d/dv.
 inline double smoothAbs(double v, double eps, double* d) {

@@ -11,6 +11,8 @@
 // product lets the leader contract with J4 first (a 4-vector per sample, then one pass over
 // Jpost(j) per element instead of one per sample); sampleTrajectory multiplies them out.
 
+#include <Eigen/Core>
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -18,6 +20,19 @@
 #include "vleader/planner/kinematics.hpp"
 
 namespace vleader {
+
+/// R(a), the plane rotation by a, and dR/da (the migration, thesis 5.2.2; the followers' offsets,
+/// thesis 5.2.3).
+inline Eigen::Matrix2d rot2(double a) {
+  Eigen::Matrix2d r;
+  r << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
+  return r;
+}
+inline Eigen::Matrix2d drot2(double a) {
+  Eigen::Matrix2d r;
+  r << -std::sin(a), -std::cos(a), std::cos(a), -std::sin(a);
+  return r;
+}
 
 /// Start of element j's Jpost (4 × (5j + 1), column-major) in TrajectoryChain::jac_post.
 inline size_t postOffset(int j) { return 4 * (static_cast<size_t>(kElementVars) * j * (j - 1) / 2 + j); }
