@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace vleader {
 
@@ -221,8 +222,8 @@ SampledTrajectory sampleTrajectory(const Pose& start, const std::vector<ControlE
               {opt.samples_per_element, opt.include_start, opt.migrations, opt.jacobian}, chain);
   const int E = static_cast<int>(elements.size()), S = static_cast<int>(chain.poses.size());
   SampledTrajectory out;
-  out.poses = chain.poses;
-  out.alpha_sum = chain.alpha_sum;
+  out.poses = std::move(chain.poses);  // the expansion below needs only jp and jac_post
+  out.alpha_sum = std::move(chain.alpha_sum);
   out.element.resize(S);
   out.time.resize(S);
   out.has_jacobian = opt.jacobian;

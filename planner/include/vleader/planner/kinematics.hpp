@@ -34,7 +34,8 @@ struct MigrationModel {
 Pose migrate(const Pose& pose, double alpha, const MigrationModel& model);
 
 /// Poses sampled along a sequence of elements, with the Jacobian of every sample's
-/// (x, y, z, yaw) with respect to every element variable (forward-mode chain rule).
+/// (x, y, z, yaw) with respect to every element variable (forward-mode chain rule: the factored
+/// one of planner/src/trajectory_chain.hpp, which the leader problem uses directly, multiplied out).
 struct SampledTrajectory {
   std::vector<Pose> poses;
   std::vector<int> element;       ///< element index of each sample

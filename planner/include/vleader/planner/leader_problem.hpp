@@ -62,12 +62,14 @@ struct LeaderTerms {
 /// Evaluation is stateless (the model of Crocoddyl's calc/createData): the problem is read-only
 /// after construction and an evaluation writes only into a LeaderData, so several threads may
 /// evaluate one problem at once. `evaluate(x, d, out, data)` takes the data object explicitly
-/// (one per thread, from createData()). The NlpProblem overrides (`evaluate(x, d, out)`,
-/// `terms(x)`) keep the interface every backend and the follower share unchanged and use one data
-/// object per thread (thread_local in leader_problem.cpp, shared by every LeaderProblem that
-/// thread evaluates): an evaluation rewrites every buffer before reading it, so the data object
-/// carries nothing from one evaluation, or one problem, to the next. Only a re-entrant call (an
-/// evaluation from inside an evaluation on the same thread) would need a data object of its own.
+/// (one per thread, from createData()). The NlpProblem override `evaluate(x, d, out)`, which the
+/// three backends call (the interface they share with the follower stays as it is), and
+/// `terms(x)` use one data object per thread instead (thread_local in leader_problem.cpp, shared
+/// by every LeaderProblem that thread evaluates): an evaluation rewrites every buffer before
+/// reading it, so the data object carries nothing from one evaluation, or one problem, to the
+/// next, and a solver needs no data of its own. Only a re-entrant call (an evaluation from
+/// inside an evaluation on the same thread) would need a data object of its own. The distance
+/// field's queries share nothing mutable either (distance_field.cpp).
 class LeaderProblem : public NlpProblem {
  public:
   /// `kept_rows`: per element, obstacles that get a constraint row whatever the reference says
