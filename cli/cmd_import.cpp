@@ -1,6 +1,8 @@
 // `vleader import MESH -o MAP.yaml`: CAD mesh -> convex obstacles (map file) + preview figure
 // (docs/import.md). The importers library does the work; this file only parses, reports and writes.
 
+#include <cctype>
+#include <cstdlib>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -10,6 +12,7 @@
 #include "vleader/common/atomic_file.hpp"
 #include "vleader/common/input_error.hpp"
 #include "vleader/importers/mesh_import.hpp"
+#include "vleader/importers/world_import.hpp"
 #include "vleader/render/figures.hpp"
 
 namespace vleader::cli {
@@ -23,6 +26,8 @@ struct ImportArgs {
   std::string name;
   bool allow_uncovered = false;
   ImportOptions options;
+  std::vector<std::string> model_paths;  // Gazebo worlds: where model:// URIs are looked up
+  bool skip_missing = false;
 };
 
 std::string summary(const ImportResult& r, const std::string& out) {
@@ -51,11 +56,59 @@ std::string summary(const ImportResult& r, const std::string& out) {
   return s.str();
 }
 
+bool isWorldFile(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return ext == ".world" || ext == ".sdf";
+}
+
+std::vector<Obstacle> importMeshFile(const ImportArgs& a, const std::string& name, const GlobalOptions& g) {
+  const ImportResult r = importMesh(a.mesh, a.options);
+  for (const auto& w : r.warnings) std::cerr << "vleader: warning: " << w << "\n";
+  if (!r.coverage_ok)
+    std::cerr << "vleader: WARNING: the map does not cover the mesh (worst gap " << r.worst_uncovered_distance
+              << " m): robots may fly through walls\n";
+  writeFileAtomically(a.output, mapYaml(r, a.options, name));
+  if (g.verbosity > 0) std::cout << summary(r, a.output);
+  return r.obstacles;
+}
+
+// --model-path first, then GAZEBO_MODEL_PATH's entries (Gazebo's own search path; the CLI reads
+// it, the library takes only what it is given).
+std::vector<std::string> modelPaths(const ImportArgs& a) {
+  std::vector<std::string> paths = a.model_paths;
+  if (const char* env = std::getenv("GAZEBO_MODEL_PATH")) {
+    std::stringstream ss(env);
+    for (std::string dir; std::getline(ss, dir, ':');)
+      if (!dir.empty()) paths.push_back(dir);
+  }
+  return paths;
+}
+
+std::vector<Obstacle> importWorldFile(const ImportArgs& a, const std::string& name, const GlobalOptions& g) {
+  WorldImportOptions o;
+  o.model_paths = modelPaths(a);
+  o.skip_missing = a.skip_missing;
+  o.mesh = a.options;
+  const WorldImportResult r = importWorld(a.mesh, o);
+  for (const auto& w : r.warnings) std::cerr << "vleader: warning: " << w << "\n";
+  for (const auto& s : r.skipped) std::cerr << "vleader: warning: skipped " << s << "\n";
+  writeFileAtomically(a.output, worldMapYaml(r, name));
+  const Eigen::Vector3d e = r.map_bounds.max - r.map_bounds.min;
+  std::ostringstream s;
+  s << std::setprecision(3) << "imported world '" << r.world_name << "' (" << r.source_file << "): " << r.models
+    << " models, " << r.collisions << " collisions, " << r.meshes << " meshes -> " << r.obstacles.size()
+    << " obstacles, extent " << e.x() << " x " << e.y() << " x " << e.z() << " m, " << r.skipped.size()
+    << " skipped -> " << a.output << " (" << r.seconds << " s)\n";
+  if (g.verbosity > 0) std::cout << s.str();
+  return r.obstacles;
+}
+
 VLEADER_COMMAND(
-    "import", "Turn a CAD mesh (any assimp format) into a map of convex obstacles", 40,
+    "import", "Turn a CAD mesh (any assimp format) or a Gazebo world into a map of obstacles", 40,
     [](CLI::App& sub, const GlobalOptions& g) -> std::function<int()> {
       auto a = std::make_shared<ImportArgs>();
-      sub.add_option("mesh", a->mesh, "Mesh file (OBJ, STL, PLY, COLLADA, glTF, FBX, ...)")->required();
+      sub.add_option("mesh", a->mesh, "Mesh file (OBJ, STL, PLY, COLLADA, glTF, FBX, ...) or Gazebo world (.world, .sdf)")->required();
       sub.add_option("-o,--output", a->output, "Map file to write (YAML)")->required();
       sub.add_option("--up", a->up,
                      "Up axis of the file: y, z or auto (the file's metadata / format convention)")
@@ -83,24 +136,22 @@ VLEADER_COMMAND(
       sub.add_flag("--allow-uncovered", a->allow_uncovered,
                    "Write the map even when the coverage check fails (warns loudly)");
       sub.add_option("--name", a->name, "Map name (default: the mesh file's stem)");
+      sub.add_option("--model-path", a->model_paths,
+                     "Gazebo worlds: a directory of models for model:// URIs (repeatable; then GAZEBO_MODEL_PATH)");
+      sub.add_flag("--skip-missing", a->skip_missing,
+                   "Gazebo worlds: import without the models and meshes that are not found (listed in the map)");
       return [a, &g]() {
         a->options.up_axis = a->up == "auto" ? 'a' : a->up[0];
         a->options.fail_on_uncovered = !a->allow_uncovered;
         // Refused output paths are bad input before the (long) import, not after it.
         resolveOutputFile(a->output);
         if (!a->preview.empty()) resolveOutputFile(a->preview);
-        const ImportResult r = importMesh(a->mesh, a->options);
-        for (const auto& w : r.warnings) std::cerr << "vleader: warning: " << w << "\n";
-        if (!r.coverage_ok)
-          std::cerr << "vleader: WARNING: the map does not cover the mesh (worst gap "
-                    << r.worst_uncovered_distance << " m): robots may fly through walls\n";
         const std::string name = a->name.empty() ? std::filesystem::path(a->mesh).stem().string() : a->name;
-        writeFileAtomically(a->output, mapYaml(r, a->options, name));
-        if (g.verbosity > 0) std::cout << summary(r, a->output);
+        const std::vector<Obstacle> obstacles = isWorldFile(a->mesh) ? importWorldFile(*a, name, g) : importMeshFile(*a, name, g);
         if (!a->preview.empty()) {
           render::PreviewOptions po;
           po.title = name;
-          render::renderMapPreview(r.obstacles, a->preview, po);
+          render::renderMapPreview(obstacles, a->preview, po);
           info(g, "preview: " + a->preview);
         }
         return kSuccess;

@@ -3,6 +3,8 @@
 
 #include "vleader/importers/mesh_import.hpp"
 
+#include "map_yaml.hpp"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
@@ -671,14 +673,7 @@ double worstUncoveredDistance(const std::vector<Eigen::Vector3d>& points,
 std::string mapYaml(const ImportResult& r, const ImportOptions& o, const std::string& map_name) {
   std::ostringstream y;
   y << std::fixed << std::setprecision(6);
-  const auto quote = [](const std::string& s) {
-    std::string q = "\"";
-    for (char c : s) {
-      if (c == '"' || c == '\\') q += '\\';
-      q += c;
-    }
-    return q + "\"";
-  };
+  const auto quote = detail::yamlQuoted;
   const std::string file = std::filesystem::path(r.source_file).filename().string();
   y << "# Written by `vleader import`; re-run the import rather than editing by hand.\n";
   y << "# pieces: " << r.pieces.size() << " -> hulls " << r.hulls << ", decompositions " << r.decompositions
@@ -706,14 +701,7 @@ std::string mapYaml(const ImportResult& r, const ImportOptions& o, const std::st
   y << "  nef_max_faces: " << o.nef_max_faces << "\n";
   y << "  nef_time_limit: " << o.nef_time_limit << "\n";
   y << "obstacles:\n";
-  for (const auto& ob : r.obstacles) {
-    y << "  - name: " << ob.name << "\n    type: convex\n    vertices: [";
-    for (std::size_t i = 0; i < ob.points.size(); ++i) {
-      const auto& p = ob.points[i];
-      y << (i ? ", " : "") << "[" << p.x() << ", " << p.y() << ", " << p.z() << "]";
-    }
-    y << "]\n";
-  }
+  for (const auto& ob : r.obstacles) detail::writeObstacleYaml(y, ob);
   return y.str();
 }
 
