@@ -728,7 +728,8 @@ TEST(ShippedScenarios, EveryFileUnderScenariosLoads) {
     if (detectFileKind(p) != VleaderFileKind::Scenario) continue;
     const Scenario s = loadScenario(p);
     stems.insert(e.path().stem().string());
-    if (e.path().stem() != "office") {  // the one shipped scenario that is not a thesis experiment
+    // The buildings (an imported CAD mesh, an imported Gazebo world) are not thesis experiments.
+    if (e.path().stem() != "office" && e.path().stem() != "small_house") {
       EXPECT_NE(s.description.find("Thesis 6."), std::string::npos) << s.description;
     }
     EXPECT_NEAR(s.start.position.z(), 1.5, 0.3);
