@@ -1,17 +1,16 @@
 #include "vleader/planner/formation_flight.hpp"
 
+#include "formation_flight_loop.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 
-#include "vleader/planner/follower_problem.hpp"
-#include "vleader/planner/initial_trajectory.hpp"
-#include "vleader/planner/leader_planner.hpp"
-#include "vleader/results/robot_name.hpp"
-#include "vleader/scene/distance_field.hpp"
 #include "vleader/common/constants.hpp"
+#include "vleader/planner/initial_trajectory.hpp"
+#include "vleader/results/robot_name.hpp"
 
 namespace vleader {
 
@@ -31,19 +30,9 @@ const char* toString(FlightStatus s) {
   return "max_time";
 }
 
+using namespace flight;
+
 namespace {
-
-constexpr double kNoDeviationBound = 1e3;  // [m] farther than any flight: the bound row never binds
-constexpr int kFreshPlanAfter = 4;        // failed leader re-plans in a row before a fresh plan
-
-struct Follower {
-  Pose pose;
-  ControlElement control;
-  std::vector<ControlElement> plan;  // N elements, warm start
-  double place_arc = 0.0;            // leader arc of where it is along its place's path (never back)
-  double far_since = -1.0;           // farther than the break distance since then
-  int deviation_event = -1;          // index of its open deviation event in FlightResult::events
-};
 
 std::vector<ControlElement> hoverPlan(int n, double dt) {
   std::vector<ControlElement> p(n);
@@ -93,74 +82,13 @@ NlpSolverOptions followerSolverOptions(const FollowerSettings& f) {
   o.sqp_retry = false;
   o.max_iterations = f.max_iterations;
   o.warm_start = true;
-  o.tolerance = 1e-5;
+  o.tolerance = kFollowerTolerance;
   return o;
 }
 
-// The closed loop of thesis 4.1 (figure 2) as named steps over one state: each MPC step discovers
-// obstacles, checks the goal, moves the leader (or hovers and migrates it, 5.2.1–5.2.4), solves
-// the followers in order 1..n and applies the first elements.
-class ClosedLoop {
- public:
-  explicit ClosedLoop(const FlightSetup& setup);
-  FlightResult run();
+}  // namespace
 
- private:
-  std::vector<Eigen::Vector3d> positions() const;
-  double deviation(int i) const;
-  bool refreshKnown();
-  bool measureFormation();
-  void trackDeviation(int i, double dev);
-  bool goalReached();
-  bool leaderStep();
-  bool hoverForManeuver();
-  void migrateLeader(bool timed_out);
-  void replanLeader();
-  void logLeaderObjective(const LeaderTerms& lt);
-  void restartPlanFromHere();
-  void predictLeader(bool hovering);
-  void solveFollowers();
-  std::vector<ControlElement> solveFollower(int i, const FollowerReference& reference,
-                                            const std::vector<std::vector<Eigen::Vector3d>>& predicted);
-  FollowerProblemSetup followerSetup(int i, const FollowerReference& reference,
-                                     const std::vector<std::vector<Eigen::Vector3d>>& predicted) const;
-  void apply(bool hovering);
-  void log();
-  void finish();
-
-  const FlightSetup& S;
-  const double dt;
-  const int n, Nf, n_obs;
-  FlightResult R;
-
-  Pose leader;
-  ControlElement leader_control;
-  std::vector<ControlElement> plan;  // the leader's extended vector
-  int M;                             // its variable elements (the shift removes them)
-  FormationGeometry formation;       // offsets change at every migration (thesis 5.2.3)
-  LeaderPath path;
-  std::vector<Follower> followers;
-  std::vector<Pose> lead_pred;  // the leader at t + kΔt, k = 1..Nf
-
-  // What the planners know.
-  std::vector<bool> known;
-  std::unique_ptr<DistanceField> field;
-  const DistanceField all_field;
-
-  LeaderPlanner leader_planner;
-  NlpSolver follower_solver;
-
-  double t = 0.0;
-  int step = 0;
-  bool force_replan = false;
-  int failed_replans = 0;  // consecutive leader re-plans that failed (the leader hovers meanwhile)
-  bool discovered = false;  ///< the next re-plan answers a discovery (and may insert a maneuver)
-  double hover_started = -1.0, hover_settled_at = -1.0;
-  bool at_goal = false;
-  double at_goal_since = -1.0;
-};
-
-ClosedLoop::ClosedLoop(const FlightSetup& setup)
+FormationFlight::FormationFlight(const FlightSetup& setup)
     : S(setup),
       dt(setup.leader.dt),
       n(static_cast<int>(setup.formation.offsets.size())),
@@ -184,14 +112,14 @@ ClosedLoop::ClosedLoop(const FlightSetup& setup)
   }
 }
 
-std::vector<Eigen::Vector3d> ClosedLoop::positions() const {
+std::vector<Eigen::Vector3d> FormationFlight::positions() const {
   std::vector<Eigen::Vector3d> p{leader.position};
   for (const auto& f : followers) p.push_back(f.pose.position);
   return p;
 }
 
 // Obstacles become known by time or proximity (docs/architecture.md); true when the known set changed.
-bool ClosedLoop::refreshKnown() {
+bool FormationFlight::refreshKnown() {
   const std::vector<bool> before = known;
   updateDiscoveries(S.obstacles, t, positions(), known);
   bool changed = !field;
@@ -215,13 +143,13 @@ bool ClosedLoop::refreshKnown() {
 }
 
 // The distance of follower i from its desired position (thesis 4.5): its place behind the leader.
-double ClosedLoop::deviation(int i) const {
+double FormationFlight::deviation(int i) const {
   return (followers[i].pose.position - path.desiredPosition(formation.offsets[i])).norm();
 }
 
 // Every follower's deviation now: the largest per follower, the soft deviation bound's violations
 // as events, and the break rule. True when the formation broke.
-bool ClosedLoop::measureFormation() {
+bool FormationFlight::measureFormation() {
   for (int i = 0; i < n; ++i) {
     Follower& f = followers[i];
     const double dev = deviation(i);
@@ -233,7 +161,7 @@ bool ClosedLoop::measureFormation() {
       continue;
     }
     if (f.far_since < 0.0) f.far_since = t;
-    if (t - f.far_since < S.break_time - 1e-9) continue;
+    if (t - f.far_since < S.break_time - kTimeSlack) continue;
     char buf[200];
     std::snprintf(buf, sizeof buf,
                   "f%d farther than %.2f m from its desired position for %.2f s (now %.2f m)", i + 1,
@@ -252,7 +180,7 @@ bool ClosedLoop::measureFormation() {
 
 // The deviation bound is soft (solveFollower retries without it; the formation deforms through
 // gaps, thesis 6.2): every episode beyond it is one event, with its largest distance and duration.
-void ClosedLoop::trackDeviation(int i, double dev) {
+void FormationFlight::trackDeviation(int i, double dev) {
   Follower& f = followers[i];
   if (f.deviation_event >= 0) {
     Event& e = R.events[f.deviation_event];
@@ -273,7 +201,7 @@ void ClosedLoop::trackDeviation(int i, double dev) {
 
 // Leader within tolerance (thesis 4.4), then the followers settle in place within the settle
 // time; the leader alone at the goal is not the formation at the goal. True when the flight ends.
-bool ClosedLoop::goalReached() {
+bool FormationFlight::goalReached() {
   if (!at_goal && (leader.position - S.goal).norm() <= S.goal_tolerance) {
     at_goal = true;
     at_goal_since = t;
@@ -298,7 +226,7 @@ bool ClosedLoop::goalReached() {
 }
 
 // The leader's move of this step (thesis 4.4, 5.2); true while the formation hovers.
-bool ClosedLoop::leaderStep() {
+bool FormationFlight::leaderStep() {
   bool hovering = false;
   if (at_goal) {
     leader_control = hoverElement(dt);
@@ -307,7 +235,7 @@ bool ClosedLoop::leaderStep() {
     hovering = hoverForManeuver();
   }
   if (!hovering) {
-    if (force_replan || step % std::max(1, S.leader_replan_every) == 0) replanLeader();
+    if (force_replan || steps_flown % std::max(1, S.leader_replan_every) == 0) replanLeader();
     leader_control = plan[0];
     leader_control.alpha = 0.0;
     plan = shiftExtendedVector(plan, S.leader.horizon_fixed, M, S.leader);
@@ -317,7 +245,7 @@ bool ClosedLoop::leaderStep() {
 
 // 5.2.1: bring the formation to a hover before the element with α is used; migrate once it has
 // settled for the migration time (or the hover timed out). True while still hovering.
-bool ClosedLoop::hoverForManeuver() {
+bool FormationFlight::hoverForManeuver() {
   leader_control = hoverElement(dt);
   if (hover_started < 0) hover_started = t;
   bool settled = true;
@@ -325,10 +253,10 @@ bool ClosedLoop::hoverForManeuver() {
   // found from where the followers are (5.2.2).
   for (int i = 0; i < n; ++i)
     settled = settled && speed(followers[i].control) <= S.settle_speed &&
-              deviation(i) <= S.follower.max_deviation / 2;
+              deviation(i) <= kHoverPlaceShare * S.follower.max_deviation;
   if (settled && hover_settled_at < 0) hover_settled_at = t;
   const bool timed_out = t - hover_started >= S.max_hover_time;
-  if ((hover_settled_at >= 0 && t - hover_settled_at >= S.leader.migration_time - 1e-9) || timed_out) {
+  if ((hover_settled_at >= 0 && t - hover_settled_at >= S.leader.migration_time - kTimeSlack) || timed_out) {
     migrateLeader(timed_out);
     return false;
   }
@@ -338,7 +266,7 @@ bool ClosedLoop::hoverForManeuver() {
 // 5.2.2: migrate on the circle of the followers' actual positions at the hover (centre: the
 // midpoint of the two farthest apart, radius d_max/2 + r_s; horizontal, at the leader's height);
 // 5.2.3: the offsets from the desired positions, which stay where they were.
-void ClosedLoop::migrateLeader(bool timed_out) {
+void FormationFlight::migrateLeader(bool timed_out) {
   const double alpha = plan[0].alpha;
   std::vector<Eigen::Vector3d> actual;
   for (const auto& f : followers)
@@ -380,7 +308,7 @@ void ClosedLoop::migrateLeader(bool timed_out) {
 // The receding-horizon leader solve (thesis 4.1, 4.4), warm-started from the shifted plan; the
 // new plan replaces the current one only when it is feasible and no worse. A re-plan after a
 // discovery also tries the plan's sharp turns as maneuvers (planner.insert_maneuvers).
-void ClosedLoop::replanLeader() {
+void FormationFlight::replanLeader() {
   LeaderProblemSetup ls;
   ls.start = leader;
   ls.current = leader_control;
@@ -398,7 +326,7 @@ void ClosedLoop::replanLeader() {
   const LeaderPlan lp = leader_planner.solve(ls, plan, true, discovered);
   R.leader_solve_ms.push_back(lp.summary.solve_ms);
   const LeaderPlan current = LeaderPlanner::judge(ls, plan);
-  const bool adopted = lp.feasible && (!current.feasible || lp.terms.total <= current.terms.total + 1e-9);
+  const bool adopted = lp.feasible && (!current.feasible || lp.terms.total <= current.terms.total + kNoWorse);
   if (adopted) {
     if (force_replan)
       R.events.push_back(
@@ -426,9 +354,9 @@ void ClosedLoop::replanLeader() {
 // A fresh plan from the hovering leader: a straight leg to the goal, turned to by a maneuver at
 // rest, laid out as the extended vector as the initial trajectory is (thesis 4.4). It need not be
 // feasible; it is a new start for the re-plan, away from the local minimum the failed ones shared.
-void ClosedLoop::restartPlanFromHere() {
+void FormationFlight::restartPlanFromHere() {
   WaypointOptions o;
-  o.speed = 0.8 * S.limits.vt_max;
+  o.speed = kFreshLegSpeedShare * S.limits.vt_max;
   const auto legs = legsThroughWaypoints(leader, {S.goal}, formation.migration, o);
   if (legs.empty()) return;
   int variable = 0;
@@ -439,12 +367,12 @@ void ClosedLoop::restartPlanFromHere() {
 }
 
 // The objective of the plan the leader flies on, at every re-plan (thesis figure 21).
-void ClosedLoop::logLeaderObjective(const LeaderTerms& lt) {
+void FormationFlight::logLeaderObjective(const LeaderTerms& lt) {
   R.objectives.push_back({t, robotName(0), lt.total, lt.obstacle, 0.0, lt.curvature, 0.0, 0.0});
 }
 
 // Predicted leader poses at t + kΔt (k = 1..Nf) along its plan.
-void ClosedLoop::predictLeader(bool hovering) {
+void FormationFlight::predictLeader(bool hovering) {
   lead_pred.clear();
   Pose p = leader;
   const ControlElement c = leader_control;
@@ -458,7 +386,7 @@ void ClosedLoop::predictLeader(bool hovering) {
     p = propagate(p, cur.vt, cur.vn, cur.omega, dt);
     lead_pred.push_back(p);
     tau += dt;
-    while (j < plan.size() && tau >= plan[j].dt - 1e-9) {
+    while (j < plan.size() && tau >= plan[j].dt - kTimeSlack) {
       tau -= plan[j].dt;
       ++j;
     }
@@ -468,7 +396,7 @@ void ClosedLoop::predictLeader(bool hovering) {
 // Followers, in order 1..n (thesis 4.5): each sees the earlier ones' new plans and the later
 // ones' shifted previous plans. Each one's reference is its place along the leader's flown and
 // predicted path, re-timed when it fell behind (followerReference).
-void ClosedLoop::solveFollowers() {
+void FormationFlight::solveFollowers() {
   std::vector<std::vector<Eigen::Vector3d>> predicted(n);
   for (int i = 0; i < n; ++i) predicted[i] = predict(followers[i].pose, shifted(followers[i].plan, dt), Nf);
   LeaderPath future = path;
@@ -491,7 +419,7 @@ void ClosedLoop::solveFollowers() {
   }
 }
 
-FollowerProblemSetup ClosedLoop::followerSetup(
+FollowerProblemSetup FormationFlight::followerSetup(
     int i, const FollowerReference& reference,
     const std::vector<std::vector<Eigen::Vector3d>>& predicted) const {
   const Follower& f = followers[i];
@@ -508,14 +436,13 @@ FollowerProblemSetup ClosedLoop::followerSetup(
   fs.settings = S.follower;
   fs.limits = S.limits;
   fs.robot_radius = S.robot_radius;
-  fs.safety_distance =
-      S.safety_distance + 0.03;  // between its 2 samples per element a follower may pass closer
-  fs.min_separation = S.min_separation + 0.04;  // separation is constrained at element ends only
+  fs.safety_distance = S.safety_distance + kFollowerSafetyMargin;
+  fs.min_separation = S.min_separation + kFollowerSeparationMargin;
   return fs;
 }
 
 // One follower's MPC step; returns the plan it flies (solved, shifted previous, or best effort).
-std::vector<ControlElement> ClosedLoop::solveFollower(
+std::vector<ControlElement> FormationFlight::solveFollower(
     int i, const FollowerReference& reference, const std::vector<std::vector<Eigen::Vector3d>>& predicted) {
   Follower& f = followers[i];
   FollowerProblemSetup fs = followerSetup(i, reference, predicted);
@@ -527,7 +454,7 @@ std::vector<ControlElement> ClosedLoop::solveFollower(
   // rule: when a desired position comes near an obstacle the bound and the clearance rows can
   // exclude each other, so one retry drops it (the formation term still pulls; measureFormation
   // logs every violation) before the follower falls back.
-  if (!usable(sum.status) && sum.max_violation >= 1e-4) {
+  if (!usable(sum.status) && sum.max_violation >= kFeasibleViolation) {
     fs.settings.max_deviation = kNoDeviationBound;
     problem = std::make_unique<const FollowerProblem>(fs);
     sum = follower_solver.solve(*problem, problem->pack(guess));
@@ -536,9 +463,9 @@ std::vector<ControlElement> ClosedLoop::solveFollower(
   const FollowerProblem& fp = *problem;
   R.follower_solve_ms.push_back(solve_ms);
   std::vector<ControlElement> next;
-  if (usable(sum.status) || sum.max_violation < 1e-4) {
+  if (usable(sum.status) || sum.max_violation < kFeasibleViolation) {
     next = fp.elements(sum.x);
-  } else if (maxViolation(fp, fp.pack(guess)) < 1e-4) {
+  } else if (maxViolation(fp, fp.pack(guess)) < kFeasibleViolation) {
     next = guess;
     ++R.follower_fallbacks;
     R.events.push_back(
@@ -563,13 +490,13 @@ std::vector<ControlElement> ClosedLoop::solveFollower(
 }
 
 // Apply the first elements; measure clearance and separation on the way (every Δt/10).
-void ClosedLoop::apply(bool hovering) {
+void FormationFlight::apply(bool hovering) {
   const Pose leader_before = leader;
   const ControlElement lc = hovering ? hoverElement(dt) : leader_control;
   std::vector<Pose> fbefore(n);
   for (int i = 0; i < n; ++i) fbefore[i] = followers[i].pose;
-  for (int sub = 1; sub <= 10; ++sub) {
-    const double tau = dt * sub / 10.0;
+  for (int sub = 1; sub <= kMeasureSubsteps; ++sub) {
+    const double tau = dt * sub / static_cast<double>(kMeasureSubsteps);
     const Pose lp = propagate(leader_before, lc.vt, lc.vn, lc.omega, tau);
     R.min_leader_obstacle_distance =
         std::min(R.min_leader_obstacle_distance, all_field.query(lp.position, S.robot_radius).distance);
@@ -594,7 +521,7 @@ void ClosedLoop::apply(bool hovering) {
   }
 }
 
-void ClosedLoop::log() {
+void FormationFlight::log() {
   R.rows.push_back(
       {t, robotName(0), leader.position, leader.yaw, leader_control.vt, leader_control.vn, leader_control.omega});
   for (int i = 0; i < n; ++i) {
@@ -605,8 +532,8 @@ void ClosedLoop::log() {
 }
 
 // The final distances to the goal (metrics.json).
-void ClosedLoop::finish() {
-  R.steps = step;
+FlightResult FormationFlight::finish() {
+  R.steps = steps_flown;
   R.time_of_flight = t;
   if (R.min_obstacle_distance < 0.0 || R.min_leader_obstacle_distance < 0.0)
     R.status = FlightStatus::Collision;
@@ -619,28 +546,36 @@ void ClosedLoop::finish() {
   }
   if (R.status == FlightStatus::MaxTime)
     R.status_message = "the formation did not reach the goal within the maximum time";
-}
-
-FlightResult ClosedLoop::run() {
-  refreshKnown();
-  log();
-  for (;;) {
-    if (refreshKnown() && t > 0.0) force_replan = discovered = true;
-    if (measureFormation() || goalReached() || t >= S.max_time - 1e-9) break;
-    const bool hovering = leaderStep();
-    predictLeader(hovering);
-    solveFollowers();
-    apply(hovering);
-    t += dt;
-    ++step;
-    log();
-  }
-  finish();
   return R;
 }
 
-}  // namespace
+void FormationFlight::begin() {
+  refreshKnown();
+  log();
+}
 
-FlightResult flyFormation(const FlightSetup& setup) { return ClosedLoop(setup).run(); }
+// One MPC step of thesis 4.1: what is known, whether the flight ends, the leader, its prediction,
+// the followers, then the first elements applied and logged.
+bool FormationFlight::step() {
+  if (refreshKnown() && t > 0.0) force_replan = discovered = true;
+  if (measureFormation() || goalReached() || t >= S.max_time - kTimeSlack) return false;
+  const bool hovering = leaderStep();
+  predictLeader(hovering);
+  solveFollowers();
+  apply(hovering);
+  t += dt;
+  ++steps_flown;
+  log();
+  return true;
+}
+
+FlightResult FormationFlight::run() {
+  begin();
+  while (step()) {
+  }
+  return finish();
+}
+
+FlightResult flyFormation(const FlightSetup& setup) { return FormationFlight(setup).run(); }
 
 }  // namespace vleader

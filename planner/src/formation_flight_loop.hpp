@@ -1,0 +1,148 @@
+#pragma once
+// The closed loop of thesis 4.1 (figure 2) as a class with one method per phase, so each phase
+// can be tested on its own (tests/unit/planner/formation_flight_loop_test.cpp). Internal to
+// planner/: the public entry point is flyFormation (vleader/planner/formation_flight.hpp).
+
+#include <memory>
+#include <vector>
+
+#include "vleader/planner/follower_problem.hpp"
+#include "vleader/planner/formation_flight.hpp"
+#include "vleader/planner/leader_planner.hpp"
+#include "vleader/scene/distance_field.hpp"
+
+namespace vleader {
+
+namespace flight {
+
+/// A follower's solve counts as feasible below this largest constraint violation (the rows are
+/// distances and squared distances in m, m²: 1e-4 is far below any clearance that matters, and
+/// above what SLSQP's own tolerance leaves on a converged point).
+constexpr double kFeasibleViolation = 1e-4;
+/// [m] farther than any flight: with it as the deviation bound the bound row never binds.
+constexpr double kNoDeviationBound = 1e3;
+/// Failed leader re-plans in a row (from the same infeasible plan) before a fresh plan.
+constexpr int kFreshPlanAfter = 4;
+/// Clearance is constrained at a follower's 2 samples per element; between them it may pass
+/// closer, by at most this much at the shipped speeds and Δt [m].
+constexpr double kFollowerSafetyMargin = 0.03;
+/// Separation is constrained at element ends only; in between two followers may come closer by
+/// at most this much [m].
+constexpr double kFollowerSeparationMargin = 0.04;
+/// Clearance and separation are measured on the executed trajectories at this many points per
+/// MPC step (Δt/10: 2.5 cm at 1 m/s and Δt = 0.25 s).
+constexpr int kMeasureSubsteps = 10;
+/// Times are sums of Δt: comparisons of them allow this much rounding [s].
+constexpr double kTimeSlack = 1e-9;
+/// A re-plan replaces the current plan when its objective is no worse than this.
+constexpr double kNoWorse = 1e-9;
+/// Before a migration every follower must be within this share of the deviation bound of its
+/// place: the migration circle is found from where the followers are (thesis 5.2.2).
+constexpr double kHoverPlaceShare = 0.5;
+/// A fresh plan (after kFreshPlanAfter failed re-plans) flies its straight leg at this share of
+/// v_t,max: the waypoint legs' default (WaypointOptions::speed, 0.8 m/s at v_t,max = 1 m/s), a
+/// start the re-plan can speed up or slow down from.
+constexpr double kFreshLegSpeedShare = 0.8;
+/// Convergence tolerance of a follower solve: the rows are in m and m², so 1e-5 is well below
+/// the margins above.
+constexpr double kFollowerTolerance = 1e-5;
+
+}  // namespace flight
+
+/// One flight: the state of the closed loop (leader, followers, what is known) and its phases.
+/// run() is what flyFormation does: begin(), step() until the flight ends, finish(). The phases
+/// are public so that tests can drive one at a time on a real setup.
+class FormationFlight {
+ public:
+  struct Follower {
+    Pose pose;
+    ControlElement control;
+    std::vector<ControlElement> plan;  ///< N elements, warm start
+    double place_arc = 0.0;            ///< leader arc of where it is along its place's path (never back)
+    double far_since = -1.0;           ///< farther than the break distance since then
+    int deviation_event = -1;          ///< index of its open deviation event in FlightResult::events
+  };
+  using Predictions = std::vector<std::vector<Eigen::Vector3d>>;
+
+  explicit FormationFlight(const FlightSetup& setup);
+  FormationFlight(const FormationFlight&) = delete;
+  FormationFlight& operator=(const FormationFlight&) = delete;
+
+  FlightResult run();
+
+  // The loop.
+  void begin();      ///< what is known at t = 0, the first log rows
+  bool step();       ///< one MPC step; false (and nothing flown) when the flight has ended
+  FlightResult finish();
+
+  // The phases of a step, in order.
+  bool refreshKnown();
+  bool measureFormation();
+  bool goalReached();
+  bool leaderStep();
+  bool hoverForManeuver();
+  void migrateLeader(bool timed_out);
+  void replanLeader();
+  void predictLeader(bool hovering);
+  void solveFollowers();
+  std::vector<ControlElement> solveFollower(int i, const FollowerReference& reference,
+                                            const Predictions& predicted);
+  FollowerProblemSetup followerSetup(int i, const FollowerReference& reference,
+                                     const Predictions& predicted) const;
+  void apply(bool hovering);
+  void log();
+
+  // The state, for tests.
+  const FlightResult& result() const { return R; }
+  double time() const { return t; }
+  const Pose& leaderPose() const { return leader; }
+  const std::vector<ControlElement>& leaderPlan() const { return plan; }
+  const FormationGeometry& formationGeometry() const { return formation; }
+  const LeaderPath& leaderPath() const { return path; }
+  const std::vector<Pose>& leaderPrediction() const { return lead_pred; }
+  const std::vector<Follower>& followerStates() const { return followers; }
+  Follower& followerState(int i) { return followers[i]; }
+  const DistanceField& knownField() const { return *field; }
+  bool atGoal() const { return at_goal; }
+  /// The distance of follower i from its desired position (thesis 4.5): its place behind the leader.
+  double deviation(int i) const;
+
+ private:
+  std::vector<Eigen::Vector3d> positions() const;
+  void trackDeviation(int i, double dev);
+  void logLeaderObjective(const LeaderTerms& lt);
+  void restartPlanFromHere();
+
+  const FlightSetup& S;
+  const double dt;
+  const int n, Nf, n_obs;
+  FlightResult R;
+
+  Pose leader;
+  ControlElement leader_control;
+  std::vector<ControlElement> plan;  // the leader's extended vector
+  int M;                             // its variable elements (the shift removes them)
+  FormationGeometry formation;       // offsets change at every migration (thesis 5.2.3)
+  LeaderPath path;
+  std::vector<Follower> followers;
+  std::vector<Pose> lead_pred;  // the leader at t + kΔt, k = 1..Nf
+
+  // What the planners know.
+  std::vector<bool> known;
+  std::unique_ptr<DistanceField> field;
+  const DistanceField all_field;
+
+  LeaderPlanner leader_planner;
+  NlpSolver follower_solver;
+
+  double t = 0.0;
+  int steps_flown = 0;
+  bool force_replan = false;
+  int failed_replans = 0;   // consecutive leader re-plans that failed (the leader hovers meanwhile)
+  bool discovered = false;  // the next re-plan answers a discovery (and may insert a maneuver)
+  double hover_started = -1.0, hover_settled_at = -1.0;
+  bool at_goal = false;
+  double at_goal_since = -1.0;
+};
+
+}  // namespace vleader
