@@ -92,11 +92,13 @@ FlightMetrics flightMetrics(const Scenario& s, const FlightResult& r) {
 }
 
 int runFlight(const std::string& scenario_path, const std::string& out_dir, bool figures,
-              const GlobalOptions& g, const std::string& solver) {
+              const GlobalOptions& g, const std::string& solver, int threads) {
   checkOutputDirectory(out_dir);
   Scenario s = loadScenario(scenario_path);
   applySolverOption(solver, s);
-  const FlightResult r = flyFormation(flightSetup(s));
+  FlightSetup setup = flightSetup(s);
+  setup.threads = threads;
+  const FlightResult r = flyFormation(setup);
 
   std::filesystem::create_directories(out_dir);
   ResultDirectory out(out_dir);
@@ -134,11 +136,15 @@ VLEADER_COMMAND("run", "Closed-loop MPC flight of the whole formation: logs, met
                   auto scenario = std::make_shared<std::string>();
                   auto out = std::make_shared<std::string>();
                   auto no_fig = std::make_shared<bool>(false);
+                  auto threads = std::make_shared<int>(0);
                   sub.add_option("scenario", *scenario, "Scenario file")->required();
                   sub.add_option("-o,--output", *out, "Output directory")->required();
                   sub.add_flag("--no-figures", *no_fig, "Do not render figures");
+                  sub.add_option("--threads", *threads,
+                                 "Threads of the follower solves (default 0: all cores; results do not depend on it)")
+                      ->check(CLI::Range(0, 1024));
                   auto solver = addSolverOption(sub);
-                  return [=, &g]() { return runFlight(*scenario, *out, !*no_fig, g, *solver); };
+                  return [=, &g]() { return runFlight(*scenario, *out, !*no_fig, g, *solver, *threads); };
                 });
 
 }  // namespace

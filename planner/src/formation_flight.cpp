@@ -3,10 +3,13 @@
 #include "formation_flight_loop.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <memory>
+#include <thread>
 
 #include "vleader/common/constants.hpp"
 #include "vleader/planner/initial_trajectory.hpp"
@@ -86,6 +89,40 @@ NlpSolverOptions followerSolverOptions(const FollowerSettings& f) {
   return o;
 }
 
+// The follower threads of a flight: FlightSetup::threads (0: every core), at most one per
+// follower; one with Ipopt followers (Ipopt and MUMPS are not thread-safe).
+int followerThreadCount(const FlightSetup& setup) {
+  if (setup.follower.algorithm == NlpAlgorithm::InteriorPoint) return 1;
+  int threads = setup.threads > 0 ? setup.threads : static_cast<int>(std::thread::hardware_concurrency());
+  threads = std::min(threads, static_cast<int>(setup.formation.offsets.size()));
+  return std::max(threads, 1);
+}
+
+// task(i, worker) for every i in 0..count−1, each once, on `workers` threads (the caller is worker
+// 0, the others are started here and joined before it returns). Which worker takes which i is
+// not fixed; the tasks write only their own slots. An exception of a task is rethrown here, the
+// lowest i's first, after every thread has joined.
+template <class Task>
+void forEachParallel(int count, int workers, const Task& task) {
+  std::atomic<int> next{0};
+  std::vector<std::exception_ptr> errors(count);
+  auto work = [&](int worker) {
+    for (int i = next++; i < count; i = next++) {
+      try {
+        task(i, worker);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int w = 1; w < workers; ++w) pool.emplace_back(work, w);
+  work(0);
+  for (auto& th : pool) th.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
 }  // namespace
 
 FormationFlight::FormationFlight(const FlightSetup& setup)
@@ -102,7 +139,9 @@ FormationFlight::FormationFlight(const FlightSetup& setup)
       followers(n),
       known(n_obs, false),
       all_field(setup.obstacles),
-      follower_solver(followerSolverOptions(setup.follower)) {
+      follower_solvers(followerThreadCount(setup)) {
+  for (auto& solver : follower_solvers)
+    solver = std::make_unique<NlpSolver>(followerSolverOptions(setup.follower));
   R.discovered_at.assign(n_obs, INFINITY);
   R.follower_max_deviation.assign(n, 0.0);
   for (int i = 0; i < n; ++i) {
@@ -231,8 +270,9 @@ bool FormationFlight::leaderStep() {
   if (at_goal) {
     leader_control = hoverElement(dt);
     hovering = true;
-  } else if (!plan.empty() && std::abs(plan[0].alpha) > kManeuverThreshold) {
-    hovering = hoverForManeuver();
+  } else {
+    tryWithoutSmallManeuver();
+    if (!plan.empty() && std::abs(plan[0].alpha) > kManeuverThreshold) hovering = hoverForManeuver();
   }
   if (!hovering) {
     if (force_replan || steps_flown % std::max(1, S.leader_replan_every) == 0) replanLeader();
@@ -309,20 +349,7 @@ void FormationFlight::migrateLeader(bool timed_out) {
 // new plan replaces the current one only when it is feasible and no worse. A re-plan after a
 // discovery also tries the plan's sharp turns as maneuvers (planner.insert_maneuvers).
 void FormationFlight::replanLeader() {
-  LeaderProblemSetup ls;
-  ls.start = leader;
-  ls.current = leader_control;
-  ls.goal = S.goal;
-  ls.goal_tolerance = S.goal_tolerance;
-  ls.fixed_elements = S.leader.horizon_fixed;
-  ls.variable_elements = M;
-  ls.field = field.get();
-  ls.formation = formation;
-  ls.settings = S.leader;
-  ls.settings.max_iterations = S.leader_mpc_iterations;
-  ls.limits = S.limits;
-  ls.robot_radius = S.robot_radius;
-  ls.safety_distance = S.safety_distance;
+  const LeaderProblemSetup ls = leaderSetup();
   const LeaderPlan lp = leader_planner.solve(ls, plan, true, discovered);
   R.leader_solve_ms.push_back(lp.summary.solve_ms);
   const LeaderPlan current = LeaderPlanner::judge(ls, plan);
@@ -349,6 +376,51 @@ void FormationFlight::replanLeader() {
   failed_replans = 0;
   force_replan = discovered = false;
   logLeaderObjective(adopted ? lp.terms : current.terms);
+}
+
+// The leader's MPC problem from where it is now (thesis 4.4), warm-started by the caller.
+LeaderProblemSetup FormationFlight::leaderSetup() const {
+  LeaderProblemSetup ls;
+  ls.start = leader;
+  ls.current = leader_control;
+  ls.goal = S.goal;
+  ls.goal_tolerance = S.goal_tolerance;
+  ls.fixed_elements = S.leader.horizon_fixed;
+  ls.variable_elements = M;
+  ls.field = field.get();
+  ls.formation = formation;
+  ls.settings = S.leader;
+  ls.settings.max_iterations = S.leader_mpc_iterations;
+  ls.limits = S.limits;
+  ls.robot_radius = S.robot_radius;
+  ls.safety_distance = S.safety_distance;
+  return ls;
+}
+
+// Thesis 5.3: inside (−α_min, α_min) the rotation penalty's funnel makes a maneuver a poor way to
+// turn (the formation stops and migrates for a small heading change), yet a warm re-plan capped
+// at leader_mpc_iterations can leave one on the element about to be flown. Before the formation
+// stops for it, the plan without it is solved (that α fixed at 0, everything else re-optimised);
+// it replaces the plan when feasible and no costlier, as any re-plan does (replanLeader). With
+// optimize_maneuvers off the user's maneuvers are flown as given.
+void FormationFlight::tryWithoutSmallManeuver() {
+  if (!S.leader.optimize_maneuvers || hover_started >= 0 || plan.empty()) return;
+  const double a = std::abs(plan[0].alpha);
+  if (a <= kManeuverThreshold || a >= S.leader.rotation_penalty.alpha_min) return;
+  const LeaderProblemSetup ls = leaderSetup();
+  LeaderProblemSetup without = ls;
+  without.alpha_free.assign(plan.size(), true);
+  without.alpha_fixed.assign(plan.size(), 0.0);
+  without.alpha_free[0] = false;
+  std::vector<ControlElement> guess = plan;
+  guess[0].alpha = 0.0;
+  const LeaderPlan lp = leader_planner.solve(without, guess, true, false);
+  R.leader_solve_ms.push_back(lp.summary.solve_ms);
+  const LeaderPlan current = LeaderPlanner::judge(ls, plan);
+  if (!lp.feasible || (current.feasible && lp.terms.total > current.terms.total + kNoWorse)) return;
+  R.events.push_back(event(EventType::Replan, t, 0, "leader re-planned without a maneuver inside the rotation penalty's funnel"));
+  plan = lp.elements;
+  logLeaderObjective(lp.terms);
 }
 
 // A fresh plan from the hovering leader: a straight leg to the goal, turned to by a maneuver at
@@ -393,35 +465,88 @@ void FormationFlight::predictLeader(bool hovering) {
   }
 }
 
-// Followers, in order 1..n (thesis 4.5): each sees the earlier ones' new plans and the later
-// ones' shifted previous plans. Each one's reference is its place along the leader's flown and
-// predicted path, re-timed when it fell behind (followerReference).
+// Followers (thesis 4.5), Jacobi: every follower's problem sees the others' shifted previous
+// plans, never a plan solved this step, so the followers are independent problems, solved in
+// parallel. Two of them may then have moved towards each other; resolveConflicts re-solves those
+// in follower order. Outcomes are merged in follower order: the flight does not depend on the
+// threads. Each one's reference is its place along the leader's flown and predicted path, re-timed
+// when it fell behind (followerReference).
 void FormationFlight::solveFollowers() {
-  std::vector<std::vector<Eigen::Vector3d>> predicted(n);
-  for (int i = 0; i < n; ++i) predicted[i] = predict(followers[i].pose, shifted(followers[i].plan, dt), Nf);
-  LeaderPath future = path;
-  std::vector<double> leader_arcs{path.length()};
-  for (int k = 0; k < Nf; ++k) {
-    future.append(lead_pred[k]);
-    leader_arcs.push_back(future.length());
-  }
-  // A place that lags may run ahead of the follower's own top speed by no more than the deviation
-  // bound over the horizon: a follower on its re-timed place can still meet every desired position.
-  const double catch_up = S.limits.vt_max + S.follower.max_deviation / (Nf * dt);
+  Predictions predicted = predictFollowers();
+  const StepPath step = stepPath();
+  std::vector<FollowerOutcome> outcomes(n);
+  forEachParallel(n, followerThreads(), [&](int i, int worker) {
+    outcomes[i] = solveFollower(i, step, predicted, *follower_solvers[worker]);
+  });
+  resolveConflicts(step, predicted, outcomes);
+  for (int i = 0; i < n; ++i) mergeFollower(i, outcomes[i]);
+}
+
+// Each Jacobi plan keeps its separation from the others' previous plans only, not from their new
+// ones. In follower order, a new plan that comes closer to an earlier follower's final plan than
+// the separation rows allow is solved again against the earlier ones' final plans (and the later
+// ones' previous plans): Gauss–Seidel for that follower, so every pair keeps the guarantee the
+// rows give, and only the followers in conflict pay a second solve. Serial, in a fixed order:
+// the result does not depend on the threads. On return predicted[i] is follower i's final plan.
+void FormationFlight::resolveConflicts(const StepPath& step, Predictions& predicted,
+                                       std::vector<FollowerOutcome>& outcomes) const {
+  const double sep = S.min_separation + kFollowerSeparationMargin;
+  const double min_d2 = sep * sep - kFeasibleViolation;  // as the rows |P − O|² − d² ≥ 0 judge it
   for (int i = 0; i < n; ++i) {
-    Follower& f = followers[i];
-    const CurvilinearOffset& o = formation.offsets[i];
-    f.place_arc = path.nearestArc(f.pose.position, o, f.place_arc, path.length());
-    FollowerReference ref = followerReference(future, leader_arcs, f.place_arc, o, dt, catch_up);
-    deformAroundObstacles(future, o, *field, S.safety_distance + S.robot_radius, ref);
-    f.plan = solveFollower(i, ref, predicted);
-    predicted[i] = predict(f.pose, f.plan, Nf);
+    std::vector<Eigen::Vector3d> mine = predict(followers[i].pose, outcomes[i].plan, Nf);
+    bool conflict = false;
+    for (int o = 0; o < i && !conflict; ++o)
+      for (int k = 0; k < Nf && !conflict; ++k) conflict = (mine[k] - predicted[o][k]).squaredNorm() < min_d2;
+    if (conflict) {
+      const double jacobi_ms = outcomes[i].solve_ms;
+      outcomes[i] = solveFollower(i, step, predicted, *follower_solvers[0]);
+      outcomes[i].solve_ms += jacobi_ms;  // both solves were paid for
+      mine = predict(followers[i].pose, outcomes[i].plan, Nf);
+    }
+    predicted[i] = std::move(mine);
   }
 }
 
-FollowerProblemSetup FormationFlight::followerSetup(
-    int i, const FollowerReference& reference,
-    const std::vector<std::vector<Eigen::Vector3d>>& predicted) const {
+FormationFlight::Predictions FormationFlight::predictFollowers() const {
+  Predictions predicted(n);
+  for (int i = 0; i < n; ++i) predicted[i] = predict(followers[i].pose, shifted(followers[i].plan, dt), Nf);
+  return predicted;
+}
+
+FormationFlight::StepPath FormationFlight::stepPath() const {
+  StepPath sp{path, {path.length()}, 0.0};
+  for (int k = 0; k < Nf; ++k) {
+    sp.future.append(lead_pred[k]);
+    sp.leader_arcs.push_back(sp.future.length());
+  }
+  // A place that lags may run ahead of the follower's own top speed by no more than the deviation
+  // bound over the horizon: a follower on its re-timed place can still meet every desired position.
+  sp.catch_up_speed = S.limits.vt_max + S.follower.max_deviation / (Nf * dt);
+  return sp;
+}
+
+// Mutual avoidance only with the robots that can come within reach this step, so a step costs
+// about linearly in the followers. Conservative: another robot enters follower i's problem only
+// through its separation rows (|P_k − O_k|² ≥ d_sep², thesis 4.5) and its penalty points (zero
+// beyond a clearance of the detection distance, i.e. a centre distance of 2·r + D), both at the
+// element ends t + kΔt, k = 1..N. Its controls are bounded (|v_t| ≤ max(|v_t,min|, v_t,max),
+// |v_n| ≤ v_n,max), so by t + kΔt follower i is within kΔt·hypot(v_t, v_n) of where it is now
+// (thesis 4.3's kinematics: that speed along a curve, the chord no longer than the arc). When
+// every O_k is farther than that plus both ranges, no plan within the bounds makes a row active
+// or a penalty nonzero: dropping the robot changes neither the feasible set nor the objective.
+bool FormationFlight::withinReach(int i, const std::vector<Eigen::Vector3d>& other) const {
+  const MotionLimits& L = S.limits;
+  const double speed = std::hypot(std::max(std::abs(L.vt_min), std::abs(L.vt_max)), L.vn_max);
+  const double range = std::max(S.min_separation + kFollowerSeparationMargin,
+                                2.0 * S.robot_radius + S.follower.detection_distance);
+  const Eigen::Vector3d& here = followers[i].pose.position;
+  for (size_t k = 0; k < other.size(); ++k)
+    if ((other[k] - here).norm() <= range + static_cast<double>(k + 1) * dt * speed + kReachSlack) return true;
+  return false;
+}
+
+FollowerProblemSetup FormationFlight::followerSetup(int i, const FollowerReference& reference,
+                                                    const Predictions& predicted) const {
   const Follower& f = followers[i];
   FollowerProblemSetup fs;
   fs.start = f.pose;
@@ -432,7 +557,7 @@ FollowerProblemSetup FormationFlight::followerSetup(
   fs.reference = reference.controls;
   fs.field = field.get();
   for (int o = 0; o < n; ++o)
-    if (o != i) fs.others.push_back(predicted[o]);
+    if (o != i && withinReach(i, predicted[o])) fs.others.push_back(predicted[o]);
   fs.settings = S.follower;
   fs.limits = S.limits;
   fs.robot_radius = S.robot_radius;
@@ -441,15 +566,23 @@ FollowerProblemSetup FormationFlight::followerSetup(
   return fs;
 }
 
-// One follower's MPC step; returns the plan it flies (solved, shifted previous, or best effort).
-std::vector<ControlElement> FormationFlight::solveFollower(
-    int i, const FollowerReference& reference, const std::vector<std::vector<Eigen::Vector3d>>& predicted) {
-  Follower& f = followers[i];
-  FollowerProblemSetup fs = followerSetup(i, reference, predicted);
+// One follower's MPC step: its reference, then the plan it flies (solved, shifted previous, or
+// best effort), with what the flight logs of it.
+FormationFlight::FollowerOutcome FormationFlight::solveFollower(int i, const StepPath& step,
+                                                                const Predictions& predicted,
+                                                                NlpSolver& solver) const {
+  const Follower& f = followers[i];
+  const CurvilinearOffset& o = formation.offsets[i];
+  FollowerOutcome out;
+  out.place_arc = path.nearestArc(f.pose.position, o, f.place_arc, path.length());
+  FollowerReference ref =
+      followerReference(step.future, step.leader_arcs, out.place_arc, o, dt, step.catch_up_speed);
+  deformAroundObstacles(step.future, o, *field, S.safety_distance + S.robot_radius, ref);
+  FollowerProblemSetup fs = followerSetup(i, ref, predicted);
   const std::vector<ControlElement> guess = shifted(f.plan, dt);
   auto problem = std::make_unique<const FollowerProblem>(fs);
-  SolveSummary sum = follower_solver.solve(*problem, problem->pack(guess));
-  double solve_ms = sum.solve_ms;
+  SolveSummary sum = solver.solve(*problem, problem->pack(guess));
+  out.solve_ms = sum.solve_ms;
   // The deviation bound is what lets the formation deform (thesis 6.2), not a safety
   // rule: when a desired position comes near an obstacle the bound and the clearance rows can
   // exclude each other, so one retry drops it (the formation term still pulls; measureFormation
@@ -457,36 +590,44 @@ std::vector<ControlElement> FormationFlight::solveFollower(
   if (!usable(sum.status) && sum.max_violation >= kFeasibleViolation) {
     fs.settings.max_deviation = kNoDeviationBound;
     problem = std::make_unique<const FollowerProblem>(fs);
-    sum = follower_solver.solve(*problem, problem->pack(guess));
-    solve_ms += sum.solve_ms;
+    sum = solver.solve(*problem, problem->pack(guess));
+    out.solve_ms += sum.solve_ms;
   }
   const FollowerProblem& fp = *problem;
-  R.follower_solve_ms.push_back(solve_ms);
-  std::vector<ControlElement> next;
   if (usable(sum.status) || sum.max_violation < kFeasibleViolation) {
-    next = fp.elements(sum.x);
+    out.plan = fp.elements(sum.x);
   } else if (maxViolation(fp, fp.pack(guess)) < kFeasibleViolation) {
-    next = guess;
-    ++R.follower_fallbacks;
-    R.events.push_back(
-        event(EventType::Fallback, t, i + 1,
-              "follower solve " + std::string(toString(sum.status)) + ": shifted previous plan"));
+    out.plan = guess;
+    out.fallbacks = 1;
+    out.events.push_back(event(EventType::Fallback, t, i + 1,
+                               "follower solve " + std::string(toString(sum.status)) + ": shifted previous plan"));
   } else {
-    next = safestPlan(fp, {fp.elements(sum.x), guess, brakingPlan(f.control, S.limits, Nf, dt)});
-    ++R.follower_fallbacks;
-    ++R.follower_solver_failures;
-    R.events.push_back(event(EventType::SolverFailure, t, i + 1,
-                             "follower solve " + std::string(toString(sum.status)) + ", violation " +
-                                 std::to_string(sum.max_violation)));
+    out.plan = safestPlan(fp, {fp.elements(sum.x), guess, brakingPlan(f.control, S.limits, Nf, dt)});
+    out.fallbacks = out.solver_failures = 1;
+    out.events.push_back(event(EventType::SolverFailure, t, i + 1,
+                               "follower solve " + std::string(toString(sum.status)) + ", violation " +
+                                   std::to_string(sum.max_violation)));
   }
-  const FollowerTerms ft = fp.terms(fp.pack(next));
-  R.objectives.push_back(
-      {t, robotName(i + 1), ft.total, ft.obstacle, ft.formation, ft.curvature, ft.control, deviation(i)});
+  const FollowerTerms ft = fp.terms(fp.pack(out.plan));
+  out.deviation = deviation(i);
+  out.objective = {t, robotName(i + 1), ft.total, ft.obstacle, ft.formation, ft.curvature, ft.control, out.deviation};
+  return out;
+}
+
+// Follower i's outcome into the flight, in follower order.
+void FormationFlight::mergeFollower(int i, FollowerOutcome& outcome) {
+  Follower& f = followers[i];
+  f.plan = std::move(outcome.plan);
+  f.place_arc = outcome.place_arc;
+  R.follower_solve_ms.push_back(outcome.solve_ms);
+  for (auto& e : outcome.events) R.events.push_back(std::move(e));
+  R.follower_fallbacks += outcome.fallbacks;
+  R.follower_solver_failures += outcome.solver_failures;
+  R.objectives.push_back(outcome.objective);
   // The deviation the follower starts this step from counts too: after a migration the leader's
   // path, and with it the desired position, has moved since the last measurement.
-  R.follower_max_deviation[i] = std::max(R.follower_max_deviation[i], deviation(i));
-  R.max_deviation = std::max(R.max_deviation, deviation(i));
-  return next;
+  R.follower_max_deviation[i] = std::max(R.follower_max_deviation[i], outcome.deviation);
+  R.max_deviation = std::max(R.max_deviation, outcome.deviation);
 }
 
 // Apply the first elements; measure clearance and separation on the way (every Δt/10).

@@ -43,6 +43,9 @@ constexpr double kHoverPlaceShare = 0.5;
 /// v_t,max: the waypoint legs' default (WaypointOptions::speed, 0.8 m/s at v_t,max = 1 m/s), a
 /// start the re-plan can speed up or slow down from.
 constexpr double kFreshLegSpeedShare = 0.8;
+/// The broad phase's reach (withinReach) is widened by this much [m] so that rounding of the
+/// distances can never drop a robot exactly at the bound.
+constexpr double kReachSlack = 1e-6;
 /// Convergence tolerance of a follower solve: the rows are in m and m², so 1e-5 is well below
 /// the margins above.
 constexpr double kFollowerTolerance = 1e-5;
@@ -63,6 +66,23 @@ class FormationFlight {
     int deviation_event = -1;          ///< index of its open deviation event in FlightResult::events
   };
   using Predictions = std::vector<std::vector<Eigen::Vector3d>>;
+  /// What one follower's MPC step produced (solveFollower): filled on a worker thread, merged
+  /// into the flight in follower order (mergeFollower), so results do not depend on the threads.
+  struct FollowerOutcome {
+    std::vector<ControlElement> plan;  ///< the plan it flies (solved, shifted previous, or safest)
+    double place_arc = 0.0;
+    double solve_ms = 0.0;
+    ObjectiveRow objective;
+    std::vector<Event> events;
+    int fallbacks = 0, solver_failures = 0;
+    double deviation = 0.0;  ///< from its desired position at the start of the step
+  };
+  /// The leader's flown and predicted path of a step, which every follower's reference follows.
+  struct StepPath {
+    LeaderPath future;                ///< flown, then the prediction appended
+    std::vector<double> leader_arcs;  ///< the leader's arc now and at t + kΔt, k = 1..N
+    double catch_up_speed = 0.0;      ///< how fast a lagging place may run (followerReference)
+  };
 
   explicit FormationFlight(const FlightSetup& setup);
   FormationFlight(const FormationFlight&) = delete;
@@ -83,12 +103,25 @@ class FormationFlight {
   bool hoverForManeuver();
   void migrateLeader(bool timed_out);
   void replanLeader();
+  void tryWithoutSmallManeuver();
   void predictLeader(bool hovering);
   void solveFollowers();
-  std::vector<ControlElement> solveFollower(int i, const FollowerReference& reference,
-                                            const Predictions& predicted);
+  /// Every follower's position at t + kΔt (k = 1..N) along its shifted previous plan: what each
+  /// follower's problem sees of the others this step (Jacobi: nobody's new plan).
+  Predictions predictFollowers() const;
+  StepPath stepPath() const;
+  /// Follower i's step on its own: reads the flight, writes nothing but the outcome (thread-safe
+  /// for distinct i with distinct solvers).
+  FollowerOutcome solveFollower(int i, const StepPath& step, const Predictions& predicted,
+                                NlpSolver& solver) const;
   FollowerProblemSetup followerSetup(int i, const FollowerReference& reference,
                                      const Predictions& predicted) const;
+  /// The broad phase of mutual avoidance: whether another robot predicted at `other` can matter
+  /// to follower i's problem this step.
+  bool withinReach(int i, const std::vector<Eigen::Vector3d>& other) const;
+  void resolveConflicts(const StepPath& step, Predictions& predicted,
+                        std::vector<FollowerOutcome>& outcomes) const;
+  void mergeFollower(int i, FollowerOutcome& outcome);
   void apply(bool hovering);
   void log();
 
@@ -104,6 +137,8 @@ class FormationFlight {
   Follower& followerState(int i) { return followers[i]; }
   const DistanceField& knownField() const { return *field; }
   bool atGoal() const { return at_goal; }
+  /// Threads the follower solves run on (FlightSetup::threads resolved; 1 with Ipopt followers).
+  int followerThreads() const { return static_cast<int>(follower_solvers.size()); }
   /// The distance of follower i from its desired position (thesis 4.5): its place behind the leader.
   double deviation(int i) const;
 
@@ -112,6 +147,7 @@ class FormationFlight {
   void trackDeviation(int i, double dev);
   void logLeaderObjective(const LeaderTerms& lt);
   void restartPlanFromHere();
+  LeaderProblemSetup leaderSetup() const;
 
   const FlightSetup& S;
   const double dt;
@@ -133,7 +169,9 @@ class FormationFlight {
   const DistanceField all_field;
 
   LeaderPlanner leader_planner;
-  NlpSolver follower_solver;
+  // One per follower thread: NlpSolver is not thread-safe, and a solve depends only on its
+  // problem and start (no state carried between solves), so any follower may use any of them.
+  std::vector<std::unique_ptr<NlpSolver>> follower_solvers;
 
   double t = 0.0;
   int steps_flown = 0;

@@ -273,5 +273,52 @@ TEST(FormationFlightLoop, InfeasibleFollowerFliesTheSafestPlanAndTheFailureIsLog
   }
 }
 
+// The broad phase of mutual avoidance drops only robots that cannot matter this step: follower 1
+// can move at most kΔt·hypot(v_t,max, v_n,max) by element k, and another robot counts only within
+// the penalty range 2r + D (1.3 m here, beyond the 0.34 m separation rows). A robot just beyond
+// that at every k is dropped, and putting it back changes neither the objective nor any
+// violation of any plan within the control bounds; one that comes within reach at the last
+// element only is kept.
+TEST(FormationFlightLoop, BroadPhaseDropsOnlyRobotsThatCannotMatter) {
+  FlightSetup s = smallSetup({6.0, 0.0, 1.5});
+  straightInitial(s);
+  FormationFlight flight(s);
+  flight.begin();
+  const int N = s.follower.horizon;
+  const Eigen::Vector3d here = flight.followerStates()[0].pose.position;
+  const double speed = std::hypot(s.limits.vt_max, s.limits.vn_max);
+  const double range = 2.0 * s.robot_radius + s.follower.detection_distance;
+  ASSERT_GT(range, s.min_separation + flight::kFollowerSeparationMargin);
+  std::vector<Eigen::Vector3d> far(N), near(N);
+  for (int k = 0; k < N; ++k)  // south of it, 5 cm out of reach at every element end
+    far[k] = here - Eigen::Vector3d(0.0, range + (k + 1) * kDt * speed + 0.05, 0.0);
+  near = far;
+  near[N - 1].y() += 0.1;
+  FormationFlight::Predictions predicted{far, far, near};
+  FollowerReference ref;
+  for (int k = 1; k <= N; ++k) {
+    ref.desired.push_back(here + Eigen::Vector3d(0.25 * k, 0.0, 0.0));
+    ref.controls.push_back({0.0, 1.0, 0.0, 0.0, kDt});
+  }
+  const FollowerProblemSetup fs = flight.followerSetup(0, ref, predicted);
+  ASSERT_EQ(fs.others.size(), 1u);
+  EXPECT_EQ(fs.others[0].back(), near.back());
+
+  FollowerProblemSetup with = fs;
+  with.others.push_back(far);
+  const FollowerProblem dropped(fs), kept(with);
+  int plans = 0;
+  for (double vt : {s.limits.vt_min, s.limits.vt_max})
+    for (double vn : {-s.limits.vn_max, 0.0, s.limits.vn_max})
+      for (double omega : {-s.limits.omega_max, 0.0, s.limits.omega_max}) {
+        const std::vector<ControlElement> plan(N, ControlElement{0.0, vt, vn, omega, kDt});
+        const Eigen::VectorXd x = dropped.pack(plan);
+        EXPECT_EQ(dropped.terms(x).total, kept.terms(x).total) << vt << " " << vn << " " << omega;
+        EXPECT_EQ(maxViolation(dropped, x), maxViolation(kept, x)) << vt << " " << vn << " " << omega;
+        ++plans;
+      }
+  EXPECT_EQ(plans, 18);
+}
+
 }  // namespace
 }  // namespace vleader

@@ -1,7 +1,7 @@
 #pragma once
 // The closed loop (docs/architecture.md, thesis 4.1 figure 2, 5.2.1–5.2.4): each MPC step
-// discovers obstacles, measures the formation, solves the leader then the followers (in follower
-// order 1..n), applies the first elements and logs. A rotation maneuver brings the formation to a
+// discovers obstacles, measures the formation, solves the leader then the followers (each against
+// the others' previous plans, in parallel), applies the first elements and logs. A rotation maneuver brings the formation to a
 // hover, migrates the virtual leader on the circle of the followers' actual positions, rotates the
 // headings and recomputes the offsets. A follower that stays far from its desired position ends
 // the flight as formation_broken.
@@ -48,6 +48,10 @@ struct FlightSetup {
   int leader_replan_every = 4;
   int leader_mpc_iterations = 40;  ///< iteration cap of a warm-started leader MPC solve
   double max_hover_time = 8.0;     ///< a hover that does not settle by then migrates anyway [s]
+  /// Threads the followers' problems are solved on, each step (0: std::thread::hardware_concurrency).
+  /// Every follower sees the others' previous plans (Jacobi), so results do not depend on it.
+  /// Ipopt followers are solved on one thread: Ipopt with MUMPS is not thread-safe.
+  int threads = 0;
 };
 
 /// How a flight ended. ReachedGoal: the leader within the goal tolerance and every follower
