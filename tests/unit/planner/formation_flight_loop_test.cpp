@@ -320,5 +320,54 @@ TEST(FormationFlightLoop, BroadPhaseDropsOnlyRobotsThatCannotMatter) {
   EXPECT_EQ(plans, 18);
 }
 
+// Jacobi plans keep their separation from the others' previous plans only. Follower 2, turned
+// north, is handed a plan that flies through follower 1 (hovering at its place 0.6 m north):
+// that plan is solved again against follower 1's new plan (the real solver) and keeps the
+// separation the rows ask for at every element end; the followers without a conflict keep
+// their plans, and the predictions end as the final plans.
+TEST(FormationFlightLoop, PlansInConflictAreSolvedAgainstTheEarlierFollowersNewPlans) {
+  FlightSetup s = smallSetup({6.0, 0.0, 1.5});
+  straightInitial(s);
+  FormationFlight flight(s);
+  flight.begin();
+  const int N = s.follower.horizon;
+  flight.followerState(1).pose.yaw = kPi / 2;
+  flight.predictLeader(flight.leaderStep());
+  const FormationFlight::StepPath step = flight.stepPath();
+  FormationFlight::Predictions predicted = flight.predictFollowers();
+  std::vector<FormationFlight::FollowerOutcome> outcomes(3);
+  const std::vector<ControlElement> hover(N, ControlElement{0.0, 0.0, 0.0, 0.0, kDt});
+  const std::vector<ControlElement> north(N, ControlElement{0.0, 0.25, 0.0, 0.0, kDt});
+  outcomes[0].plan = hover;
+  outcomes[1].plan = north;
+  outcomes[2].plan = hover;
+  // Check the set-up: follower 2's plan comes within the separation of follower 1's.
+  auto track = [&](int i, const std::vector<ControlElement>& plan) {
+    std::vector<Eigen::Vector3d> out;
+    Pose p = flight.followerStates()[i].pose;
+    for (const auto& c : plan) out.push_back((p = propagate(p, c.vt, c.vn, c.omega, c.dt)).position);
+    return out;
+  };
+  const double sep = s.min_separation + flight::kFollowerSeparationMargin;
+  auto closest = [&](const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b) {
+    double d = 1e300;
+    for (int k = 0; k < N; ++k) d = std::min(d, (a[k] - b[k]).norm());
+    return d;
+  };
+  ASSERT_LT(closest(track(0, hover), track(1, north)), sep - 0.1);
+
+  flight.resolveConflicts(step, predicted, outcomes);
+  EXPECT_EQ(outcomes[0].plan[0].vt, 0.0);  // no earlier follower: never re-solved
+  EXPECT_EQ(outcomes[2].plan[0].vt, 0.0);  // f3 is 0.5 m from both: no conflict
+  ASSERT_EQ(static_cast<int>(outcomes[1].plan.size()), N);
+  EXPECT_NE(outcomes[1].plan[N - 1].vt, 0.25);
+  // sep² − 1e-4 is what the rows accept as feasible: sep − 1.5e-4 m.
+  EXPECT_GE(closest(track(0, outcomes[0].plan), track(1, outcomes[1].plan)), sep - 2e-4);
+  for (int i = 0; i < 3; ++i) {
+    const auto final_track = track(i, outcomes[i].plan);
+    for (int k = 0; k < N; ++k) EXPECT_LT((predicted[i][k] - final_track[k]).norm(), 1e-12) << i << " " << k;
+  }
+}
+
 }  // namespace
 }  // namespace vleader
