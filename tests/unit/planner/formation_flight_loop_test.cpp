@@ -42,11 +42,35 @@ void straightInitial(FlightSetup& s) {
   s.initial = layOutExtendedVector(legs, s.leader, s.limits, &s.variable_elements);
 }
 
+// A plan whose first element asks for a rotation maneuver by α (thesis 5.2), then flies on at
+// 0.5 m/s: N fixed elements and 4 variable ones of 1 s.
+void maneuverInitial(FlightSetup& s, double alpha) {
+  s.initial.assign(s.leader.horizon_fixed, ControlElement{0.0, 0.5, 0.0, 0.0, kDt});
+  s.initial[0].alpha = alpha;
+  for (int j = 0; j < 4; ++j) s.initial.push_back({0.0, 0.5, 0.0, 0.0, 1.0});
+  s.variable_elements = 4;
+}
+
 // Hover elements only: a leader that is already at its goal never flies them.
 void hoverInitial(FlightSetup& s) {
   s.initial.assign(s.leader.horizon_fixed, ControlElement{0.0, 0.0, 0.0, 0.0, kDt});
   s.variable_elements = 0;
 }
+
+// The small setup flying east to (6, 0, 1.5) along its straight initial trajectory, begun.
+class StraightFlight : public ::testing::Test {
+ protected:
+  static FlightSetup straightSetup() {
+    FlightSetup s = smallSetup({6.0, 0.0, 1.5});
+    straightInitial(s);
+    return s;
+  }
+  StraightFlight() : s(straightSetup()), flight(s), N(s.follower.horizon) { flight.begin(); }
+
+  const FlightSetup s;
+  FormationFlight flight;
+  const int N;
+};
 
 double angleOf(const Eigen::Vector3d& v) { return std::atan2(v.y(), v.x()); }
 
@@ -58,10 +82,7 @@ double wrapped(double a) { return std::remainder(a, 2.0 * kPi); }
 TEST(FormationFlightLoop, RotationManeuverMigratesOnTheCircleByTheAskedAngle) {
   FlightSetup s = smallSetup({-3.0, 6.0, 1.5});
   const double alpha = 1.2;
-  s.initial.assign(s.leader.horizon_fixed, ControlElement{0.0, 0.5, 0.0, 0.0, kDt});
-  s.initial[0].alpha = alpha;
-  for (int j = 0; j < 4; ++j) s.initial.push_back({0.0, 0.5, 0.0, 0.0, 1.0});
-  s.variable_elements = 4;
+  maneuverInitial(s, alpha);
   FormationFlight flight(s);
   flight.begin();
   // t = 0 and t = 0.25: hovering, not yet the migration time (0.5 s) since settling at t = 0.
@@ -127,10 +148,7 @@ TEST(FormationFlightLoop, RotationManeuverMigratesOnTheCircleByTheAskedAngle) {
 // after max_hover_time the leader migrates anyway, and the event says the hover did not settle.
 TEST(FormationFlightLoop, HoverThatDoesNotSettleMigratesAtTheTimeout) {
   FlightSetup s = smallSetup({-3.0, 6.0, 1.5});
-  s.initial.assign(s.leader.horizon_fixed, ControlElement{0.0, 0.5, 0.0, 0.0, kDt});
-  s.initial[0].alpha = 1.2;
-  for (int j = 0; j < 4; ++j) s.initial.push_back({0.0, 0.5, 0.0, 0.0, 1.0});
-  s.variable_elements = 4;
+  maneuverInitial(s, 1.2);
   s.max_hover_time = 0.75;
   FormationFlight flight(s);
   flight.begin();
@@ -230,11 +248,7 @@ TEST(FormationFlightLoop, SettleTimeoutEndsNotSettledOrBroken) {
 // within one element (1 m/s² from rest: 3 cm), so no plan is feasible. It flies the plan that
 // keeps clearance best, never closer to the box than it is; the failure is logged and counted and
 // the other followers are not affected.
-TEST(FormationFlightLoop, InfeasibleFollowerFliesTheSafestPlanAndTheFailureIsLogged) {
-  FlightSetup s = smallSetup({6.0, 0.0, 1.5});
-  straightInitial(s);
-  FormationFlight flight(s);
-  flight.begin();
+TEST_F(StraightFlight, InfeasibleFollowerFliesTheSafestPlanAndTheFailureIsLogged) {
   const Eigen::Vector3d place = flight.followerStates()[0].pose.position;
   flight.followerState(0).pose.position.y() = place.y() + 0.55 - 0.2;  // the box face is 0.55 m left
   const double now = flight.knownField().query(flight.followerStates()[0].pose.position, s.robot_radius).distance;
@@ -279,12 +293,7 @@ TEST(FormationFlightLoop, InfeasibleFollowerFliesTheSafestPlanAndTheFailureIsLog
 // that at every k is dropped, and putting it back changes neither the objective nor any
 // violation of any plan within the control bounds; one that comes within reach at the last
 // element only is kept.
-TEST(FormationFlightLoop, BroadPhaseDropsOnlyRobotsThatCannotMatter) {
-  FlightSetup s = smallSetup({6.0, 0.0, 1.5});
-  straightInitial(s);
-  FormationFlight flight(s);
-  flight.begin();
-  const int N = s.follower.horizon;
+TEST_F(StraightFlight, BroadPhaseDropsOnlyRobotsThatCannotMatter) {
   const Eigen::Vector3d here = flight.followerStates()[0].pose.position;
   const double speed = std::hypot(s.limits.vt_max, s.limits.vn_max);
   const double range = 2.0 * s.robot_radius + s.follower.detection_distance;
@@ -325,12 +334,7 @@ TEST(FormationFlightLoop, BroadPhaseDropsOnlyRobotsThatCannotMatter) {
 // that plan is solved again against follower 1's new plan (the real solver) and keeps the
 // separation the rows ask for at every element end; the followers without a conflict keep
 // their plans, and the predictions end as the final plans.
-TEST(FormationFlightLoop, PlansInConflictAreSolvedAgainstTheEarlierFollowersNewPlans) {
-  FlightSetup s = smallSetup({6.0, 0.0, 1.5});
-  straightInitial(s);
-  FormationFlight flight(s);
-  flight.begin();
-  const int N = s.follower.horizon;
+TEST_F(StraightFlight, PlansInConflictAreSolvedAgainstTheEarlierFollowersNewPlans) {
   flight.followerState(1).pose.yaw = kPi / 2;
   flight.predictLeader(flight.leaderStep());
   const FormationFlight::StepPath step = flight.stepPath();
