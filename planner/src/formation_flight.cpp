@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <exception>
 #include <memory>
+#include <system_error>
 #include <thread>
 
 #include "vleader/common/constants.hpp"
@@ -116,7 +117,13 @@ void forEachParallel(int count, int workers, const Task& task) {
     }
   };
   std::vector<std::thread> pool;
-  for (int w = 1; w < workers; ++w) pool.emplace_back(work, w);
+  for (int w = 1; w < workers; ++w) {
+    try {
+      pool.emplace_back(work, w);
+    } catch (const std::system_error&) {
+      break;  // no more threads to be had: fewer workers take the same tasks, with the same results
+    }
+  }
   work(0);
   for (auto& th : pool) th.join();
   for (const auto& e : errors)
