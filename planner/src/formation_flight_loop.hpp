@@ -15,19 +15,19 @@ namespace vleader {
 
 namespace flight {
 
-/// A follower's solve counts as feasible below this largest constraint violation (the rows are
-/// distances and squared distances in m, m²: 1e-4 is far below any clearance that matters, and
-/// above what SLSQP's own tolerance leaves on a converged point).
+/// A follower's solve (or a fallback plan) counts as feasible below this largest constraint
+/// violation; the rows are distances and squared distances (m, m²), so 1e-4 is far below any
+/// clearance that matters.
 constexpr double kFeasibleViolation = 1e-4;
 /// [m] farther than any flight: with it as the deviation bound the bound row never binds.
 constexpr double kNoDeviationBound = 1e3;
 /// Failed leader re-plans in a row (from the same infeasible plan) before a fresh plan.
 constexpr int kFreshPlanAfter = 4;
-/// Clearance is constrained at a follower's 2 samples per element; between them it may pass
-/// closer, by at most this much at the shipped speeds and Δt [m].
+/// Added to a follower's safety distance: clearance is constrained at its 2 samples per element,
+/// and between them it may pass closer [m].
 constexpr double kFollowerSafetyMargin = 0.03;
-/// Separation is constrained at element ends only; in between two followers may come closer by
-/// at most this much [m].
+/// Added to the followers' minimum separation: it is constrained at element ends only, and in
+/// between two followers may come closer [m].
 constexpr double kFollowerSeparationMargin = 0.04;
 /// Clearance and separation are measured on the executed trajectories at this many points per
 /// MPC step (Δt/10: 2.5 cm at 1 m/s and Δt = 0.25 s).
