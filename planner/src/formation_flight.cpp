@@ -1,17 +1,20 @@
 #include "vleader/planner/formation_flight.hpp"
 
+#include "formation_flight_loop.hpp"
+
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <memory>
+#include <system_error>
+#include <thread>
 
-#include "vleader/planner/follower_problem.hpp"
-#include "vleader/planner/initial_trajectory.hpp"
-#include "vleader/planner/leader_planner.hpp"
-#include "vleader/results/robot_name.hpp"
-#include "vleader/scene/distance_field.hpp"
 #include "vleader/common/constants.hpp"
+#include "vleader/planner/initial_trajectory.hpp"
+#include "vleader/results/robot_name.hpp"
 
 namespace vleader {
 
@@ -31,19 +34,9 @@ const char* toString(FlightStatus s) {
   return "max_time";
 }
 
+using namespace flight;
+
 namespace {
-
-constexpr double kNoDeviationBound = 1e3;  // [m] farther than any flight: the bound row never binds
-constexpr int kFreshPlanAfter = 4;        // failed leader re-plans in a row before a fresh plan
-
-struct Follower {
-  Pose pose;
-  ControlElement control;
-  std::vector<ControlElement> plan;  // N elements, warm start
-  double place_arc = 0.0;            // leader arc of where it is along its place's path (never back)
-  double far_since = -1.0;           // farther than the break distance since then
-  int deviation_event = -1;          // index of its open deviation event in FlightResult::events
-};
 
 std::vector<ControlElement> hoverPlan(int n, double dt) {
   std::vector<ControlElement> p(n);
@@ -93,74 +86,53 @@ NlpSolverOptions followerSolverOptions(const FollowerSettings& f) {
   o.sqp_retry = false;
   o.max_iterations = f.max_iterations;
   o.warm_start = true;
-  o.tolerance = 1e-5;
+  o.tolerance = kFollowerTolerance;
   return o;
 }
 
-// The closed loop of thesis 4.1 (figure 2) as named steps over one state: each MPC step discovers
-// obstacles, checks the goal, moves the leader (or hovers and migrates it, 5.2.1–5.2.4), solves
-// the followers in order 1..n and applies the first elements.
-class ClosedLoop {
- public:
-  explicit ClosedLoop(const FlightSetup& setup);
-  FlightResult run();
+// The follower threads of a flight: FlightSetup::threads (0: every core), at most one per
+// follower; one with Ipopt followers (Ipopt and MUMPS are not thread-safe).
+int followerThreadCount(const FlightSetup& setup) {
+  if (setup.follower.algorithm == NlpAlgorithm::InteriorPoint) return 1;
+  int threads = setup.threads > 0 ? setup.threads : static_cast<int>(std::thread::hardware_concurrency());
+  threads = std::min(threads, static_cast<int>(setup.formation.offsets.size()));
+  return std::max(threads, 1);
+}
 
- private:
-  std::vector<Eigen::Vector3d> positions() const;
-  double deviation(int i) const;
-  bool refreshKnown();
-  bool measureFormation();
-  void trackDeviation(int i, double dev);
-  bool goalReached();
-  bool leaderStep();
-  bool hoverForManeuver();
-  void migrateLeader(bool timed_out);
-  void replanLeader();
-  void logLeaderObjective(const LeaderTerms& lt);
-  void restartPlanFromHere();
-  void predictLeader(bool hovering);
-  void solveFollowers();
-  std::vector<ControlElement> solveFollower(int i, const FollowerReference& reference,
-                                            const std::vector<std::vector<Eigen::Vector3d>>& predicted);
-  FollowerProblemSetup followerSetup(int i, const FollowerReference& reference,
-                                     const std::vector<std::vector<Eigen::Vector3d>>& predicted) const;
-  void apply(bool hovering);
-  void log();
-  void finish();
+// task(i, worker) for every i in 0..count−1, each once, on `workers` threads (the caller is worker
+// 0, the others are started here and joined before it returns). Which worker takes which i is
+// not fixed; the tasks write only their own slots. An exception of a task is rethrown here, the
+// lowest i's first, after every thread has joined.
+template <class Task>
+void forEachParallel(int count, int workers, const Task& task) {
+  std::atomic<int> next{0};
+  std::vector<std::exception_ptr> errors(count);
+  auto work = [&](int worker) {
+    for (int i = next++; i < count; i = next++) {
+      try {
+        task(i, worker);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int w = 1; w < workers; ++w) {
+    try {
+      pool.emplace_back(work, w);
+    } catch (const std::system_error&) {
+      break;  // no more threads to be had: fewer workers take the same tasks, with the same results
+    }
+  }
+  work(0);
+  for (auto& th : pool) th.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
 
-  const FlightSetup& S;
-  const double dt;
-  const int n, Nf, n_obs;
-  FlightResult R;
+}  // namespace
 
-  Pose leader;
-  ControlElement leader_control;
-  std::vector<ControlElement> plan;  // the leader's extended vector
-  int M;                             // its variable elements (the shift removes them)
-  FormationGeometry formation;       // offsets change at every migration (thesis 5.2.3)
-  LeaderPath path;
-  std::vector<Follower> followers;
-  std::vector<Pose> lead_pred;  // the leader at t + kΔt, k = 1..Nf
-
-  // What the planners know.
-  std::vector<bool> known;
-  std::unique_ptr<DistanceField> field;
-  const DistanceField all_field;
-
-  LeaderPlanner leader_planner;
-  NlpSolver follower_solver;
-
-  double t = 0.0;
-  int step = 0;
-  bool force_replan = false;
-  int failed_replans = 0;  // consecutive leader re-plans that failed (the leader hovers meanwhile)
-  bool discovered = false;  ///< the next re-plan answers a discovery (and may insert a maneuver)
-  double hover_started = -1.0, hover_settled_at = -1.0;
-  bool at_goal = false;
-  double at_goal_since = -1.0;
-};
-
-ClosedLoop::ClosedLoop(const FlightSetup& setup)
+FormationFlight::FormationFlight(const FlightSetup& setup)
     : S(setup),
       dt(setup.leader.dt),
       n(static_cast<int>(setup.formation.offsets.size())),
@@ -174,7 +146,9 @@ ClosedLoop::ClosedLoop(const FlightSetup& setup)
       followers(n),
       known(n_obs, false),
       all_field(setup.obstacles),
-      follower_solver(followerSolverOptions(setup.follower)) {
+      follower_solvers(followerThreadCount(setup)) {
+  for (auto& solver : follower_solvers)
+    solver = std::make_unique<NlpSolver>(followerSolverOptions(setup.follower));
   R.discovered_at.assign(n_obs, INFINITY);
   R.follower_max_deviation.assign(n, 0.0);
   for (int i = 0; i < n; ++i) {
@@ -184,14 +158,14 @@ ClosedLoop::ClosedLoop(const FlightSetup& setup)
   }
 }
 
-std::vector<Eigen::Vector3d> ClosedLoop::positions() const {
+std::vector<Eigen::Vector3d> FormationFlight::positions() const {
   std::vector<Eigen::Vector3d> p{leader.position};
   for (const auto& f : followers) p.push_back(f.pose.position);
   return p;
 }
 
 // Obstacles become known by time or proximity (docs/architecture.md); true when the known set changed.
-bool ClosedLoop::refreshKnown() {
+bool FormationFlight::refreshKnown() {
   const std::vector<bool> before = known;
   updateDiscoveries(S.obstacles, t, positions(), known);
   bool changed = !field;
@@ -215,13 +189,13 @@ bool ClosedLoop::refreshKnown() {
 }
 
 // The distance of follower i from its desired position (thesis 4.5): its place behind the leader.
-double ClosedLoop::deviation(int i) const {
+double FormationFlight::deviation(int i) const {
   return (followers[i].pose.position - path.desiredPosition(formation.offsets[i])).norm();
 }
 
 // Every follower's deviation now: the largest per follower, the soft deviation bound's violations
 // as events, and the break rule. True when the formation broke.
-bool ClosedLoop::measureFormation() {
+bool FormationFlight::measureFormation() {
   for (int i = 0; i < n; ++i) {
     Follower& f = followers[i];
     const double dev = deviation(i);
@@ -233,7 +207,7 @@ bool ClosedLoop::measureFormation() {
       continue;
     }
     if (f.far_since < 0.0) f.far_since = t;
-    if (t - f.far_since < S.break_time - 1e-9) continue;
+    if (t - f.far_since < S.break_time - kTimeSlack) continue;
     char buf[200];
     std::snprintf(buf, sizeof buf,
                   "f%d farther than %.2f m from its desired position for %.2f s (now %.2f m)", i + 1,
@@ -252,7 +226,7 @@ bool ClosedLoop::measureFormation() {
 
 // The deviation bound is soft (solveFollower retries without it; the formation deforms through
 // gaps, thesis 6.2): every episode beyond it is one event, with its largest distance and duration.
-void ClosedLoop::trackDeviation(int i, double dev) {
+void FormationFlight::trackDeviation(int i, double dev) {
   Follower& f = followers[i];
   if (f.deviation_event >= 0) {
     Event& e = R.events[f.deviation_event];
@@ -273,7 +247,7 @@ void ClosedLoop::trackDeviation(int i, double dev) {
 
 // Leader within tolerance (thesis 4.4), then the followers settle in place within the settle
 // time; the leader alone at the goal is not the formation at the goal. True when the flight ends.
-bool ClosedLoop::goalReached() {
+bool FormationFlight::goalReached() {
   if (!at_goal && (leader.position - S.goal).norm() <= S.goal_tolerance) {
     at_goal = true;
     at_goal_since = t;
@@ -298,16 +272,17 @@ bool ClosedLoop::goalReached() {
 }
 
 // The leader's move of this step (thesis 4.4, 5.2); true while the formation hovers.
-bool ClosedLoop::leaderStep() {
+bool FormationFlight::leaderStep() {
   bool hovering = false;
   if (at_goal) {
     leader_control = hoverElement(dt);
     hovering = true;
-  } else if (!plan.empty() && std::abs(plan[0].alpha) > kManeuverThreshold) {
-    hovering = hoverForManeuver();
+  } else {
+    tryWithoutSmallManeuver();
+    if (!plan.empty() && std::abs(plan[0].alpha) > kManeuverThreshold) hovering = hoverForManeuver();
   }
   if (!hovering) {
-    if (force_replan || step % std::max(1, S.leader_replan_every) == 0) replanLeader();
+    if (force_replan || steps_flown % std::max(1, S.leader_replan_every) == 0) replanLeader();
     leader_control = plan[0];
     leader_control.alpha = 0.0;
     plan = shiftExtendedVector(plan, S.leader.horizon_fixed, M, S.leader);
@@ -317,7 +292,7 @@ bool ClosedLoop::leaderStep() {
 
 // 5.2.1: bring the formation to a hover before the element with α is used; migrate once it has
 // settled for the migration time (or the hover timed out). True while still hovering.
-bool ClosedLoop::hoverForManeuver() {
+bool FormationFlight::hoverForManeuver() {
   leader_control = hoverElement(dt);
   if (hover_started < 0) hover_started = t;
   bool settled = true;
@@ -325,10 +300,10 @@ bool ClosedLoop::hoverForManeuver() {
   // found from where the followers are (5.2.2).
   for (int i = 0; i < n; ++i)
     settled = settled && speed(followers[i].control) <= S.settle_speed &&
-              deviation(i) <= S.follower.max_deviation / 2;
+              deviation(i) <= kHoverPlaceShare * S.follower.max_deviation;
   if (settled && hover_settled_at < 0) hover_settled_at = t;
   const bool timed_out = t - hover_started >= S.max_hover_time;
-  if ((hover_settled_at >= 0 && t - hover_settled_at >= S.leader.migration_time - 1e-9) || timed_out) {
+  if ((hover_settled_at >= 0 && t - hover_settled_at >= S.leader.migration_time - kTimeSlack) || timed_out) {
     migrateLeader(timed_out);
     return false;
   }
@@ -338,7 +313,7 @@ bool ClosedLoop::hoverForManeuver() {
 // 5.2.2: migrate on the circle of the followers' actual positions at the hover (centre: the
 // midpoint of the two farthest apart, radius d_max/2 + r_s; horizontal, at the leader's height);
 // 5.2.3: the offsets from the desired positions, which stay where they were.
-void ClosedLoop::migrateLeader(bool timed_out) {
+void FormationFlight::migrateLeader(bool timed_out) {
   const double alpha = plan[0].alpha;
   std::vector<Eigen::Vector3d> actual;
   for (const auto& f : followers)
@@ -380,25 +355,12 @@ void ClosedLoop::migrateLeader(bool timed_out) {
 // The receding-horizon leader solve (thesis 4.1, 4.4), warm-started from the shifted plan; the
 // new plan replaces the current one only when it is feasible and no worse. A re-plan after a
 // discovery also tries the plan's sharp turns as maneuvers (planner.insert_maneuvers).
-void ClosedLoop::replanLeader() {
-  LeaderProblemSetup ls;
-  ls.start = leader;
-  ls.current = leader_control;
-  ls.goal = S.goal;
-  ls.goal_tolerance = S.goal_tolerance;
-  ls.fixed_elements = S.leader.horizon_fixed;
-  ls.variable_elements = M;
-  ls.field = field.get();
-  ls.formation = formation;
-  ls.settings = S.leader;
-  ls.settings.max_iterations = S.leader_mpc_iterations;
-  ls.limits = S.limits;
-  ls.robot_radius = S.robot_radius;
-  ls.safety_distance = S.safety_distance;
+void FormationFlight::replanLeader() {
+  const LeaderProblemSetup ls = leaderSetup();
   const LeaderPlan lp = leader_planner.solve(ls, plan, true, discovered);
   R.leader_solve_ms.push_back(lp.summary.solve_ms);
   const LeaderPlan current = LeaderPlanner::judge(ls, plan);
-  const bool adopted = lp.feasible && (!current.feasible || lp.terms.total <= current.terms.total + 1e-9);
+  const bool adopted = lp.feasible && (!current.feasible || lp.terms.total <= current.terms.total + kNoWorse);
   if (adopted) {
     if (force_replan)
       R.events.push_back(
@@ -423,12 +385,57 @@ void ClosedLoop::replanLeader() {
   logLeaderObjective(adopted ? lp.terms : current.terms);
 }
 
+// The leader's MPC problem from where it is now (thesis 4.4), warm-started by the caller.
+LeaderProblemSetup FormationFlight::leaderSetup() const {
+  LeaderProblemSetup ls;
+  ls.start = leader;
+  ls.current = leader_control;
+  ls.goal = S.goal;
+  ls.goal_tolerance = S.goal_tolerance;
+  ls.fixed_elements = S.leader.horizon_fixed;
+  ls.variable_elements = M;
+  ls.field = field.get();
+  ls.formation = formation;
+  ls.settings = S.leader;
+  ls.settings.max_iterations = S.leader_mpc_iterations;
+  ls.limits = S.limits;
+  ls.robot_radius = S.robot_radius;
+  ls.safety_distance = S.safety_distance;
+  return ls;
+}
+
+// Thesis 5.3: inside (−α_min, α_min) the rotation penalty's funnel makes a maneuver a poor way to
+// turn (the formation stops and migrates for a small heading change), yet a warm re-plan capped
+// at leader_mpc_iterations can leave one on the element about to be flown. Before the formation
+// stops for it, the plan without it is solved (that α fixed at 0, everything else re-optimised);
+// it replaces the plan when feasible and no costlier, as any re-plan does (replanLeader). With
+// optimize_maneuvers off the user's maneuvers are flown as given.
+void FormationFlight::tryWithoutSmallManeuver() {
+  if (!S.leader.optimize_maneuvers || hover_started >= 0 || plan.empty()) return;
+  const double a = std::abs(plan[0].alpha);
+  if (a <= kManeuverThreshold || a >= S.leader.rotation_penalty.alpha_min) return;
+  const LeaderProblemSetup ls = leaderSetup();
+  LeaderProblemSetup without = ls;
+  without.alpha_free.assign(plan.size(), true);
+  without.alpha_fixed.assign(plan.size(), 0.0);
+  without.alpha_free[0] = false;
+  std::vector<ControlElement> guess = plan;
+  guess[0].alpha = 0.0;
+  const LeaderPlan lp = leader_planner.solve(without, guess, true, false);
+  R.leader_solve_ms.push_back(lp.summary.solve_ms);
+  const LeaderPlan current = LeaderPlanner::judge(ls, plan);
+  if (!lp.feasible || (current.feasible && lp.terms.total > current.terms.total + kNoWorse)) return;
+  R.events.push_back(event(EventType::Replan, t, 0, "leader re-planned without a maneuver inside the rotation penalty's funnel"));
+  plan = lp.elements;
+  logLeaderObjective(lp.terms);
+}
+
 // A fresh plan from the hovering leader: a straight leg to the goal, turned to by a maneuver at
 // rest, laid out as the extended vector as the initial trajectory is (thesis 4.4). It need not be
 // feasible; it is a new start for the re-plan, away from the local minimum the failed ones shared.
-void ClosedLoop::restartPlanFromHere() {
+void FormationFlight::restartPlanFromHere() {
   WaypointOptions o;
-  o.speed = 0.8 * S.limits.vt_max;
+  o.speed = kFreshLegSpeedShare * S.limits.vt_max;
   const auto legs = legsThroughWaypoints(leader, {S.goal}, formation.migration, o);
   if (legs.empty()) return;
   int variable = 0;
@@ -439,12 +446,12 @@ void ClosedLoop::restartPlanFromHere() {
 }
 
 // The objective of the plan the leader flies on, at every re-plan (thesis figure 21).
-void ClosedLoop::logLeaderObjective(const LeaderTerms& lt) {
+void FormationFlight::logLeaderObjective(const LeaderTerms& lt) {
   R.objectives.push_back({t, robotName(0), lt.total, lt.obstacle, 0.0, lt.curvature, 0.0, 0.0});
 }
 
 // Predicted leader poses at t + kΔt (k = 1..Nf) along its plan.
-void ClosedLoop::predictLeader(bool hovering) {
+void FormationFlight::predictLeader(bool hovering) {
   lead_pred.clear();
   Pose p = leader;
   const ControlElement c = leader_control;
@@ -458,42 +465,95 @@ void ClosedLoop::predictLeader(bool hovering) {
     p = propagate(p, cur.vt, cur.vn, cur.omega, dt);
     lead_pred.push_back(p);
     tau += dt;
-    while (j < plan.size() && tau >= plan[j].dt - 1e-9) {
+    while (j < plan.size() && tau >= plan[j].dt - kTimeSlack) {
       tau -= plan[j].dt;
       ++j;
     }
   }
 }
 
-// Followers, in order 1..n (thesis 4.5): each sees the earlier ones' new plans and the later
-// ones' shifted previous plans. Each one's reference is its place along the leader's flown and
-// predicted path, re-timed when it fell behind (followerReference).
-void ClosedLoop::solveFollowers() {
-  std::vector<std::vector<Eigen::Vector3d>> predicted(n);
-  for (int i = 0; i < n; ++i) predicted[i] = predict(followers[i].pose, shifted(followers[i].plan, dt), Nf);
-  LeaderPath future = path;
-  std::vector<double> leader_arcs{path.length()};
-  for (int k = 0; k < Nf; ++k) {
-    future.append(lead_pred[k]);
-    leader_arcs.push_back(future.length());
-  }
-  // A place that lags may run ahead of the follower's own top speed by no more than the deviation
-  // bound over the horizon: a follower on its re-timed place can still meet every desired position.
-  const double catch_up = S.limits.vt_max + S.follower.max_deviation / (Nf * dt);
+// Followers (thesis 4.5), Jacobi: every follower's problem sees the others' shifted previous
+// plans, never a plan solved this step, so the followers are independent problems, solved in
+// parallel. Two of them may then have moved towards each other; resolveConflicts re-solves those
+// in follower order. Outcomes are merged in follower order: the flight does not depend on the
+// threads. Each one's reference is its place along the leader's flown and predicted path, re-timed
+// when it fell behind (followerReference).
+void FormationFlight::solveFollowers() {
+  Predictions predicted = predictFollowers();
+  const StepPath step = stepPath();
+  std::vector<FollowerOutcome> outcomes(n);
+  forEachParallel(n, followerThreads(), [&](int i, int worker) {
+    outcomes[i] = solveFollower(i, step, predicted, *follower_solvers[worker]);
+  });
+  resolveConflicts(step, predicted, outcomes);
+  for (int i = 0; i < n; ++i) mergeFollower(i, outcomes[i]);
+}
+
+// Each Jacobi plan keeps its separation from the others' previous plans only, not from their new
+// ones. In follower order, a new plan that comes closer to an earlier follower's final plan than
+// the separation rows allow is solved again against the earlier ones' final plans (and the later
+// ones' previous plans): Gauss–Seidel for that follower, so every pair keeps the guarantee the
+// rows give, and only the followers in conflict pay a second solve. Serial, in a fixed order:
+// the result does not depend on the threads. On return predicted[i] is follower i's final plan.
+void FormationFlight::resolveConflicts(const StepPath& step, Predictions& predicted,
+                                       std::vector<FollowerOutcome>& outcomes) const {
+  const double sep = S.min_separation + kFollowerSeparationMargin;
+  const double min_d2 = sep * sep - kFeasibleViolation;  // as the rows |P − O|² − d² ≥ 0 judge it
   for (int i = 0; i < n; ++i) {
-    Follower& f = followers[i];
-    const CurvilinearOffset& o = formation.offsets[i];
-    f.place_arc = path.nearestArc(f.pose.position, o, f.place_arc, path.length());
-    FollowerReference ref = followerReference(future, leader_arcs, f.place_arc, o, dt, catch_up);
-    deformAroundObstacles(future, o, *field, S.safety_distance + S.robot_radius, ref);
-    f.plan = solveFollower(i, ref, predicted);
-    predicted[i] = predict(f.pose, f.plan, Nf);
+    std::vector<Eigen::Vector3d> mine = predict(followers[i].pose, outcomes[i].plan, Nf);
+    bool conflict = false;
+    for (int o = 0; o < i && !conflict; ++o)
+      for (int k = 0; k < Nf && !conflict; ++k) conflict = (mine[k] - predicted[o][k]).squaredNorm() < min_d2;
+    if (conflict) {
+      const double jacobi_ms = outcomes[i].solve_ms;
+      outcomes[i] = solveFollower(i, step, predicted, *follower_solvers[0]);
+      outcomes[i].solve_ms += jacobi_ms;  // both solves were paid for
+      mine = predict(followers[i].pose, outcomes[i].plan, Nf);
+    }
+    predicted[i] = std::move(mine);
   }
 }
 
-FollowerProblemSetup ClosedLoop::followerSetup(
-    int i, const FollowerReference& reference,
-    const std::vector<std::vector<Eigen::Vector3d>>& predicted) const {
+FormationFlight::Predictions FormationFlight::predictFollowers() const {
+  Predictions predicted(n);
+  for (int i = 0; i < n; ++i) predicted[i] = predict(followers[i].pose, shifted(followers[i].plan, dt), Nf);
+  return predicted;
+}
+
+FormationFlight::StepPath FormationFlight::stepPath() const {
+  StepPath sp{path, {path.length()}, 0.0};
+  for (int k = 0; k < Nf; ++k) {
+    sp.future.append(lead_pred[k]);
+    sp.leader_arcs.push_back(sp.future.length());
+  }
+  // A place that lags may run ahead of the follower's own top speed by no more than the deviation
+  // bound over the horizon: a follower on its re-timed place can still meet every desired position.
+  sp.catch_up_speed = S.limits.vt_max + S.follower.max_deviation / (Nf * dt);
+  return sp;
+}
+
+// Mutual avoidance only with the robots that can come within reach this step, so a step costs
+// about linearly in the followers. Conservative: another robot enters follower i's problem only
+// through its separation rows (|P_k − O_k|² ≥ d_sep², thesis 4.5) and its penalty points (zero
+// beyond a clearance of the detection distance, i.e. a centre distance of 2·r + D), both at the
+// element ends t + kΔt, k = 1..N. Its controls are bounded (|v_t| ≤ max(|v_t,min|, v_t,max),
+// |v_n| ≤ v_n,max), so by t + kΔt follower i is within kΔt·hypot(v_t, v_n) of where it is now
+// (thesis 4.3's kinematics: that speed along a curve, the chord no longer than the arc). When
+// every O_k is farther than that plus both ranges, no plan within the bounds makes a row active
+// or a penalty nonzero: dropping the robot changes neither the feasible set nor the objective.
+bool FormationFlight::withinReach(int i, const std::vector<Eigen::Vector3d>& other) const {
+  const MotionLimits& L = S.limits;
+  const double speed = std::hypot(std::max(std::abs(L.vt_min), std::abs(L.vt_max)), L.vn_max);
+  const double range = std::max(S.min_separation + kFollowerSeparationMargin,
+                                2.0 * S.robot_radius + S.follower.detection_distance);
+  const Eigen::Vector3d& here = followers[i].pose.position;
+  for (size_t k = 0; k < other.size(); ++k)
+    if ((other[k] - here).norm() <= range + static_cast<double>(k + 1) * dt * speed + kReachSlack) return true;
+  return false;
+}
+
+FollowerProblemSetup FormationFlight::followerSetup(int i, const FollowerReference& reference,
+                                                    const Predictions& predicted) const {
   const Follower& f = followers[i];
   FollowerProblemSetup fs;
   fs.start = f.pose;
@@ -504,72 +564,87 @@ FollowerProblemSetup ClosedLoop::followerSetup(
   fs.reference = reference.controls;
   fs.field = field.get();
   for (int o = 0; o < n; ++o)
-    if (o != i) fs.others.push_back(predicted[o]);
+    if (o != i && withinReach(i, predicted[o])) fs.others.push_back(predicted[o]);
   fs.settings = S.follower;
   fs.limits = S.limits;
   fs.robot_radius = S.robot_radius;
-  fs.safety_distance =
-      S.safety_distance + 0.03;  // between its 2 samples per element a follower may pass closer
-  fs.min_separation = S.min_separation + 0.04;  // separation is constrained at element ends only
+  fs.safety_distance = S.safety_distance + kFollowerSafetyMargin;
+  fs.min_separation = S.min_separation + kFollowerSeparationMargin;
   return fs;
 }
 
-// One follower's MPC step; returns the plan it flies (solved, shifted previous, or best effort).
-std::vector<ControlElement> ClosedLoop::solveFollower(
-    int i, const FollowerReference& reference, const std::vector<std::vector<Eigen::Vector3d>>& predicted) {
-  Follower& f = followers[i];
-  FollowerProblemSetup fs = followerSetup(i, reference, predicted);
+// One follower's MPC step: its reference, then the plan it flies (solved, shifted previous, or
+// best effort), with what the flight logs of it.
+FormationFlight::FollowerOutcome FormationFlight::solveFollower(int i, const StepPath& step,
+                                                                const Predictions& predicted,
+                                                                NlpSolver& solver) const {
+  const Follower& f = followers[i];
+  const CurvilinearOffset& o = formation.offsets[i];
+  FollowerOutcome out;
+  out.place_arc = path.nearestArc(f.pose.position, o, f.place_arc, path.length());
+  FollowerReference ref =
+      followerReference(step.future, step.leader_arcs, out.place_arc, o, dt, step.catch_up_speed);
+  deformAroundObstacles(step.future, o, *field, S.safety_distance + S.robot_radius, ref);
+  FollowerProblemSetup fs = followerSetup(i, ref, predicted);
   const std::vector<ControlElement> guess = shifted(f.plan, dt);
   auto problem = std::make_unique<const FollowerProblem>(fs);
-  SolveSummary sum = follower_solver.solve(*problem, problem->pack(guess));
-  double solve_ms = sum.solve_ms;
+  SolveSummary sum = solver.solve(*problem, problem->pack(guess));
+  out.solve_ms = sum.solve_ms;
   // The deviation bound is what lets the formation deform (thesis 6.2), not a safety
   // rule: when a desired position comes near an obstacle the bound and the clearance rows can
   // exclude each other, so one retry drops it (the formation term still pulls; measureFormation
   // logs every violation) before the follower falls back.
-  if (!usable(sum.status) && sum.max_violation >= 1e-4) {
+  if (!usable(sum.status) && sum.max_violation >= kFeasibleViolation) {
     fs.settings.max_deviation = kNoDeviationBound;
     problem = std::make_unique<const FollowerProblem>(fs);
-    sum = follower_solver.solve(*problem, problem->pack(guess));
-    solve_ms += sum.solve_ms;
+    sum = solver.solve(*problem, problem->pack(guess));
+    out.solve_ms += sum.solve_ms;
   }
   const FollowerProblem& fp = *problem;
-  R.follower_solve_ms.push_back(solve_ms);
-  std::vector<ControlElement> next;
-  if (usable(sum.status) || sum.max_violation < 1e-4) {
-    next = fp.elements(sum.x);
-  } else if (maxViolation(fp, fp.pack(guess)) < 1e-4) {
-    next = guess;
-    ++R.follower_fallbacks;
-    R.events.push_back(
-        event(EventType::Fallback, t, i + 1,
-              "follower solve " + std::string(toString(sum.status)) + ": shifted previous plan"));
+  if (usable(sum.status) || sum.max_violation < kFeasibleViolation) {
+    out.plan = fp.elements(sum.x);
+  } else if (maxViolation(fp, fp.pack(guess)) < kFeasibleViolation) {
+    out.plan = guess;
+    out.fallbacks = 1;
+    out.events.push_back(event(EventType::Fallback, t, i + 1,
+                               "follower solve " + std::string(toString(sum.status)) + ": shifted previous plan"));
   } else {
-    next = safestPlan(fp, {fp.elements(sum.x), guess, brakingPlan(f.control, S.limits, Nf, dt)});
-    ++R.follower_fallbacks;
-    ++R.follower_solver_failures;
-    R.events.push_back(event(EventType::SolverFailure, t, i + 1,
-                             "follower solve " + std::string(toString(sum.status)) + ", violation " +
-                                 std::to_string(sum.max_violation)));
+    out.plan = safestPlan(fp, {fp.elements(sum.x), guess, brakingPlan(f.control, S.limits, Nf, dt)});
+    out.fallbacks = out.solver_failures = 1;
+    out.events.push_back(event(EventType::SolverFailure, t, i + 1,
+                               "follower solve " + std::string(toString(sum.status)) + ", violation " +
+                                   std::to_string(sum.max_violation)));
   }
-  const FollowerTerms ft = fp.terms(fp.pack(next));
-  R.objectives.push_back(
-      {t, robotName(i + 1), ft.total, ft.obstacle, ft.formation, ft.curvature, ft.control, deviation(i)});
+  const FollowerTerms ft = fp.terms(fp.pack(out.plan));
+  out.deviation = deviation(i);
+  out.objective = {t, robotName(i + 1), ft.total, ft.obstacle, ft.formation, ft.curvature, ft.control, out.deviation};
+  return out;
+}
+
+// Follower i's outcome into the flight, in follower order.
+void FormationFlight::mergeFollower(int i, FollowerOutcome& outcome) {
+  Follower& f = followers[i];
+  f.plan = std::move(outcome.plan);
+  f.place_arc = outcome.place_arc;
+  R.follower_solve_ms.push_back(outcome.solve_ms);
+  for (auto& e : outcome.events) R.events.push_back(std::move(e));
+  R.follower_fallbacks += outcome.fallbacks;
+  R.follower_solver_failures += outcome.solver_failures;
+  R.objectives.push_back(outcome.objective);
   // The deviation the follower starts this step from counts too: after a migration the leader's
   // path, and with it the desired position, has moved since the last measurement.
-  R.follower_max_deviation[i] = std::max(R.follower_max_deviation[i], deviation(i));
-  R.max_deviation = std::max(R.max_deviation, deviation(i));
-  return next;
+  R.follower_max_deviation[i] = std::max(R.follower_max_deviation[i], outcome.deviation);
+  R.max_deviation = std::max(R.max_deviation, outcome.deviation);
 }
 
 // Apply the first elements; measure clearance and separation on the way (every Δt/10).
-void ClosedLoop::apply(bool hovering) {
+void FormationFlight::apply(bool hovering) {
   const Pose leader_before = leader;
   const ControlElement lc = hovering ? hoverElement(dt) : leader_control;
   std::vector<Pose> fbefore(n);
   for (int i = 0; i < n; ++i) fbefore[i] = followers[i].pose;
-  for (int sub = 1; sub <= 10; ++sub) {
-    const double tau = dt * sub / 10.0;
+  for (int sub = 1; sub <= kMeasureSubsteps; ++sub) {
+    const double tau = dt * sub / static_cast<double>(kMeasureSubsteps);
     const Pose lp = propagate(leader_before, lc.vt, lc.vn, lc.omega, tau);
     R.min_leader_obstacle_distance =
         std::min(R.min_leader_obstacle_distance, all_field.query(lp.position, S.robot_radius).distance);
@@ -594,7 +669,7 @@ void ClosedLoop::apply(bool hovering) {
   }
 }
 
-void ClosedLoop::log() {
+void FormationFlight::log() {
   R.rows.push_back(
       {t, robotName(0), leader.position, leader.yaw, leader_control.vt, leader_control.vn, leader_control.omega});
   for (int i = 0; i < n; ++i) {
@@ -605,8 +680,8 @@ void ClosedLoop::log() {
 }
 
 // The final distances to the goal (metrics.json).
-void ClosedLoop::finish() {
-  R.steps = step;
+FlightResult FormationFlight::finish() {
+  R.steps = steps_flown;
   R.time_of_flight = t;
   if (R.min_obstacle_distance < 0.0 || R.min_leader_obstacle_distance < 0.0)
     R.status = FlightStatus::Collision;
@@ -619,28 +694,36 @@ void ClosedLoop::finish() {
   }
   if (R.status == FlightStatus::MaxTime)
     R.status_message = "the formation did not reach the goal within the maximum time";
-}
-
-FlightResult ClosedLoop::run() {
-  refreshKnown();
-  log();
-  for (;;) {
-    if (refreshKnown() && t > 0.0) force_replan = discovered = true;
-    if (measureFormation() || goalReached() || t >= S.max_time - 1e-9) break;
-    const bool hovering = leaderStep();
-    predictLeader(hovering);
-    solveFollowers();
-    apply(hovering);
-    t += dt;
-    ++step;
-    log();
-  }
-  finish();
   return R;
 }
 
-}  // namespace
+void FormationFlight::begin() {
+  refreshKnown();
+  log();
+}
 
-FlightResult flyFormation(const FlightSetup& setup) { return ClosedLoop(setup).run(); }
+// One MPC step of thesis 4.1: what is known, whether the flight ends, the leader, its prediction,
+// the followers, then the first elements applied and logged.
+bool FormationFlight::step() {
+  if (refreshKnown() && t > 0.0) force_replan = discovered = true;
+  if (measureFormation() || goalReached() || t >= S.max_time - kTimeSlack) return false;
+  const bool hovering = leaderStep();
+  predictLeader(hovering);
+  solveFollowers();
+  apply(hovering);
+  t += dt;
+  ++steps_flown;
+  log();
+  return true;
+}
+
+FlightResult FormationFlight::run() {
+  begin();
+  while (step()) {
+  }
+  return finish();
+}
+
+FlightResult flyFormation(const FlightSetup& setup) { return FormationFlight(setup).run(); }
 
 }  // namespace vleader
