@@ -4,6 +4,7 @@
 // flight (scenarioFlightSetup + flyFormation, no files); the counters say what a user plans with:
 //   cpu_per_sim_s   CPU seconds per simulated second (1 / the real-time factor on one core)
 //   realtime        simulated seconds per CPU second
+//   wall_per_sim_s  wall seconds per simulated second (the two-thread cases' measure)
 //   peak_rss_mb     the process' peak resident memory so far (run one case per process for a
 //                   clean figure: scripts/scaling-benchmark does)
 //   success         1 when the flight reached its goal (the scenario's own judgement)
@@ -11,6 +12,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -40,38 +42,47 @@ double cpuSeconds() {
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
-void fly(benchmark::State& state, const Scenario& s) {
-  const FlightSetup setup = scenarioFlightSetup(s);
+// `threads` followers' solver threads (FlightSetup::threads): 1 for the one-core cases.
+void fly(benchmark::State& state, const Scenario& s, int threads = 1) {
+  FlightSetup setup = scenarioFlightSetup(s);
+  setup.threads = threads;
   for (auto _ : state) {
     const double cpu0 = cpuSeconds();
+    const auto wall0 = std::chrono::steady_clock::now();
     const FlightResult r = flyFormation(setup);
     const double cpu = cpuSeconds() - cpu0;
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     state.counters["sim_s"] = r.time_of_flight;
     state.counters["cpu_per_sim_s"] = cpu / std::max(r.time_of_flight, 1e-9);
     state.counters["realtime"] = r.time_of_flight / std::max(cpu, 1e-9);
+    state.counters["wall_per_sim_s"] = wall / std::max(r.time_of_flight, 1e-9);
     state.counters["success"] = scenarioFlightMetrics(s, r).status == "success";
   }
   state.counters["peak_rss_mb"] = peakRssMb();
   state.counters["followers"] = static_cast<double>(s.formation.followers.size());
   state.counters["obstacles"] = static_cast<double>(s.obstacles.size());
+  state.counters["threads"] = threads;
 }
 
 void BM_GeneratedFlight(benchmark::State& state) {
   const int followers = static_cast<int>(state.range(0)), pillars = static_cast<int>(state.range(1));
   const double length = static_cast<double>(state.range(2));
-  fly(state, loadScenarioFromString(test::generatedScenario(followers, pillars, length), "generated.yaml"));
+  const int threads = state.range(3);
+  fly(state, loadScenarioFromString(test::generatedScenario(followers, pillars, length), "generated.yaml"), threads);
 }
-// Formation size (100 pillars, 20 m), map size (4 followers, 20 m), flight length (4 followers,
-// 1 000 pillars).
+// Formation size (100 pillars, 20 m; one and two solver threads), map size (4 followers, 20 m),
+// flight length (4 followers, 1 000 pillars).
 BENCHMARK(BM_GeneratedFlight)
-    ->ArgNames({"followers", "pillars", "length_m"})
-    ->Args({4, 100, 20})
-    ->Args({10, 100, 20})
-    ->Args({25, 100, 20})
-    ->Args({50, 100, 20})
-    ->Args({4, 1000, 20})
-    ->Args({4, 10000, 20})
-    ->Args({4, 1000, 200})
+    ->ArgNames({"followers", "pillars", "length_m", "threads"})
+    ->Args({4, 100, 20, 1})
+    ->Args({10, 100, 20, 1})
+    ->Args({25, 100, 20, 1})
+    ->Args({50, 100, 20, 1})
+    ->Args({10, 100, 20, 2})
+    ->Args({50, 100, 20, 2})
+    ->Args({4, 1000, 20, 1})
+    ->Args({4, 10000, 20, 1})
+    ->Args({4, 1000, 200, 1})
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
 

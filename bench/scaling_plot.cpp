@@ -17,7 +17,7 @@ namespace {
 
 struct Case {
   std::string name;
-  double followers = 0, obstacles = 0, cpu_per_sim_s = 0, peak_mb = 0;
+  double followers = 0, obstacles = 0, cpu_per_sim_s = 0, peak_mb = 0, wall_per_sim_s = 0;
 };
 
 std::vector<Case> readCases(const std::string& path) {
@@ -29,8 +29,8 @@ std::vector<Case> readCases(const std::string& path) {
     std::stringstream ss(line);
     std::vector<std::string> f;
     for (std::string v; std::getline(ss, v, ',');) f.push_back(v);
-    if (f.size() < 8) continue;
-    cases.push_back({f[0], std::stod(f[1]), std::stod(f[2]), std::stod(f[4]), std::stod(f[6])});
+    if (f.size() < 10) continue;
+    cases.push_back({f[0], std::stod(f[1]), std::stod(f[2]), std::stod(f[4]), std::stod(f[6]), std::stod(f[9])});
   }
   return cases;
 }
@@ -38,8 +38,9 @@ std::vector<Case> readCases(const std::string& path) {
 // The generated cases whose name holds `fixed` and ends in `tail` (e.g. "pillars:100/", "length_m:20"), as (x, y).
 vleader::render::Series series(const std::vector<Case>& cases, const std::string& fixed, const std::string& tail,
                                double (*x)(const Case&),
-                               double (*y)(const Case&), int colour) {
+                               double (*y)(const Case&), int colour, const std::string& label = "") {
   vleader::render::Series s;
+  s.label = label;
   s.color = vleader::render::colors::series(colour);
   s.marker = vleader::render::MarkerShape::FilledCircle;
   for (const Case& c : cases)
@@ -51,18 +52,19 @@ vleader::render::Series series(const std::vector<Case>& cases, const std::string
   return s;
 }
 
-// A panel of one series, its y axis from zero: the panels compare growth, not offsets.
+// A panel, its y axis from zero: the panels compare growth, not offsets.
 vleader::render::LinePlot plot(const std::string& title, const std::string& x_label, const std::string& y_label,
-                               vleader::render::Series s) {
+                               std::vector<vleader::render::Series> series) {
   vleader::render::LinePlot p;
   p.title = title;
   p.x_label = x_label;
   p.y_label = y_label;
-  p.legend = false;
+  p.legend = series.size() > 1;
   double top = 0.0;
-  for (double v : s.y) top = std::max(top, v);
+  for (const auto& s : series)
+    for (double v : s.y) top = std::max(top, v);
   p.y_range = std::make_pair(0.0, 1.1 * top);
-  p.series.push_back(std::move(s));
+  p.series = std::move(series);
   return p;
 }
 
@@ -79,15 +81,17 @@ int main(int argc, char** argv) {
   const auto log_obstacles = [](const Case& c) { return std::log10(c.obstacles); };
   const auto obstacles = [](const Case& c) { return c.obstacles; };
   const auto cpu = [](const Case& c) { return c.cpu_per_sim_s; };
+  const auto wall = [](const Case& c) { return c.wall_per_sim_s; };
   const auto memory = [](const Case& c) { return c.peak_mb; };
   const std::string cpu_label = "CPU per simulated second [s]";
   const vr::LinePlot panels[] = {
-      plot("Formation size (100 pillars, 20 m)", "followers", cpu_label,
-           series(cases, "pillars:100/", "length_m:20", followers, cpu, 0)),
+      plot("Formation size (100 pillars, 20 m)", "followers", "seconds per simulated second",
+           {series(cases, "pillars:100/length_m:20/", "threads:1", followers, cpu, 0, "CPU, one thread"),
+            series(cases, "pillars:100/length_m:20/", "threads:2", followers, wall, 1, "wall, two threads")}),
       plot("Map size (4 followers, 20 m)", "log10 obstacles", cpu_label,
-           series(cases, "followers:4/", "length_m:20", log_obstacles, cpu, 0)),
+           {series(cases, "followers:4/", "length_m:20/threads:1", log_obstacles, cpu, 0)}),
       plot("Peak memory (4 followers, 20 m)", "obstacles", "peak resident memory [MB]",
-           series(cases, "followers:4/", "length_m:20", obstacles, memory, 1))};
+           {series(cases, "followers:4/", "length_m:20/threads:1", obstacles, memory, 2)})};
   vr::FigureSpec f;
   f.width = 1800;
   f.height = 600;
