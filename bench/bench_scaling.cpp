@@ -5,6 +5,8 @@
 //   cpu_per_sim_s   CPU seconds per simulated second (1 / the real-time factor on one core)
 //   realtime        simulated seconds per CPU second
 //   wall_per_sim_s  wall seconds per simulated second (the two-thread cases' measure)
+//   leader_share, follower_share  the leader's and the followers' solve times as shares of the
+//                   flight's wall time (the followers' summed over their threads)
 //   peak_rss_mb     the process' peak resident memory so far (run one case per process for a
 //                   clean figure: scripts/scaling-benchmark does)
 //   success         1 when the flight reached its goal (the scenario's own judgement)
@@ -57,6 +59,11 @@ void fly(benchmark::State& state, const Scenario& s, int threads = 1) {
     state.counters["realtime"] = r.time_of_flight / std::max(cpu, 1e-9);
     state.counters["wall_per_sim_s"] = wall / std::max(r.time_of_flight, 1e-9);
     state.counters["success"] = scenarioFlightMetrics(s, r).status == "success";
+    double leader_ms = 0.0, follower_ms = 0.0;
+    for (double ms : r.leader_solve_ms) leader_ms += ms;
+    for (double ms : r.follower_solve_ms) follower_ms += ms;
+    state.counters["leader_share"] = leader_ms / (1000.0 * std::max(wall, 1e-9));      // of the flight's wall time
+    state.counters["follower_share"] = follower_ms / (1000.0 * std::max(wall, 1e-9));  // summed over threads
   }
   state.counters["peak_rss_mb"] = peakRssMb();
   state.counters["followers"] = static_cast<double>(s.formation.followers.size());
