@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <mutex>
 #include <string>
 
 #include "nlp_backends.hpp"
@@ -149,10 +150,21 @@ SolveStatus mapStatus(Ipopt::ApplicationReturnStatus s) {
   }
 }
 
+// MUMPS, Ipopt's linear solver, keeps global state (its load-balancing module) and aborts when
+// two solves run in one process at once: every Ipopt application of the process takes this lock
+// for its setup and each solve, so NlpSolvers in different threads stay safe (their Ipopt solves
+// take turns; vleader's SQP and SLSQP run freely).
+std::mutex& ipoptLock() {
+  static std::mutex m;
+  return m;
+}
+
 // Limited-memory Hessian (the problems give first derivatives only), adaptive barrier.
 class IpoptBackend final : public NlpBackend {
  public:
-  IpoptBackend() : app_(IpoptApplicationFactory()) {
+  IpoptBackend() {
+    const std::lock_guard<std::mutex> lock(ipoptLock());
+    app_ = IpoptApplicationFactory();
     auto o = app_->Options();
     o->SetIntegerValue("print_level", 0);  // the library stays quiet
     o->SetStringValue("sb", "yes");        // no banner
@@ -164,8 +176,15 @@ class IpoptBackend final : public NlpBackend {
     o->SetIntegerValue("mumps_mem_percent", 5);
     app_->Initialize();
   }
+  ~IpoptBackend() override {
+    const std::lock_guard<std::mutex> lock(ipoptLock());
+    app_ = Ipopt::SmartPtr<Ipopt::IpoptApplication>();
+  }
+  IpoptBackend(const IpoptBackend&) = delete;
+  IpoptBackend& operator=(const IpoptBackend&) = delete;
 
   SolveSummary solve(const NlpProblem& problem, const WarmStart& start, const NlpSolverOptions& options) override {
+    const std::lock_guard<std::mutex> lock(ipoptLock());
     const auto t0 = std::chrono::steady_clock::now();
     applyOptions(options);
     const Eigen::VectorXd& x0 = start.x;

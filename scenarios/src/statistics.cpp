@@ -29,6 +29,12 @@ namespace detail {
 void runInWorkers(int workers, std::size_t tasks,
                   const std::function<std::string(std::size_t, LeaderPlanner&)>& solve,
                   const std::function<void(std::size_t, const std::string&)>& result);
+// `workers` threads, each with its own LeaderPlanner, take task indices one at a time; `result`
+// is called serialised (under a lock), in the order runs finish. The first exception a solve
+// throws stops the others from taking new tasks and is rethrown here.
+void runInThreads(int workers, std::size_t tasks,
+                  const std::function<StatsRunResult(std::size_t, LeaderPlanner&)>& solve,
+                  const std::function<void(std::size_t, const StatsRunResult&)>& result);
 }  // namespace detail
 
 namespace {
@@ -309,20 +315,24 @@ std::vector<StatsRunResult> runStatistics(const Scenario& s, const StatsOptions&
     if (on_run) on_run(results[i], finished, total);
   };
   const int workers = std::max(1, std::min<int>(options.jobs, total));
+  const auto solve = [&](std::size_t i, LeaderPlanner& planner) {
+    return solveStatsRun(s, problem, planner, options.seed, tasks[i].run, tasks[i].weight).result;
+  };
   if (workers == 1) {
     LeaderPlanner planner;
-    for (std::size_t i = 0; i < tasks.size(); ++i)
-      record(i, roundTripped(
-                    solveStatsRun(s, problem, planner, options.seed, tasks[i].run, tasks[i].weight).result));
+    for (std::size_t i = 0; i < tasks.size(); ++i) record(i, roundTripped(solve(i, planner)));
+  } else if (s.planner.algorithm != NlpAlgorithm::InteriorPoint) {
+    // vleader's SQP and SLSQP are thread-safe with a LeaderPlanner each (an Ipopt retry takes the
+    // process' Ipopt lock, nlp_solver_ipopt.cpp): threads.
+    detail::runInThreads(workers, tasks.size(), solve, [&](std::size_t i, const StatsRunResult& r) {
+      record(i, roundTripped(r));
+    });
   } else {
-    // MUMPS (Ipopt's linear solver) keeps global state and crashes when two solves run in one
-    // process at once, so parallel runs are worker processes, each with its own LeaderPlanner.
+    // Ipopt as the leader's solver would take turns on that lock: worker processes instead,
+    // each with its own LeaderPlanner.
     detail::runInWorkers(
         workers, tasks.size(),
-        [&](std::size_t i, LeaderPlanner& planner) {
-          return partialCsvLine(
-              solveStatsRun(s, problem, planner, options.seed, tasks[i].run, tasks[i].weight).result);
-        },
+        [&](std::size_t i, LeaderPlanner& planner) { return partialCsvLine(solve(i, planner)); },
         [&](std::size_t i, const std::string& line) { record(i, parseLine(line)); });
   }
   sortStatsResults(results);

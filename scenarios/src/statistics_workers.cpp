@@ -1,7 +1,8 @@
-// Worker processes for `runStatistics` with more than one job. Threads cannot be used: MUMPS,
-// Ipopt's linear solver, keeps global state (its load-balancing module) and aborts when two
-// solves run in one process at once. POSIX fork + one socket pair per worker; a worker asks for
-// the next task by answering the last one, so slow runs do not hold up the others.
+// The parallel runs of `runStatistics` with more than one job: threads when the leader's solver is
+// vleader's SQP or SLSQP, worker processes when it is Ipopt (MUMPS, Ipopt's linear solver, keeps
+// global state, so a process runs one Ipopt solve at a time). Processes: POSIX fork + one socket
+// pair per worker; a worker asks for the next task by answering the last one, so slow runs do not
+// hold up the others. Threads take the next task index from a shared counter.
 
 #include <poll.h>
 #include <signal.h>
@@ -11,13 +12,19 @@
 
 #include <cerrno>
 #include <cstdint>
+#include <atomic>
 #include <cstring>
+#include <exception>
+#include <mutex>
+#include <thread>
 #include <functional>
 #include <stdexcept>
+#include <system_error>
 #include <string>
 #include <vector>
 
 #include "vleader/planner/leader_planner.hpp"
+#include "vleader/scenarios/statistics.hpp"
 
 namespace vleader::detail {
 
@@ -207,6 +214,39 @@ void runInWorkers(int count, std::size_t tasks, const SolveTask& solve, const Ta
     throw;
   }
   pool.stop(false);
+}
+
+void runInThreads(int workers, std::size_t tasks,
+                  const std::function<StatsRunResult(std::size_t, LeaderPlanner&)>& solve,
+                  const std::function<void(std::size_t, const StatsRunResult&)>& result) {
+  std::atomic<std::size_t> next{0};
+  std::mutex lock;
+  std::exception_ptr failure;
+  const auto work = [&]() {
+    LeaderPlanner planner;
+    for (std::size_t i = next++; i < tasks; i = next++) {
+      try {
+        const StatsRunResult r = solve(i, planner);
+        const std::lock_guard<std::mutex> g(lock);
+        if (!failure) result(i, r);
+      } catch (...) {
+        const std::lock_guard<std::mutex> g(lock);
+        if (!failure) failure = std::current_exception();
+        next = tasks;  // the others take no new task
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < workers; ++t) {
+    try {
+      pool.emplace_back(work);
+    } catch (const std::system_error&) {
+      break;  // no more threads to be had: the ones running share the tasks
+    }
+  }
+  work();
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
 }
 
 }  // namespace vleader::detail

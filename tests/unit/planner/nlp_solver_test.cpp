@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <thread>
+#include <vector>
 
 #include "vleader/planner/nlp.hpp"
 
@@ -227,5 +229,32 @@ INSTANTIATE_TEST_SUITE_P(Nlp, EverySolver,
                          ::testing::Values(NlpAlgorithm::InteriorPoint, NlpAlgorithm::Slsqp,
                                            NlpAlgorithm::Sqp),
                          algorithmName);
+
+// One NlpSolver per thread is the rule for every backend, Ipopt included: MUMPS keeps global
+// state, so Ipopt's solves take a process-wide lock. Four threads solving HS71 many times each
+// (three Ipopts and vleader's SQP side by side) get the serial answer every time and never
+// crash (without the lock, MUMPS aborted in dmumps_load.F in two runs of three).
+TEST(SolversInThreads, IpoptAndSqpSolveSideBySideAsTheyDoAlone) {
+  const Hs071 p;
+  const Eigen::Vector4d x0(1.0, 5.0, 5.0, 1.0);
+  std::vector<double> alone;
+  for (NlpAlgorithm a : {NlpAlgorithm::InteriorPoint, NlpAlgorithm::Sqp}) {
+    NlpSolverOptions o;
+    o.algorithm = a;
+    alone.push_back(NlpSolver(o).solve(p, x0).cost);
+  }
+  std::vector<std::vector<double>> costs(4);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&, t]() {
+      NlpSolverOptions o;
+      o.algorithm = t < 3 ? NlpAlgorithm::InteriorPoint : NlpAlgorithm::Sqp;  // three Ipopts at once
+      NlpSolver solver(o);
+      for (int k = 0; k < 25; ++k) costs[t].push_back(solver.solve(p, x0).cost);
+    });
+  for (auto& th : threads) th.join();
+  for (int t = 0; t < 4; ++t)
+    for (double c : costs[t]) EXPECT_EQ(c, alone[t < 3 ? 0 : 1]) << "thread " << t;  // same bits: same arithmetic
+}
 
 }  // namespace

@@ -100,9 +100,10 @@ struct StatsOptions {
 using StatsRunCallback = std::function<void(const StatsRunResult& result, int finished, int total)>;
 
 /// Solves every (run in shard, weight) pair not in options.skip: in this process with jobs = 1,
-/// else in options.jobs forked worker processes (POSIX; one LeaderPlanner each) because Ipopt's
-/// linear solver MUMPS is not thread-safe. Results pass through their runs.partial.csv text form
-/// either way, so they are identical for any jobs and shard. Returns the new results sorted by run, then by
+/// else in options.jobs threads (vleader's SQP or SLSQP as the leader's solver) or forked worker
+/// processes (Ipopt, whose linear solver MUMPS runs one solve per process at a time); one
+/// LeaderPlanner each. Results pass through their runs.partial.csv text form either way, so they
+/// are identical for any jobs and shard. Returns the new results sorted by run, then by
 /// weight's position in options.weights. Throws InputError when the options or the scenario are invalid.
 std::vector<StatsRunResult> runStatistics(const Scenario& s, const StatsOptions& options,
                                           const StatsRunCallback& on_run = {});
