@@ -149,6 +149,22 @@ FormationFlight::FormationFlight(const FlightSetup& setup)
       follower_solvers(followerThreadCount(setup)) {
   for (auto& solver : follower_solvers)
     solver = std::make_unique<NlpSolver>(followerSolverOptions(setup.follower));
+  // A long initial trajectory is planned in a window of max_variable_elements; the rest waits,
+  // each element with the point of the initial trajectory it ends at (the window's goal).
+  const int N = setup.leader.horizon_fixed, W = std::max(1, setup.leader.max_variable_elements);
+  if (M > W) {
+    Pose end = setup.start;
+    for (std::size_t k = 0; k < plan.size(); ++k) {
+      end = endPose(end, {plan[k]}, formation.migration);
+      if (static_cast<int>(k) == N + W - 1) window_goal = end.position;
+      if (static_cast<int>(k) >= N + W) {
+        reserved.push_back(plan[k]);
+        reserved_ends.push_back(end.position);
+      }
+    }
+    plan.resize(N + W);
+    M = W;
+  }
   R.discovered_at.assign(n_obs, INFINITY);
   R.follower_max_deviation.assign(n, 0.0);
   for (int i = 0; i < n; ++i) {
@@ -286,8 +302,25 @@ bool FormationFlight::leaderStep() {
     leader_control = plan[0];
     leader_control.alpha = 0.0;
     plan = shiftExtendedVector(plan, S.leader.horizon_fixed, M, S.leader);
+    extendWindow();
   }
   return hovering;
+}
+
+// The bounded horizon: as the plan's variable elements are flown, the next reserved elements of
+// the initial trajectory join it and the window's goal moves to where the last of them ends.
+void FormationFlight::extendWindow() {
+  while (next_reserved < reserved.size() && M < std::max(1, S.leader.max_variable_elements)) {
+    plan.push_back(reserved[next_reserved]);
+    window_goal = reserved_ends[next_reserved];
+    ++next_reserved;
+    ++M;  // the next periodic re-plan optimises it; until then it is flown as laid out
+  }
+}
+
+// The goal of the leader's plan: the scenario's, or the window's while elements are reserved.
+const Eigen::Vector3d& FormationFlight::plannedGoal() const {
+  return next_reserved < reserved.size() ? window_goal : S.goal;
 }
 
 // 5.2.1: bring the formation to a hover before the element with α is used; migrate once it has
@@ -390,7 +423,7 @@ LeaderProblemSetup FormationFlight::leaderSetup() const {
   LeaderProblemSetup ls;
   ls.start = leader;
   ls.current = leader_control;
-  ls.goal = S.goal;
+  ls.goal = plannedGoal();
   ls.goal_tolerance = S.goal_tolerance;
   ls.fixed_elements = S.leader.horizon_fixed;
   ls.variable_elements = M;
@@ -436,7 +469,7 @@ void FormationFlight::tryWithoutSmallManeuver() {
 void FormationFlight::restartPlanFromHere() {
   WaypointOptions o;
   o.speed = kFreshLegSpeedShare * S.limits.vt_max;
-  const auto legs = legsThroughWaypoints(leader, {S.goal}, formation.migration, o);
+  const auto legs = legsThroughWaypoints(leader, {plannedGoal()}, formation.migration, o);
   if (legs.empty()) return;
   int variable = 0;
   plan = layOutExtendedVector(legs, S.leader, S.limits, &variable);

@@ -148,6 +148,8 @@ class FormationFlight {
   void logLeaderObjective(const LeaderTerms& lt);
   void restartPlanFromHere();
   LeaderProblemSetup leaderSetup() const;
+  void extendWindow();
+  const Eigen::Vector3d& plannedGoal() const;
 
   const FlightSetup& S;
   const double dt;
@@ -158,6 +160,12 @@ class FormationFlight {
   ControlElement leader_control;
   std::vector<ControlElement> plan;  // the leader's extended vector
   int M;                             // its variable elements (the shift removes them)
+  // The bounded horizon (LeaderSettings::max_variable_elements): the initial trajectory's
+  // elements not yet in the plan, from `next_reserved` on, and where each of them ends.
+  std::vector<ControlElement> reserved;
+  std::vector<Eigen::Vector3d> reserved_ends;
+  std::size_t next_reserved = 0;
+  Eigen::Vector3d window_goal = Eigen::Vector3d::Zero();  // the plan's goal while elements are reserved
   FormationGeometry formation;       // offsets change at every migration (thesis 5.2.3)
   LeaderPath path;
   std::vector<Follower> followers;

@@ -618,13 +618,14 @@ void readSolver(const Mapping& m, NlpAlgorithm& out) {
 }
 
 void readLeader(const Value& v, LeaderSettings& p, double safety_distance) {
-  const Mapping m(v, {"horizon_fixed", "horizon_variable", "dt", "dt_min", "dt_max", "samples_per_element",
+  const Mapping m(v, {"horizon_fixed", "horizon_variable", "max_variable_elements", "dt", "dt_min", "dt_max", "samples_per_element",
                       "detection_distance", "weights", "rotation_penalty", "migration_time",
                       "include_followers", "try_arc_for_maneuver", "optimize_maneuvers", "solver",
                       "max_iterations", "tolerance", "max_cpu_time", "insert_maneuvers",
                       "feasible_iterates", "max_alpha_step", "formation_rows", "formation_deformation"});
   m.integer("horizon_fixed", p.horizon_fixed, 1, 1000);
   m.integer("horizon_variable", p.horizon_variable, 1, 1000);
+  m.integer("max_variable_elements", p.max_variable_elements, 1, 1000);
   m.number("dt", p.dt).number("dt_min", p.dt_min).number("dt_max", p.dt_max);
   // An MPC step outside [0.01, 2] s is a typo (ms for s) rather than a choice.
   m.range("dt", p.dt, 0.01, 2.0);

@@ -373,5 +373,29 @@ TEST_F(StraightFlight, PlansInConflictAreSolvedAgainstTheEarlierFollowersNewPlan
   }
 }
 
+// The bounded horizon (LeaderSettings::max_variable_elements): a 40 m flight whose straight
+// initial trajectory has far more variable elements than a window of 4. At every step the plan
+// holds at most N + 4 elements (each re-plan's problem stays that size), the reserved elements
+// join as the first are flown, and the formation still reaches the goal.
+TEST(FormationFlightLoop, ALongFlightIsPlannedInABoundedWindow) {
+  FlightSetup s = smallSetup({40.0, 0.0, 1.5});
+  s.obstacles.clear();
+  s.leader.dt_max = 2.0;
+  s.leader.max_variable_elements = 4;
+  s.max_time = 120.0;
+  straightInitial(s);
+  ASSERT_GT(s.variable_elements, 12);  // 40 m at ≤ 2 s per element: at least three windows' worth
+  FormationFlight flight(s);
+  flight.begin();
+  const std::size_t window = static_cast<std::size_t>(s.leader.horizon_fixed + 4);
+  std::size_t largest = 0;
+  while (flight.step()) largest = std::max(largest, flight.leaderPlan().size());
+  const FlightResult r = flight.finish();
+  EXPECT_LE(largest, window);
+  EXPECT_EQ(largest, window);  // the window is used, not only bounded
+  EXPECT_EQ(r.status, FlightStatus::ReachedGoal) << r.status_message;
+  EXPECT_LE((flight.leaderPose().position - s.goal).norm(), s.goal_tolerance + 1e-9);
+}
+
 }  // namespace
 }  // namespace vleader

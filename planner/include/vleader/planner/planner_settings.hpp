@@ -44,6 +44,11 @@ struct LeaderWeights {
 struct LeaderSettings {
   int horizon_fixed = 6;      ///< N elements of fixed duration (the MPC step)
   int horizon_variable = 10;  ///< M elements of variable duration
+  /// A bounded horizon for long flights: a re-plan optimises at most this many variable elements.
+  /// When the initial trajectory has more, the leader plans to the initial trajectory's point at
+  /// the end of the first ones (an intermediate goal) and, as elements are flown, the next ones
+  /// join the plan and the intermediate goal moves on, so each re-plan's cost stays bounded.
+  int max_variable_elements = 40;
   double dt = 0.25;           ///< MPC step = fixed element duration [s]
   double dt_min = 0.1;        ///< bounds of the variable durations [s]
   double dt_max = 2.0;
