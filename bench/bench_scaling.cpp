@@ -1,6 +1,6 @@
 // How a closed-loop flight scales (docs/performance.md, "Scaling"): generated formations of 4, 10,
 // 25 and 50 followers, maps of 100, 1 000 and 10 000 pillars beside the path, straight flights of
-// 20 m and 200 m, and the shipped corridor and 6.5 flights. Each case is one whole `vleader run`
+// 20 m, 200 m and 1 km, and the shipped corridor and 6.5 flights. Each case is one whole `vleader run`
 // flight (scenarioFlightSetup + flyFormation, no files); the counters say what a user plans with:
 //   cpu_per_sim_s   CPU seconds per simulated second (1 / the real-time factor on one core)
 //   realtime        simulated seconds per CPU second
@@ -78,7 +78,7 @@ void BM_GeneratedFlight(benchmark::State& state) {
   fly(state, loadScenarioFromString(test::generatedScenario(followers, pillars, length), "generated.yaml"), threads);
 }
 // Formation size (100 pillars, 20 m; one and two solver threads), map size (4 followers, 20 m),
-// flight length (4 followers, 1 000 pillars).
+// flight length (4 followers, 1 000 pillars; and a 1 km open flight).
 BENCHMARK(BM_GeneratedFlight)
     ->ArgNames({"followers", "pillars", "length_m", "threads"})
     ->Args({4, 100, 20, 1})
@@ -90,6 +90,7 @@ BENCHMARK(BM_GeneratedFlight)
     ->Args({4, 1000, 20, 1})
     ->Args({4, 10000, 20, 1})
     ->Args({4, 1000, 200, 1})
+    ->Args({4, 0, 1000, 1})
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
 

@@ -48,7 +48,7 @@ struct LeaderSettings {
   /// When the initial trajectory has more, the leader plans to the initial trajectory's point at
   /// the end of the first ones (an intermediate goal) and, as elements are flown, the next ones
   /// join the plan and the intermediate goal moves on, so each re-plan's cost stays bounded.
-  int max_variable_elements = 40;
+  int max_variable_elements = 20;
   double dt = 0.25;           ///< MPC step = fixed element duration [s]
   double dt_min = 0.1;        ///< bounds of the variable durations [s]
   double dt_max = 2.0;
