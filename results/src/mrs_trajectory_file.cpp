@@ -16,34 +16,46 @@ bool operator==(const MrsTrajectoryPoint& a, const MrsTrajectoryPoint& b) {
   return a.position == b.position && a.heading == b.heading;
 }
 
-void writeMrsTrajectory(const std::string& path, const std::vector<TrajectoryRow>& all, const std::string& robot,
-                        double step) {
+std::vector<MrsTrajectoryPoint> resampleMrsTrajectory(const std::vector<TrajectoryRow>& all, const std::string& robot,
+                                                      double step) {
   std::vector<const TrajectoryRow*> rows;
   for (const auto& r : all)
     if (r.robot == robot) rows.push_back(&r);
+  std::vector<MrsTrajectoryPoint> out;
+  if (rows.empty()) return out;
+  const double t_end = rows.back()->t;
+  size_t i = 0;
+  for (int k = 0;; ++k) {
+    const double t = rows.front()->t + k * step;
+    if (t > t_end + 1e-9) break;
+    while (i + 1 < rows.size() && rows[i + 1]->t <= t) ++i;
+    const TrajectoryRow& a = *rows[i];
+    const TrajectoryRow& b = i + 1 < rows.size() ? *rows[i + 1] : a;
+    const double w = b.t > a.t ? std::clamp((t - a.t) / (b.t - a.t), 0.0, 1.0) : 0.0;
+    const double yaw = a.yaw + w * std::remainder(b.yaw - a.yaw, 2 * M_PI);
+    out.push_back({(1 - w) * a.position + w * b.position, std::remainder(yaw, 2 * M_PI)});
+  }
+  return out;
+}
+
+void writeMrsTrajectory(const std::string& path, const std::vector<MrsTrajectoryPoint>& points) {
   writeFileAtomically(path, [&](std::ostream& o) {
-    if (rows.empty()) return;
-    const double t_end = rows.back()->t;
-    size_t i = 0;
-    for (int k = 0;; ++k) {
-      const double t = rows.front()->t + k * step;
-      if (t > t_end + 1e-9) break;
-      while (i + 1 < rows.size() && rows[i + 1]->t <= t) ++i;
-      const TrajectoryRow& a = *rows[i];
-      const TrajectoryRow& b = i + 1 < rows.size() ? *rows[i + 1] : a;
-      const double w = b.t > a.t ? std::clamp((t - a.t) / (b.t - a.t), 0.0, 1.0) : 0.0;
-      const Eigen::Vector3d p = (1 - w) * a.position + w * b.position;
-      const double yaw = a.yaw + w * std::remainder(b.yaw - a.yaw, 2 * M_PI);
-      putFixed(o, p.x(), "%.4f");
+    for (const auto& p : points) {
+      putFixed(o, p.position.x(), "%.4f");
       o << ',';
-      putFixed(o, p.y(), "%.4f");
+      putFixed(o, p.position.y(), "%.4f");
       o << ',';
-      putFixed(o, p.z(), "%.4f");
+      putFixed(o, p.position.z(), "%.4f");
       o << ',';
-      putFixed(o, std::remainder(yaw, 2 * M_PI), "%.4f");
+      putFixed(o, p.heading, "%.4f");
       o << '\n';
     }
   });
+}
+
+void writeMrsTrajectory(const std::string& path, const std::vector<TrajectoryRow>& rows, const std::string& robot,
+                        double step) {
+  writeMrsTrajectory(path, resampleMrsTrajectory(rows, robot, step));
 }
 
 std::vector<MrsTrajectoryPoint> readMrsTrajectory(const std::string& path) {

@@ -18,7 +18,15 @@ struct MrsTrajectoryPoint {
 bool operator==(const MrsTrajectoryPoint& a, const MrsTrajectoryPoint& b);
 
 /// The rows of `robot` resampled linearly every `step` seconds from its first row to its last
-/// (the loader plays points at a fixed rate); 4 decimals. No rows of `robot`: an empty file.
+/// (the loader plays points at a fixed rate), the heading the shorter way round; empty when there
+/// are no rows of `robot`.
+std::vector<MrsTrajectoryPoint> resampleMrsTrajectory(const std::vector<TrajectoryRow>& rows, const std::string& robot,
+                                                      double step = 0.2);
+
+/// The points as `x,y,z,heading` lines, 4 decimals (no points: an empty file).
+void writeMrsTrajectory(const std::string& path, const std::vector<MrsTrajectoryPoint>& points);
+
+/// writeMrsTrajectory of resampleMrsTrajectory.
 void writeMrsTrajectory(const std::string& path, const std::vector<TrajectoryRow>& rows, const std::string& robot,
                         double step = 0.2);
 
