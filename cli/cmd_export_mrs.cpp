@@ -1,0 +1,59 @@
+// `vleader export mrs RESULT_DIR -o BUNDLE`: a flight for the MRS UAV system (docs/outputs.md,
+// "vleader export mrs"); results makes and writes the bundle. A flight that asks more of a UAV than
+// the profile allows is a warning naming the worst sample (MRS's own tracker enforces its
+// constraints, the UAV then lags behind); with --strict it is exit code 1, the bundle written.
+
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "export_command.hpp"
+#include "vleader/common/atomic_file.hpp"
+#include "vleader/results/mrs_bundle.hpp"
+
+namespace vleader::cli {
+namespace {
+
+struct ExportMrsArgs {
+  std::string dir;
+  std::string output;
+  double dt = 0.2;  // the MRS trajectory loader's default sampling
+  std::string profile = "medium";
+  bool strict = false;
+};
+
+std::string report(const MrsBundle& b, const std::string& out) {
+  std::ostringstream s;
+  s << std::setprecision(3) << "wrote " << out << ": " << b.uavs.size() << " UAVs every " << b.dt << " s, profile "
+    << b.profile.name << "; " << b.limited_headings << " headings rate-limited (by at most " << b.max_heading_lag
+    << " rad); worst sample " << b.worst.uav << " at t=" << b.worst.t << " s: " << b.worst.quantity << " "
+    << b.worst.value << " of " << b.worst.limit;
+  return s.str();
+}
+
+std::function<int()> setupExportMrs(CLI::App& sub, const GlobalOptions& g) {
+  auto a = std::make_shared<ExportMrsArgs>();
+  sub.add_option("dir", a->dir, "Result directory of `vleader run` (its trajectory.csv)")->required();
+  sub.add_option("-o,--output", a->output, "Bundle directory to write")->required();
+  sub.add_option("--dt", a->dt, "[s] sampling of the trajectories")->check(CLI::Range(0.01, 10.0))->capture_default_str();
+  sub.add_option("--profile", a->profile, "MRS constraint profile: slow (0.5 rad/s heading) or medium (1.0 rad/s)")
+      ->check(CLI::IsMember({"slow", "medium"}))
+      ->capture_default_str();
+  sub.add_flag("--strict", a->strict, "Exit code 1 when a speed or acceleration exceeds the profile");
+  return [a, &g]() {
+    checkOutputDirectory(a->output);
+    const MrsBundle b = readMrsBundle(a->dir, mrsProfile(a->profile), a->dt);
+    writeMrsBundle(a->output, b, a->dir);
+    info(g, report(b, a->output));
+    if (b.withinProfile()) return int(kSuccess);
+    std::cerr << "vleader: " << (a->strict ? "" : "warning: ") << "the flight exceeds the " << b.profile.name << " profile: " << b.worst.uav << " at t="
+              << b.worst.t << " s, " << b.worst.quantity << " " << b.worst.value << " > " << b.worst.limit << "\n";
+    return int(a->strict ? kFlightFailed : kSuccess);
+  };
+}
+const ExportTargetRegistrar kMrs("mrs", "MRS UAV system bundle of a flight: per-follower trajectories, spawn, mapping",
+                                 20, setupExportMrs);
+
+}  // namespace
+}  // namespace vleader::cli
