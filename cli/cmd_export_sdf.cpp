@@ -4,9 +4,11 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 
 #include "export_command.hpp"
 #include "vleader/common/atomic_file.hpp"
+#include "vleader/common/input_error.hpp"
 #include "vleader/importers/world_export.hpp"
 #include "vleader/results/scene_file.hpp"
 #include "vleader/scenarios/scenario_loader.hpp"
@@ -61,7 +63,14 @@ std::function<int()> setupExportSdf(CLI::App& sub, const GlobalOptions& g) {
     a->options.world_name = name.empty() ? "vleader" : name;
     // Beside the world and named after it, so two worlds exported into one directory keep apart.
     a->options.mesh_dir = a->mesh_dir.empty() ? fs::path(a->output).stem().string() + "_meshes" : a->mesh_dir;
-    const WorldExport world = exportWorld(obstacles, a->options);
+    WorldExport world;
+    try {
+      world = exportWorld(obstacles, a->options);
+    } catch (const std::invalid_argument& e) {  // a flat hull: the input's fault, named with it
+      InputLocation where;
+      where.file = fs::is_directory(a->input) ? (fs::path(a->input) / "scene.json").string() : a->input;
+      throw InputError(where, e.what());
+    }
     writeWorldExport(a->output, world);
     info(g, "wrote " + a->output + ": " + std::to_string(obstacles.size()) + " obstacles (" +
                 std::to_string(world.meshes.size()) + " hull meshes in " + a->options.mesh_dir + "/) and a ground plane");

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <set>
+#include <stdexcept>
 #include <sstream>
 
 #include "vleader/common/atomic_file.hpp"
@@ -94,7 +95,12 @@ std::string geometryOf(const Obstacle& o, std::size_t index, const WorldExportOp
     case ObstacleShape::Convex:
       break;
   }
-  const ConvexHull hull = computeConvexHull(o.points);
+  ConvexHull hull;
+  try {
+    hull = computeConvexHull(o.points);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("obstacles[" + std::to_string(index) + "] (" + o.name + "): " + e.what());
+  }
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   for (const auto& v : hull.vertices) centre += v;
   centre /= double(hull.vertices.size());

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -86,6 +87,28 @@ TEST_F(OutputsDoc, EverySceneKeyAndCsvHeaderIsDocumented) {
     EXPECT_NE(doc_.find("`" + header + "`"), std::string::npos) << csv << " header " << header;
   }
   EXPECT_EQ(firstLine(dir_ / "plan" / "trajectory.csv"), firstLine(dir_ / "run" / "trajectory.csv"));
+}
+
+// The options of the export and compare commands are in their docs (docs/import.md, docs/outputs.md),
+// read off `--help` so that an option added later is caught too; -o/--output is documented as -o.
+TEST(CommandsDoc, EveryOptionOfExportAndCompareIsDocumented) {
+  const fs::path docs = fs::path(VLEADER_SCENARIOS_DIR).parent_path() / "docs";
+  const std::string doc = readText(docs / "outputs.md") + readText(docs / "import.md");
+  const fs::path help = fs::temp_directory_path() / ("vleader_help_" + std::to_string(::getpid()));
+  for (const char* cmd : {"compare", "export sdf", "export mrs"}) {
+    ASSERT_EQ(std::system((std::string(VLEADER_BINARY) + " " + cmd + " --help > " + help.string()).c_str()), 0);
+    const std::string text = readText(help);
+    const std::regex option("--[a-z][a-z-]+");
+    std::set<std::string> options;
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), option); it != std::sregex_iterator(); ++it)
+      options.insert(it->str());
+    EXPECT_GE(options.size(), 3u) << cmd;
+    for (const auto& o : options) {
+      if (o == "--help" || o == "--output") continue;
+      EXPECT_NE(doc.find(o), std::string::npos) << cmd << " " << o;
+    }
+  }
+  fs::remove(help);
 }
 
 }  // namespace

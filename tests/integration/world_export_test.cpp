@@ -19,6 +19,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "cli_run.hpp"
 #include "scratch.hpp"
@@ -133,6 +134,12 @@ TEST(WorldExport, TheCommandReadsMapsScenariosAndResults) {
   const WorldImportResult p = importWorld((dir / "p.world").string());
   EXPECT_EQ(p.obstacles.size(), 12u);  // scene.json writes boxes as hulls: meshes now
   EXPECT_TRUE(fs::is_regular_file(dir / "p_meshes" / "obstacle_0.stl"));
+  // A hull without volume in a scene.json (its reader takes any 4 points) is bad input too.
+  nlohmann::json scene = nlohmann::json::parse(test::readText(dir / "plan" / "scene.json"));
+  scene["obstacles"][0]["vertices"] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+  test::writeText(dir / "plan" / "scene.json", scene.dump());
+  EXPECT_EQ(test::runVleader("export sdf " + (dir / "plan").string() + " -o " + (dir / "f.sdf").string(), &out), 2);
+  EXPECT_NE(out.find("scene.json: obstacles[0] (s1_left): "), std::string::npos) << out;
   test::writeText(dir / "bad.yaml", "obstacles:\n  - {name: b, type: sphere, center: [0, 0, 1], radius: -1}\n");
   EXPECT_EQ(test::runVleader("export sdf " + (dir / "bad.yaml").string() + " -o " + (dir / "b.sdf").string(), &out), 2);
   EXPECT_NE(out.find("bad.yaml"), std::string::npos) << out;

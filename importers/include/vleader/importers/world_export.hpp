@@ -39,7 +39,8 @@ struct WorldExport {
 
 /// The world of `obstacles`. Model names are the obstacle names; a name that is empty, repeats an
 /// earlier one or the ground plane's gets a suffix _2, _3, ... so every model name is unique (SDF
-/// requires it). Throws std::invalid_argument for a convex obstacle whose points have no volume.
+/// requires it). Throws std::invalid_argument naming obstacles[i] and its name for a convex
+/// obstacle whose points have no volume (the map and scenario loaders refuse those already).
 WorldExport exportWorld(const std::vector<Obstacle>& obstacles, const WorldExportOptions& options = {});
 
 /// Writes the world to `world_path` and its meshes beside it, each file atomically (meshes first,
