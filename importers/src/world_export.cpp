@@ -10,6 +10,8 @@
 #include "vleader/importers/world_export.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <set>
