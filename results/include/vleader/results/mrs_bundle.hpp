@@ -6,6 +6,7 @@
 // the UAV ↔ follower mapping. The virtual leader is left out: it is no vehicle, and at a rotation
 // maneuver it jumps across the formation (thesis 5.2.2), which no UAV could follow.
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
