@@ -19,6 +19,7 @@
 #include "vleader/planner/leader_planner.hpp"
 #include "vleader/scenarios/scenario_loader.hpp"
 #include "vleader/scenarios/statistics.hpp"
+#include "vleader/scenarios/statistics_batch.hpp"
 
 #include "vleader/render/stats_figures.hpp"
 
@@ -140,24 +141,6 @@ StatsOptions statsOptions(const StatsArgs& a, Scenario& s) {
   return o;
 }
 
-// Resume: the finished runs of the same batch, from the partial file of an interrupted call or
-// the runs.csv of a finished one. A directory of another batch is refused.
-std::vector<StatsRunResult> resumedRuns(const std::string& dir, const StatsBatch& b) {
-  const std::string batch_file = dir + "/batch.json", partial_file = dir + "/runs.partial.csv";
-  const bool has_partial = fs::exists(partial_file), has_runs = fs::exists(dir + "/runs.csv");
-  if (!has_partial && !has_runs) return {};
-  if (!fs::exists(batch_file))
-    throw usage(dir + " holds results without batch.json; choose another output directory");
-  const StatsBatch old = readBatchJson(batch_file);
-  if (!old.sameBatch(b) || old.shard.index != b.shard.index || old.shard.count != b.shard.count)
-    throw usage(dir + " holds a different batch (scenario, runs, weights, seed or shard differ: see " + batch_file +
-                "); choose another output directory or delete it");
-  if (has_partial) return readRunsCsv(partial_file);
-  auto done = readRunsCsv(dir + "/runs.csv");
-  if (fs::exists(dir + "/timing.csv")) readTimingCsv(dir + "/timing.csv", done);
-  return done;
-}
-
 int runStats(const StatsArgs& a, const GlobalOptions& g) {
   Scenario s;
   StatsOptions o = statsOptions(a, s);
@@ -172,7 +155,7 @@ int runStats(const StatsArgs& a, const GlobalOptions& g) {
   checkOutputDirectory(dir);
   fs::create_directories(dir);
   const std::string partial_file = dir + "/runs.partial.csv";
-  const std::vector<StatsRunResult> done = resumedRuns(dir, b);
+  const std::vector<StatsRunResult> done = resumedStatsRuns(dir, b);
   writeBatchJson(dir + "/batch.json", b);
   for (const auto& r : done) o.skip.emplace_back(r.run, r.weight);
   PartialRunsFile partial(partial_file, done);
@@ -230,44 +213,9 @@ struct MergeArgs {
 };
 
 int runMerge(const MergeArgs& a, const GlobalOptions& g) {
-  std::optional<StatsBatch> batch;
-  std::vector<StatsRunResult> all;
-  std::map<std::pair<int, std::string>, std::string> seen;  // (run, weight) -> directory
-  for (const auto& dir : a.dirs) {
-    const std::string runs_file = dir + "/runs.csv";
-    if (!fs::exists(dir + "/batch.json") || !fs::exists(runs_file))
-      throw usage(dir + " is not a finished stats directory (no batch.json or runs.csv)");
-    const StatsBatch b = readBatchJson(dir + "/batch.json");
-    if (batch && !batch->sameBatch(b))
-      throw usage(dir + " belongs to a different batch than " + a.dirs.front() +
-                  " (scenario, runs, weights or seed differ)");
-    if (!batch) batch = b;
-    auto results = readRunsCsv(runs_file);
-    if (fs::exists(dir + "/timing.csv")) readTimingCsv(dir + "/timing.csv", results);
-    for (const auto& r : results) {
-      const auto key = std::make_pair(r.run, formatWeight(r.weight));
-      const auto [it, fresh] = seen.emplace(key, dir);
-      if (!fresh)
-        throw usage("run " + std::to_string(r.run) + " at weight " + key.second + " is in both " +
-                    it->second + " and " + dir);
-      all.push_back(r);
-    }
-  }
-  StatsBatch b = *batch;
-  b.shard = StatsShard{};
-  std::vector<std::string> missing;
-  for (int run = 0; run < b.runs; ++run)
-    for (double w : b.weights)
-      if (!seen.count({run, formatWeight(w)})) missing.push_back(std::to_string(run) + "@" + formatWeight(w));
-  if (!missing.empty()) {
-    // An incomplete merge is bad input (a shard not given or not finished): nothing is written.
-    std::string list;
-    for (std::size_t i = 0; i < missing.size() && i < 10; ++i) list += (i ? ", " : "") + missing[i];
-    if (missing.size() > 10) list += ", ...";
-    throw usage("stats-merge: " + std::to_string(missing.size()) + " of " +
-                std::to_string(b.runs * b.weights.size()) +
-                " results (run@weight) are missing; a shard not given or not finished? " + list);
-  }
+  const MergedStats merged = mergeStatsDirectories(a.dirs);
+  const StatsBatch& b = merged.batch;
+  const std::vector<StatsRunResult>& all = merged.runs;
   checkOutputDirectory(a.out);
   fs::create_directories(a.out);
   const int infeasible = writeOutputs(a.out, b, all, !a.no_figures, g);
