@@ -36,6 +36,8 @@ std::string kindOf(fs::file_type t) {
       return "a FIFO";
     case fs::file_type::socket:
       return "a socket";
+    case fs::file_type::regular:  // refused where a directory is wanted
+      return "a regular file";
     default:
       return "not a regular file";
   }

@@ -125,17 +125,34 @@ TEST(HostileInput, MessagesEchoNoMoreThanTheOffendingLine) {
   EXPECT_LT(out.size(), 300u) << out;
 }
 
+// `vleader CMD small.yaml -o DIR/out --no-figures` in a fresh scratch directory DIR: its exit code.
+int flySmall(const std::string& cmd, const fs::path& dir, std::string* out) {
+  writeText(dir / "small.yaml", kSmallScenario);
+  return runVleader(cmd + " " + quoted(dir / "small.yaml") + " -o " + quoted(dir / "out") + " --no-figures", out);
+}
+
 // With no obstacles the summary printed the "infinitely far" sentinel as a 309-digit number.
 TEST(HostileInput, SummaryWithoutObstaclesSaysNone) {
   const fs::path dir = scratchDir("no_obstacles");
-  writeText(dir / "small.yaml", kSmallScenario);
   std::string out;
-  const int rc =
-      runVleader("run " + quoted(dir / "small.yaml") + " -o " + quoted(dir / "out") + " --no-figures", &out);
+  const int rc = flySmall("run", dir, &out);
   EXPECT_TRUE(rc == 0 || rc == 1) << out;
   EXPECT_NE(out.find("min clearance none (no obstacles)"), std::string::npos) << out;
   EXPECT_NE(out.find("results in " + (dir / "out").string()), std::string::npos) << out;
   EXPECT_LT(out.size(), 400u) << out;
+}
+
+// plan writes no clearance into its summary, and its metrics say null, not the sentinel.
+TEST(HostileInput, PlanWithoutObstaclesWritesNoSentinel) {
+  const fs::path dir = scratchDir("plan_no_obstacles");
+  std::string out;
+  const int rc = flySmall("plan", dir, &out);
+  EXPECT_TRUE(rc == 0 || rc == 1) << out;
+  EXPECT_LT(out.size(), 400u) << out;
+  const std::string metrics = readText(dir / "out" / "metrics.json");
+  EXPECT_NE(metrics.find("\"min_obstacle_distance\": null"), std::string::npos) << metrics;
+  EXPECT_EQ(metrics.find("e+300"), std::string::npos) << metrics;
+  EXPECT_EQ(metrics.find("00000000000000000000"), std::string::npos) << metrics;
 }
 
 // The atomic write renamed its temporary file over whatever the output path named.
@@ -237,6 +254,28 @@ TEST(HostileOutput, SymlinkIsWrittenThrough) {
   EXPECT_TRUE(rc == 0 || rc == 1) << out;
   EXPECT_TRUE(fs::is_symlink(dir / "results_link"));
   EXPECT_TRUE(fs::is_regular_file(dir / "results" / "metrics.json")) << out;
+}
+
+// `run -o FILE` named a regular file "not a regular file"; it is refused, kept, and named for what
+// it is — also through a symbolic link to it.
+TEST(HostileOutput, RegularFileAsOutputDirectoryIsRefusedAndKept) {
+  const fs::path dir = scratchDir("file_out");
+  writeText(dir / "small.yaml", kSmallScenario);
+  writeText(dir / "results", "mine\n");
+  fs::create_symlink("results", dir / "results_link");
+  for (const std::string cmd : {"run", "plan"}) {
+    for (const fs::path& o : {dir / "results", dir / "results_link"}) {
+      std::string out;
+      EXPECT_EQ(runVleader(cmd + " " + quoted(dir / "small.yaml") + " -o " + quoted(o) + " --no-figures", &out),
+                2)
+          << out;
+      EXPECT_NE(out.find(o.string() + ": exists and is a regular file, not a directory"), std::string::npos)
+          << out;
+    }
+  }
+  EXPECT_EQ(readText(dir / "results"), "mine\n");
+  EXPECT_TRUE(fs::is_symlink(dir / "results_link"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 3) << "stray files";
 }
 
 }  // namespace
