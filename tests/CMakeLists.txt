@@ -3,15 +3,17 @@ include(GoogleTest)
 find_package(nlohmann_json 3 REQUIRED)
 
 # One test executable per folder: tests/unit/<module>/*.cpp -> test_<module>.
-# Adding a test file needs no CMake edit.
+# Adding a test file needs no CMake edit. `LABEL word` gives the folder's tests a ctest label.
 function(vleader_test_folder dir name)
+  cmake_parse_arguments(_opt "" "LABEL" "" ${ARGN})
+  set(_libs ${_opt_UNPARSED_ARGUMENTS})
   file(GLOB _t CONFIGURE_DEPENDS ${dir}/*.cpp)
   if(NOT _t)
     return()
   endif()
   add_executable(${name} ${_t})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_link_libraries(${name} PRIVATE ${_libs} GTest::gtest_main nlohmann_json::nlohmann_json)
   target_compile_definitions(${name} PRIVATE
     VLEADER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     VLEADER_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios"
@@ -28,7 +30,11 @@ function(vleader_test_folder dir name)
     # of the integration tests need more than the Release budget.
     set(_timeout 3600)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT ${_timeout} ${_env})
+  set(_labels "")
+  if(_opt_LABEL)
+    set(_labels LABELS ${_opt_LABEL})
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT ${_timeout} ${_env} ${_labels})
 endfunction()
 
 set(_all vleader::common vleader::scene vleader::results vleader::planner vleader::scenarios vleader::render vleader::importers)
@@ -50,7 +56,10 @@ vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/unit/render test_render vleader:
 vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/unit/importers test_importers vleader::importers)
 vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/integration test_integration ${_all})
 vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/golden test_golden ${_all})
-foreach(t test_integration test_golden)
+# Seeded hostile variants of every shipped scenario and map through the loader and the binary
+# (label `fuzz`, docs/scenario-format.md "Hostile input").
+vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/fuzz test_fuzz vleader::scenarios LABEL fuzz)
+foreach(t test_integration test_golden test_fuzz)
   if(TARGET ${t})
     add_dependencies(${t} vleader)
   endif()
