@@ -22,9 +22,12 @@ std::string fmt(const Eigen::Vector3d& p) {
   return o.str();
 }
 
-// Every element of the initial trajectory is a variable of the leader's problem: a bound keeps a
-// slow flight over a long way (a goal 10 km away at 1e-6 m/s) from taking gigabytes up front.
-constexpr double kMaxInitialElements = 10000;
+// Every element of the initial trajectory is a variable of the leader's problem, whose matrices
+// are dense: their memory grows with the square of the elements and a solver iteration's work
+// faster still (500 elements: ~0.65 GB, ~10 s an iteration; 1250 — a goal 2 km away at the
+// default speed — took more than 3.6 GB). The bound keeps a long or slow flight from taking
+// gigabytes before it is refused; the shipped flights need at most 23.
+constexpr double kMaxInitialElements = 500;
 
 void checkElementCount(const Scenario& s, const std::vector<ControlElement>& legs) {
   double n = s.planner.horizon_fixed;

@@ -93,20 +93,37 @@ TEST(HostileInput, SpecialAndHugeInputFilesAreRefusedAtOnce) {
   EXPECT_FALSE(fs::exists(dir / "map.yaml"));
 }
 
+// `run` and `plan` of `yaml` (written to DIR/scenario.yaml) end with exit code 2 within a minute,
+// their message says `expected`, and nothing is written.
+void expectRefusedBeforePlanning(const fs::path& dir, const std::string& yaml, const std::string& expected) {
+  writeText(dir / "scenario.yaml", yaml);
+  for (const std::string cmd : {"run", "plan"}) {
+    std::string out;
+    EXPECT_EQ(runVleader(cmd + " " + quoted(dir / "scenario.yaml") + " -o " + quoted(dir / "out"), &out, 60), 2)
+        << out;
+    EXPECT_NE(out.find((dir / "scenario.yaml").string() + ": " + expected), std::string::npos) << out;
+  }
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
 // A goal 10 km away at vt_max 1e-6 m/s once laid out billions of initial elements before
 // anything was flown; the element count is bounded and named up front.
 TEST(HostileInput, SlowFarGoalIsRefusedBeforeAllocating) {
-  const fs::path dir = scratchDir("slow_far");
-  writeText(dir / "slow.yaml",
-            "name: slow\nstart: {position: [0, 0, 1.5]}\ngoal: {position: [10000, 0, 1.5]}\n"
-            "limits: {vt_max: 0.000001}\nformation:\n  followers:\n    - {p: 0.5, q: 0.4}\n");
-  for (const std::string cmd : {"run", "plan"}) {
-    std::string out;
-    EXPECT_EQ(runVleader(cmd + " " + quoted(dir / "slow.yaml") + " -o " + quoted(dir / "out"), &out), 2)
-        << out;
-    EXPECT_NE(out.find("initial: the initial trajectory would need"), std::string::npos) << out;
-  }
-  EXPECT_FALSE(fs::exists(dir / "out"));
+  expectRefusedBeforePlanning(
+      scratchDir("slow_far"),
+      "name: slow\nstart: {position: [0, 0, 1.5]}\ngoal: {position: [10000, 0, 1.5]}\n"
+      "limits: {vt_max: 0.000001}\nformation:\n  followers:\n    - {p: 0.5, q: 0.4}\n",
+      "initial: the initial trajectory would need");
+}
+
+// A goal 2 km away at the default speed is 1250 elements of a dense problem: plan took more than
+// 3.6 GB and two minutes for three iterations. It is refused at once, naming the key.
+TEST(HostileInput, AGoalTwoKilometresAwayIsRefusedBeforePlanning) {
+  expectRefusedBeforePlanning(scratchDir("two_km"),
+                              "name: far\nstart: {position: [0, 0, 1.5]}\ngoal: {position: [2000, 0, 1.5]}\n"
+                              "formation:\n  followers:\n    - {p: 0.5, q: 0.4}\n",
+                              "initial: the initial trajectory would need 1256 elements of at most planner.dt_max 2 "
+                              "s, more than the 500 allowed");
 }
 
 // `validate /etc/passwd` echoed the whole file: a plain scalar folds every following line into itself.
