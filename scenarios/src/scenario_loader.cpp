@@ -6,6 +6,7 @@
 
 #include "vleader/scenarios/scenario_loader.hpp"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Geometry>
@@ -43,6 +44,9 @@ constexpr double kMaxWeight = 1e9;      // objective weights and penalty factors
 constexpr long long kMaxSimulationSteps = 20000;  // simulation.max_time / planner.dt
 constexpr size_t kMaxFollowers = 100;
 constexpr size_t kMaxObstacles = 100000;  // per obstacle list
+// yaml-cpp's parser refuses lists or mappings nested deeper than this (its depth guard of 2000
+// counts four steps a flow level), rather than overflow the stack.
+constexpr int kMaxNesting = 500;
 constexpr size_t kMaxPoints = 10000;      // vertices of a convex obstacle, waypoints, controls
 
 /// The file being read: its name for messages and the directory includes resolve against.
@@ -335,6 +339,10 @@ using Fmt = Mapping;
 YAML::Node parseText(const std::string& text, const Source& src) {
   try {
     return YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp's own message for it is "bad file", which sends a user looking at the wrong thing.
+    fail(src, "", e.mark, "malformed YAML: lists or mappings nested more than about " +
+                              std::to_string(kMaxNesting) + " levels deep");
   } catch (const YAML::Exception& e) {
     fail(src, "", e.mark, "malformed YAML: " + e.msg);
   }

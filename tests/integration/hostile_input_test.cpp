@@ -148,6 +148,20 @@ int flySmall(const std::string& cmd, const fs::path& dir, std::string* out) {
   return runVleader(cmd + " " + quoted(dir / "small.yaml") + " -o " + quoted(dir / "out") + " --no-figures", out);
 }
 
+// A list nested 1000 deep was refused as "malformed YAML: bad file" (yaml-cpp's words for its depth
+// guard), which names no cause.
+TEST(HostileInput, DeepNestingIsRefusedSayingSo) {
+  const fs::path dir = scratchDir("deep");
+  writeText(dir / "deep.yaml", "name: deep\nstart: {position: " + std::string(1000, '[') + std::string(1000, ']') +
+                                   "}\n");
+  std::string out;
+  EXPECT_EQ(runVleader("validate " + quoted(dir / "deep.yaml"), &out), 2) << out;
+  EXPECT_NE(out.find((dir / "deep.yaml").string() + ":2:"), std::string::npos) << out;
+  EXPECT_NE(out.find("malformed YAML: lists or mappings nested more than about 500 levels deep"), std::string::npos)
+      << out;
+  EXPECT_LT(out.size(), 300u) << out;
+}
+
 // With no obstacles the summary printed the "infinitely far" sentinel as a 309-digit number.
 TEST(HostileInput, SummaryWithoutObstaclesSaysNone) {
   const fs::path dir = scratchDir("no_obstacles");
