@@ -25,6 +25,7 @@
 #include "vleader/common/input_error.hpp"
 #include "vleader/common/constants.hpp"
 #include "vleader/scene/obstacle_geometry.hpp"
+#include "vleader/scenarios/statistics.hpp"
 
 namespace vleader {
 namespace {
@@ -867,6 +868,11 @@ void readStatistics(const Value& v, StatisticsSpec& st) {
     }
   }
   m.integer("runs", st.runs, 1, 10000000);
+  const long long total = static_cast<long long>(st.runs) * static_cast<long long>(st.weights.size());
+  if (total > kMaxBatchRuns)
+    m.failAt("runs", std::to_string(st.runs) + " runs of " + std::to_string(st.weights.size()) + " weights are " +
+                         std::to_string(total) + ", more than the " + std::to_string(kMaxBatchRuns) +
+                         " runs a batch may have");
 }
 
 /// Signed clearance of a point from an obstacle (the scene's exact distance, thesis 5.4.1). Convex

@@ -264,6 +264,10 @@ StatsRunDetail solveStatsRun(const Scenario& s, const StatsProblem& problem, Lea
 std::string StatsOptions::validate() const {
   if (runs < 1) return "--runs must be at least 1, got " + std::to_string(runs);
   if (weights.empty()) return "--weights: the weight list must not be empty";
+  if (static_cast<long long>(runs) * static_cast<long long>(weights.size()) > kMaxBatchRuns)
+    return "--runs " + std::to_string(runs) + " of " + std::to_string(weights.size()) + " weights are " +
+           std::to_string(static_cast<long long>(runs) * static_cast<long long>(weights.size())) +
+           " runs, more than the " + std::to_string(kMaxBatchRuns) + " a batch may have";
   for (double w : weights)
     if (!std::isfinite(w) || w < 0) return "--weights: weights must be finite and non-negative";
   if (jobs < 1) return "--jobs must be at least 1, got " + std::to_string(jobs);

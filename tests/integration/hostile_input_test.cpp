@@ -126,6 +126,29 @@ TEST(HostileInput, AGoalTwoKilometresAwayIsRefusedBeforePlanning) {
                               "s, more than the 500 allowed");
 }
 
+// `statistics.runs: 10000000` of seven weights took more than 2 GB before the first plan: the
+// batch's (run, weight) tasks are laid out up front. The loader and `stats --runs` bound them.
+TEST(HostileInput, AStatisticsBatchOfTooManyRunsIsRefusedUpFront) {
+  const fs::path dir = scratchDir("many_runs");
+  std::string yaml = readText(fs::path(VLEADER_SCENARIOS_DIR) / "statistics.yaml");
+  const std::size_t at = yaml.find("  runs: 300");
+  ASSERT_NE(at, std::string::npos);
+  writeText(dir / "many.yaml", yaml.replace(at, 11, "  runs: 10000000"));
+  std::string out;
+  EXPECT_EQ(runVleader("validate " + quoted(dir / "many.yaml"), &out), 2) << out;
+  EXPECT_NE(out.find("statistics.runs: 10000000 runs of 7 weights are 70000000, more than the 1000000"),
+            std::string::npos)
+      << out;
+  EXPECT_EQ(runVleader("stats " + quoted(fs::path(VLEADER_SCENARIOS_DIR) / "statistics.yaml") + " -o " +
+                           quoted(dir / "out") + " --runs 200000 --jobs 1",
+                       &out, 60),
+            2)
+      << out;
+  EXPECT_NE(out.find("--runs 200000 of 7 weights are 1400000 runs, more than the 1000000"), std::string::npos)
+      << out;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
 // `validate /etc/passwd` echoed the whole file: a plain scalar folds every following line into itself.
 TEST(HostileInput, MessagesEchoNoMoreThanTheOffendingLine) {
   const fs::path dir = scratchDir("echo");

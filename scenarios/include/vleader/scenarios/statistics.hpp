@@ -83,6 +83,11 @@ StatsRunDetail solveStatsRun(const Scenario& s, const StatsProblem& problem, Lea
 std::vector<Eigen::Vector3d> statsLeaderPath(const Scenario& s, const StatsProblem& problem,
                                              const std::vector<ControlElement>& elements);
 
+/// At most this many (run, weight) pairs in one batch: its tasks and results are held in memory
+/// (10⁶ of them: about 0.2 GB, a day of one core's plans), and 10⁷ runs of seven weights took
+/// more than 2 GB before the first plan.
+constexpr long long kMaxBatchRuns = 1000000;
+
 struct StatsOptions {
   int runs = 300;
   std::vector<double> weights = {0, 25, 50, 75, 150, 300, 1000};
