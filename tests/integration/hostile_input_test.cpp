@@ -234,8 +234,16 @@ TEST(HostileOutput, FifoIsRefusedAndLeftAlone) {
       runVleader("run " + quoted(dir / "small.yaml") + " -o " + quoted(dir / "pipe") + " --no-figures", &out),
       2)
       << out;
+  // Through a symbolic link the FIFO is refused as well, and the link is kept.
+  fs::create_symlink("pipe", dir / "pipe_link");
+  for (const std::string& args : {"import " + kMesh + " -o " + quoted(dir / "pipe_link"),
+                                  "run " + quoted(dir / "small.yaml") + " -o " + quoted(dir / "pipe_link")}) {
+    EXPECT_EQ(runVleader(args + (args[0] == 'r' ? " --no-figures" : ""), &out), 2) << out;
+    EXPECT_NE(out.find("pipe_link: exists and is a FIFO"), std::string::npos) << out;
+  }
+  EXPECT_TRUE(fs::is_symlink(dir / "pipe_link"));
   EXPECT_EQ(fs::status(dir / "pipe").type(), fs::file_type::fifo);
-  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 2) << "stray files";
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 3) << "stray files";
 }
 
 TEST(HostileOutput, DirectoryIsRefusedAsAMapFile) {
