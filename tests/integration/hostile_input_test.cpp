@@ -93,19 +93,59 @@ TEST(HostileInput, SpecialAndHugeInputFilesAreRefusedAtOnce) {
   EXPECT_FALSE(fs::exists(dir / "map.yaml"));
 }
 
+// `run` and `plan` of `yaml` (written to DIR/scenario.yaml) end with exit code 2 within a minute,
+// their message says `expected`, and nothing is written.
+void expectRefusedBeforePlanning(const fs::path& dir, const std::string& yaml, const std::string& expected) {
+  writeText(dir / "scenario.yaml", yaml);
+  for (const std::string cmd : {"run", "plan"}) {
+    std::string out;
+    EXPECT_EQ(runVleader(cmd + " " + quoted(dir / "scenario.yaml") + " -o " + quoted(dir / "out"), &out, 60), 2)
+        << out;
+    EXPECT_NE(out.find((dir / "scenario.yaml").string() + ": " + expected), std::string::npos) << out;
+  }
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
 // A goal 10 km away at vt_max 1e-6 m/s once laid out billions of initial elements before
 // anything was flown; the element count is bounded and named up front.
 TEST(HostileInput, SlowFarGoalIsRefusedBeforeAllocating) {
-  const fs::path dir = scratchDir("slow_far");
-  writeText(dir / "slow.yaml",
-            "name: slow\nstart: {position: [0, 0, 1.5]}\ngoal: {position: [10000, 0, 1.5]}\n"
-            "limits: {vt_max: 0.000001}\nformation:\n  followers:\n    - {p: 0.5, q: 0.4}\n");
-  for (const std::string cmd : {"run", "plan"}) {
-    std::string out;
-    EXPECT_EQ(runVleader(cmd + " " + quoted(dir / "slow.yaml") + " -o " + quoted(dir / "out"), &out), 2)
-        << out;
-    EXPECT_NE(out.find("initial: the initial trajectory would need"), std::string::npos) << out;
-  }
+  expectRefusedBeforePlanning(
+      scratchDir("slow_far"),
+      "name: slow\nstart: {position: [0, 0, 1.5]}\ngoal: {position: [10000, 0, 1.5]}\n"
+      "limits: {vt_max: 0.000001}\nformation:\n  followers:\n    - {p: 0.5, q: 0.4}\n",
+      "initial: the initial trajectory would need");
+}
+
+// A goal 2 km away at the default speed is 1250 elements of a dense problem: plan took more than
+// 3.6 GB and two minutes for three iterations. It is refused at once, naming the key.
+TEST(HostileInput, AGoalTwoKilometresAwayIsRefusedBeforePlanning) {
+  expectRefusedBeforePlanning(scratchDir("two_km"),
+                              "name: far\nstart: {position: [0, 0, 1.5]}\ngoal: {position: [2000, 0, 1.5]}\n"
+                              "formation:\n  followers:\n    - {p: 0.5, q: 0.4}\n",
+                              "initial: the initial trajectory would need 1256 elements of at most planner.dt_max 2 "
+                              "s, more than the 500 allowed");
+}
+
+// `statistics.runs: 10000000` of seven weights took more than 2 GB before the first plan: the
+// batch's (run, weight) tasks are laid out up front. The loader and `stats --runs` bound them.
+TEST(HostileInput, AStatisticsBatchOfTooManyRunsIsRefusedUpFront) {
+  const fs::path dir = scratchDir("many_runs");
+  std::string yaml = readText(fs::path(VLEADER_SCENARIOS_DIR) / "statistics.yaml");
+  const std::size_t at = yaml.find("  runs: 300");
+  ASSERT_NE(at, std::string::npos);
+  writeText(dir / "many.yaml", yaml.replace(at, 11, "  runs: 10000000"));
+  std::string out;
+  EXPECT_EQ(runVleader("validate " + quoted(dir / "many.yaml"), &out), 2) << out;
+  EXPECT_NE(out.find("statistics.runs: 10000000 runs of 7 weights are 70000000, more than the 1000000"),
+            std::string::npos)
+      << out;
+  EXPECT_EQ(runVleader("stats " + quoted(fs::path(VLEADER_SCENARIOS_DIR) / "statistics.yaml") + " -o " +
+                           quoted(dir / "out") + " --runs 200000 --jobs 1",
+                       &out, 60),
+            2)
+      << out;
+  EXPECT_NE(out.find("--runs 200000 of 7 weights are 1400000 runs, more than the 1000000"), std::string::npos)
+      << out;
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
@@ -125,17 +165,48 @@ TEST(HostileInput, MessagesEchoNoMoreThanTheOffendingLine) {
   EXPECT_LT(out.size(), 300u) << out;
 }
 
+// `vleader CMD small.yaml -o DIR/out --no-figures` in a fresh scratch directory DIR: its exit code.
+int flySmall(const std::string& cmd, const fs::path& dir, std::string* out) {
+  writeText(dir / "small.yaml", kSmallScenario);
+  return runVleader(cmd + " " + quoted(dir / "small.yaml") + " -o " + quoted(dir / "out") + " --no-figures", out);
+}
+
+// A list nested 1000 deep was refused as "malformed YAML: bad file" (yaml-cpp's words for its depth
+// guard), which names no cause.
+TEST(HostileInput, DeepNestingIsRefusedSayingSo) {
+  const fs::path dir = scratchDir("deep");
+  writeText(dir / "deep.yaml", "name: deep\nstart: {position: " + std::string(1000, '[') + std::string(1000, ']') +
+                                   "}\n");
+  std::string out;
+  EXPECT_EQ(runVleader("validate " + quoted(dir / "deep.yaml"), &out), 2) << out;
+  EXPECT_NE(out.find((dir / "deep.yaml").string() + ":2:"), std::string::npos) << out;
+  EXPECT_NE(out.find("malformed YAML: lists or mappings nested more than about 500 levels deep"), std::string::npos)
+      << out;
+  EXPECT_LT(out.size(), 300u) << out;
+}
+
 // With no obstacles the summary printed the "infinitely far" sentinel as a 309-digit number.
 TEST(HostileInput, SummaryWithoutObstaclesSaysNone) {
   const fs::path dir = scratchDir("no_obstacles");
-  writeText(dir / "small.yaml", kSmallScenario);
   std::string out;
-  const int rc =
-      runVleader("run " + quoted(dir / "small.yaml") + " -o " + quoted(dir / "out") + " --no-figures", &out);
+  const int rc = flySmall("run", dir, &out);
   EXPECT_TRUE(rc == 0 || rc == 1) << out;
   EXPECT_NE(out.find("min clearance none (no obstacles)"), std::string::npos) << out;
   EXPECT_NE(out.find("results in " + (dir / "out").string()), std::string::npos) << out;
   EXPECT_LT(out.size(), 400u) << out;
+}
+
+// plan writes no clearance into its summary, and its metrics say null, not the sentinel.
+TEST(HostileInput, PlanWithoutObstaclesWritesNoSentinel) {
+  const fs::path dir = scratchDir("plan_no_obstacles");
+  std::string out;
+  const int rc = flySmall("plan", dir, &out);
+  EXPECT_TRUE(rc == 0 || rc == 1) << out;
+  EXPECT_LT(out.size(), 400u) << out;
+  const std::string metrics = readText(dir / "out" / "metrics.json");
+  EXPECT_NE(metrics.find("\"min_obstacle_distance\": null"), std::string::npos) << metrics;
+  EXPECT_EQ(metrics.find("e+300"), std::string::npos) << metrics;
+  EXPECT_EQ(metrics.find("00000000000000000000"), std::string::npos) << metrics;
 }
 
 // The atomic write renamed its temporary file over whatever the output path named.
@@ -163,8 +234,16 @@ TEST(HostileOutput, FifoIsRefusedAndLeftAlone) {
       runVleader("run " + quoted(dir / "small.yaml") + " -o " + quoted(dir / "pipe") + " --no-figures", &out),
       2)
       << out;
+  // Through a symbolic link the FIFO is refused as well, and the link is kept.
+  fs::create_symlink("pipe", dir / "pipe_link");
+  for (const std::string& args : {"import " + kMesh + " -o " + quoted(dir / "pipe_link"),
+                                  "run " + quoted(dir / "small.yaml") + " -o " + quoted(dir / "pipe_link")}) {
+    EXPECT_EQ(runVleader(args + (args[0] == 'r' ? " --no-figures" : ""), &out), 2) << out;
+    EXPECT_NE(out.find("pipe_link: exists and is a FIFO"), std::string::npos) << out;
+  }
+  EXPECT_TRUE(fs::is_symlink(dir / "pipe_link"));
   EXPECT_EQ(fs::status(dir / "pipe").type(), fs::file_type::fifo);
-  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 2) << "stray files";
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 3) << "stray files";
 }
 
 TEST(HostileOutput, DirectoryIsRefusedAsAMapFile) {
@@ -237,6 +316,28 @@ TEST(HostileOutput, SymlinkIsWrittenThrough) {
   EXPECT_TRUE(rc == 0 || rc == 1) << out;
   EXPECT_TRUE(fs::is_symlink(dir / "results_link"));
   EXPECT_TRUE(fs::is_regular_file(dir / "results" / "metrics.json")) << out;
+}
+
+// `run -o FILE` named a regular file "not a regular file"; it is refused, kept, and named for what
+// it is — also through a symbolic link to it.
+TEST(HostileOutput, RegularFileAsOutputDirectoryIsRefusedAndKept) {
+  const fs::path dir = scratchDir("file_out");
+  writeText(dir / "small.yaml", kSmallScenario);
+  writeText(dir / "results", "mine\n");
+  fs::create_symlink("results", dir / "results_link");
+  for (const std::string cmd : {"run", "plan"}) {
+    for (const fs::path& o : {dir / "results", dir / "results_link"}) {
+      std::string out;
+      EXPECT_EQ(runVleader(cmd + " " + quoted(dir / "small.yaml") + " -o " + quoted(o) + " --no-figures", &out),
+                2)
+          << out;
+      EXPECT_NE(out.find(o.string() + ": exists and is a regular file, not a directory"), std::string::npos)
+          << out;
+    }
+  }
+  EXPECT_EQ(readText(dir / "results"), "mine\n");
+  EXPECT_TRUE(fs::is_symlink(dir / "results_link"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 3) << "stray files";
 }
 
 }  // namespace
