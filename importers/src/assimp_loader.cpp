@@ -94,6 +94,35 @@ void collect(const aiScene* scene, const aiNode* node, const Eigen::Matrix4d& pa
   for (unsigned c = 0; c < node->mNumChildren; ++c) collect(scene, node->mChildren[c], world, out);
 }
 
+// The file's units (LoadedMesh::unit_scale) and the transform that applies the ones assimp does
+// not.
+Eigen::Matrix4d unitTransform(const aiScene* scene, const std::string& bytes, LoadedMesh& out) {
+  // Units. assimp 5.2.5's COLLADA loader already multiplies the root node by <unit meter>
+  // (checked on the shipped inch and centimetre files); it records no UnitScaleFactor for
+  // COLLADA, so reading it here cannot apply the unit twice. We still report the unit found.
+  Eigen::Matrix4d root = Eigen::Matrix4d::Identity();
+  if (out.format == "dae") {
+    static const std::regex re("<unit[^>]*meter\\s*=\\s*\"([^\"]+)\"");
+    std::smatch m;
+    const std::string head = bytes.substr(0, std::min<std::size_t>(bytes.size(), 1 << 16));
+    if (std::regex_search(head, m, re)) {
+      try {
+        out.unit_scale = std::stod(m[1].str());
+      } catch (...) {
+        out.unit_scale = 1.0;
+      }
+    }
+  } else {
+    double cm_per_unit = 0.0;
+    if (metadataDouble(scene, "UnitScaleFactor", cm_per_unit) && cm_per_unit > 0.0) {
+      // FBX stores centimetres per file unit; assimp leaves the geometry in file units.
+      out.unit_scale = cm_per_unit / 100.0;
+      root.topLeftCorner<3, 3>() *= out.unit_scale;
+    }
+  }
+  return root;
+}
+
 }  // namespace
 
 LoadedMesh loadMeshFile(const std::string& path, const ImportOptions& options) {
@@ -124,29 +153,7 @@ LoadedMesh loadMeshFile(const std::string& path, const ImportOptions& options) {
   if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode || scene->mNumMeshes == 0)
     fail(path, "file contains no triangle meshes (is it really a ." + out.format + " mesh?)");
 
-  // Units. assimp 5.2.5's COLLADA loader already multiplies the root node by <unit meter>
-  // (checked on the shipped inch and centimetre files); it records no UnitScaleFactor for
-  // COLLADA, so reading it here cannot apply the unit twice. We still report the unit found.
-  Eigen::Matrix4d root = Eigen::Matrix4d::Identity();
-  if (out.format == "dae") {
-    static const std::regex re("<unit[^>]*meter\\s*=\\s*\"([^\"]+)\"");
-    std::smatch m;
-    const std::string head = bytes.substr(0, std::min<std::size_t>(bytes.size(), 1 << 16));
-    if (std::regex_search(head, m, re)) {
-      try {
-        out.unit_scale = std::stod(m[1].str());
-      } catch (...) {
-        out.unit_scale = 1.0;
-      }
-    }
-  } else {
-    double cm_per_unit = 0.0;
-    if (metadataDouble(scene, "UnitScaleFactor", cm_per_unit) && cm_per_unit > 0.0) {
-      // FBX stores centimetres per file unit; assimp leaves the geometry in file units.
-      out.unit_scale = cm_per_unit / 100.0;
-      root.topLeftCorner<3, 3>() *= out.unit_scale;
-    }
-  }
+  const Eigen::Matrix4d root = unitTransform(scene, bytes, out);
 
   char up = options.up_axis;
   if (up == 'a') {
