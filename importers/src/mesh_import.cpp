@@ -626,6 +626,18 @@ ImportResult runPipeline(const TriangleSoup& raw, const ImportOptions& opt, cons
   return result;
 }
 
+// A building read with the wrong up axis stands on its side: taller than 10 m and more than three
+// times taller than its narrow side. (The file's metadata can be wrong: a Y_UP header over node
+// transforms that already make it Z up.) Empty when the shape is plausible.
+std::string upAxisDoubt(const ImportResult& r) {
+  const Eigen::Vector3d e = r.mesh_bounds.max - r.mesh_bounds.min;
+  if (r.mesh_bounds.empty() || !(e.z() > 10.0 && e.z() > 3.0 * std::min(e.x(), e.y()))) return "";
+  const char* other = r.up_axis_used == 'y' ? "--up z" : "--up y";
+  return "the mesh is " + fmt(e.z()) + " m tall on a footprint of " + fmt(e.x()) + " x " + fmt(e.y()) +
+         " m: if it is a building, it was probably read with the wrong up axis (read as " +
+         std::string(1, r.up_axis_used) + " up; try " + other + ")";
+}
+
 }  // namespace
 
 ImportResult importTriangles(const std::vector<Eigen::Vector3d>& vertices,
@@ -651,7 +663,9 @@ ImportResult importMesh(const std::string& path, const ImportOptions& options) {
     result.warnings.push_back("ignored " + std::to_string(loaded.non_triangle_primitives) +
                               " point/line primitives");
   result.seconds = secondsSince(t0);
-  return runPipeline(loaded.soup, options, path, std::move(result));
+  result = runPipeline(loaded.soup, options, path, std::move(result));
+  if (const std::string doubt = upAxisDoubt(result); !doubt.empty()) result.warnings.push_back(doubt);
+  return result;
 }
 
 double worstUncoveredDistance(const std::vector<Eigen::Vector3d>& points,

@@ -28,5 +28,21 @@ TEST(LongFlight, TwoHundredMetresThroughAHallOfPillarsReachTheGoalInFormation) {
   EXPECT_EQ(r.rotation_maneuvers, 0);  // a straight route needs none
 }
 
+// A single-file column of 50 followers 0.6 m apart (30 m long) behind the leader: the
+// migration circle is the column's own (thesis 5.1), and the column flies 20 m to its goal in
+// formation. (Such a column once ended in an internal NaN reported as bad input.)
+TEST(LongFlight, AColumnOfFiftyFollowersReachesItsGoal) {
+  std::string yaml =
+      "name: column\nstart: {position: [0, 0, 1.5], yaw: 0}\ngoal: {position: [20, 0, 1.5], tolerance: 0.3}\n"
+      "formation:\n  followers:\n";
+  for (int k = 1; k <= 50; ++k) yaml += "    - {p: " + std::to_string(0.6 * k) + ", q: 0, r: 0}\n";
+  yaml += "initial: {type: waypoints, waypoints: [[20, 0, 1.5]], speed: 0.8}\nsimulation: {max_time: 120}\n";
+  const Scenario s = loadScenarioFromString(yaml, "column.yaml");
+  const FlightResult r = flyFormation(scenarioFlightSetup(s));
+  EXPECT_EQ(scenarioFlightMetrics(s, r).status, "success") << r.status_message;
+  EXPECT_GE(r.min_inter_robot_distance, s.min_separation - 1e-3);
+  EXPECT_LE(r.max_deviation, s.simulation.formation_break_distance);
+}
+
 }  // namespace
 }  // namespace vleader

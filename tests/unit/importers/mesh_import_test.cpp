@@ -218,3 +218,26 @@ TEST(MeshImportErrors, Directory) { expectInputError(kMeshes + "bad", "not a reg
 
 }  // namespace
 }  // namespace vleader
+
+namespace vleader {
+namespace {
+
+// A building read with the wrong up axis stands on its side: the office (a Z-up COLLADA file,
+// 26 × 18 × 5.7 m) read as Y up is 18 m tall on a 26 × 5.7 m footprint, and the import says so,
+// naming the flag; read as the file says, it does not.
+TEST(UpAxisWarning, ABuildingOnItsSideIsReported) {
+  const std::string office = std::string(VLEADER_TEST_DATA) + "/meshes/osrf_first_office.dae";
+  const auto warned = [](const ImportResult& r) {
+    for (const auto& w : r.warnings)
+      if (w.find("wrong up axis") != std::string::npos && w.find("--up z") != std::string::npos) return true;
+    return false;
+  };
+  ImportOptions o;
+  o.fail_on_uncovered = false;
+  EXPECT_FALSE(warned(importMesh(office, o)));
+  o.up_axis = 'y';
+  EXPECT_TRUE(warned(importMesh(office, o)));
+}
+
+}  // namespace
+}  // namespace vleader
