@@ -2,14 +2,10 @@
 // Output files and the resume rule: docs/statistics.md.
 
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <map>
-#include <mutex>
 #include <optional>
-#include <set>
 #include <sstream>
 #include <thread>
 
@@ -19,9 +15,8 @@
 #include "vleader/planner/leader_planner.hpp"
 #include "vleader/scenarios/scenario_loader.hpp"
 #include "vleader/scenarios/statistics.hpp"
-#include "vleader/scenarios/statistics_batch.hpp"
-
 #include "vleader/render/stats_figures.hpp"
+#include "vleader/scenarios/statistics_batch.hpp"
 
 namespace vleader::cli {
 namespace {
