@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "command.hpp"
+#include "progress_line.hpp"
 #include "vleader/common/atomic_file.hpp"
 #include "vleader/common/input_error.hpp"
 #include "vleader/importers/mesh_import.hpp"
@@ -62,8 +63,10 @@ bool isWorldFile(const std::string& path) {
   return ext == ".world" || ext == ".sdf";
 }
 
-std::vector<Obstacle> importMeshFile(const ImportArgs& a, const std::string& name, const GlobalOptions& g) {
+std::vector<Obstacle> importMeshFile(const ImportArgs& a, const std::string& name, const GlobalOptions& g,
+                                     ProgressLine& progress) {
   const ImportResult r = importMesh(a.mesh, a.options);
+  progress.clear();
   for (const auto& w : r.warnings) std::cerr << "vleader: warning: " << w << "\n";
   if (!r.coverage_ok)
     std::cerr << "vleader: WARNING: the map does not cover the mesh (worst gap " << r.worst_uncovered_distance
@@ -85,12 +88,14 @@ std::vector<std::string> modelPaths(const ImportArgs& a) {
   return paths;
 }
 
-std::vector<Obstacle> importWorldFile(const ImportArgs& a, const std::string& name, const GlobalOptions& g) {
+std::vector<Obstacle> importWorldFile(const ImportArgs& a, const std::string& name, const GlobalOptions& g,
+                                      ProgressLine& progress) {
   WorldImportOptions o;
   o.model_paths = modelPaths(a);
   o.skip_missing = a.skip_missing;
   o.mesh = a.options;
   const WorldImportResult r = importWorld(a.mesh, o);
+  progress.clear();
   for (const auto& w : r.warnings) std::cerr << "vleader: warning: " << w << "\n";
   for (const auto& s : r.skipped) std::cerr << "vleader: warning: skipped " << s << "\n";
   writeFileAtomically(a.output, worldMapYaml(r, name));
@@ -147,7 +152,22 @@ VLEADER_COMMAND(
         resolveOutputFile(a->output);
         if (!a->preview.empty()) resolveOutputFile(a->preview);
         const std::string name = a->name.empty() ? std::filesystem::path(a->mesh).stem().string() : a->name;
-        const std::vector<Obstacle> obstacles = isWorldFile(a->mesh) ? importWorldFile(*a, name, g) : importMeshFile(*a, name, g);
+        ProgressLine progress(g);
+        if (progress.enabled())
+          a->options.on_progress = [&progress](const ImportProgress& p) {
+            std::string text = "import: " + std::to_string(p.done);
+            if (p.total > 0) text += " of " + std::to_string(p.total);
+            progress.show(text + " " + p.stage + " processed, " + std::to_string(p.obstacles) + " obstacles");
+          };
+        std::vector<Obstacle> obstacles;
+        try {
+          obstacles = isWorldFile(a->mesh) ? importWorldFile(*a, name, g, progress)
+                                            : importMeshFile(*a, name, g, progress);
+        } catch (...) {
+          progress.clear();  // the error message on a line of its own
+          throw;
+        }
+        a->options.on_progress = nullptr;
         if (!a->preview.empty()) {
           render::PreviewOptions po;
           po.title = name;

@@ -6,6 +6,7 @@
 
 #include "command.hpp"
 #include "figures_hook.hpp"
+#include "progress_line.hpp"
 #include "scene_of.hpp"
 #include "solver_option.hpp"
 #include "vleader/common/atomic_file.hpp"
@@ -25,6 +26,24 @@
 namespace vleader::cli {
 namespace {
 
+// -v: a line per step; else on a terminal the progress line.
+void report(const FlightProgress& p, const GlobalOptions& g, ProgressLine& progress) {
+  char buf[200];
+  const bool measured = p.min_clearance < 1e12;  // no obstacles: the "infinitely far" sentinel
+  if (g.verbosity > 1) {
+    char c[24] = "none";
+    if (measured) std::snprintf(c, sizeof c, "%.3f m", p.min_clearance);
+    std::snprintf(buf, sizeof buf, "step %d: t %.2f s, leader %.1f ms, followers %.1f ms, min clearance %s, goal %.2f m",
+                  p.step, p.t, p.leader_solve_ms, p.followers_solve_ms, c, p.goal_distance);
+    progress.clear();
+    std::cerr << buf << "\n";
+    return;
+  }
+  std::snprintf(buf, sizeof buf, "run: t %.1f of at most %.0f s simulated, %d steps, leader %.1f m from the goal",
+                p.t, p.max_time, p.step, p.goal_distance);
+  progress.show(buf);
+}
+
 int runFlight(const std::string& scenario_path, const std::string& out_dir, bool figures,
               const GlobalOptions& g, const std::string& solver, int threads) {
   checkOutputDirectory(out_dir);
@@ -32,7 +51,10 @@ int runFlight(const std::string& scenario_path, const std::string& out_dir, bool
   applySolverOption(solver, s);
   FlightSetup setup = scenarioFlightSetup(s);
   setup.threads = threads;
+  ProgressLine progress(g);
+  if (g.verbosity > 1 || progress.enabled()) setup.on_step = [&g, &progress](const FlightProgress& p) { report(p, g, progress); };
   const FlightResult r = flyFormation(setup);
+  progress.clear();
 
   std::filesystem::create_directories(out_dir);
   ResultDirectory out(out_dir);

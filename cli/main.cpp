@@ -45,6 +45,9 @@ int main(int argc, char** argv) {
   std::vector<std::pair<CLI::App*, std::function<int()>>> commands;
   for (const auto& c : registry) {
     CLI::App* sub = app.add_subcommand(c.name, c.description);
+    // Also after the subcommand (`vleader run -q x.yaml`), into the same flags.
+    sub->add_flag("-v,--verbose", verbose, "More messages on stderr (run: a line per step)");
+    sub->add_flag("-q,--quiet", quiet, "No messages on stderr");
     commands.emplace_back(sub, c.setup(*sub, g));
   }
 

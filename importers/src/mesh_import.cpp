@@ -592,8 +592,10 @@ ImportResult runPipeline(const TriangleSoup& raw, const ImportOptions& opt, cons
 
   Builder b{opt, {result.mesh_bounds.min, result.mesh_bounds.max}, result, {}, {}, 0.0};
   const auto pieces = connectedPieces(mesh);
-  for (std::size_t i = 0; i < pieces.size(); ++i)
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
     b.piece(pieces[i].soup, pieces[i].min, pieces[i].max, int(i));
+    if (opt.on_progress) opt.on_progress({"pieces", i + 1, pieces.size(), result.obstacles.size()});
+  }
 
   if (result.obstacles.empty())
     throw InputError(where, "no obstacles left after import: " + std::to_string(result.skipped) +

@@ -113,6 +113,7 @@ const std::vector<Obstacle>& meshObstacles(Walk& w, const std::string& file) {
   auto it = w.mesh_cache.find(file);
   if (it != w.mesh_cache.end()) return it->second;
   ImportOptions mo = w.options.mesh;
+  mo.on_progress = nullptr;  // the world reports its collisions, not each mesh's pieces
   mo.fail_on_uncovered = false;  // reported as a warning: one poor mesh should not stop a world
   const ImportResult r = importMesh(file, mo);
   if (!r.coverage_ok)
@@ -144,6 +145,8 @@ void addMesh(Walk& w, const sdf::Mesh& mesh, const Transform& t, const std::stri
 void addCollision(Walk& w, const sdf::Collision& c, const Transform& t, const std::string& name,
                   const std::string& model) {
   ++w.result.collisions;
+  if (w.options.mesh.on_progress)
+    w.options.mesh.on_progress({"collisions", w.result.collisions, 0, w.result.obstacles.size()});
   const sdf::Geometry& g = *c.Geom();
   double yaw = 0.0;
   const bool upright = uprightYaw(t.linear(), &yaw);

@@ -676,6 +676,7 @@ void FormationFlight::apply(bool hovering) {
   const ControlElement lc = hovering ? hoverElement(dt) : leader_control;
   std::vector<Pose> fbefore(n);
   for (int i = 0; i < n; ++i) fbefore[i] = followers[i].pose;
+  step_clearance = 1e300;
   for (int sub = 1; sub <= kMeasureSubsteps; ++sub) {
     const double tau = dt * sub / static_cast<double>(kMeasureSubsteps);
     const Pose lp = propagate(leader_before, lc.vt, lc.vn, lc.omega, tau);
@@ -685,9 +686,9 @@ void FormationFlight::apply(bool hovering) {
     for (int i = 0; i < n; ++i) {
       const ControlElement& c = followers[i].plan[0];
       fp[i] = propagate(fbefore[i], c.vt, c.vn, c.omega, tau).position;
-      R.min_obstacle_distance =
-          std::min(R.min_obstacle_distance, all_field.query(fp[i], S.robot_radius).distance);
+      step_clearance = std::min(step_clearance, all_field.query(fp[i], S.robot_radius).distance);
     }
+    R.min_obstacle_distance = std::min(R.min_obstacle_distance, step_clearance);
     for (int a = 0; a < n; ++a)
       for (int b = a + 1; b < n; ++b)
         R.min_inter_robot_distance = std::min(R.min_inter_robot_distance, (fp[a] - fp[b]).norm());
@@ -752,7 +753,19 @@ bool FormationFlight::step() {
 
 FlightResult FormationFlight::run() {
   begin();
+  std::size_t leader_solves = 0, follower_solves = 0;
   while (step()) {
+    if (!S.on_step) continue;
+    FlightProgress p;
+    p.step = steps_flown;
+    p.t = t;
+    p.max_time = S.max_time;
+    for (; leader_solves < R.leader_solve_ms.size(); ++leader_solves) p.leader_solve_ms += R.leader_solve_ms[leader_solves];
+    for (; follower_solves < R.follower_solve_ms.size(); ++follower_solves)
+      p.followers_solve_ms += R.follower_solve_ms[follower_solves];
+    p.min_clearance = step_clearance;
+    p.goal_distance = (S.goal - leader.position).norm();
+    S.on_step(p);
   }
   return finish();
 }

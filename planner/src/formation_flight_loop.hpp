@@ -183,6 +183,7 @@ class FormationFlight {
 
   double t = 0.0;
   int steps_flown = 0;
+  double step_clearance = 1e300;  // the followers' least obstacle distance in the last apply()
   bool force_replan = false;
   int failed_replans = 0;   // consecutive leader re-plans that failed (the leader hovers meanwhile)
   bool discovered = false;  // the next re-plan answers a discovery (and may insert a maneuver)

@@ -6,12 +6,21 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "vleader/scene/obstacle.hpp"
 
 namespace vleader {
+
+/// How far an import is (ImportOptions::on_progress), e.g. for a progress line on a terminal.
+struct ImportProgress {
+  const char* stage = "";      ///< "pieces" (a mesh's connected pieces) or "collisions" (a world's)
+  std::size_t done = 0;        ///< pieces or collision elements processed
+  std::size_t total = 0;       ///< of how many (0: not known in advance)
+  std::size_t obstacles = 0;   ///< obstacles made so far
+};
 
 struct ImportOptions {
   /// 'y', 'z', or 'a' (auto: the file's own up axis — COLLADA <up_axis>, FBX UpAxis — else the
@@ -38,6 +47,8 @@ struct ImportOptions {
   /// Coverage: fail (InputError) instead of only reporting when the worst uncovered distance
   /// exceeds convex_tolerance.
   bool fail_on_uncovered = true;
+  /// Called as the import goes (unset: nothing); it only observes, the map does not depend on it.
+  std::function<void(const ImportProgress&)> on_progress;
 
   /// Empty when valid, else what is wrong ("scale must be > 0").
   std::string validate() const;

@@ -7,6 +7,7 @@
 // the flight as formation_broken.
 
 #include <Eigen/Core>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,18 @@
 #include "vleader/scene/obstacle.hpp"
 
 namespace vleader {
+
+/// What the flight reports after each step (FlightSetup::on_step), e.g. for a progress line on a
+/// terminal; the library itself never prints.
+struct FlightProgress {
+  int step = 0;                   ///< steps flown
+  double t = 0.0;                 ///< simulated time after the step [s]
+  double max_time = 0.0;          ///< FlightSetup::max_time [s]
+  double leader_solve_ms = 0.0;   ///< the leader's solves in this step (0 when it did not re-solve)
+  double followers_solve_ms = 0.0;  ///< the followers' solves in this step, summed
+  double min_clearance = 1e300;   ///< followers' smallest surface-to-obstacle distance in the step [m]
+  double goal_distance = 0.0;     ///< the leader's distance to the goal [m]
+};
 
 struct FlightSetup {
   Pose start;
@@ -52,6 +65,8 @@ struct FlightSetup {
   /// Every follower sees the others' previous plans (Jacobi), so results do not depend on it.
   /// Ipopt followers are solved on one thread: Ipopt with MUMPS is not thread-safe.
   int threads = 0;
+  /// Called after every step (unset: nothing); it only observes, the flight does not depend on it.
+  std::function<void(const FlightProgress&)> on_step;
 };
 
 /// How a flight ended. ReachedGoal: the leader within the goal tolerance and every follower
