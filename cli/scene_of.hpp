@@ -20,6 +20,8 @@ inline SceneFile sceneFile(const Scenario& s, const std::vector<double>& discove
   f.start = s.start.position;
   f.goal = s.goal;
   f.goal_tolerance = s.goal_tolerance;
+  f.render = SceneRender{s.render.width, s.render.height, s.render.views, s.render.azimuth_deg,
+                         s.render.elevation_deg};
   return f;
 }
 

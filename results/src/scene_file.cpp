@@ -92,6 +92,12 @@ void writeSceneJson(const std::string& path, const SceneFile& s) {
   j["goal"] = s.goal ? toJson(*s.goal) : json(nullptr);
   j["goal_tolerance"] = s.goal_tolerance ? json(*s.goal_tolerance) : json(nullptr);
   j["scenario"] = s.scenario;
+  if (s.render)
+    j["render"] = {{"width", s.render->width},
+                   {"height", s.render->height},
+                   {"views", s.render->views},
+                   {"azimuth_deg", s.render->azimuth_deg},
+                   {"elevation_deg", s.render->elevation_deg}};
   writeJsonFile(path, j);
 }
 
@@ -110,6 +116,20 @@ SceneFile readSceneJson(const std::string& path) {
   if (const json* v = in.optional(j, "start")) s.start = in.vec3(*v, "start");
   if (const json* v = in.optional(j, "goal")) s.goal = in.vec3(*v, "goal");
   if (const json* v = in.optional(j, "goal_tolerance")) s.goal_tolerance = in.number(*v, "goal_tolerance");
+  if (const json* r = in.optional(j, "render")) {
+    SceneRender sr;
+    sr.width = int(in.integer(*r, "width", "render"));
+    sr.height = int(in.integer(*r, "height", "render"));
+    if (sr.width < 64 || sr.width > 8192 || sr.height < 64 || sr.height > 8192)
+      in.fail("figure sizes must be 64..8192 pixels", "render");
+    const json& views = in.member(*r, "views", "render");
+    if (!views.is_array()) in.fail("expected an array", "render.views");
+    for (std::size_t i = 0; i < views.size(); ++i)
+      sr.views.push_back(in.string(views[i], "render.views[" + std::to_string(i) + "]"));
+    sr.azimuth_deg = in.number(*r, "azimuth_deg", "render");
+    sr.elevation_deg = in.number(*r, "elevation_deg", "render");
+    s.render = sr;
+  }
   return s;
 }
 

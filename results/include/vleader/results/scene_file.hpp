@@ -12,6 +12,13 @@
 
 namespace vleader {
 
+/// The scenario's `render` settings, so `vleader render` redraws a result as `run` drew it.
+struct SceneRender {
+  int width = 0, height = 0;
+  std::vector<std::string> views;  ///< "perspective", "top"
+  double azimuth_deg = 0.0, elevation_deg = 0.0;
+};
+
 struct SceneFile {
   std::string scenario;  ///< the scenario's name
   /// Obstacle::discovered_at is when it became known in the flight (none: known from the start,
@@ -22,6 +29,7 @@ struct SceneFile {
   double min_separation = 0.0;
   std::optional<Eigen::Vector3d> start, goal;  ///< always written; optional in files read
   std::optional<double> goal_tolerance;
+  std::optional<SceneRender> render;  ///< absent in files written before it was recorded
 };
 
 /// The obstacles as scene.json records them: each with discovered_at set to `discovered_at[i]` (its
