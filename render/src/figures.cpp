@@ -8,6 +8,7 @@
 #include "canvas.hpp"
 #include "layout.hpp"
 #include "plot_internal.hpp"
+#include "section.hpp"
 #include "views.hpp"
 #include "vleader/common/atomic_file.hpp"
 #include "vleader/render/image.hpp"
@@ -215,6 +216,112 @@ std::string flightTitle(const ResultData& d, const std::string& view) {
   return t + ")";
 }
 
+// How a flight's views are cut, so that a flight in a building reads as one (docs/outputs.md):
+// - the top view is a section at the flight's height: each obstacle is drawn as its part within
+//   the heights the robots (their radius added: what a robot's body could touch) fly at within
+//   kNear of it horizontally, or at all when none passes it; so a lintel above a door, a floor
+//   below, a ceiling or a beam the flight passes under neither close the door nor cover the view;
+// - when the map at that height is over kFrameAreaRatio times the area around the flight (the
+//   flight would fill under a quarter of the image), both views frame the flight with 1.5 m, or a
+//   tenth of its extent, around it;
+// - the 3D view cuts away what rises more than kCutMargin above the robots' median height when an
+//   obstacle lies wholly above that over the flight (a ceiling, a roof), or when, seen whole, more
+//   than kHiddenShare of the paths would be behind two or more obstacles (walls hiding a flight,
+//   not the open course's blocks beside it). A path that climbs
+//   above the cut is still drawn: nothing above the cut hides it.
+constexpr double kNear = 1.0;        // [m] beyond the formation's reach of an obstacle it passes
+constexpr double kCutMargin = 0.5;   // [m] walls rise a little above the robots: they read as walls
+constexpr double kFrameAreaRatio = 4.0;
+constexpr double kHiddenShare = 0.1;
+
+struct FlightSection {
+  std::optional<std::pair<double, double>> band;  // all the robots' heights, radius added
+  double median_z = 0;
+  Eigen::Vector2d flight_lo = Eigen::Vector2d::Zero(), flight_hi = Eigen::Vector2d::Zero();  // its footprint
+  std::optional<std::pair<Eigen::Vector2d, Eigen::Vector2d>> frame;
+};
+
+std::vector<Eigen::Vector3d> flightPoints(const ResultData& d) {
+  std::vector<Eigen::Vector3d> pts;
+  for (const auto& t : d.tracks)
+    for (const auto& p : t.samples) pts.push_back(p.position);
+  if (d.scene.start) pts.push_back(*d.scene.start);
+  if (d.scene.goal) pts.push_back(*d.scene.goal);
+  return pts;
+}
+
+// Each obstacle's band: the heights of the flight's points within kNear of its footprint's box.
+void setLocalBands(SceneContent& s, const std::vector<Eigen::Vector3d>& pts, double r) {
+  for (auto& o : s.obstacles) {
+    const Aabb b = bounds(o.source);
+    if (b.empty()) continue;
+    double lo = 1e300, hi = -1e300;
+    for (const auto& p : pts) {
+      const Eigen::Vector2d q = p.head<2>().cwiseMax(b.min.head<2>()).cwiseMin(b.max.head<2>());
+      if ((q - p.head<2>()).norm() > kNear) continue;
+      lo = std::min(lo, p.z() - r);
+      hi = std::max(hi, p.z() + r);
+    }
+    if (lo <= hi) o.band = std::make_pair(lo, hi);
+  }
+}
+
+FlightSection flightSection(const ResultData& d, SceneContent& s) {
+  FlightSection fs;
+  const std::vector<Eigen::Vector3d> pts = flightPoints(d);
+  if (pts.empty()) return fs;
+  Aabb flight;
+  std::vector<double> zs;
+  for (const auto& p : pts) flight.extend(p), zs.push_back(p.z());
+  std::nth_element(zs.begin(), zs.begin() + zs.size() / 2, zs.end());
+  fs.median_z = zs[zs.size() / 2];
+  fs.flight_lo = flight.min.head<2>();
+  fs.flight_hi = flight.max.head<2>();
+  const double r = std::max(d.scene.robot_radius, 0.0);
+  fs.band = std::make_pair(flight.min.z() - r, flight.max.z() + r);
+  setLocalBands(s, pts, r);
+  Aabb map;
+  for (const auto& o : s.obstacles) {
+    const auto band = o.band ? *o.band : *fs.band;
+    for (const auto& q : bandOutline(o.source, o.hull, band.first, band.second))
+      map.extend(Eigen::Vector3d(q.x(), q.y(), 0));
+  }
+  const Eigen::Vector2d ext = (flight.max - flight.min).head<2>();
+  const double pad = std::max(1.5, 0.1 * ext.maxCoeff());
+  const Eigen::Vector2d lo = flight.min.head<2>().array() - pad, hi = flight.max.head<2>().array() + pad;
+  if (!map.empty()) {
+    map.extend(flight);
+    const Eigen::Vector2d mext = (map.max - map.min).head<2>();
+    if (mext.x() * mext.y() > kFrameAreaRatio * (hi - lo).prod()) fs.frame = std::make_pair(lo, hi);
+  }
+  return fs;
+}
+
+// Whether an obstacle lies wholly above `z` over the flight (a ceiling, a roof, a beam): seen
+// from above it covers the flight, however translucent.
+bool covered(const SceneContent& s, const FlightSection& fs, double z) {
+  for (const auto& o : s.obstacles) {
+    const Aabb b = bounds(o.source);
+    if (!b.empty() && b.min.z() >= z && (b.min.head<2>().array() <= fs.flight_hi.array()).all() &&
+        (b.max.head<2>().array() >= fs.flight_lo.array()).all())
+      return true;
+  }
+  return false;
+}
+
+// The section into a view's options: the band for a top view; the frame for both; for a 3D view
+// the cut when the whole would hide the flight.
+void applySection(ViewOptions& vo, const FlightSection& fs, const SceneContent& s, bool perspective) {
+  vo.frame = fs.frame;
+  if (!fs.band) return;
+  if (!perspective) {
+    vo.band = fs.band;
+    return;
+  }
+  const double cut = fs.median_z + kCutMargin;
+  if (covered(s, fs, cut) || hiddenPathShare(s, vo) > kHiddenShare) vo.cut_above = cut;
+}
+
 std::string writeCanvas(const Canvas& c, const std::string& path) {
   writePng(rasterize(c), path);
   return path;
@@ -242,12 +349,15 @@ void writeFlightView(const ResultData& d, const FigureOptions& opt, const SceneC
   ViewOptions vo;
   vo.title = flightTitle(d, perspective ? "3D view" : "top view");
   const Rect all{0, 0, double(opt.width), double(opt.height)};
+  vo.azimuth_deg = opt.azimuth_deg;
+  vo.elevation_deg = opt.elevation_deg;
+  SceneContent cut = flight;
+  const FlightSection fs = flightSection(d, cut);
+  applySection(vo, fs, cut, perspective);
   if (perspective) {
-    vo.azimuth_deg = opt.azimuth_deg;
-    vo.elevation_deg = opt.elevation_deg;
-    drawPerspectiveView(c, st, flight, all, vo);
+    drawPerspectiveView(c, st, cut, all, vo);
   } else {
-    drawTopView(c, st, flight, all, vo);
+    drawTopView(c, st, cut, all, vo);
   }
   writeCanvas(c, file);
 }
@@ -267,14 +377,17 @@ void writePlanFigure(const ResultData& d, const FigureOptions& opt, const RobotT
   Canvas c(opt.width, opt.height);
   const Style st(c.scale());
   const auto cells = gridCells(c, st, "Initial and optimised leader trajectory", 2, 2, &c);
+  const FlightSection fs = flightSection(d, s);  // s's obstacles get their bands
   ViewOptions top;
   top.title = "top view";
+  applySection(top, fs, s, false);
   drawTopView(c, st, s, cells[0], top);
   ViewOptions persp;
   persp.title = "3D view";
   persp.legend = false;
   persp.azimuth_deg = opt.azimuth_deg;
   persp.elevation_deg = opt.elevation_deg;
+  applySection(persp, fs, s, true);
   // The 3D panel repeats the legend's height so both panels' plots start at the same place.
   const double lh = legendStrip(c, st, s.legend, 0, 0, cells[0].w - 2 * st.pad, false);
   Rect r = cells[1];
@@ -444,6 +557,38 @@ void renderMapPreview(const std::vector<Obstacle>& obstacles, const std::string&
   persp.elevation_deg = o.elevation_deg;
   f.panels = {top, persp};
   writeFigure(f, png_path);
+}
+
+int renderMapSlice(const std::vector<Obstacle>& obstacles, double z, const std::string& png_path,
+                   const SliceOptions& o) {
+  SceneContent s;
+  int cut = 0;
+  for (const auto& ob : obstacles) {
+    s.obstacles.push_back(sceneObstacle(ob));
+    if (bandOutline(ob, s.obstacles.back().hull, z, z).size() >= 3) ++cut;
+  }
+  LegendItem it;
+  it.kind = LegendItem::Patch;
+  it.label = "cut at z = " + fmt("%.2f", z) + " m";
+  it.color = colors::kObstacle;
+  it.edge = colors::kObstacleEdge;
+  s.legend.push_back(it);
+  it.label = "above or below (outline)";
+  it.color = Color{1.f, 1.f, 1.f, 0.f};
+  it.edge = colors::kObstacleEdge.withAlpha(0.3f);
+  s.legend.push_back(it);
+  Canvas c(o.width, o.height);
+  const Style st(c.scale());
+  ViewOptions vo;
+  vo.title = o.title + ": section at z = " + fmt("%.2f", z) + " m (" + std::to_string(cut) + " of " +
+             std::to_string(obstacles.size()) + " obstacles cut)";
+  vo.band = std::make_pair(z, z);
+  vo.grid_step = o.grid_step;
+  if (o.range)
+    vo.frame = std::make_pair(Eigen::Vector2d((*o.range)[0], (*o.range)[1]), Eigen::Vector2d((*o.range)[2], (*o.range)[3]));
+  drawTopView(c, st, s, Rect{0, 0, double(o.width), double(o.height)}, vo);
+  writeCanvas(c, png_path);
+  return cut;
 }
 
 }  // namespace vleader::render

@@ -7,6 +7,7 @@
 #include <numeric>
 #include "vleader/common/constants.hpp"
 #include "vleader/scene/polygon.hpp"
+#include "section.hpp"
 
 namespace vleader::render::detail {
 namespace {
@@ -26,10 +27,9 @@ struct Bounds3 {
   bool empty() const { return lo.x() > hi.x(); }
 };
 
-Bounds3 contentBounds(const SceneContent& s) {
+// Everything but the obstacles.
+Bounds3 flightBounds(const SceneContent& s) {
   Bounds3 b;
-  for (const auto& o : s.obstacles)
-    for (const auto& v : o.hull.vertices) b.add(v);
   for (const auto& p : s.paths)
     for (const auto& v : p.points) b.add(v);
   for (const auto& g : s.glyphs) {
@@ -45,6 +45,13 @@ Bounds3 contentBounds(const SceneContent& s) {
     b.add(g.a);
     b.add(g.b);
   }
+  return b;
+}
+
+Bounds3 contentBounds(const SceneContent& s) {
+  Bounds3 b = flightBounds(s);
+  for (const auto& o : s.obstacles)
+    for (const auto& v : o.hull.vertices) b.add(v);
   if (b.empty()) {
     b.add(Eigen::Vector3d(-1, -1, 0));
     b.add(Eigen::Vector3d(1, 1, 1));
@@ -133,14 +140,89 @@ SceneObstacle sceneObstacle(const Obstacle& o) {
   return so;
 }
 
-void drawTopView(Canvas& c, const Style& st, const SceneContent& s, const Rect& area,
-                 const ViewOptions& opt) {
-  const double top = area.y + headerHeight(c, st, s, area, opt);
-  Bounds3 b = contentBounds(s);
+namespace {
+
+// An obstacle as the top view draws it: its outline seen from above (within the view's band, when
+// it has one), or its whole outline drawn faint when no part of it is in the band.
+struct TopOutline {
+  const SceneObstacle* obstacle = nullptr;
+  std::vector<Eigen::Vector2d> points;
+  bool faint = false;
+  double top = 0;  // drawing order: lower obstacles first
+};
+
+std::vector<Eigen::Vector2d> wholeOutline(const SceneObstacle& o) {
+  const Aabb b = bounds(o.source);
+  return bandOutline(o.source, o.hull, b.min.z(), b.max.z());
+}
+
+std::vector<TopOutline> topOutlines(const SceneContent& s, const ViewOptions& opt) {
+  std::vector<TopOutline> out;
+  for (const auto& o : s.obstacles) {
+    TopOutline t;
+    t.obstacle = &o;
+    t.top = bounds(o.source).max.z();
+    if (opt.band) {
+      const auto band = o.band ? *o.band : *opt.band;
+      t.points = bandOutline(o.source, o.hull, band.first, band.second);
+    }
+    if (t.points.size() < 3) {
+      t.faint = bool(opt.band);
+      t.points = wholeOutline(o);
+    }
+    if (t.points.size() >= 3) out.push_back(std::move(t));
+  }
+  std::stable_sort(out.begin(), out.end(), [](const TopOutline& a, const TopOutline& b) {
+    return a.faint != b.faint ? a.faint : a.top < b.top;
+  });
+  return out;
+}
+
+// The top view's data range: the frame when set, else the content with the obstacles drawn in full.
+Bounds3 topBounds(const SceneContent& s, const std::vector<TopOutline>& outlines, const ViewOptions& opt) {
+  Bounds3 b;
+  if (opt.frame) {
+    b.add(Eigen::Vector3d(opt.frame->first.x(), opt.frame->first.y(), 0));
+    b.add(Eigen::Vector3d(opt.frame->second.x(), opt.frame->second.y(), 0));
+    return b;
+  }
+  b = flightBounds(s);
+  for (const auto& o : outlines)
+    if (!o.faint)
+      for (const auto& p : o.points) b.add(Eigen::Vector3d(p.x(), p.y(), 0));
+  if (b.empty())  // nothing in the band: the faint outlines say where the map is
+    for (const auto& o : outlines)
+      for (const auto& p : o.points) b.add(Eigen::Vector3d(p.x(), p.y(), 0));
+  if (b.empty()) {
+    b.add(Eigen::Vector3d(-1, -1, 0));
+    b.add(Eigen::Vector3d(1, 1, 1));
+  }
   const double ext = std::max({b.hi.x() - b.lo.x(), b.hi.y() - b.lo.y(), 1.0});
   const Eigen::Vector3d margin(0.04 * ext, 0.04 * ext, 0);
   b.lo -= margin;
   b.hi += margin;
+  return b;
+}
+
+// A light grid every `step` metres between the ticks' grid lines (every `major`); none when its
+// lines would be closer than 3 px.
+void drawMinorGrid(Canvas& c, const Style& st, const Frame& f, double step, double major) {
+  if (step <= 0 || (f.x1 - f.x0) / step > f.plot.w / 3 || (f.y1 - f.y0) / step > f.plot.h / 3) return;
+  const Color col{0.92f, 0.92f, 0.92f, 1.f};
+  const auto on_major = [&](double v) { return std::abs(v / major - std::round(v / major)) < 1e-6; };
+  for (double x = std::ceil(f.x0 / step) * step; x <= f.x1; x += step)
+    if (!on_major(x)) c.line({f.px(x), f.plot.y, 0}, {f.px(x), f.plot.bottom(), 0}, 0.6 * st.line, col);
+  for (double y = std::ceil(f.y0 / step) * step; y <= f.y1; y += step)
+    if (!on_major(y)) c.line({f.plot.x, f.py(y), 0}, {f.plot.right(), f.py(y), 0}, 0.6 * st.line, col);
+}
+
+}  // namespace
+
+void drawTopView(Canvas& c, const Style& st, const SceneContent& s, const Rect& area,
+                 const ViewOptions& opt) {
+  const double top = area.y + headerHeight(c, st, s, area, opt);
+  const std::vector<TopOutline> outlines = topOutlines(s, opt);
+  const Bounds3 b = topBounds(s, outlines, opt);
   AxisSpec ax, ay;
   ax.label = "x [m]";
   ay.label = "y [m]";
@@ -173,26 +255,19 @@ void drawTopView(Canvas& c, const Style& st, const SceneContent& s, const Rect& 
   drawFrame(c, st, f, ax, ay);
   const Project proj = [&f](const Eigen::Vector3d& p) { return P{f.px(p.x()), f.py(p.y()), 0}; };
   c.setClip(plot);
-  // Lower obstacles first, so a tall one is seen on top of a low one.
-  std::vector<std::size_t> order(s.obstacles.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b2) {
-    return bounds(s.obstacles[a].source).max.z() < bounds(s.obstacles[b2].source).max.z();
-  });
-  for (std::size_t i : order) {
-    const auto& o = s.obstacles[i];
+  drawMinorGrid(c, st, f, opt.grid_step, step);
+  const std::size_t drawn = std::count_if(outlines.begin(), outlines.end(), [](auto& o) { return !o.faint; });
+  const double w = 1.3 * st.line * (drawn > 50 ? 0.45 : 1.0);
+  for (const auto& o : outlines) {
     std::vector<P> outline;
-    if (o.source.shape == ObstacleShape::Sphere || o.source.shape == ObstacleShape::Cylinder) {
-      outline = projectAll(circlePoints(o.source.center, o.source.radius, 64), proj);
-    } else {
-      std::vector<Eigen::Vector2d> pts;
-      for (const auto& v : o.hull.vertices) pts.push_back(v.head<2>());
-      for (const auto& q : convexHull2d(pts)) outline.push_back(proj(Eigen::Vector3d(q.x(), q.y(), 0)));
+    for (const auto& q : o.points) outline.push_back(proj(Eigen::Vector3d(q.x(), q.y(), 0)));
+    const SceneObstacle& so = *o.obstacle;
+    if (o.faint) {  // outside the band: a faint outline, so the floor plan stays readable
+      c.polyline(outline, 0.6 * st.line, so.edge.withAlpha(0.18f), {}, true);
+      continue;
     }
-    if (outline.size() < 3) continue;
-    c.polygon(outline, o.fill.withAlpha(std::min(1.f, o.fill.a * 1.6f)));
-    const double w = 1.3 * st.line * (s.obstacles.size() > 50 ? 0.45 : 1.0);
-    c.polyline(outline, w, o.edge, dashFor(o.edge_style, w), true);
+    c.polygon(outline, so.fill.withAlpha(std::min(1.f, so.fill.a * 1.6f)));
+    c.polyline(outline, w, so.edge, dashFor(so.edge_style, w), true);
   }
   drawContentLines(c, st, s, proj);
   c.setClip(std::nullopt);
@@ -442,8 +517,70 @@ void drawObstacles3d(Canvas& c, const Style& st, const SceneContent& s, const Ca
 
 }  // namespace
 
-void drawPerspectiveView(Canvas& c, const Style& st, const SceneContent& s, const Rect& area,
+namespace {
+
+// The content with its obstacles cut to the view's frame and below its cut (those with nothing
+// left dropped).
+SceneContent cutContent(const SceneContent& s, const ViewOptions& opt) {
+  if (!opt.frame && !opt.cut_above) return s;
+  ClipBox box;
+  if (opt.frame) {
+    box.lo.head<2>() = opt.frame->first;
+    box.hi.head<2>() = opt.frame->second;
+  }
+  if (opt.cut_above) box.hi.z() = *opt.cut_above;
+  SceneContent out = s;
+  out.obstacles.clear();
+  for (const auto& o : s.obstacles) {
+    SceneObstacle c = o;
+    c.hull = clippedObstacleHull(o.source, o.hull, box);
+    if (!c.hull.vertices.empty()) out.obstacles.push_back(std::move(c));
+  }
+  if (opt.cut_above)  // a label on an obstacle's top moves down to its cut top
+    for (auto& l : out.labels) l.position.z() = std::min(l.position.z(), *opt.cut_above);
+  return out;
+}
+
+// Whether the segment a -> b passes through the hull's inside (a outside it).
+bool crosses(const DrawHull& h, const V& a, const V& b) {
+  double t0 = 0, t1 = 1;
+  for (std::size_t i = 0; i < h.triangles.size() && t0 < t1; ++i) {
+    const V& n = h.normals[i];
+    const double num = n.dot(h.vertices[h.triangles[i][0]] - a), den = n.dot(b - a);
+    if (std::abs(den) < 1e-12) {
+      if (num < 0) return false;
+    } else if (den > 0) {
+      t1 = std::min(t1, num / den);
+    } else {
+      t0 = std::max(t0, num / den);
+    }
+  }
+  return t1 - t0 > 1e-9;
+}
+
+}  // namespace
+
+double hiddenPathShare(const SceneContent& scene, const ViewOptions& opt) {
+  const SceneContent s = cutContent(scene, opt);
+  const Camera3d cam = makeCamera(s, opt);
+  int points = 0, hidden = 0;
+  for (const auto& p : s.paths) {
+    // Up to 200 points a path: enough for a share to 1 %, cheap for maps of hundreds of hulls.
+    const std::size_t every = std::max<std::size_t>(1, p.points.size() / 200);
+    for (std::size_t i = 0; i < p.points.size(); i += every) {
+      int layers = 0;
+      for (const auto& o : s.obstacles)
+        if (layers < 2 && crosses(o.hull, p.points[i], cam.weye)) ++layers;
+      ++points;
+      hidden += layers >= 2;
+    }
+  }
+  return points == 0 ? 0.0 : double(hidden) / points;
+}
+
+void drawPerspectiveView(Canvas& c, const Style& st, const SceneContent& scene, const Rect& area,
                          const ViewOptions& opt) {
+  const SceneContent s = cutContent(scene, opt);
   const double top = area.y + headerHeight(c, st, s, area, opt);
   const Camera3d cam = makeCamera(s, opt);
   const double mx = st.tick_font * 5.0, my = st.tick_font * 3.2;

@@ -21,6 +21,8 @@ struct SceneObstacle {
   Color edge = colors::kObstacleEdge;
   LineStyle edge_style = LineStyle::Solid;
   std::string label;  ///< shown next to its top, e.g. "t = 12.0 s"
+  /// Top view with a band: this obstacle's own band instead (the heights flown near it).
+  std::optional<std::pair<double, double>> band;
 };
 
 struct ScenePath {
@@ -84,6 +86,16 @@ struct ViewOptions {
   bool legend = true;
   double azimuth_deg = kFigureAzimuthDeg;
   double elevation_deg = kFigureElevationDeg;
+  /// Top view: each obstacle drawn as its part with band.first <= z <= band.second (a section at
+  /// flight height: a lintel above a door or a floor below leaves the door open); one with no part
+  /// there is drawn faint and does not widen the axis range. Unset: whole obstacles.
+  std::optional<std::pair<double, double>> band;
+  /// 3D view: obstacles cut at this height (what is above a flight cut away). Unset: whole.
+  std::optional<double> cut_above;
+  /// The horizontal range shown (corners x0,y0 and x1,y1), obstacles cut to it in the 3D view.
+  /// Unset: everything drawn.
+  std::optional<std::pair<Eigen::Vector2d, Eigen::Vector2d>> frame;
+  double grid_step = 0;  ///< top view: a light grid every this many metres under the ticks (0: none)
 };
 
 void drawTopView(Canvas& c, const Style& st, const SceneContent& scene, const Rect& area,
@@ -92,5 +104,10 @@ void drawPerspectiveView(Canvas& c, const Style& st, const SceneContent& scene, 
                          const ViewOptions& opt);
 
 SceneObstacle sceneObstacle(const Obstacle& o);
+
+/// The share of the paths' points (every path, evenly weighted per point) that the 3D view with
+/// `opt` would show behind two or more obstacles: two translucent layers and their edges make a
+/// path hard to follow.
+double hiddenPathShare(const SceneContent& scene, const ViewOptions& opt);
 
 }  // namespace vleader::render::detail

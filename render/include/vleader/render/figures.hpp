@@ -2,6 +2,8 @@
 // The figures of a flight or plan result (docs/outputs.md, thesis figures 12-23) and the import
 // preview. `vleader render`, `run` and `plan` call renderResultFigures.
 
+#include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,5 +46,21 @@ struct PreviewOptions {  // two panels side by side: twice as wide as high
 /// The import preview: top view and perspective of the hulls side by side, written to `png_path`.
 void renderMapPreview(const std::vector<Obstacle>& obstacles, const std::string& png_path,
                       const PreviewOptions& options = {});
+
+struct SliceOptions {
+  int width = kFigureWidth;
+  int height = kFigureHeight;
+  std::string title = "Map";
+  /// Shown range [x0, y0, x1, y1] in metres; unset: the obstacles cut by the plane.
+  std::optional<std::array<double, 4>> range;
+  double grid_step = 1.0;  ///< [m] the light grid (none where its lines would be under 3 px apart)
+};
+
+/// A top-down section of the map at height `z` (`vleader map --slice`): each obstacle cut by the
+/// plane z = `z` drawn as its cut polygon (so a door under a lintel is a gap in its wall), the
+/// obstacles entirely above or below as faint outlines; axes in metres, a grid. Written to
+/// `png_path`. Returns how many obstacles the plane cuts.
+int renderMapSlice(const std::vector<Obstacle>& obstacles, double z, const std::string& png_path,
+                   const SliceOptions& options = {});
 
 }  // namespace vleader::render
