@@ -162,7 +162,7 @@ VLEADER_COMMAND(
         std::vector<Obstacle> obstacles;
         try {
           obstacles = isWorldFile(a->mesh) ? importWorldFile(*a, name, g, progress)
-                                            : importMeshFile(*a, name, g, progress);
+                                           : importMeshFile(*a, name, g, progress);
         } catch (...) {
           progress.clear();  // the error message on a line of its own
           throw;

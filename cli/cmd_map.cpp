@@ -29,8 +29,8 @@ int drawMap(const MapArgs& a, const GlobalOptions& g) {
   resolveOutputFile(a.output);  // a refused path is bad input before any drawing
   if (!a.range.empty() && (a.range[0] >= a.range[2] || a.range[1] >= a.range[3]))
     throw InputError({"", "--range"}, "need X0 < X1 and Y0 < Y1 (got " + std::to_string(a.range[0]) + " " +
-                     std::to_string(a.range[1]) + " " + std::to_string(a.range[2]) + " " +
-                     std::to_string(a.range[3]) + ")");
+                                          std::to_string(a.range[1]) + " " + std::to_string(a.range[2]) +
+                                          " " + std::to_string(a.range[3]) + ")");
   const std::vector<Obstacle> obstacles =
       detectFileKind(a.map) == VleaderFileKind::Scenario ? loadScenario(a.map).obstacles : loadMap(a.map);
   const std::string name = std::filesystem::path(a.map).stem().string();
@@ -57,25 +57,26 @@ int drawMap(const MapArgs& a, const GlobalOptions& g) {
   return kSuccess;
 }
 
-VLEADER_COMMAND("map", "Draw a map: its preview, or a section at a height (--slice Z)", 45,
-                [](CLI::App& sub, const GlobalOptions& g) -> std::function<int()> {
-                  auto a = std::make_shared<MapArgs>();
-                  sub.add_option("map", a->map, "Map file (YAML) or a scenario whose map to draw")->required();
-                  sub.add_option("-o,--output", a->output, "Figure to write (PNG)")->required();
-                  sub.add_option("--slice", a->slice, "[m] draw the section with the plane z = Z");
-                  sub.add_option("--range", a->range, "[m] X0 Y0 X1 Y1: the part of the map shown (default: all)")
-                      ->expected(4);
-                  sub.add_option("--grid", a->grid, "[m] grid step of a section (0: none)")
-                      ->check(CLI::Range(0.0, 1e6))
-                      ->capture_default_str();
-                  sub.add_option("--width", a->width, "Figure width in pixels")
-                      ->check(CLI::Range(64, 8192))
-                      ->capture_default_str();
-                  sub.add_option("--height", a->height, "Figure height in pixels")
-                      ->check(CLI::Range(64, 8192))
-                      ->capture_default_str();
-                  return [a, &g]() { return drawMap(*a, g); };
-                });
+VLEADER_COMMAND(
+    "map", "Draw a map: its preview, or a section at a height (--slice Z)", 45,
+    [](CLI::App& sub, const GlobalOptions& g) -> std::function<int()> {
+      auto a = std::make_shared<MapArgs>();
+      sub.add_option("map", a->map, "Map file (YAML) or a scenario whose map to draw")->required();
+      sub.add_option("-o,--output", a->output, "Figure to write (PNG)")->required();
+      sub.add_option("--slice", a->slice, "[m] draw the section with the plane z = Z");
+      sub.add_option("--range", a->range, "[m] X0 Y0 X1 Y1: the part of the map shown (default: all)")
+          ->expected(4);
+      sub.add_option("--grid", a->grid, "[m] grid step of a section (0: none)")
+          ->check(CLI::Range(0.0, 1e6))
+          ->capture_default_str();
+      sub.add_option("--width", a->width, "Figure width in pixels")
+          ->check(CLI::Range(64, 8192))
+          ->capture_default_str();
+      sub.add_option("--height", a->height, "Figure height in pixels")
+          ->check(CLI::Range(64, 8192))
+          ->capture_default_str();
+      return [a, &g]() { return drawMap(*a, g); };
+    });
 
 }  // namespace
 }  // namespace vleader::cli

@@ -37,7 +37,9 @@ render::FigureOptions figureOptions(const RenderArgs& a, const render::ResultDat
     if (a.height_opt->count() == 0) opt.height = r->height;
     if (a.azimuth_opt->count() == 0) opt.azimuth_deg = r->azimuth_deg;
     if (a.elevation_opt->count() == 0) opt.elevation_deg = r->elevation_deg;
-    const auto has = [&](const char* v) { return std::find(r->views.begin(), r->views.end(), v) != r->views.end(); };
+    const auto has = [&](const char* v) {
+      return std::find(r->views.begin(), r->views.end(), v) != r->views.end();
+    };
     opt.flight_3d = has("perspective");
     opt.flight_top = has("top");
   }
@@ -48,16 +50,21 @@ VLEADER_COMMAND("render", "Redraw every figure of a result directory (no plannin
                 [](CLI::App& sub, const GlobalOptions& g) -> std::function<int()> {
                   auto a = std::make_shared<RenderArgs>();
                   sub.add_option("dir", a->dir, "Result directory written by run or plan")->required();
-                  a->width_opt = sub.add_option("--width", a->width, "Figure width in pixels (default: the scenario's)")
-                      ->check(CLI::Range(64, 8192))
-                      ->capture_default_str();
-                  a->height_opt = sub.add_option("--height", a->height, "Figure height in pixels (default: the scenario's)")
-                      ->check(CLI::Range(64, 8192))
-                      ->capture_default_str();
-                  a->azimuth_opt = sub.add_option("--azimuth", a->azimuth, "3D camera azimuth [deg] (default: the scenario's)")->capture_default_str();
-                  a->elevation_opt = sub.add_option("--elevation", a->elevation, "3D camera elevation [deg] (default: the scenario's)")
-                      ->check(CLI::Range(-89.0, 89.0))
-                      ->capture_default_str();
+                  a->width_opt =
+                      sub.add_option("--width", a->width, "Figure width in pixels (default: the scenario's)")
+                          ->check(CLI::Range(64, 8192))
+                          ->capture_default_str();
+                  a->height_opt = sub.add_option("--height", a->height,
+                                                 "Figure height in pixels (default: the scenario's)")
+                                      ->check(CLI::Range(64, 8192))
+                                      ->capture_default_str();
+                  a->azimuth_opt = sub.add_option("--azimuth", a->azimuth,
+                                                  "3D camera azimuth [deg] (default: the scenario's)")
+                                       ->capture_default_str();
+                  a->elevation_opt = sub.add_option("--elevation", a->elevation,
+                                                    "3D camera elevation [deg] (default: the scenario's)")
+                                         ->check(CLI::Range(-89.0, 89.0))
+                                         ->capture_default_str();
                   sub.add_option("--snapshots", a->snapshots, "Robot glyphs at this many times")
                       ->check(CLI::Range(0, 100))
                       ->capture_default_str();

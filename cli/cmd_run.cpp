@@ -20,8 +20,8 @@
 #include "vleader/results/robot_name.hpp"
 #include "vleader/results/scene_file.hpp"
 #include "vleader/results/trajectory_file.hpp"
-#include "vleader/scenarios/scenario_loader.hpp"
 #include "vleader/scenarios/scenario_flight.hpp"
+#include "vleader/scenarios/scenario_loader.hpp"
 
 namespace vleader::cli {
 namespace {
@@ -33,14 +33,16 @@ void report(const FlightProgress& p, const GlobalOptions& g, ProgressLine& progr
   if (g.verbosity > 1) {
     char c[24] = "none";
     if (measured) std::snprintf(c, sizeof c, "%.3f m", p.min_clearance);
-    std::snprintf(buf, sizeof buf, "step %d: t %.2f s, leader %.1f ms, followers %.1f ms, min clearance %s, goal %.2f m",
+    std::snprintf(buf, sizeof buf,
+                  "step %d: t %.2f s, leader %.1f ms, followers %.1f ms, min clearance %s, goal %.2f m",
                   p.step, p.t, p.leader_solve_ms, p.followers_solve_ms, c, p.goal_distance);
     progress.clear();
     std::cerr << buf << "\n";
     return;
   }
-  std::snprintf(buf, sizeof buf, "run: t %.1f of at most %.0f s simulated, %d steps, leader %.1f m from the goal",
-                p.t, p.max_time, p.step, p.goal_distance);
+  std::snprintf(buf, sizeof buf,
+                "run: t %.1f of at most %.0f s simulated, %d steps, leader %.1f m from the goal", p.t,
+                p.max_time, p.step, p.goal_distance);
   progress.show(buf);
 }
 
@@ -52,7 +54,8 @@ int runFlight(const std::string& scenario_path, const std::string& out_dir, bool
   FlightSetup setup = scenarioFlightSetup(s);
   setup.threads = threads;
   ProgressLine progress(g);
-  if (g.verbosity > 1 || progress.enabled()) setup.on_step = [&g, &progress](const FlightProgress& p) { report(p, g, progress); };
+  if (g.verbosity > 1 || progress.enabled())
+    setup.on_step = [&g, &progress](const FlightProgress& p) { report(p, g, progress); };
   const FlightResult r = flyFormation(setup);
   progress.clear();
 

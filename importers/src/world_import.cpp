@@ -113,7 +113,7 @@ const std::vector<Obstacle>& meshObstacles(Walk& w, const std::string& file) {
   auto it = w.mesh_cache.find(file);
   if (it != w.mesh_cache.end()) return it->second;
   ImportOptions mo = w.options.mesh;
-  mo.on_progress = nullptr;  // the world reports its collisions, not each mesh's pieces
+  mo.on_progress = nullptr;      // the world reports its collisions, not each mesh's pieces
   mo.fail_on_uncovered = false;  // reported as a warning: one poor mesh should not stop a world
   const ImportResult r = importMesh(file, mo);
   if (!r.coverage_ok)

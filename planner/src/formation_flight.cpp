@@ -760,7 +760,8 @@ FlightResult FormationFlight::run() {
     p.step = steps_flown;
     p.t = t;
     p.max_time = S.max_time;
-    for (; leader_solves < R.leader_solve_ms.size(); ++leader_solves) p.leader_solve_ms += R.leader_solve_ms[leader_solves];
+    for (; leader_solves < R.leader_solve_ms.size(); ++leader_solves)
+      p.leader_solve_ms += R.leader_solve_ms[leader_solves];
     for (; follower_solves < R.follower_solve_ms.size(); ++follower_solves)
       p.followers_solve_ms += R.follower_solve_ms[follower_solves];
     p.min_clearance = step_clearance;

@@ -11,9 +11,9 @@
 #include "section.hpp"
 #include "views.hpp"
 #include "vleader/common/atomic_file.hpp"
+#include "vleader/common/constants.hpp"
 #include "vleader/render/image.hpp"
 #include "vleader/render/plot.hpp"
-#include "vleader/common/constants.hpp"
 
 namespace vleader::render {
 namespace {
@@ -229,8 +229,8 @@ std::string flightTitle(const ResultData& d, const std::string& view) {
 //   than kHiddenShare of the paths would be behind two or more obstacles (walls hiding a flight,
 //   not the open course's blocks beside it). A path that climbs
 //   above the cut is still drawn: nothing above the cut hides it.
-constexpr double kNear = 1.0;        // [m] beyond the formation's reach of an obstacle it passes
-constexpr double kCutMargin = 0.5;   // [m] walls rise a little above the robots: they read as walls
+constexpr double kNear = 1.0;       // [m] beyond the formation's reach of an obstacle it passes
+constexpr double kCutMargin = 0.5;  // [m] walls rise a little above the robots: they read as walls
 constexpr double kFrameAreaRatio = 4.0;
 constexpr double kHiddenShare = 0.1;
 
@@ -585,7 +585,8 @@ int renderMapSlice(const std::vector<Obstacle>& obstacles, double z, const std::
   vo.band = std::make_pair(z, z);
   vo.grid_step = o.grid_step;
   if (o.range)
-    vo.frame = std::make_pair(Eigen::Vector2d((*o.range)[0], (*o.range)[1]), Eigen::Vector2d((*o.range)[2], (*o.range)[3]));
+    vo.frame = std::make_pair(Eigen::Vector2d((*o.range)[0], (*o.range)[1]),
+                              Eigen::Vector2d((*o.range)[2], (*o.range)[3]));
   drawTopView(c, st, s, Rect{0, 0, double(o.width), double(o.height)}, vo);
   writeCanvas(c, png_path);
   return cut;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+
 #include "vleader/common/constants.hpp"
 #include "vleader/scene/polygon.hpp"
 

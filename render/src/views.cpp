@@ -5,9 +5,10 @@
 #include <cmath>
 #include <functional>
 #include <numeric>
+
+#include "section.hpp"
 #include "vleader/common/constants.hpp"
 #include "vleader/scene/polygon.hpp"
-#include "section.hpp"
 
 namespace vleader::render::detail {
 namespace {

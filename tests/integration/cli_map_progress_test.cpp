@@ -68,7 +68,8 @@ class CliMap : public ::testing::Test {
 TEST_F(CliMap, TheSliceAtFlightHeightShowsTheDoorAsAGap) {
   const fs::path png = dir_ / "slice.png";
   std::string out;
-  ASSERT_EQ(test::runVleader("map " + (dir_ / "door.yaml").string() + " --slice 1.2 -o " + png.string(), &out), 0)
+  ASSERT_EQ(
+      test::runVleader("map " + (dir_ / "door.yaml").string() + " --slice 1.2 -o " + png.string(), &out), 0)
       << out;
   EXPECT_NE(out.find("cuts 2 of 5 obstacles"), std::string::npos) << out;  // the two wall pieces only
   const render::Image im = render::readPng(png.string());
@@ -88,7 +89,8 @@ TEST_F(CliMap, TheSliceAtFlightHeightShowsTheDoorAsAGap) {
 
 TEST_F(CliMap, TheSliceThroughTheLintelClosesTheDoor) {
   const fs::path png = dir_ / "lintel.png";
-  ASSERT_EQ(test::runVleader("-q map " + (dir_ / "door.yaml").string() + " --slice 2.2 -o " + png.string()), 0);
+  ASSERT_EQ(test::runVleader("-q map " + (dir_ / "door.yaml").string() + " --slice 2.2 -o " + png.string()),
+            0);
   EXPECT_EQ(wallRuns(render::readPng(png.string())).size(), 1u);
 }
 
@@ -116,8 +118,8 @@ TEST_F(CliMap, ARangeAndASizeAreHonoured) {
 TEST_F(CliMap, TheSmallHouseSlices) {
   const fs::path png = dir_ / "house.png";
   std::string out;
-  ASSERT_EQ(test::runVleader("map " + std::string(VLEADER_SCENARIOS_DIR) + "/../maps/aws_small_house.yaml --slice 1.5 -o " +
-                                 png.string(),
+  ASSERT_EQ(test::runVleader("map " + std::string(VLEADER_SCENARIOS_DIR) +
+                                 "/../maps/aws_small_house.yaml --slice 1.5 -o " + png.string(),
                              &out),
             0)
       << out;
@@ -155,9 +157,10 @@ class CliRunMessages : public ::testing::Test {
 
 TEST_F(CliRunMessages, QuietAfterTheSubcommandPrintsNothing) {
   std::string out;
-  ASSERT_EQ(test::runVleader("run -q " + (dir_ / "short.yaml").string() + " --no-figures -o " + (dir_ / "q").string(),
-                             &out),
-            0)
+  ASSERT_EQ(
+      test::runVleader(
+          "run -q " + (dir_ / "short.yaml").string() + " --no-figures -o " + (dir_ / "q").string(), &out),
+      0)
       << out;
   EXPECT_EQ(out, "");
   EXPECT_TRUE(fs::exists(dir_ / "q" / "metrics.json"));
@@ -165,9 +168,10 @@ TEST_F(CliRunMessages, QuietAfterTheSubcommandPrintsNothing) {
 
 TEST_F(CliRunMessages, VerboseAfterTheSubcommandPrintsALinePerStepAndNoProgressLine) {
   std::string out;
-  ASSERT_EQ(test::runVleader("run " + (dir_ / "short.yaml").string() + " -v --no-figures -o " + (dir_ / "v").string(),
-                             &out),
-            0)
+  ASSERT_EQ(
+      test::runVleader(
+          "run " + (dir_ / "short.yaml").string() + " -v --no-figures -o " + (dir_ / "v").string(), &out),
+      0)
       << out;
   const auto at = out.find("run: success after ");
   ASSERT_NE(at, std::string::npos) << out;
@@ -181,9 +185,10 @@ TEST_F(CliRunMessages, VerboseAfterTheSubcommandPrintsALinePerStepAndNoProgressL
   // stderr is a file here, not a terminal: no progress line redrawn in place.
   EXPECT_EQ(out.find('\r'), std::string::npos);
   std::string plain;
-  ASSERT_EQ(test::runVleader("run " + (dir_ / "short.yaml").string() + " --no-figures -o " + (dir_ / "n").string(),
-                             &plain),
-            0);
+  ASSERT_EQ(
+      test::runVleader("run " + (dir_ / "short.yaml").string() + " --no-figures -o " + (dir_ / "n").string(),
+                       &plain),
+      0);
   EXPECT_EQ(plain.find("step 1:"), std::string::npos) << plain;
   EXPECT_EQ(plain.find('\r'), std::string::npos) << plain;
 }

@@ -16,10 +16,10 @@ namespace vleader {
 
 /// How far an import is (ImportOptions::on_progress), e.g. for a progress line on a terminal.
 struct ImportProgress {
-  const char* stage = "";      ///< "pieces" (a mesh's connected pieces) or "collisions" (a world's)
-  std::size_t done = 0;        ///< pieces or collision elements processed
-  std::size_t total = 0;       ///< of how many (0: not known in advance)
-  std::size_t obstacles = 0;   ///< obstacles made so far
+  const char* stage = "";     ///< "pieces" (a mesh's connected pieces) or "collisions" (a world's)
+  std::size_t done = 0;       ///< pieces or collision elements processed
+  std::size_t total = 0;      ///< of how many (0: not known in advance)
+  std::size_t obstacles = 0;  ///< obstacles made so far
 };
 
 struct ImportOptions {

@@ -24,13 +24,13 @@ namespace vleader {
 /// What the flight reports after each step (FlightSetup::on_step), e.g. for a progress line on a
 /// terminal; the library itself never prints.
 struct FlightProgress {
-  int step = 0;                   ///< steps flown
-  double t = 0.0;                 ///< simulated time after the step [s]
-  double max_time = 0.0;          ///< FlightSetup::max_time [s]
-  double leader_solve_ms = 0.0;   ///< the leader's solves in this step (0 when it did not re-solve)
+  int step = 0;                     ///< steps flown
+  double t = 0.0;                   ///< simulated time after the step [s]
+  double max_time = 0.0;            ///< FlightSetup::max_time [s]
+  double leader_solve_ms = 0.0;     ///< the leader's solves in this step (0 when it did not re-solve)
   double followers_solve_ms = 0.0;  ///< the followers' solves in this step, summed
-  double min_clearance = 1e300;   ///< followers' smallest surface-to-obstacle distance in the step [m]
-  double goal_distance = 0.0;     ///< the leader's distance to the goal [m]
+  double min_clearance = 1e300;     ///< followers' smallest surface-to-obstacle distance in the step [m]
+  double goal_distance = 0.0;       ///< the leader's distance to the goal [m]
 };
 
 struct FlightSetup {

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "vleader/render/result_data.hpp"
 #include "vleader/common/figure_defaults.hpp"
+#include "vleader/render/result_data.hpp"
 #include "vleader/scene/obstacle.hpp"
 
 namespace vleader::render {
