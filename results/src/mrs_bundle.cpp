@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -11,6 +12,7 @@
 #include "vleader/common/atomic_file.hpp"
 #include "vleader/common/input_error.hpp"
 #include "vleader/results/robot_name.hpp"
+#include "vleader/results/scene_file.hpp"
 
 namespace vleader {
 
@@ -93,13 +95,62 @@ std::string mappingYaml(const MrsBundle& b, const std::string& source) {
   return s.str();
 }
 
+// ROS1: mrs_uav_trajectory_loader's multi-UAV config, every UAV's file in one list.
 std::string loaderYaml(const MrsBundle& b) {
   std::ostringstream s;
-  s << "# For the MRS trajectory loader (mrs_uav_trajectory_loader): load.launch config:=<this file>.\n";
-  s << "# frame_id: the frame every UAV shares (README.md); filenames relative to this directory.\n";
-  s << "trajectory:\n  frame_id: \"\"\n  dt: " << num(b.dt, "%g") << "\n  delay: 0.0\n  loop: false\n";
+  s << "# For the ROS1 MRS trajectory loader (mrs_uav_trajectory_loader): load.launch config:=<this file>.\n";
+  s << "# One frame for all UAVs (" << kMrsFrame << ", README.md); uavN flies follower fK as mapping.yaml says;\n";
+  s << "# filenames relative to the bundle directory (start the loader there, or make them absolute).\n";
+  s << "trajectory:\n  frame_id: \"" << kMrsFrame << "\"\n  dt: " << num(b.dt, "%g") << "\n  delay: 0.0\n  loop: false\n";
   s << "  use_heading: true\n  fly_now: false\n  offset: [0.0, 0.0, 0.0, 0.0]\n  dynamic_uav_name: false\n  uavs:\n";
-  for (const auto& u : b.uavs) s << "    " << u.name << ":\n      filename: \"" << u.name << ".txt\"\n";
+  for (const auto& u : b.uavs)
+    s << "    " << u.name << ":  # " << u.robot << "\n      filename: \"" << u.name << ".txt\"\n";
+  return s.str();
+}
+
+// ROS2: one parameter file per UAV for the loader node in that UAV's namespace (its dt must be
+// given: the ROS2 loader's default of 0.1 s would play the flight twice as fast).
+std::string ros2LoaderYaml(const MrsBundle& b, const MrsUav& u) {
+  std::ostringstream s;
+  s << "# ROS2 MRS trajectory loader parameters of " << u.name << " (flies follower " << u.robot
+    << "): --ros-args --params-file <this file>,\n# started in the bundle directory (the filename is relative to it).\n";
+  s << "/" << u.name << "/trajectory_loader:\n  ros__parameters:\n    trajectory:\n";
+  s << "      filename: \"" << u.name << ".txt\"\n      frame_id: \"" << kMrsFrame << "\"\n      dt: "
+    << num(b.dt, "%g") << "\n      delay: 0.0\n      loop: false\n      use_heading: true\n      fly_now: false\n"
+    << "      offset: [0.0, 0.0, 0.0, 0.0]\n";
+  return s.str();
+}
+
+// world_config.yaml: the world origin (the Gazebo world's <spherical_coordinates>) and a safety
+// area around the flight and the map; the MPC tracker refuses any reference outside it.
+std::string worldConfigYaml(const MrsBundle& b) {
+  const MrsSafetyArea& a = b.safety_area;
+  std::ostringstream s;
+  s << "# MRS UAV system world config of this bundle: world_config:=<this file>.\n";
+  s << "world_origin:\n  units: \"LATLON\"\n  origin_x: " << num(b.origin_latitude, "%.7f")
+    << "\n  origin_y: " << num(b.origin_longitude, "%.7f") << "\n\n";
+  s << "safety_area:\n  enabled: true\n  horizontal:\n    frame_name: \"" << kMrsFrame << "\"\n";
+  s << "    # x, y [m], counter-clockwise: the flight and the map's obstacles and " << num(kMrsSafetyMargin, "%g")
+    << " m more\n    points: [\n";
+  for (const auto& [x, y] : {std::pair{a.min_x, a.min_y}, {a.max_x, a.min_y}, {a.max_x, a.max_y}, {a.min_x, a.max_y}})
+    s << "      " << num(x, "%.2f") << ", " << num(y, "%.2f") << ",\n";
+  s << "    ]\n  vertical:\n    frame_name: \"" << kMrsFrame << "\"\n    min_z: " << num(a.min_z, "%.2f")
+    << "\n    max_z: " << num(a.max_z, "%.2f") << "\n";
+  return s.str();
+}
+
+// custom_config.yaml: the MPC tracker's collision avoidance (a 5 m radius by default) would push
+// the followers apart, as they fly closer than that by design; the constraint profile as default.
+std::string customConfigYaml(const MrsBundle& b) {
+  std::ostringstream s;
+  s << "# MRS UAV system custom config of this bundle: custom_config:=<this file>.\n";
+  s << "# The UAVs fly " << num(b.min_separation, "%.2f")
+    << " m apart at the closest (vleader kept them apart): the MPC tracker's\n"
+       "# collision avoidance would push them out of formation, so it is off.\n";
+  s << "mrs_uav_trackers:\n  mpc_tracker:\n    collision_avoidance:\n      enabled: false\n"
+       "      enabled_passively: false\n";
+  s << "mrs_uav_managers:\n  constraint_manager:\n    default_constraints:\n      gps_baro: \"" << b.profile.name
+    << "\"\n      gps_garmin: \"" << b.profile.name << "\"\n      rtk: \"" << b.profile.name << "\"\n";
   return s.str();
 }
 
@@ -113,11 +164,24 @@ std::string mrsBundleReadme(const MrsBundle& b, const std::string& source) {
   s << "| `uavN.txt` | `x,y,z,heading` per line, no header: the trajectory loader's format |\n";
   s << "| `spawn.csv` | `id,x,y,z,heading`: UAV N on the ground (z = 0) under its first point |\n";
   s << "| `mapping.yaml` | which follower of the formation (`fK`) each UAV (`uavN`) flies |\n";
-  s << "| `trajectories.yaml` | a config for mrs_uav_trajectory_loader naming the files above |\n\n";
+  s << "| `trajectories.yaml` | ROS1: the multi-UAV config of mrs_uav_trajectory_loader (dt, frame, every uavN) |\n";
+  s << "| `ros2/uavN.yaml` | ROS2: the per-UAV trajectory loader's parameters (dt, frame, file) |\n";
+  s << "| `world_config.yaml` | world origin and a safety area covering the flight and the map |\n";
+  s << "| `custom_config.yaml` | MPC tracker collision avoidance off, the profile as default constraints |\n\n";
   s << "**Frame.** All files share one world frame, vleader's map frame: x east, y north, z up (ENU),\n"
        "metres and radians, heading about +z from +x. Every UAV must fly in a frame with that one origin\n"
        "(in simulation the Gazebo world; on real UAVs a common origin such as MRS's world origin, the same\n"
-       "for all) — not each UAV's own take-off origin. Set `frame_id` in trajectories.yaml accordingly.\n\n";
+       "for all) — not each UAV's own take-off origin. The loader configs say `frame_id: " << kMrsFrame << "`, the\n"
+       "MRS UAV system's frame of `world_config.yaml`'s origin, which all UAVs of one world share.\n\n";
+  s << "**Collision avoidance off.** The UAVs come " << num(b.min_separation, "%.2f")
+    << " m close (centre to centre) in these files; the MPC tracker's\n"
+       "collision avoidance (5 m radius by default) would push them out of formation, so `custom_config.yaml`\n"
+       "turns it off. vleader kept them apart; nothing else will.\n\n";
+  if (b.radiusBelowPlatform())
+    s << "**WARNING: the robots are smaller than the UAV.** The scenario's robot radius is " << num(b.robot_radius, "%g")
+      << " m; an " << b.platform.name << " reaches " << num(b.platform.radius, "%g")
+      << " m from its centre to its propeller tips. The clearances vleader kept do not hold for it: plan again\n"
+         "with `robot_radius: " << num(b.platform.radius, "%g") << "` (and a matching formation) before flying.\n\n";
   s << "**The virtual leader is left out**: it is no vehicle, and at a rotation maneuver it jumps to the\n"
        "other side of the formation, which no UAV could follow.\n\n";
   s << "**Profile `" << p.name << "`** (mrs_uav_managers' constraint profile): horizontal " << num(p.horizontal_speed, "%g")
@@ -129,10 +193,13 @@ std::string mrsBundleReadme(const MrsBundle& b, const std::string& source) {
     << " of " << num(b.worst.limit, "%g") << (b.withinProfile() ? " (within the profile)" : " (BEYOND the profile)")
     << ".\n\n";
   s << "## How to fly it\n\n";
-  s << "1. Spawn UAV N at row N of `spawn.csv` (simulation: the MRS Gazebo spawner's position file).\n";
+  s << "1. Start the system with `world_config:=$PWD/world_config.yaml custom_config:=$PWD/custom_config.yaml`\n"
+       "   and spawn UAV N at row N of `spawn.csv` (simulation: the MRS Gazebo spawner's position file;\n"
+       "   `vleader export sdf` writes the matching Gazebo world).\n";
   s << "2. Take off all UAVs and select the profile on each: `rosservice call /uavN/constraint_manager/set_constraints "
     << p.name << "`.\n";
-  s << "3. Load the trajectories: `roslaunch trajectory_loader load.launch config:=$PWD/trajectories.yaml`.\n";
+  s << "3. Load the trajectories: ROS1 `roslaunch trajectory_loader load.launch config:=$PWD/trajectories.yaml`;\n"
+       "   ROS2 one loader per UAV with `--params-file ros2/uavN.yaml`.\n";
   s << "4. Fly to the first points: `roslaunch trajectory_loader goto_start.launch config:=$PWD/trajectories.yaml`\n"
        "   (the spawn points lie right under them, so no UAV crosses another's way there).\n";
   s << "5. Start all at once: `roslaunch trajectory_loader start_tracking.launch config:=$PWD/trajectories.yaml`;\n"
@@ -148,6 +215,37 @@ MrsProfile mrsProfile(const std::string& name) {
   if (name == "medium") return {"medium", 4.0, 2.0, 2.0, 1.0, 1.0};
   throw std::invalid_argument("unknown MRS constraint profile '" + name + "' (slow, medium)");
 }
+
+namespace {
+
+// The safety area: the UAVs' points (spawn points on the ground included) and the obstacles'
+// footprints, kMrsSafetyMargin beyond; in height from the ground (or the lowest point) to the
+// highest point and the margin.
+MrsSafetyArea safetyArea(const MrsBundle& b, const std::vector<Obstacle>& obstacles) {
+  Aabb box;
+  for (const auto& u : b.uavs)
+    for (const auto& p : u.points) {
+      box.extend(p.position);
+      box.extend(Eigen::Vector3d(p.position.x(), p.position.y(), 0.0));
+    }
+  Aabb flight = box;
+  for (const auto& o : obstacles) box.extend(bounds(o));
+  const double m = kMrsSafetyMargin;
+  return {box.min.x() - m, box.min.y() - m, box.max.x() + m, box.max.y() + m, std::min(0.0, flight.min.z()),
+          flight.max.z() + m};
+}
+
+// The closest two UAVs come at one sample (the samples share their times).
+double minSeparation(const std::vector<MrsUav>& uavs) {
+  double d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < uavs.size(); ++i)
+    for (std::size_t j = i + 1; j < uavs.size(); ++j)
+      for (std::size_t k = 0; k < std::min(uavs[i].points.size(), uavs[j].points.size()); ++k)
+        d = std::min(d, (uavs[i].points[k].position - uavs[j].points[k].position).norm());
+  return d;
+}
+
+}  // namespace
 
 MrsBundle readMrsBundle(const std::string& result_dir, const MrsProfile& profile, double dt) {
   const std::string file = (fs::path(result_dir) / "trajectory.csv").string();
@@ -171,6 +269,10 @@ MrsBundle readMrsBundle(const std::string& result_dir, const MrsProfile& profile
     checkProfile(u, dt, profile, b.worst);
     b.uavs.push_back(std::move(u));
   }
+  const SceneFile scene = readSceneJson((fs::path(result_dir) / "scene.json").string());
+  b.robot_radius = scene.robot_radius;
+  b.safety_area = safetyArea(b, scene.obstacles);
+  b.min_separation = minSeparation(b.uavs);
   return b;
 }
 
@@ -180,6 +282,10 @@ void writeMrsBundle(const std::string& dir, const MrsBundle& b, const std::strin
   writeFileAtomically((d / "spawn.csv").string(), spawnCsv(b));
   writeFileAtomically((d / "mapping.yaml").string(), mappingYaml(b, source));
   writeFileAtomically((d / "trajectories.yaml").string(), loaderYaml(b));
+  fs::create_directories(d / "ros2");
+  for (const auto& u : b.uavs) writeFileAtomically((d / "ros2" / (u.name + ".yaml")).string(), ros2LoaderYaml(b, u));
+  writeFileAtomically((d / "world_config.yaml").string(), worldConfigYaml(b));
+  writeFileAtomically((d / "custom_config.yaml").string(), customConfigYaml(b));
   writeFileAtomically((d / "README.md").string(), mrsBundleReadme(b, source));
 }
 

@@ -7,10 +7,13 @@
 #include <filesystem>
 #include <sstream>
 
+#include <yaml-cpp/yaml.h>
+
 #include "cli_run.hpp"
 #include "scratch.hpp"
 #include "vleader/results/mrs_bundle.hpp"
 #include "vleader/results/robot_name.hpp"
+#include "vleader/results/scene_file.hpp"
 #include "vleader/results/trajectory_file.hpp"
 
 namespace vleader {
@@ -70,6 +73,60 @@ double maxHeadingStep(const std::vector<MrsTrajectoryPoint>& pts) {
   return worst;
 }
 
+// The loader configs: ROS1's one file naming every UAV, ROS2's one file per UAV, each with the
+// bundle's dt (the ROS2 loader's default 0.1 s would play the flight at twice its speed) and the
+// one shared frame.
+void checkLoaderConfigs(const fs::path& bundle, std::size_t uavs, double dt) {
+  const YAML::Node ros1 = YAML::LoadFile((bundle / "trajectories.yaml").string())["trajectory"];
+  EXPECT_DOUBLE_EQ(ros1["dt"].as<double>(), dt);
+  EXPECT_EQ(ros1["frame_id"].as<std::string>(), kMrsFrame);
+  EXPECT_TRUE(ros1["use_heading"].as<bool>());
+  EXPECT_EQ(ros1["uavs"].size(), uavs);
+  for (std::size_t i = 1; i <= uavs; ++i) {
+    const std::string uav = "uav" + std::to_string(i);
+    EXPECT_EQ(ros1["uavs"][uav]["filename"].as<std::string>(), uav + ".txt");
+    const YAML::Node ros2 =
+        YAML::LoadFile((bundle / "ros2" / (uav + ".yaml")).string())["/" + uav + "/trajectory_loader"]["ros__parameters"]
+                                                                          ["trajectory"];
+    ASSERT_TRUE(ros2) << uav;
+    EXPECT_DOUBLE_EQ(ros2["dt"].as<double>(), dt) << uav;
+    EXPECT_EQ(ros2["frame_id"].as<std::string>(), kMrsFrame) << uav;
+    EXPECT_EQ(ros2["filename"].as<std::string>(), uav + ".txt") << uav;
+    EXPECT_TRUE(fs::is_regular_file(bundle / ros2["filename"].as<std::string>())) << uav;
+  }
+  EXPECT_FALSE(fs::exists(bundle / "ros2" / ("uav" + std::to_string(uavs + 1) + ".yaml")));
+}
+
+// world_config.yaml: its safety area holds every point flown, every spawn point and every
+// obstacle (the MPC tracker refuses a reference outside it), in the shared frame; the tracker's
+// collision avoidance is off in custom_config.yaml.
+void checkWorldAndTracker(const Flight& f, const fs::path& bundle) {
+  const YAML::Node area = YAML::LoadFile((bundle / "world_config.yaml").string())["safety_area"];
+  ASSERT_TRUE(area["enabled"].as<bool>());
+  EXPECT_EQ(area["horizontal"]["frame_name"].as<std::string>(), kMrsFrame);
+  EXPECT_EQ(area["vertical"]["frame_name"].as<std::string>(), kMrsFrame);
+  const auto xy = area["horizontal"]["points"].as<std::vector<double>>();
+  ASSERT_EQ(xy.size(), 8u);  // a rectangle, counter-clockwise
+  const double x0 = xy[0], y0 = xy[1], x1 = xy[4], y1 = xy[5];
+  EXPECT_GT(x1, x0);
+  EXPECT_GT(y1, y0);
+  const double z0 = area["vertical"]["min_z"].as<double>(), z1 = area["vertical"]["max_z"].as<double>();
+  const auto inside = [&](const Eigen::Vector3d& p) {
+    return p.x() > x0 && p.x() < x1 && p.y() > y0 && p.y() < y1 && p.z() >= z0 && p.z() < z1;
+  };
+  for (const auto& r : f.rows)
+    if (isFollowerName(r.robot)) {
+      EXPECT_TRUE(inside(r.position)) << r.robot << " t=" << r.t;
+      EXPECT_TRUE(inside(Eigen::Vector3d(r.position.x(), r.position.y(), 0.0))) << r.robot << " spawn column";
+    }
+  for (const auto& o : readSceneJson((f.dir / "scene.json").string()).obstacles) {
+    const Aabb b = bounds(o);
+    EXPECT_TRUE(b.min.x() > x0 && b.max.x() < x1 && b.min.y() > y0 && b.max.y() < y1) << o.name;
+  }
+  const YAML::Node custom = YAML::LoadFile((bundle / "custom_config.yaml").string());
+  EXPECT_FALSE(custom["mrs_uav_trackers"]["mpc_tracker"]["collision_avoidance"]["enabled"].as<bool>());
+}
+
 void checkBundle(const Flight& f, const fs::path& bundle, const std::string& profile, double dt) {
   const double rate = mrsProfile(profile).heading_rate;
   std::ostringstream mapping, spawn;
@@ -91,7 +148,13 @@ void checkBundle(const Flight& f, const fs::path& bundle, const std::string& pro
   EXPECT_NE(test::readText(bundle / "mapping.yaml").find(mapping.str()), std::string::npos);
   EXPECT_EQ(test::readText(bundle / "spawn.csv"), spawn.str());
   EXPECT_TRUE(fs::is_regular_file(bundle / "README.md"));
-  EXPECT_TRUE(fs::is_regular_file(bundle / "trajectories.yaml"));
+  // No "-0.0000": a heading or coordinate that rounds to zero is written as 0.
+  for (const auto& e : fs::recursive_directory_iterator(bundle))
+    if (e.is_regular_file()) {
+      EXPECT_EQ(test::readText(e.path()).find("-0.0000"), std::string::npos) << e.path();
+    }
+  checkLoaderConfigs(bundle, f.followers.size(), dt);
+  checkWorldAndTracker(f, bundle);
 }
 
 TEST(CliExportMrs, CorridorAndRotationManeuverBundles) {
@@ -111,6 +174,11 @@ TEST(CliExportMrs, CorridorAndRotationManeuverBundles) {
                 0)
           << out;
       EXPECT_NE(out.find("worst sample uav"), std::string::npos) << out;
+      // The shipped scenarios' robots (0.15 m) are smaller than an X500 (0.377 m): said on
+      // stderr and in the README.
+      EXPECT_NE(out.find("robot radius 0.15 m is below the MRS X500's 0.377 m"), std::string::npos) << out;
+      EXPECT_NE(test::readText(bundle / "README.md").find("WARNING: the robots are smaller than the UAV"),
+                std::string::npos);
       checkBundle(f, bundle, profile, dt);
     }
   }
