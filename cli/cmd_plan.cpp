@@ -12,6 +12,7 @@
 #include "vleader/planner/initial_trajectory.hpp"
 #include "vleader/planner/leader_planner.hpp"
 #include "vleader/scenarios/scenario_loader.hpp"
+#include "vleader/scenarios/scenario_provenance.hpp"
 #include "vleader/results/metrics_file.hpp"
 #include "vleader/results/mrs_trajectory_file.hpp"
 #include "vleader/results/result_directory.hpp"
@@ -79,7 +80,7 @@ int runPlan(const std::string& scenario_path, const std::string& out_dir, bool f
   fs::create_directories(out_dir);
   ResultDirectory out(out_dir);
   writeTrajectoryCsv(out.file("trajectory.csv"), rows);
-  writeSceneJson(out.file("scene.json"), sceneFile(s, {}));
+  writeSceneJson(out.file("scene.json"), sceneFile(s, {}), scenarioProvenance(s));
   PlanMetrics m;
   m.plan = planOutcome(s, plan);
   m.initial = planOutcome(s, before);
@@ -91,7 +92,7 @@ int runPlan(const std::string& scenario_path, const std::string& out_dir, bool f
   m.iterations = plan.summary.iterations;
   m.message = plan.summary.message;
   m.leader_solve_ms = SolveTimes::of({plan.summary.solve_ms});
-  writeMetricsJson(out.file("metrics.json"), m);
+  writeMetricsJson(out.file("metrics.json"), m, scenarioProvenance(s));
   const std::string& status = m.status;
   writeMrsTrajectory(out.file("mrs/leader.txt"), rows, "leader");
   out.removeStale();

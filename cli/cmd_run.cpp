@@ -21,6 +21,7 @@
 #include "vleader/results/trajectory_file.hpp"
 #include "vleader/scenarios/scenario_loader.hpp"
 #include "vleader/scenarios/scenario_flight.hpp"
+#include "vleader/scenarios/scenario_provenance.hpp"
 
 namespace vleader::cli {
 namespace {
@@ -37,11 +38,12 @@ int runFlight(const std::string& scenario_path, const std::string& out_dir, bool
   std::filesystem::create_directories(out_dir);
   ResultDirectory out(out_dir);
   writeTrajectoryCsv(out.file("trajectory.csv"), r.rows);
-  writeSceneJson(out.file("scene.json"), sceneFile(s, r.discovered_at));
-  writeEventsJson(out.file("events.json"), r.events);
+  const Provenance provenance = scenarioProvenance(s);
+  writeSceneJson(out.file("scene.json"), sceneFile(s, r.discovered_at), provenance);
+  writeEventsJson(out.file("events.json"), r.events, provenance);
   writeObjectivesCsv(out.file("objectives.csv"), r.objectives);
   const FlightMetrics m = scenarioFlightMetrics(s, r);
-  writeMetricsJson(out.file("metrics.json"), m);
+  writeMetricsJson(out.file("metrics.json"), m, provenance);
   for (int i = 0; i <= static_cast<int>(r.follower_max_deviation.size()); ++i)
     writeMrsTrajectory(out.file("mrs/" + robotName(i) + ".txt"), r.rows, robotName(i));
   out.removeStale();

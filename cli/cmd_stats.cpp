@@ -14,6 +14,7 @@
 #include "vleader/common/input_error.hpp"
 #include "vleader/planner/leader_planner.hpp"
 #include "vleader/scenarios/scenario_loader.hpp"
+#include "vleader/scenarios/scenario_provenance.hpp"
 #include "vleader/scenarios/statistics.hpp"
 #include "vleader/render/stats_figures.hpp"
 #include "vleader/scenarios/statistics_batch.hpp"
@@ -145,6 +146,8 @@ int runStats(const StatsArgs& a, const GlobalOptions& g) {
   b.weights = o.weights;
   b.seed = o.seed;
   b.shard = o.shard;
+  b.provenance = scenarioProvenance(s);
+  b.provenance.seed = o.seed;
 
   const std::string dir = a.out;
   checkOutputDirectory(dir);

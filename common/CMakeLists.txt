@@ -1,3 +1,5 @@
 vleader_module(NAME common DEPS Eigen3::Eigen)
-target_compile_definitions(vleader_common PUBLIC VLEADER_VERSION="${PROJECT_VERSION}"
-  VLEADER_SOURCE_DIR="${VLEADER_SOURCE_DIR}")
+# The version is compiled into one file (vleaderVersion()), so no consumer of the installed
+# headers sees a build-time macro.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/version.cpp PROPERTIES
+  COMPILE_DEFINITIONS VLEADER_VERSION="${PROJECT_VERSION}")

@@ -55,6 +55,10 @@ vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/unit/scenarios test_scenarios vl
 vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/unit/render test_render vleader::render)
 vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/unit/importers test_importers vleader::importers)
 vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/integration test_integration ${_all})
+# The tests read the YAML files vleader writes for other programs (the MRS bundle's configs) and
+# edit scenarios key by key (the schema test) with a real YAML parser.
+find_package(yaml-cpp 0.7 REQUIRED)
+target_link_libraries(test_integration PRIVATE yaml-cpp)
 vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/golden test_golden ${_all})
 # Seeded hostile variants of every shipped scenario and map through the loader and the binary
 # (label `fuzz`, docs/scenario-format.md "Hostile input").
@@ -76,3 +80,12 @@ set_tests_properties(SlurmStats.ArrayBatchMatchesTheLocalBatch PROPERTIES LABELS
 add_test(NAME Outputs.MatchTheRecordedDigests
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/outputs/output_digest_test.sh $<TARGET_FILE:vleader> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Outputs.MatchTheRecordedDigests PROPERTIES LABELS outputs SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# The install tree as a user gets it (label `install`): `cmake --install` into a temporary prefix,
+# a consumer project built with find_package(vleader), the installed program finding its
+# scenarios relative to itself; and the Debian package that `cpack -G DEB` builds.
+add_test(NAME Install.ConsumerProjectAndInstalledScenarios
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+add_test(NAME Install.DebianPackageBuilds COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/package_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(Install.ConsumerProjectAndInstalledScenarios Install.DebianPackageBuilds PROPERTIES
+  LABELS install TIMEOUT 900)

@@ -1,11 +1,11 @@
-// SHA-256 (FIPS 180-4) so the map file can record which source file it came from without
-// another dependency.
+// SHA-256 (FIPS 180-4): a map file records which source file it came from, a result file which
+// scenario file made it, without another dependency.
 
 #include <cstdint>
 #include <cstdio>
 #include <string>
 
-#include "vleader/importers/mesh_import.hpp"
+#include "vleader/common/sha256.hpp"
 
 namespace vleader {
 

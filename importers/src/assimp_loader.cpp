@@ -12,6 +12,7 @@
 #include <regex>
 
 #include "triangle_soup.hpp"
+#include "vleader/common/sha256.hpp"
 #include "vleader/common/atomic_file.hpp"
 #include "vleader/common/input_error.hpp"
 #include "vleader/importers/mesh_import.hpp"

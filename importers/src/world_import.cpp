@@ -3,6 +3,7 @@
 // the whole world loads without error, and real worlds carry errors that do not concern geometry
 // (a link's invalid inertia), which would otherwise leave every pose unresolved.
 
+#include "vleader/common/sha256.hpp"
 #include "vleader/importers/world_import.hpp"
 
 #include <sdf/Box.hh>

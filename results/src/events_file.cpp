@@ -1,6 +1,7 @@
 #include "vleader/results/events_file.hpp"
 
 #include "json_reader.hpp"
+#include "provenance_json.hpp"
 
 namespace vleader {
 
@@ -92,17 +93,22 @@ bool operator==(const Event& a, const Event& b) {
          a.distance == b.distance && a.bound == b.bound && a.duration == b.duration;
 }
 
-void writeEventsJson(const std::string& path, const std::vector<Event>& events) {
+void writeEventsJson(const std::string& path, const std::vector<Event>& events, const Provenance& p) {
   json ev = json::array();
   for (const auto& e : events) ev.push_back(eventJson(e));
-  writeJsonFile(path, json{{"events", ev}});
+  json j{{"events", ev}};
+  addProvenance(j, p);
+  writeJsonFile(path, j);
 }
 
 std::vector<Event> readEventsJson(const std::string& path) {
   const json j = parseJsonFile(path);
   const JsonReader in{path};
   const json* arr = &j;
-  if (j.is_object()) arr = &in.member(j, "events", "");
+  if (j.is_object()) {
+    checkFormatVersion(j, path);
+    arr = &in.member(j, "events", "");
+  }
   if (!arr->is_array()) in.fail("expected an array", "events");
   std::vector<Event> out;
   for (std::size_t i = 0; i < arr->size(); ++i)

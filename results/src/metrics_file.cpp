@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "json_reader.hpp"
+#include "provenance_json.hpp"
 #include "vleader/results/robot_name.hpp"
 
 namespace vleader {
@@ -196,7 +197,7 @@ bool operator==(const PlanMetrics& a, const PlanMetrics& b) {
          a.leader_solve_ms == b.leader_solve_ms;
 }
 
-void writeMetricsJson(const std::string& path, const FlightMetrics& m) {
+void writeMetricsJson(const std::string& path, const FlightMetrics& m, const Provenance& p) {
   json j;
   putFields(j, m, flightFields());
   json per_follower = json::object();
@@ -206,10 +207,11 @@ void writeMetricsJson(const std::string& path, const FlightMetrics& m) {
   j["leader_solve_ms"] = timesJson(m.leader_solve_ms);
   j["follower_solve_ms"] = timesJson(m.follower_solve_ms);
   if (!m.status_message.empty()) j["status_message"] = m.status_message;
+  addProvenance(j, p);
   writeJsonFile(path, j);
 }
 
-void writeMetricsJson(const std::string& path, const PlanMetrics& m) {
+void writeMetricsJson(const std::string& path, const PlanMetrics& m, const Provenance& p) {
   json j = outcomeJson(m.plan);
   putFields(j, m, planFields());
   j["leader_solve_ms"] = timesJson(m.leader_solve_ms);
@@ -218,11 +220,13 @@ void writeMetricsJson(const std::string& path, const PlanMetrics& m) {
   j["min_inter_robot_distance"] = nullptr;
   j["steps"] = 1;
   j["initial"] = outcomeJson(m.initial);
+  addProvenance(j, p);
   writeJsonFile(path, j);
 }
 
 MetricsFile readMetricsJson(const std::string& path) {
   const json j = parseJsonObjectFile(path);
+  checkFormatVersion(j, path);
   const JsonReader in{path};
   MetricsFile f;
   if (j.contains("solver_status"))

@@ -44,9 +44,15 @@ bool isWallClock(const std::string& key) {
   return name.size() > 3 && name.compare(name.size() - 3, 3, "_ms") == 0;
 }
 
+// Which vleader wrote a file is no result either (a newer vleader must reproduce an older one's
+// results); the rest of the provenance is compared (another scenario, seed or solver is another
+// experiment), but only when both files have it (files written before it existed have none).
+bool isWriter(const std::string& key) { return key == "provenance.vleader_version"; }
+bool isProvenance(const std::string& key) { return key == "provenance" || key == "format_version"; }
+
 // The first difference of two JSON values: numbers within the metric tolerance, the rest exact.
 Difference jsonDifference(const json& e, const json& a, const std::string& key, const CompareTolerances& tol) {
-  if (isWallClock(key)) return std::nullopt;
+  if (isWallClock(key) || isWriter(key)) return std::nullopt;
   if (e.is_number() && a.is_number()) {
     if (tol.metricsEqual(e.get<double>(), a.get<double>())) return std::nullopt;
     return at(key) + text(e.get<double>()) + " expected, " + text(a.get<double>()) + " actual";
@@ -63,13 +69,14 @@ Difference jsonDifference(const json& e, const json& a, const std::string& key, 
     for (const auto& item : e.items()) {
       const std::string k = childKey(key, item.key());
       if (!a.contains(item.key())) {
-        if (isWallClock(k)) continue;
+        if (isWallClock(k) || isWriter(k) || isProvenance(k)) continue;
         return k + ": missing in the actual file";
       }
       if (auto d = jsonDifference(item.value(), a[item.key()], k, tol)) return d;
     }
     for (const auto& item : a.items())
-      if (!e.contains(item.key()) && !isWallClock(childKey(key, item.key())))
+      if (!e.contains(item.key()) && !isWallClock(childKey(key, item.key())) && !isWriter(childKey(key, item.key())) &&
+          !isProvenance(childKey(key, item.key())))
         return childKey(key, item.key()) + ": only in the actual file";
   }
   return std::nullopt;

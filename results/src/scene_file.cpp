@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "json_reader.hpp"
+#include "provenance_json.hpp"
 
 namespace vleader {
 
@@ -80,7 +81,7 @@ std::vector<Obstacle> obstaclesAsFlown(const std::vector<Obstacle>& obstacles,
   return out;
 }
 
-void writeSceneJson(const std::string& path, const SceneFile& s) {
+void writeSceneJson(const std::string& path, const SceneFile& s, const Provenance& p) {
   json obs = json::array();
   for (const auto& o : s.obstacles) obs.push_back(obstacleJson(o));
   json j;
@@ -92,11 +93,13 @@ void writeSceneJson(const std::string& path, const SceneFile& s) {
   j["goal"] = s.goal ? toJson(*s.goal) : json(nullptr);
   j["goal_tolerance"] = s.goal_tolerance ? json(*s.goal_tolerance) : json(nullptr);
   j["scenario"] = s.scenario;
+  addProvenance(j, p);
   writeJsonFile(path, j);
 }
 
 SceneFile readSceneJson(const std::string& path) {
   const json j = parseJsonObjectFile(path);
+  checkFormatVersion(j, path);
   const JsonReader in{path};
   SceneFile s;
   const json& obs = in.member(j, "obstacles", "");

@@ -3,6 +3,7 @@
 #include <cstdlib>
 
 #include "json_reader.hpp"
+#include "provenance_json.hpp"
 #include "vleader/common/input_error.hpp"
 #include "vleader/results/stats_runs_file.hpp"
 
@@ -42,17 +43,21 @@ bool StatsBatch::sameBatch(const StatsBatch& o) const {
 void writeBatchJson(const std::string& path, const StatsBatch& b) {
   json w = json::array();
   for (double x : b.weights) w.push_back(formatWeight(x));
-  writeJsonFile(path, {{"scenario", b.scenario},
-                       {"runs", b.runs},
-                       {"weights", w},
-                       {"seed", b.seed},
-                       {"shard", std::to_string(b.shard.index) + "/" + std::to_string(b.shard.count)}});
+  json j{{"scenario", b.scenario},
+         {"runs", b.runs},
+         {"weights", w},
+         {"seed", b.seed},
+         {"shard", std::to_string(b.shard.index) + "/" + std::to_string(b.shard.count)}};
+  addProvenance(j, b.provenance);
+  writeJsonFile(path, j);
 }
 
 StatsBatch readBatchJson(const std::string& path) {
   const json j = parseJsonObjectFile(path, "not a stats batch file: expected a JSON object");
   const JsonReader in{path};
   StatsBatch b;
+  if (j.contains("provenance")) b.provenance = provenanceOf(j, path);  // absent in older batches
+  checkFormatVersion(j, path);
   b.scenario = in.string(j, "scenario", "");
   b.runs = static_cast<int>(in.integer(j, "runs", ""));
   const json& w = in.member(j, "weights", "");

@@ -24,6 +24,7 @@
 #include "vleader/common/atomic_file.hpp"
 #include "vleader/common/input_error.hpp"
 #include "vleader/common/constants.hpp"
+#include "vleader/common/sha256.hpp"
 #include "vleader/scene/obstacle_geometry.hpp"
 #include "vleader/scenarios/statistics.hpp"
 
@@ -44,6 +45,7 @@ constexpr double kMaxRate = 100.0;      // [rad/s], [rad/s^2]
 constexpr double kMaxWeight = 1e9;      // objective weights and penalty factors
 constexpr long long kMaxSimulationSteps = 20000;  // simulation.max_time / planner.dt
 constexpr size_t kMaxFollowers = 100;
+constexpr int kFormatVersion = kScenarioFormatVersion;
 constexpr size_t kMaxObstacles = 100000;  // per obstacle list
 // yaml-cpp's parser refuses lists or mappings nested deeper than this (its depth guard of 2000
 // counts four steps a flow level), rather than overflow the stack.
@@ -532,13 +534,25 @@ std::vector<Obstacle> finishObstacles(std::vector<ReadObstacle> all) {
   return out;
 }
 
+/// `format_version: N` (optional): the file's format major version; a newer one than this
+/// vleader reads is refused at that line (its keys may mean something this loader does not know).
+void checkFormatVersion(const Mapping& top, const char* what) {
+  int version = kFormatVersion;
+  top.integer("format_version", version, 1, 1000000);
+  if (version > kFormatVersion)
+    top.failAt("format_version", std::string("this ") + what + " file has format version " + std::to_string(version) +
+                                     "; this vleader reads version " + std::to_string(kFormatVersion) +
+                                     " and older: use a newer vleader");
+}
+
 /// A map file (written by hand or by `vleader import`).
 std::vector<ReadObstacle> readMapFile(const std::string& path, const Source* includer,
                                       const std::string& include_key, const YAML::Mark& include_mark) {
   const std::string text = readFile(path, path, include_key, include_mark, includer);
   Source src{path, fs::path(path).parent_path(), &text};
   const YAML::Node root = parseText(text, src);
-  const Mapping m(topLevel(root, src), {"name", "description", "obstacles", "source", "options"});
+  const Mapping m(topLevel(root, src), mapKeys());
+  checkFormatVersion(m, "map");
   std::string ignored;
   m.string("name", ignored);
   m.string("description", ignored);
@@ -939,10 +953,8 @@ void readStartAndGoal(const Mapping& top, const Source& src, Scenario& s) {
 }
 
 Scenario readScenario(const YAML::Node& root, const Source& src, const std::string& default_name) {
-  const Mapping top(
-      topLevel(root, src),
-      {"name", "description", "map", "start", "goal", "formation", "robot_radius", "safety_distance",
-       "min_separation", "limits", "planner", "follower", "initial", "simulation", "render", "statistics"});
+  const Mapping top(topLevel(root, src), scenarioKeys());
+  checkFormatVersion(top, "scenario");
   Scenario s;
   s.name = default_name;
   s.source_file = src.file;
@@ -1004,16 +1016,34 @@ std::string stemOf(const std::string& path) {
 
 }  // namespace
 
+const std::vector<std::string>& scenarioKeys() {
+  static const std::vector<std::string> keys = {
+      "format_version", "name",   "description", "map",     "start",   "goal",       "formation", "robot_radius",
+      "safety_distance", "min_separation", "limits", "planner", "follower", "initial", "simulation", "render",
+      "statistics"};
+  return keys;
+}
+
+const std::vector<std::string>& mapKeys() {
+  static const std::vector<std::string> keys = {"format_version", "name", "description", "obstacles", "source",
+                                                "options"};
+  return keys;
+}
+
 Scenario loadScenarioFromString(const std::string& yaml, const std::string& name_for_errors,
                                 const std::string& base_dir) {
   const Source src{name_for_errors, fs::path(base_dir.empty() ? "." : base_dir), &yaml};
-  return readScenario(parseText(yaml, src), src, stemOf(name_for_errors));
+  Scenario s = readScenario(parseText(yaml, src), src, stemOf(name_for_errors));
+  s.sha256 = sha256Hex(yaml);
+  return s;
 }
 
 Scenario loadScenario(const std::string& path) {
   const std::string text = readFile(path, path, "", YAML::Mark::null_mark(), nullptr);
   const Source src{path, fs::path(path).parent_path(), &text};
-  return readScenario(parseText(text, src), src, stemOf(path));
+  Scenario s = readScenario(parseText(text, src), src, stemOf(path));
+  s.sha256 = sha256Hex(text);
+  return s;
 }
 
 std::vector<Obstacle> loadMap(const std::string& path) {

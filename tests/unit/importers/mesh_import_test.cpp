@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "vleader/common/sha256.hpp"
 #include "vleader/common/input_error.hpp"
 #include "vleader/importers/mesh_import.hpp"
 

@@ -11,6 +11,7 @@
 #include "vleader/results/metrics_file.hpp"
 #include "vleader/results/mrs_trajectory_file.hpp"
 #include "vleader/results/objectives_file.hpp"
+#include "vleader/results/provenance.hpp"
 #include "vleader/results/robot_name.hpp"
 #include "vleader/results/scene_file.hpp"
 #include "vleader/results/trajectory_file.hpp"
@@ -21,6 +22,16 @@ using namespace vleader;
 namespace {
 
 using RoundTrip = ResultsDir;
+
+Provenance provenance() {
+  Provenance p;
+  p.vleader_version = "9.8.7";
+  p.scenario_sha256 = std::string(64, 'a');
+  p.seed = 42;
+  p.leader_solver = "sqp";
+  p.follower_solver = "slsqp";
+  return p;
+}
 
 TrajectoryRow row(double t, const std::string& robot, double x) {
   TrajectoryRow r;
@@ -86,7 +97,7 @@ TEST_F(RoundTrip, MrsTrajectory) {
 TEST_F(RoundTrip, SceneCylinder) {
   SceneFile s;
   s.obstacles.push_back(makeCylinder("post", {1, 2, 1.5}, 0.25, 3.0));
-  writeSceneJson(path("scene.json"), s);
+  writeSceneJson(path("scene.json"), s, provenance());
   const SceneFile r = readSceneJson(path("scene.json"));
   ASSERT_EQ(r.obstacles.size(), 1u);
   EXPECT_EQ(r.obstacles[0].shape, ObstacleShape::Cylinder);
@@ -107,7 +118,7 @@ TEST_F(RoundTrip, Scene) {
   s.start = Eigen::Vector3d(0, 0, 1.5);
   s.goal = Eigen::Vector3d(8, 8, 1.5);
   s.goal_tolerance = 0.25;
-  writeSceneJson(path("scene.json"), s);
+  writeSceneJson(path("scene.json"), s, provenance());
   const SceneFile r = readSceneJson(path("scene.json"));
   EXPECT_EQ(r.scenario, s.scenario);
   ASSERT_EQ(r.obstacles.size(), 2u);
@@ -163,7 +174,7 @@ TEST_F(RoundTrip, Events) {
   f.robot = "f1";
   const std::vector<Event> events = {m, d, dev, brk, event(EventType::Replan, 5.5), f,
                                      event(EventType::SolverFailure, 7)};
-  writeEventsJson(path("events.json"), events);
+  writeEventsJson(path("events.json"), events, provenance());
   EXPECT_EQ(readEventsJson(path("events.json")), events);
   for (const Event& e : events) EXPECT_EQ(eventTypeFromName(toString(e.type)), e.type);
   EXPECT_FALSE(eventTypeFromName("landing"));
@@ -174,12 +185,14 @@ TEST_F(RoundTrip, EventsJsonSpelling) {
   d.obstacle = "pillar";
   Event f = event(EventType::SolverFailure, 6);
   f.robot = "f3";
-  writeEventsJson(path("events.json"), {d, f});
+  writeEventsJson(path("events.json"), {d, f}, provenance());
   // Only the fields of its type, sorted keys, two-space indentation (docs/outputs.md).
   EXPECT_EQ(readText("events.json"),
             "{\n  \"events\": [\n    {\n      \"obstacle\": \"pillar\",\n      \"t\": 4.0,\n      \"type\": "
             "\"discovery\"\n    },\n    {\n      \"robot\": \"f3\",\n      \"t\": 6.0,\n      \"type\": "
-            "\"solver_failure\"\n    }\n  ]\n}\n");
+            "\"solver_failure\"\n    }\n  ],\n  \"format_version\": 1,\n  \"provenance\": {\n    "
+            "\"scenario_sha256\": \"" + std::string(64, 'a') + "\",\n    \"seed\": 42,\n    \"solvers\": {\n      "
+            "\"follower\": \"slsqp\",\n      \"leader\": \"sqp\"\n    },\n    \"vleader_version\": \"9.8.7\"\n  }\n}\n");
 }
 
 TEST_F(RoundTrip, Objectives) {
@@ -210,7 +223,7 @@ TEST_F(RoundTrip, FlightMetrics) {
   m.follower_fallbacks = 2;
   m.safety_distance = 0.2;
   m.min_separation = 0.3;
-  writeMetricsJson(path("metrics.json"), m);
+  writeMetricsJson(path("metrics.json"), m, provenance());
   const MetricsFile f = readMetricsJson(path("metrics.json"));
   ASSERT_TRUE(f.flight);
   EXPECT_FALSE(f.plan);
@@ -231,12 +244,48 @@ TEST_F(RoundTrip, PlanMetrics) {
   m.iterations = 200;
   m.message = "iteration cap";
   m.leader_solve_ms = SolveTimes::of({42.5});
-  writeMetricsJson(path("metrics.json"), m);
+  writeMetricsJson(path("metrics.json"), m, provenance());
   const MetricsFile f = readMetricsJson(path("metrics.json"));
   ASSERT_TRUE(f.plan);
   EXPECT_EQ(*f.plan, m);
   EXPECT_EQ(f.minObstacleDistance(), 0.75);
   EXPECT_NE(readText("metrics.json").find("\"follower_solve_ms\": null"), std::string::npos);
+}
+
+// Every JSON writer records the provenance as given, and its format version; an empty version
+// is the running program's.
+TEST_F(RoundTrip, ProvenanceOfEveryJsonFile) {
+  writeSceneJson(path("scene.json"), SceneFile{}, provenance());
+  writeEventsJson(path("events.json"), {}, provenance());
+  writeMetricsJson(path("metrics.json"), FlightMetrics{}, provenance());
+  writeMetricsJson(path("plan.json"), PlanMetrics{}, provenance());
+  for (const char* f : {"scene.json", "events.json", "metrics.json", "plan.json"}) {
+    EXPECT_EQ(readProvenance(path(f)), provenance()) << f;
+    EXPECT_NE(readText(f).find("\"format_version\": 1,"), std::string::npos) << f;
+  }
+  Provenance p = provenance();
+  p.vleader_version.clear();
+  writeEventsJson(path("events.json"), {}, p);
+  EXPECT_FALSE(readProvenance(path("events.json")).vleader_version.empty());
+}
+
+// A file of a newer format is refused, naming the file and the key; one without the key (written
+// before it existed) is read.
+TEST_F(RoundTrip, NewerFormatVersionIsRefused) {
+  const std::string f = path("metrics.json");
+  writeMetricsJson(f, FlightMetrics{}, provenance());
+  std::string text = readText(f);
+  text.replace(text.find("\"format_version\": 1"), 19, "\"format_version\": 2");
+  std::ofstream(f) << text;
+  try {
+    readMetricsJson(f);
+    FAIL() << "a newer format was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("format_version"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(f), std::string::npos) << e.what();
+  }
+  std::ofstream(path("events.json")) << "{\"events\": []}\n";
+  EXPECT_TRUE(readEventsJson(path("events.json")).empty());
 }
 
 TEST(RobotName, NamesAndOrder) {

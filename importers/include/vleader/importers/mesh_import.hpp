@@ -112,7 +112,4 @@ std::string mapYaml(const ImportResult& result, const ImportOptions& options, co
 double worstUncoveredDistance(const std::vector<Eigen::Vector3d>& points,
                               const std::vector<Obstacle>& obstacles, Eigen::Vector3d* worst_point = nullptr);
 
-/// SHA-256 of a byte string as 64 lower-case hex digits.
-std::string sha256Hex(const std::string& bytes);
-
 }  // namespace vleader

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "vleader/results/provenance.hpp"
+
 namespace vleader {
 
 /// The kinds of events; the file spells them as toString() gives.
@@ -45,7 +47,7 @@ struct Event {
 
 bool operator==(const Event& a, const Event& b);
 
-void writeEventsJson(const std::string& path, const std::vector<Event>& events);
+void writeEventsJson(const std::string& path, const std::vector<Event>& events, const Provenance& p);
 
 /// Accepts the object form and a bare array. Throws InputError naming the file and the key path
 /// ("events[2].center") of a missing or bad field, or an unknown type.

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "vleader/results/provenance.hpp"
+
 namespace vleader {
 
 /// {median, p95, max} of a command's solve times [ms].
@@ -75,8 +77,9 @@ bool operator==(const FlightMetrics& a, const FlightMetrics& b);
 bool operator==(const PlanOutcome& a, const PlanOutcome& b);
 bool operator==(const PlanMetrics& a, const PlanMetrics& b);
 
-void writeMetricsJson(const std::string& path, const FlightMetrics& m);
-void writeMetricsJson(const std::string& path, const PlanMetrics& m);
+/// Both write `format_version` and `provenance` (provenance.hpp) beside the metrics.
+void writeMetricsJson(const std::string& path, const FlightMetrics& m, const Provenance& p);
+void writeMetricsJson(const std::string& path, const PlanMetrics& m, const Provenance& p);
 
 /// Throws InputError naming the file and the key path of a missing or bad value.
 MetricsFile readMetricsJson(const std::string& path);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "vleader/results/provenance.hpp"
 #include "vleader/scene/obstacle.hpp"
 
 namespace vleader {
@@ -30,7 +31,7 @@ struct SceneFile {
 std::vector<Obstacle> obstaclesAsFlown(const std::vector<Obstacle>& obstacles,
                                        const std::vector<double>& discovered_at);
 
-void writeSceneJson(const std::string& path, const SceneFile& scene);
+void writeSceneJson(const std::string& path, const SceneFile& scene, const Provenance& p);
 
 /// Throws InputError naming the file and the key path of a bad value (line: of a JSON syntax error).
 SceneFile readSceneJson(const std::string& path);

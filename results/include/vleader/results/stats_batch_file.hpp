@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "vleader/results/provenance.hpp"
+
 namespace vleader {
 
 /// A slice of a batch: the runs with index % count == index - 1 (index is 1-based, as Slurm's
@@ -25,6 +27,7 @@ struct StatsBatch {
   std::vector<double> weights;  ///< written as formatWeight strings
   std::uint64_t seed = 1;
   StatsShard shard;
+  Provenance provenance;  ///< written with batch.json; not part of sameBatch
 
   /// The same batch apart from the shard (weights compared as written).
   bool sameBatch(const StatsBatch& o) const;

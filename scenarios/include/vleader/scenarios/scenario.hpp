@@ -87,6 +87,7 @@ struct Scenario {
   std::string name;         ///< file stem unless given
   std::string description;  ///< one line
   std::string source_file;  ///< the path it was loaded from
+  std::string sha256;       ///< of the scenario file's bytes (its text, loaded from a string)
 
   std::vector<Obstacle> obstacles;  ///< inline and included maps, in file order
 

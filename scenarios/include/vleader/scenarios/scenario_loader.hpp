@@ -8,6 +8,16 @@
 
 namespace vleader {
 
+/// The scenario and map formats' version (their optional top-level key `format_version`): a file
+/// of a newer version is refused. docs/schemas/ holds the JSON Schemas of this version.
+constexpr int kScenarioFormatVersion = 1;
+
+/// The top-level keys a scenario file may have (the loader refuses any other; the schema test
+/// checks docs/schemas/scenario.schema.json against them and the nested keys).
+const std::vector<std::string>& scenarioKeys();
+/// The same for a map file.
+const std::vector<std::string>& mapKeys();
+
 /// Loads a scenario file; throws InputError naming file, key path and line for any problem
 /// (unknown key, wrong type, NaN/inf, negative duration/radius/limit, min > max, no follower,
 /// duplicate obstacle name, missing include, ...).

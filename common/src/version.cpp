@@ -1,0 +1,7 @@
+#include "vleader/common/version.hpp"
+
+namespace vleader {
+
+const char* vleaderVersion() { return VLEADER_VERSION; }
+
+}  // namespace vleader
