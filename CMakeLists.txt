@@ -1,5 +1,7 @@
 cmake_minimum_required(VERSION 3.20)
-project(vleader VERSION 0.1.0 LANGUAGES CXX)
+project(vleader VERSION 0.1.0 LANGUAGES CXX
+  DESCRIPTION "Formations of quadrotors led by a dynamic virtual leader: plan, simulate, draw"
+  HOMEPAGE_URL "https://github.com/vleader/vleader")
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -24,13 +26,17 @@ if(VLEADER_SANITIZE)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 include(VleaderHelpers)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 
-# Where the shipped data lives (scenarios, fonts are looked up at run time).
+# Where the shipped data lives: an installed vleader finds its scenarios at this path relative
+# to its own binary (share/vleader/scenarios), a build tree's binary in the source tree.
 set(VLEADER_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+set(VLEADER_DATADIR ${CMAKE_INSTALL_DATADIR}/vleader)
+file(RELATIVE_PATH VLEADER_DATA_FROM_BIN /prefix/${CMAKE_INSTALL_BINDIR} /prefix/${VLEADER_DATADIR})
 
 add_subdirectory(common)
 add_subdirectory(scene)
@@ -40,6 +46,8 @@ add_subdirectory(scenarios)
 add_subdirectory(render)
 add_subdirectory(importers)
 add_subdirectory(cli)
+
+include(VleaderInstall)
 
 if(VLEADER_BUILD_TESTS)
   enable_testing()

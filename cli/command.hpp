@@ -46,7 +46,8 @@ struct CommandRegistrar {
 /// Prints a message to stderr unless quiet.
 void info(const GlobalOptions& g, const std::string& message);
 
-/// Directory holding the built-in scenarios: $VLEADER_SCENARIOS, else the source tree's.
+/// Directory holding the built-in scenarios: share/vleader/scenarios relative to an installed
+/// program, else the source tree's (a build tree's program).
 std::string scenariosDir();
 
 }  // namespace vleader::cli

@@ -3,12 +3,14 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cstdlib>
+#include <filesystem>
 #include <iostream>
+#include <system_error>
 #include <vector>
 
 #include "command.hpp"
 #include "vleader/common/exit_code.hpp"
+#include "vleader/common/version.hpp"
 
 namespace vleader::cli {
 
@@ -24,8 +26,16 @@ void info(const GlobalOptions& g, const std::string& message) {
 }
 
 std::string scenariosDir() {
-  if (const char* env = std::getenv("VLEADER_SCENARIOS")) return env;
-  return std::string(VLEADER_SOURCE_DIR) + "/scenarios";
+  namespace fs = std::filesystem;
+  // An installed program: <prefix>/bin/vleader beside <prefix>/share/vleader/scenarios, wherever
+  // the prefix was moved (the .deb, `cmake --install --prefix`).
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path installed = (self.parent_path() / VLEADER_DATA_FROM_BIN / "scenarios").lexically_normal();
+    if (fs::is_directory(installed, ec)) return installed.string();
+  }
+  return std::string(VLEADER_SOURCE_DIR) + "/scenarios";  // a build tree's program
 }
 
 }  // namespace vleader::cli
@@ -33,7 +43,7 @@ std::string scenariosDir() {
 int main(int argc, char** argv) {
   using namespace vleader::cli;
   CLI::App app{"vleader: formations of quadrotors led by a dynamic virtual leader (plan, simulate, draw)"};
-  app.set_version_flag("--version", std::string("vleader ") + VLEADER_VERSION);
+  app.set_version_flag("--version", std::string("vleader ") + vleader::vleaderVersion());
   app.require_subcommand(1);
   GlobalOptions g;
   bool verbose = false, quiet = false;

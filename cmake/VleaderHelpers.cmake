@@ -15,10 +15,15 @@ function(vleader_module)
   endif()
   add_library(vleader_${M_NAME} STATIC ${_src})
   add_library(vleader::${M_NAME} ALIAS vleader_${M_NAME})
+  # Installed as vleader::${M_NAME} too (vleaderConfig.cmake), its headers under include/vleader/.
+  set_target_properties(vleader_${M_NAME} PROPERTIES EXPORT_NAME ${M_NAME} OUTPUT_NAME vleader_${M_NAME})
   target_include_directories(vleader_${M_NAME}
-    PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+    PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(vleader_${M_NAME} PUBLIC ${M_DEPS} PRIVATE ${M_PRIVATE_DEPS})
   set_target_properties(vleader_${M_NAME} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   vleader_warnings(vleader_${M_NAME})
+  install(TARGETS vleader_${M_NAME} EXPORT vleaderTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endfunction()
