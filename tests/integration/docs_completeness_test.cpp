@@ -100,10 +100,22 @@ TEST_F(OutputsDoc, EverySceneKeyAndCsvHeaderIsDocumented) {
 // The statistics batch's files: its CSV headers and batch.json's keys.
 TEST_F(OutputsDoc, EveryStatsColumnAndBatchKeyIsDocumented) {
   ASSERT_EQ(stats_rc_, 0);
-  for (const char* csv : {"runs.csv", "timing.csv", "table.csv"}) {
+  for (const char* csv : {"runs.csv", "timing.csv"}) {
     const std::string header = firstLine(dir_ / "stats" / csv);
     EXPECT_NE(doc_.find("`" + header + "`"), std::string::npos) << csv << " header " << header;
   }
+  // table.csv: one column per weight after `quantity`, one row per documented quantity.
+  EXPECT_EQ(firstLine(dir_ / "stats" / "table.csv"), "quantity,0");
+  EXPECT_NE(doc_.find("`quantity,<weight>,…`"), std::string::npos);
+  std::ifstream table(dir_ / "stats" / "table.csv");
+  std::string line;
+  std::getline(table, line);
+  int rows = 0;
+  while (std::getline(table, line)) {
+    EXPECT_TRUE(documented(line.substr(0, line.find(',')))) << "table.csv row " << line;
+    ++rows;
+  }
+  EXPECT_GE(rows, 9);
   const auto batch = readJson(dir_ / "stats" / "batch.json");
   for (const auto& item : batch.items()) EXPECT_TRUE(documented(item.key())) << "batch.json: " << item.key();
 }

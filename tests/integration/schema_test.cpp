@@ -177,7 +177,7 @@ TEST(Schema, ScenarioKeysAgreeWithTheLoader) {
            {"planner", "weights"}, {"planner", "rotation_penalty"}, {"follower", "weights"},
            {"statistics", "region"}, {"statistics", "size"}, {"statistics", "near_distance"}})
     probe(section + "." + sub, [section = section, sub = sub](YAML::Node d) {
-      if (!d[section][sub]) d[section][sub] = YAML::Load("{min: [1, 1, 1], max: [2, 2, 2]}");
+      if (!d[section][sub]) d[section][sub] = YAML::Node(YAML::NodeType::Map);  // keys are checked first
       return d[section][sub];
     });
   probe("formation.followers[]", [](YAML::Node d) { return d["formation"]["followers"][0]; });
