@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "json_reader.hpp"
+#include "provenance_json.hpp"
 
 namespace vleader {
 
@@ -80,7 +81,7 @@ std::vector<Obstacle> obstaclesAsFlown(const std::vector<Obstacle>& obstacles,
   return out;
 }
 
-void writeSceneJson(const std::string& path, const SceneFile& s) {
+void writeSceneJson(const std::string& path, const SceneFile& s, const Provenance& p) {
   json obs = json::array();
   for (const auto& o : s.obstacles) obs.push_back(obstacleJson(o));
   json j;
@@ -98,11 +99,13 @@ void writeSceneJson(const std::string& path, const SceneFile& s) {
                    {"views", s.render->views},
                    {"azimuth_deg", s.render->azimuth_deg},
                    {"elevation_deg", s.render->elevation_deg}};
+  addProvenance(j, p);
   writeJsonFile(path, j);
 }
 
 SceneFile readSceneJson(const std::string& path) {
   const json j = parseJsonObjectFile(path);
+  checkFormatVersion(j, path);
   const JsonReader in{path};
   SceneFile s;
   const json& obs = in.member(j, "obstacles", "");
