@@ -60,7 +60,10 @@ int runPlan(const std::string& scenario_path, const std::string& out_dir, bool f
   const FormationGeometry formation = scenarioFormation(s);
   const DistanceField known_field(obstaclesKnownAtStart(s));
   int M = 0;
-  const auto initial = scenarioInitialTrajectory(s, formation, known_field, &M);
+  AutoPathReport path;
+  const auto initial = scenarioInitialTrajectory(s, formation, known_field, &M, &path);
+  const bool automatic = s.initial.kind == InitialKind::Auto;
+  if (automatic) info(g, autoPathLine(path));
   checkInitialTrajectory(s, formation, known_field, initial);
 
   const LeaderProblemSetup setup = scenarioLeaderSetup(s, formation, field, M);
@@ -91,6 +94,7 @@ int runPlan(const std::string& scenario_path, const std::string& out_dir, bool f
   m.iterations = plan.summary.iterations;
   m.message = plan.summary.message;
   m.leader_solve_ms = SolveTimes::of({plan.summary.solve_ms});
+  if (automatic) m.initial_path_clearance = path.clearance;
   writeMetricsJson(out.file("metrics.json"), m);
   const std::string& status = m.status;
   writeMrsTrajectory(out.file("mrs/leader.txt"), rows, "leader");

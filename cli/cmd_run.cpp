@@ -30,7 +30,10 @@ int runFlight(const std::string& scenario_path, const std::string& out_dir, bool
   checkOutputDirectory(out_dir);
   Scenario s = loadScenario(scenario_path);
   applySolverOption(solver, s);
-  FlightSetup setup = scenarioFlightSetup(s);
+  AutoPathReport path;
+  FlightSetup setup = scenarioFlightSetup(s, &path);
+  const bool automatic = s.initial.kind == InitialKind::Auto;
+  if (automatic) info(g, autoPathLine(path));
   setup.threads = threads;
   const FlightResult r = flyFormation(setup);
 
@@ -40,7 +43,7 @@ int runFlight(const std::string& scenario_path, const std::string& out_dir, bool
   writeSceneJson(out.file("scene.json"), sceneFile(s, r.discovered_at));
   writeEventsJson(out.file("events.json"), r.events);
   writeObjectivesCsv(out.file("objectives.csv"), r.objectives);
-  const FlightMetrics m = scenarioFlightMetrics(s, r);
+  const FlightMetrics m = scenarioFlightMetrics(s, r, automatic ? &path : nullptr);
   writeMetricsJson(out.file("metrics.json"), m);
   for (int i = 0; i <= static_cast<int>(r.follower_max_deviation.size()); ++i)
     writeMrsTrajectory(out.file("mrs/" + robotName(i) + ".txt"), r.rows, robotName(i));

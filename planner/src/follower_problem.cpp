@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "smooth_terms.hpp"
@@ -23,11 +24,16 @@ constexpr double kMinNorm = 1e-9;    // robots closer than this: no direction fo
 constexpr int kElementVar[kFollowerVars] = {kVt, kVn, kOmega};
 
 // Row counts, in the order of the constraint vector.
+constexpr double kFarRow = 1e6;  // [m] the value of a volume row whose axis is unbounded
+
 struct Layout {
   int N = 0, K = 0, robots = 0;
-  int obstacle = 0, separation = 0, deviation = 0, accel = 0;  // first row of each block
+  int obstacle = 0, separation = 0, deviation = 0, accel = 0, volume = 0;  // first row of each block
+  int volume_rows = 0;  // 6 per element with a bounded flight volume, else 0
   int rows = 0;
 };
+
+bool boundedVolume(const FlightVolume& v) { return !(v.min.array().isInf().all() && v.max.array().isInf().all()); }
 
 Layout layoutOf(const FollowerProblemSetup& s) {
   Layout l;
@@ -38,7 +44,9 @@ Layout layoutOf(const FollowerProblemSetup& s) {
   l.separation = l.N * l.K;
   l.deviation = l.separation + l.robots * l.N;
   l.accel = l.deviation + l.N;
-  l.rows = l.accel + 6 * l.N;
+  l.volume = l.accel + 6 * l.N;
+  l.volume_rows = boundedVolume(s.flight_volume) ? 6 * l.N : 0;
+  l.rows = l.volume + l.volume_rows;
   return l;
 }
 
@@ -56,7 +64,7 @@ std::vector<ControlElement> toElements(const FollowerProblemSetup& s, const Eige
 
 // One evaluation; objective, constraints and derivatives share the sampled trajectory and the
 // distance queries (nlp.hpp). Values are written in the order of the constructor's structure:
-// obstacle rows, separation rows, deviation rows, acceleration rows.
+// obstacle rows, separation rows, deviation rows, acceleration rows, volume rows.
 class FollowerEvaluation {
  public:
   FollowerEvaluation(const FollowerProblemSetup& setup, const Eigen::VectorXd& x, bool deriv, NlpEvaluation& out)
@@ -73,7 +81,8 @@ class FollowerEvaluation {
       out.grad.setZero(n);
       // Structure size: per element j the position rows use 3(j+1) columns.
       int nnz = 0;
-      for (int j = 0; j < L_.N; ++j) nnz += (L_.K + L_.robots + 1) * kFollowerVars * (j + 1) + 6 * (j > 0 ? 2 : 1);
+      for (int j = 0; j < L_.N; ++j)
+        nnz += (L_.K + L_.robots + 1 + (L_.volume_rows > 0 ? 6 : 0)) * kFollowerVars * (j + 1) + 6 * (j > 0 ? 2 : 1);
       out.jac_values.setZero(nnz);
     }
     Jpos_.resize(3, n);
@@ -83,12 +92,14 @@ class FollowerEvaluation {
 
   void run(FollowerTerms* terms) {
     const auto& W = setup_.settings.weights;
+    if (!finiteTrajectory()) return;
     obstacleRows();
     separationRows();
     const double obstacle_term = smooth_max_.value();
     if (deriv_) out_.grad += smooth_max_.gradientScale(W.obstacle) * lse_grad_;
     const double formation = deviationRows();
     accelerationRows();
+    if (L_.volume_rows > 0) volumeRows();
     double curvature = 0.0, control = 0.0;
     controlTerms(curvature, control);
     assert(!deriv_ || jv_ == out_.jac_values.size());
@@ -103,6 +114,23 @@ class FollowerEvaluation {
   }
 
  private:
+  // A point whose trajectory is not finite (a solver's NaN step, or one that overflows) is not
+  // queried (distance queries refuse a non-finite centre): every value is NaN, which each solver
+  // backend takes as a failed evaluation (nlp.hpp), so the step fails cleanly and the follower
+  // flies its safest plan.
+  bool finiteTrajectory() {
+    bool finite = x_.allFinite();
+    for (const auto& p : traj_.poses) finite = finite && p.position.allFinite() && std::isfinite(p.yaw);
+    if (finite) return true;
+    out_.f = std::numeric_limits<double>::quiet_NaN();
+    out_.g.setConstant(std::numeric_limits<double>::quiet_NaN());
+    if (deriv_) {
+      out_.grad.setConstant(std::numeric_limits<double>::quiet_NaN());
+      out_.jac_values.setConstant(std::numeric_limits<double>::quiet_NaN());
+    }
+    return false;
+  }
+
   // d position_s / d x in follower columns (only the leading 3(j+1) columns are non-zero).
   void positionJacobian(int s, int cols) {
     for (int c = 0; c < cols; ++c)
@@ -190,6 +218,30 @@ class FollowerEvaluation {
       }
     }
     return formation;
+  }
+
+  // The flight volume (flight_volume.hpp), as the leader's volume rows: per element end and axis
+  // P_a − (min_a + radius) ≥ 0 and (max_a − radius) − P_a ≥ 0; z is linear within an element (v_n
+  // constant), so the ends hold it throughout. A bound the follower is already past (the state now)
+  // is moved to where it is: no worse than now. Unbounded axes are rows far from active.
+  void volumeRows() {
+    const FlightVolume& v = setup_.flight_volume;
+    const Eigen::Vector3d& now = setup_.start.position;
+    for (int j = 0; j < L_.N; ++j) {
+      const int s = endSample(j), cols = kFollowerVars * (j + 1);
+      if (deriv_) positionJacobian(s, cols);
+      for (int a = 0; a < 3; ++a) {
+        const double lo = std::min(v.min[a] + setup_.robot_radius, now[a]);
+        const double hi = std::max(v.max[a] - setup_.robot_radius, now[a]);
+        const double P = traj_.poses[s].position[a];
+        const int row = L_.volume + 6 * j + 2 * a;
+        out_.g[row] = std::isfinite(lo) ? P - lo : kFarRow;
+        out_.g[row + 1] = std::isfinite(hi) ? hi - P : kFarRow;
+        if (!deriv_) continue;
+        for (int side = 0; side < 2; ++side)
+          for (int c = 0; c < cols; ++c) out_.jac_values[jv_++] = (side == 0 ? 1.0 : -1.0) * Jpos_(a, c);
+      }
+    }
   }
 
   // Acceleration limits between consecutive elements (and from `current`), as the leader's
@@ -283,6 +335,7 @@ FollowerProblem::FollowerProblem(FollowerProblemSetup setup) : setup_(std::move(
         if (j > 0) structure_.emplace_back(row, kFollowerVars * (j - 1) + q);
         structure_.emplace_back(row, kFollowerVars * j + q);
       }
+  for (int r = 0; r < L.volume_rows; ++r) addRow(L.volume + r, r / 6);
 }
 
 int FollowerProblem::numVariables() const { return kFollowerVars * setup_.horizon; }

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <exception>
 #include <memory>
 #include <system_error>
@@ -434,6 +435,7 @@ LeaderProblemSetup FormationFlight::leaderSetup() const {
   ls.limits = S.limits;
   ls.robot_radius = S.robot_radius;
   ls.safety_distance = S.safety_distance;
+  ls.flight_volume = S.flight_volume;
   return ls;
 }
 
@@ -603,6 +605,7 @@ FollowerProblemSetup FormationFlight::followerSetup(int i, const FollowerReferen
   fs.robot_radius = S.robot_radius;
   fs.safety_distance = S.safety_distance + kFollowerSafetyMargin;
   fs.min_separation = S.min_separation + kFollowerSeparationMargin;
+  fs.flight_volume = S.flight_volume;
   return fs;
 }
 
@@ -725,9 +728,32 @@ FlightResult FormationFlight::finish() {
     R.final_formation_goal_distance =
         std::max(R.final_formation_goal_distance, (followers[i].pose.position - place).norm());
   }
-  if (R.status == FlightStatus::MaxTime)
-    R.status_message = "the formation did not reach the goal within the maximum time";
+  if (R.status == FlightStatus::MaxTime) R.status_message = maxTimeMessage();
   return R;
+}
+
+// How far from the goal a flight that ran out of time ended, and since when the leader came no
+// nearer to it (by more than a centimetre): a formation held off its goal (by an obstacle term, a
+// follower that cannot reach its place) shows a long stall, a slow one none.
+std::string FormationFlight::maxTimeMessage() const {
+  constexpr double kProgress = 0.01;  // [m]
+  double best = std::numeric_limits<double>::infinity(), since = 0.0;
+  for (const auto& row : R.rows) {
+    if (row.robot != "leader") continue;
+    const double d = (S.goal - row.position).norm();
+    if (d < best - kProgress) {
+      best = d;
+      since = row.t;
+    }
+  }
+  char buf[400];
+  std::snprintf(buf, sizeof buf,
+                "the formation did not reach the goal within the maximum time (%.1f s): the leader ended %.3f m from "
+                "the goal (tolerance %.3f m), the farthest follower %.3f m from its place there; the leader came no "
+                "nearer than %.3f m after t = %.1f s (stalled for %.1f s)",
+                S.max_time, R.final_leader_goal_distance, S.goal_tolerance, R.final_formation_goal_distance,
+                std::min(best, R.final_leader_goal_distance), since, t - since);
+  return buf;
 }
 
 void FormationFlight::begin() {

@@ -4,6 +4,7 @@
 // planner/: the public entry point is flyFormation (vleader/planner/formation_flight.hpp).
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "vleader/planner/follower_problem.hpp"
@@ -148,6 +149,7 @@ class FormationFlight {
   void logLeaderObjective(const LeaderTerms& lt);
   void restartPlanFromHere();
   LeaderProblemSetup leaderSetup() const;
+  std::string maxTimeMessage() const;
   void extendWindow();
   const Eigen::Vector3d& plannedGoal() const;
 

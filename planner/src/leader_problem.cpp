@@ -85,6 +85,7 @@ LeaderProblem::LeaderProblem(LeaderProblemSetup setup, const std::vector<Control
   widenRows(kept_rows, !ref_poses.empty());
   layOutRows();
   setUpFormationRows(reference);
+  setUpVolumeRows(ref_poses);
 }
 
 // Candidate obstacles from the reference trajectory's samples (all of them without one).
@@ -245,8 +246,48 @@ void LeaderProblem::setUpFormationRows(const std::vector<ControlElement>& refere
     formation_lower_[r] = std::min(nominal, ref.g[first_row + r] - kFormationSlack);
 }
 
+// Flight volume rows (flight_volume.hpp): per element, its end point's x, y and z within the
+// volume less the robot's radius (z also less the followers' heights r above or below the leader,
+// thesis 4.5: a follower flies at the leader's z + r). Thesis 5.4 keeps the formation off the
+// obstacles it knows; a roofless building has no ceiling to keep it down and a floor slab pushes the
+// whole flight up through the obstacle term, so the volume bounds the altitude as rows of their own.
+// z is linear in time within an element (v_n constant, thesis 4.3), so rows at the element ends hold
+// it everywhere; x, y are held at the ends (an arc bulges by at most v_t Δt·ωΔt/8 between them).
+// Row (j, a) = P_a(t_j) with t_j the end of element j; its Jacobian is the chain rule's through the
+// end sample (covector, applyPost). An element in the fixed horizon whose reference end already lies
+// outside (the state now) is bounded by that value: no worse than now.
+void LeaderProblem::setUpVolumeRows(const std::vector<Pose>& ref_poses) {
+  const FlightVolume& v = setup_.flight_volume;
+  const bool bounded = !(v.min.array().isInf().all() && v.max.array().isInf().all());
+  if (!bounded) return;
+  const int E = numElements(), K = setup_.settings.samples_per_element;
+  num_volume_rows_ = 3 * E;
+  const int first_row = volumeConstraintIndex();
+  double below = 0.0, above = 0.0;
+  for (const auto& o : setup_.formation.offsets) {
+    below = std::max(below, -o.r);
+    above = std::max(above, o.r);
+  }
+  const Eigen::Vector3d lo = v.min + Eigen::Vector3d(setup_.robot_radius, setup_.robot_radius, setup_.robot_radius + below);
+  const Eigen::Vector3d hi = v.max - Eigen::Vector3d(setup_.robot_radius, setup_.robot_radius, setup_.robot_radius + above);
+  volume_lower_.assign(num_volume_rows_, 0.0);
+  volume_upper_.assign(num_volume_rows_, 0.0);
+  for (int j = 0; j < E; ++j)
+    for (int a = 0; a < 3; ++a) {
+      const int r = 3 * j + a;
+      for (int c = 0; c < kElementVars * (j + 1); ++c) structure_.emplace_back(first_row + r, c);
+      volume_lower_[r] = std::isfinite(lo[a]) ? lo[a] : -kNoBound;
+      volume_upper_[r] = std::isfinite(hi[a]) ? hi[a] : kNoBound;
+      if (j < setup_.fixed_elements && !ref_poses.empty()) {
+        const double now = ref_poses[(j + 1) * K].position[a];
+        volume_lower_[r] = std::min(volume_lower_[r], now - kFormationSlack);
+        volume_upper_[r] = std::max(volume_upper_[r], now + kFormationSlack);
+      }
+    }
+}
+
 int LeaderProblem::numConstraints() const {
-  return num_obstacle_rows_ + 3 + 6 * numElements() + num_formation_rows_;
+  return num_obstacle_rows_ + 3 + 6 * numElements() + num_formation_rows_ + num_volume_rows_;
 }
 
 void LeaderProblem::bounds(Eigen::VectorXd& xl, Eigen::VectorXd& xu, Eigen::VectorXd& gl,
@@ -270,6 +311,10 @@ void LeaderProblem::bounds(Eigen::VectorXd& xl, Eigen::VectorXd& xu, Eigen::Vect
   gl.setZero(m);
   gu.setConstant(m, kNoBound);
   for (int r = 0; r < num_formation_rows_; ++r) gl[formationConstraintIndex() + r] = formation_lower_[r];
+  for (int r = 0; r < num_volume_rows_; ++r) {
+    gl[volumeConstraintIndex() + r] = volume_lower_[r];
+    gu[volumeConstraintIndex() + r] = volume_upper_[r];
+  }
   // Per axis within tol/√3: the box lies inside the tolerance ball.
   const double h = setup_.goal_tolerance / std::sqrt(3.0);
   for (int r = 0; r < 3; ++r) {
@@ -390,6 +435,25 @@ void LeaderProblem::formationRows(LeaderData& d, NlpEvaluation& out, bool deriv,
     }
     applyPost(d, j, u, row);
     for (int i = 0; i <= j; ++i) row[kElementVars * i + kAlpha] += alpha;
+  }
+}
+
+// The volume rows (setUpVolumeRows): element j's end sample, one row per axis.
+void LeaderProblem::volumeRows(const LeaderData& d, NlpEvaluation& out, bool deriv, size_t& jv) const {
+  const int K = setup_.settings.samples_per_element, first_row = volumeConstraintIndex();
+  for (int j = 0; j < numElements(); ++j) {
+    const int s = (j + 1) * K, cols = kElementVars * (j + 1);
+    for (int a = 0; a < 3; ++a) {
+      out.g[first_row + 3 * j + a] = d.chain.poses[s].position[a];
+      if (!deriv) continue;
+      double* row = out.jac_values.data() + jv;
+      std::fill(row, row + cols, 0.0);
+      double u[4] = {0.0, 0.0, 0.0, 0.0}, lam[4] = {0.0, 0.0, 0.0, 0.0};
+      lam[a] = 1.0;
+      covector(d, s, lam, u, row);
+      applyPost(d, j, u, row);
+      jv += cols;
+    }
   }
 }
 
@@ -718,7 +782,7 @@ double LeaderProblem::smoothnessTerm(const Eigen::VectorXd& x, bool deriv, NlpEv
 }
 
 // The objective (thesis 4.4, 5.3) and the constraint rows, in structure order: obstacle rows,
-// goal rows, acceleration rows, formation rows. Writes only `out`, `terms` and `d`.
+// goal rows, acceleration rows, formation rows, volume rows. Writes only `out`, `terms` and `d`.
 void LeaderProblem::evaluateImpl(const Eigen::VectorXd& x, bool deriv, NlpEvaluation& out, LeaderTerms* terms,
                                  LeaderData& d) const {
   const int E = numElements(), n = kElementVars * E;
@@ -732,6 +796,22 @@ void LeaderProblem::evaluateImpl(const Eigen::VectorXd& x, bool deriv, NlpEvalua
   if (deriv) {
     out.grad.setZero(n);
     out.jac_values.resize(static_cast<Eigen::Index>(structure_.size()));  // every entry is written
+  }
+  // A point whose samples are not finite is not queried (distance queries refuse a non-finite
+  // centre): every value NaN, which each backend takes as a failed evaluation (nlp.hpp).
+  bool finite = x.allFinite();
+  for (int s = 0; s < num_samples_ && finite; ++s)
+    finite = d.chain.poses[s].position.allFinite() && std::isfinite(d.chain.poses[s].yaw);
+  if (!finite) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    out.f = nan;
+    out.g.setConstant(nan);
+    if (deriv) {
+      out.grad.setConstant(nan);
+      out.jac_values.setConstant(nan);
+    }
+    if (terms) *terms = LeaderTerms{nan, nan, nan, nan, nan, nan, nan};
+    return;
   }
   d.row_count.assign(num_obstacle_rows_, 0);
   d.entries.resize(row_entry_begin_.back());
@@ -754,6 +834,7 @@ void LeaderProblem::evaluateImpl(const Eigen::VectorXd& x, bool deriv, NlpEvalua
   t.goal = goalRowsAndTerm(d, out, deriv, jv);
   accelerationRows(elements, out, deriv, jv);
   if (num_formation_rows_ > 0) formationRows(d, out, deriv, jv);
+  if (num_volume_rows_ > 0) volumeRows(d, out, deriv, jv);
   elementTerms(elements, deriv, out, t);
   const double smooth = smoothnessTerm(x, deriv, out);
   out.f = W.obstacle * t.obstacle + W.curvature * t.curvature + W.length * t.length + W.time * t.time +

@@ -40,20 +40,28 @@ struct Context {
   BestFeasible best;
   nlopt_opt opt = nullptr;
   // SLSQP's least-squares subproblem can break down (many nearly dependent rows) and hand back
-  // a NaN step; evaluating the problem there would throw, so the solve stops as a numerical failure.
+  // a NaN step, or a finite step whose trajectory overflows; the problem is not evaluated at a
+  // non-finite point (its distance queries refuse one) and a non-finite value is not passed on:
+  // the solve stops as a numerical failure at the last finite iterate.
   bool non_finite_iterate = false;
+  NlpEvaluation trial;
 
-  /// Evaluates at x (cached); false when x is not finite and the solve is being stopped.
+  bool stop() {
+    non_finite_iterate = true;
+    nlopt_force_stop(opt);
+    return false;
+  }
+
+  /// Evaluates at x (cached); false when x or its evaluation is not finite and the solve is being stopped.
   bool update(unsigned n, const double* x) {
     Eigen::Map<const Eigen::VectorXd> xm(x, n);
-    if (!xm.allFinite()) {
-      non_finite_iterate = true;
-      nlopt_force_stop(opt);
-      return false;
-    }
+    if (!xm.allFinite()) return stop();
     if (have && x_last.size() == static_cast<Eigen::Index>(n) && xm == x_last) return true;
+    problem->evaluate(xm, true, trial);
+    if (!std::isfinite(trial.f) || !trial.g.allFinite() || !trial.grad.allFinite() || !trial.jac_values.allFinite())
+      return stop();
     x_last = xm;
-    problem->evaluate(x_last, true, eval);
+    std::swap(eval, trial);
     have = true;
     ++evaluations;
     const auto& s = problem->jacobianStructure();
@@ -177,6 +185,7 @@ SolveSummary solveSlsqp(const NlpProblem& problem, const Eigen::VectorXd& x0,
   nlopt_set_maxtime(opt, options.max_cpu_time);
 
   double f = 0.0;
+  const std::vector<double> x_start = x;
   const nlopt_result r = nlopt_optimize(opt, x.data(), &f);
   nlopt_destroy(opt);
 
@@ -184,7 +193,12 @@ SolveSummary solveSlsqp(const NlpProblem& problem, const Eigen::VectorXd& x0,
   s.status = c.non_finite_iterate ? SolveStatus::NumericalFailure : mapStatus(r);
   s.iterations = c.evaluations;
   // After a NaN step the last point evaluated is the solver's final one.
-  if (c.non_finite_iterate && c.have) Eigen::Map<Eigen::VectorXd>(x.data(), n) = c.x_last;
+  if (c.non_finite_iterate) {
+    if (c.have)
+      Eigen::Map<Eigen::VectorXd>(x.data(), n) = c.x_last;
+    else
+      x = x_start;  // not even the first point evaluated finitely: the start, as given
+  }
   s.x = c.best.choose(problem, Eigen::Map<const Eigen::VectorXd>(x.data(), n));
   NlpEvaluation e;
   problem.evaluate(s.x, false, e);

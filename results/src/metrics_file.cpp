@@ -37,7 +37,9 @@ const Fields<FlightMetrics>& flightFields() {
        {"final_leader_goal_distance", &M::final_leader_goal_distance},
        {"final_formation_goal_distance", &M::final_formation_goal_distance},
        {"safety_distance", &M::safety_distance},
-       {"min_separation", &M::min_separation}},
+       {"min_separation", &M::min_separation},
+       {"min_altitude", &M::min_altitude},
+       {"max_altitude", &M::max_altitude}},
       {{"rotation_maneuvers", &M::rotation_maneuvers},
        {"leader_solves", &M::leader_solves},
        {"steps", &M::steps},
@@ -141,6 +143,8 @@ FlightMetrics readFlight(const JsonReader& in, const json& j) {
   FlightMetrics m;
   getFields(in, j, "", m, flightFields());
   if (const json* s = in.optional(j, "status_message")) m.status_message = in.string(*s, "status_message");
+  if (const json* c = in.optional(j, "initial_path_clearance"))
+    m.initial_path_clearance = in.number(*c, "initial_path_clearance");
   const json& dev = in.member(j, "max_deviation", "");
   if (!dev.is_object()) in.fail("expected an object", "max_deviation");
   for (int i = 1; i <= static_cast<int>(dev.size()); ++i)
@@ -155,6 +159,8 @@ PlanMetrics readPlan(const JsonReader& in, const json& j) {
   m.plan = readOutcome(in, j, "");
   m.initial = readOutcome(in, in.member(j, "initial", ""), "initial");
   getFields(in, j, "", m, planFields());
+  if (const json* c = in.optional(j, "initial_path_clearance"))
+    m.initial_path_clearance = in.number(*c, "initial_path_clearance");
   m.leader_solve_ms = readTimes(in, j, "leader_solve_ms");
   return m;
 }
@@ -183,7 +189,7 @@ bool operator==(const SolveTimes& a, const SolveTimes& b) {
 bool operator==(const FlightMetrics& a, const FlightMetrics& b) {
   return sameFields(a, b, flightFields()) && a.status_message == b.status_message &&
          a.max_deviation == b.max_deviation && a.leader_solve_ms == b.leader_solve_ms &&
-         a.follower_solve_ms == b.follower_solve_ms;
+         a.follower_solve_ms == b.follower_solve_ms && a.initial_path_clearance == b.initial_path_clearance;
 }
 
 bool operator==(const PlanOutcome& a, const PlanOutcome& b) {
@@ -193,7 +199,7 @@ bool operator==(const PlanOutcome& a, const PlanOutcome& b) {
 
 bool operator==(const PlanMetrics& a, const PlanMetrics& b) {
   return a.plan == b.plan && a.initial == b.initial && sameFields(a, b, planFields()) &&
-         a.leader_solve_ms == b.leader_solve_ms;
+         a.leader_solve_ms == b.leader_solve_ms && a.initial_path_clearance == b.initial_path_clearance;
 }
 
 void writeMetricsJson(const std::string& path, const FlightMetrics& m) {
@@ -206,6 +212,7 @@ void writeMetricsJson(const std::string& path, const FlightMetrics& m) {
   j["leader_solve_ms"] = timesJson(m.leader_solve_ms);
   j["follower_solve_ms"] = timesJson(m.follower_solve_ms);
   if (!m.status_message.empty()) j["status_message"] = m.status_message;
+  if (m.initial_path_clearance) j["initial_path_clearance"] = *m.initial_path_clearance;
   writeJsonFile(path, j);
 }
 
@@ -218,6 +225,7 @@ void writeMetricsJson(const std::string& path, const PlanMetrics& m) {
   j["min_inter_robot_distance"] = nullptr;
   j["steps"] = 1;
   j["initial"] = outcomeJson(m.initial);
+  if (m.initial_path_clearance) j["initial_path_clearance"] = *m.initial_path_clearance;
   writeJsonFile(path, j);
 }
 

@@ -3,21 +3,39 @@
 #include "vleader/scenarios/scenario_setup.hpp"
 #include "vleader/scene/distance_field.hpp"
 
+#include <algorithm>
+#include <limits>
+
 namespace vleader {
 
-FlightSetup scenarioFlightSetup(const Scenario& s) {
+namespace {
+// The obstacles the planners see: with a flight volume, those whose bounds reach into it.
+std::vector<Obstacle> reachable(const Scenario& s, std::vector<Obstacle> obstacles) {
+  if (!s.flight_volume) return obstacles;
+  const FlightVolume& v = *s.flight_volume;
+  std::vector<Obstacle> kept;
+  for (auto& o : obstacles) {
+    const Aabb b = bounds(o);
+    if ((b.max.array() > v.min.array()).all() && (b.min.array() < v.max.array()).all()) kept.push_back(std::move(o));
+  }
+  return kept;
+}
+}  // namespace
+
+FlightSetup scenarioFlightSetup(const Scenario& s, AutoPathReport* report) {
   const DistanceField all(s.obstacles);
   checkStartAndGoal(s, all);
   FlightSetup fs;
   fs.formation = scenarioFormation(s);
   // The initial trajectory must avoid the obstacles known at the start.
-  const DistanceField known_field(obstaclesKnownAtStart(s));
-  fs.initial = scenarioInitialTrajectory(s, fs.formation, known_field, &fs.variable_elements);
+  const DistanceField known_field(reachable(s, obstaclesKnownAtStart(s)));
+  fs.initial = scenarioInitialTrajectory(s, fs.formation, known_field, &fs.variable_elements, report);
   checkInitialTrajectory(s, fs.formation, known_field, fs.initial);
   fs.start = Pose{s.start.position, s.start.yaw};
   fs.goal = s.goal;
   fs.goal_tolerance = s.goal_tolerance;
-  fs.obstacles = s.obstacles;
+  fs.obstacles = reachable(s, s.obstacles);
+  if (s.flight_volume) fs.flight_volume = *s.flight_volume;
   fs.leader = s.planner;
   fs.follower = s.follower;
   fs.limits = s.limits;
@@ -32,15 +50,29 @@ FlightSetup scenarioFlightSetup(const Scenario& s) {
   return fs;
 }
 
-FlightMetrics scenarioFlightMetrics(const Scenario& s, const FlightResult& r) {
+FlightMetrics scenarioFlightMetrics(const Scenario& s, const FlightResult& r, const AutoPathReport* report) {
   const bool reached = r.status == FlightStatus::ReachedGoal;
+  // Altitudes of the followers' centres; inside the volume: every follower's body (1 cm round-off).
+  double zlo = std::numeric_limits<double>::infinity(), zhi = -zlo;
+  bool inside = true;
+  for (const auto& row : r.rows) {
+    if (row.robot == "leader" || row.robot == "initial") continue;
+    zlo = std::min(zlo, row.position.z());
+    zhi = std::max(zhi, row.position.z());
+    if (s.flight_volume && !s.flight_volume->contains(row.position, s.robot_radius, 0.01)) inside = false;
+  }
+  if (!(zlo <= zhi)) zlo = zhi = s.start.position.z();
   const bool clear = r.min_obstacle_distance >= s.safety_distance - 1e-3 &&
                      r.min_leader_obstacle_distance >= s.safety_distance - 1e-3;
   const bool separated = r.min_inter_robot_distance >= s.min_separation - 1e-3;
   FlightMetrics m;
-  m.status = reached && clear && separated
+  m.status = reached && clear && separated && inside
                  ? "success"
-                 : (reached ? (clear ? "separation_violated" : "clearance_violated") : toString(r.status));
+                 : (reached ? (!clear ? "clearance_violated" : !separated ? "separation_violated" : "left_flight_volume")
+                            : toString(r.status));
+  m.min_altitude = zlo;
+  m.max_altitude = zhi;
+  if (report) m.initial_path_clearance = report->clearance;
   m.status_message = r.status_message;
   m.reached_goal = reached;
   m.time_of_flight = r.time_of_flight;

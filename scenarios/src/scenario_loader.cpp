@@ -938,11 +938,54 @@ void readStartAndGoal(const Mapping& top, const Source& src, Scenario& s) {
                  s.goal, s);
 }
 
+// `flight_volume:` the box the robots' bodies stay in (docs/scenario-format.md), after start and
+// goal: both must lie inside it with the robot's radius.
+void readFlightVolume(const Value& v, const Mapping& top, Scenario& s) {
+  const Mapping m(v, {"z_min", "z_max", "min", "max"});
+  FlightVolume fv;
+  fv.min.z() = m.require("z_min").number();
+  fv.max.z() = m.require("z_max").number();
+  m.range("z_min", fv.min.z(), -kMaxSize, kMaxSize);
+  m.range("z_max", fv.max.z(), -kMaxSize, kMaxSize);
+  if (!(fv.max.z() - fv.min.z() > 2.0 * s.robot_radius))
+    m.failAt("z_max", "must be more than 2 × robot_radius (" + Fmt::fmt(2.0 * s.robot_radius) +
+                          " m) above z_min " + Fmt::fmt(fv.min.z()) + "; got " + Fmt::fmt(fv.max.z()));
+  for (const char* key : {"min", "max"}) {
+    const auto x = m.get(key);
+    if (!x) continue;
+    const auto items = x->list(3);
+    if (items.size() != 2) x->fail("expected a list of 2 numbers [x, y], got " + x->describe());
+    Eigen::Vector3d& b = std::string(key) == "min" ? fv.min : fv.max;
+    for (int i = 0; i < 2; ++i) {
+      b[i] = items[i].number();
+      if (std::abs(b[i]) > kMaxSize) items[i].fail("must be within ±" + Fmt::fmt(kMaxSize));
+    }
+  }
+  for (int i = 0; i < 2; ++i)
+    if (!(fv.max[i] - fv.min[i] > 2.0 * s.robot_radius))
+      m.failAt("max", std::string("max[") + "xy"[i] + "] must be more than 2 × robot_radius above min[" + "xy"[i] +
+                          "] (" + Fmt::fmt(fv.min[i]) + " and " + Fmt::fmt(fv.max[i]) + ")");
+  const auto inside = [&](const char* section, const Eigen::Vector3d& p) {
+    if (fv.contains(p, s.robot_radius)) return;
+    const Value sec = top.require(section);
+    const Value pos = Mapping(sec, {"position", "yaw", "tolerance"}).require("position");
+    std::ostringstream o;
+    o << "the " << section << " (" << Fmt::fmt(p.x()) << ", " << Fmt::fmt(p.y()) << ", " << Fmt::fmt(p.z())
+      << ") with robot_radius " << Fmt::fmt(s.robot_radius) << " m is not inside flight_volume (z "
+      << Fmt::fmt(fv.min.z()) << " .. " << Fmt::fmt(fv.max.z()) << ")";
+    pos.fail(o.str());
+  };
+  inside("start", s.start.position);
+  inside("goal", s.goal);
+  s.flight_volume = fv;
+}
+
 Scenario readScenario(const YAML::Node& root, const Source& src, const std::string& default_name) {
   const Mapping top(
       topLevel(root, src),
       {"name", "description", "map", "start", "goal", "formation", "robot_radius", "safety_distance",
-       "min_separation", "limits", "planner", "follower", "initial", "simulation", "render", "statistics"});
+       "min_separation", "limits", "planner", "follower", "initial", "simulation", "render", "statistics",
+       "flight_volume"});
   Scenario s;
   s.name = default_name;
   s.source_file = src.file;
@@ -963,6 +1006,7 @@ Scenario readScenario(const YAML::Node& root, const Source& src, const std::stri
   if (auto mv = top.get("map")) s.obstacles = readMap(*mv, src);
 
   readStartAndGoal(top, src, s);
+  if (auto v = top.get("flight_volume")) readFlightVolume(*v, top, s);
   readFormation(top.require("formation"), s);
   if (auto v = top.get("limits")) readLimits(*v, s.limits);
   if (auto v = top.get("planner"))

@@ -15,6 +15,12 @@ namespace {
 InputError errorAt(const Scenario& s, const std::string& key, const std::string& what) {
   return InputError(InputLocation{s.source_file, key, 0, 0}, what);
 }
+std::string num(double v) {
+  std::ostringstream o;
+  o.precision(3);
+  o << v;
+  return o.str();
+}
 std::string fmt(const Eigen::Vector3d& p) {
   std::ostringstream o;
   o.precision(3);
@@ -39,7 +45,107 @@ void checkElementCount(const Scenario& s, const std::vector<ControlElement>& leg
     << " allowed: raise initial.speed (or limits.vt_max) or planner.dt_max, or bring the goal nearer";
   throw errorAt(s, "initial", m.str());
 }
+
+// The auto path's search bounds: the obstacles' bounds a few metres wider, clipped in z around
+// start and goal, and to the flight volume (its bounds less what the formation needs around the
+// path's centre: the leader's and followers' bodies and their heights above it).
+Aabb autoPathBounds(const Scenario& s, const DistanceField& field, const Eigen::Vector3d& from, double clearance) {
+  Aabb box;
+  for (const auto& ob : field.obstacles()) box.extend(bounds(ob));
+  const Eigen::Vector3d pad = Eigen::Vector3d::Constant(clearance + 3.0);
+  for (const Eigen::Vector3d& p : {from, s.goal}) {
+    box.extend(p - pad);
+    box.extend(p + pad);
+  }
+  box.min.head<2>() -= Eigen::Vector2d::Constant(3.0);
+  box.max.head<2>() += Eigen::Vector2d::Constant(3.0);
+  const double zspan = clearance + 1.0;
+  box.min.z() = std::min(from.z(), s.goal.z()) - zspan;
+  box.max.z() = std::max(from.z(), s.goal.z()) + zspan;
+  if (s.flight_volume) {
+    const FlightVolume& v = *s.flight_volume;
+    double below = 0.0, above = 0.0;
+    for (const auto& f : s.formation.followers) {
+      below = std::max(below, -f.r);
+      above = std::max(above, f.r);
+    }
+    box.min = box.min.cwiseMax(v.min + Eigen::Vector3d(s.robot_radius, s.robot_radius, s.robot_radius + below));
+    box.max = box.max.cwiseMin(v.max - Eigen::Vector3d(s.robot_radius, s.robot_radius, s.robot_radius + above));
+  }
+  return box;
+}
+
+// `initial: auto` (docs/scenario-format.md): a collision-free polyline for the formation. With
+// maneuver corners the intermediate waypoints are corners of the formation centre's path, so the
+// path starts at the centre; with arcs the leader itself follows it. The path keeps the sphere
+// around the nominal formation where it passes; through a narrower gap (a door) it keeps the
+// clearance of the formation squeezed to its narrowest shape (thesis 6.2), and the width left
+// over is a preference (planFormationPath), not a bound.
+std::vector<Eigen::Vector3d> autoPath(const Scenario& s, const FormationGeometry& formation,
+                                      const DistanceField& field, AutoPathReport* report) {
+  PathClearance c;
+  c.preferred = formation.bounding_radius + s.robot_radius + s.safety_distance + s.initial.auto_margin;
+  c.required = std::min(c.preferred, squeezedFormationClearance(formation.offsets, s.robot_radius,
+                                                                s.safety_distance, s.min_separation,
+                                                                s.follower.max_deviation));
+  const double single = s.robot_radius + s.safety_distance;
+  if (s.initial.corners == CornerMode::Maneuver)
+    c.corner = formation.migration.center_offset.norm() + s.robot_radius + s.safety_distance;
+  Eigen::Vector3d from = s.start.position;
+  if (s.initial.corners == CornerMode::Maneuver) {
+    const double co = std::cos(s.start.yaw), sn = std::sin(s.start.yaw);
+    const Eigen::Vector2d& off = formation.migration.center_offset;
+    from.head<2>() += Eigen::Vector2d(co * off.x() - sn * off.y(), sn * off.x() + co * off.y());
+  }
+  const auto clear = [&](const Eigen::Vector3d& p, const std::string& key, const std::string& what) {
+    const DistanceResult d = field.query(p, c.required);
+    if (d.obstacle >= 0 && d.distance <= 0.0)
+      throw errorAt(s, key,
+                    "the " + what + " " + fmt(p) + " is closer than the squeezed formation's clearance (" +
+                        num(c.required) + " m) to obstacle '" + field.obstacles()[d.obstacle].name + "' (" +
+                        num(d.distance + c.required) + " m away); no collision-free path can start there");
+  };
+  clear(from, "start.position",
+        s.initial.corners == CornerMode::Maneuver ? "formation centre at the start" : "start");
+  clear(s.goal, "goal.position", "goal");
+  const Aabb box = autoPathBounds(s, field, from, c.preferred);
+  const FormationPathPlan plan = planFormationPath(field, from, s.goal, c, single, box, s.initial.auto_time_limit,
+                                                   static_cast<unsigned>(s.simulation.seed));
+  if (!plan.found()) {
+    std::ostringstream m;
+    m << "no collision-free path for the formation (clearance " << num(c.preferred) << " m nominal, "
+      << num(c.required) << " m squeezed to its narrowest shape) found within " << s.initial.auto_time_limit
+      << " s from " << fmt(from) << " to the goal " << fmt(s.goal) << ": the search came nearest to the goal at "
+      << fmt(plan.nearest_approach) << ", " << num(plan.nearest_goal_distance) << " m from it, with "
+      << num(plan.nearest_free) << " m free around it; ";
+    if (plan.widest_available > 0.0)
+      m << "a single robot (clearance " << num(single) << " m) finds a way whose narrowest gap is at "
+        << fmt(plan.widest_narrowest_at) << " with " << num(plan.widest_available)
+        << " m clearance there, less than the " << num(c.required) << " m the formation needs";
+    else
+      m << "not even a single robot (clearance " << num(single) << " m) finds a way";
+    throw errorAt(s, "initial", m.str());
+  }
+  if (report) {
+    report->clearance = plan.clearance;
+    report->required = c.required;
+    report->preferred = c.preferred;
+    report->narrowest = plan.narrowest;
+    report->narrowest_at = plan.narrowest_at;
+  }
+  return plan.path;
+}
 }  // namespace
+
+std::string autoPathLine(const AutoPathReport& r) {
+  std::ostringstream o;
+  o << "initial path: auto, clearance " << num(r.clearance) << " m ("
+    << (r.clearance < r.preferred ? "the formation squeezed to its narrowest shape; nominal "
+                                  : "the nominal formation's sphere; squeezed ")
+    << num(r.clearance < r.preferred ? r.preferred : r.required) << " m), narrowest point " << fmt(r.narrowest_at)
+    << " with " << num(r.narrowest) << " m to the nearest obstacle";
+  return o.str();
+}
 
 std::vector<Obstacle> obstaclesKnownAtStart(const Scenario& s) {
   std::vector<Obstacle> known;
@@ -57,7 +163,8 @@ FormationGeometry scenarioFormation(const Scenario& s) {
 }
 
 std::vector<ControlElement> scenarioInitialTrajectory(const Scenario& s, const FormationGeometry& formation,
-                                                      const DistanceField& field, int* variable_elements) {
+                                                      const DistanceField& field, int* variable_elements,
+                                                      AutoPathReport* report) {
   std::vector<ControlElement> legs;
   const Pose start{s.start.position, s.start.yaw};
   switch (s.initial.kind) {
@@ -68,52 +175,8 @@ std::vector<ControlElement> scenarioInitialTrajectory(const Scenario& s, const F
     case InitialKind::Auto: {
       std::vector<Eigen::Vector3d> wps = s.initial.waypoints;
       if (s.initial.kind == InitialKind::Auto) {
-        // A collision-free polyline for the formation's bounding sphere (docs/scenario-format.md). With
-        // maneuver corners the intermediate waypoints are corners of the formation centre's path,
-        // so the path starts at the centre; with arcs the leader itself follows it.
-        const double clearance =
-            formation.bounding_radius + s.robot_radius + s.safety_distance + s.initial.auto_margin;
-        Eigen::Vector3d from = s.start.position;
-        if (s.initial.corners == CornerMode::Maneuver) {
-          const double c = std::cos(s.start.yaw), sn = std::sin(s.start.yaw);
-          const Eigen::Vector2d& off = formation.migration.center_offset;
-          from.head<2>() += Eigen::Vector2d(c * off.x() - sn * off.y(), sn * off.x() + c * off.y());
-        }
-        const auto clear = [&](const Eigen::Vector3d& p, const std::string& key, const std::string& what) {
-          const DistanceResult d = field.query(p, clearance);
-          if (d.obstacle >= 0 && d.distance <= 0.0)
-            throw errorAt(s, key,
-                          "the " + what + " " + fmt(p) + " is closer than the formation's clearance (" +
-                              std::to_string(clearance) + " m) to obstacle '" +
-                              field.obstacles()[d.obstacle].name +
-                              "'; no collision-free path can start there");
-        };
-        clear(from, "start.position",
-              s.initial.corners == CornerMode::Maneuver ? "formation centre at the start" : "start");
-        clear(s.goal, "goal.position", "goal");
-        // Bounds: the obstacles' bounds a few metres wider, clipped in z around start and goal.
-        Aabb box;
-        for (const auto& ob : field.obstacles()) box.extend(bounds(ob));
-        const Eigen::Vector3d pad = Eigen::Vector3d::Constant(clearance + 3.0);
-        for (const Eigen::Vector3d& p : {from, s.goal}) {
-          box.extend(p - pad);
-          box.extend(p + pad);
-        }
-        box.min.head<2>() -= Eigen::Vector2d::Constant(3.0);
-        box.max.head<2>() += Eigen::Vector2d::Constant(3.0);
-        const double zspan = clearance + 1.0;
-        box.min.z() = std::min(from.z(), s.goal.z()) - zspan;
-        box.max.z() = std::max(from.z(), s.goal.z()) + zspan;
-        const auto path = findFormationPath(field, from, s.goal, clearance, box, s.initial.auto_time_limit,
-                                            static_cast<unsigned>(s.simulation.seed));
-        if (!path) {
-          std::ostringstream m;
-          m << "no collision-free path for the formation (bounding radius " << formation.bounding_radius
-            << " m, clearance " << clearance << " m) found within " << s.initial.auto_time_limit << " s from "
-            << fmt(from) << " to the goal " << fmt(s.goal);
-          throw errorAt(s, "initial", m.str());
-        }
-        wps.assign(path->begin() + 1, path->end());  // interior points, then the goal
+        const std::vector<Eigen::Vector3d> path = autoPath(s, formation, field, report);
+        wps.assign(path.begin() + 1, path.end());  // interior points, then the goal
       }
       if (wps.empty() || (wps.back() - s.goal).norm() > 1e-9) wps.push_back(s.goal);
       WaypointOptions o;
@@ -145,6 +208,7 @@ LeaderProblemSetup scenarioLeaderSetup(const Scenario& s, const FormationGeometr
   p.limits = s.limits;
   p.robot_radius = s.robot_radius;
   p.safety_distance = s.safety_distance;
+  if (s.flight_volume) p.flight_volume = *s.flight_volume;
   return p;
 }
 

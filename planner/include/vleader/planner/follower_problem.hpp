@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "vleader/planner/control_element.hpp"
+#include "vleader/planner/flight_volume.hpp"
 #include "vleader/planner/nlp.hpp"
 #include "vleader/planner/planner_settings.hpp"
 
@@ -33,6 +34,7 @@ struct FollowerProblemSetup {
   double robot_radius = 0.15;
   double safety_distance = 0.2;
   double min_separation = 0.3;
+  FlightVolume flight_volume;  ///< the box the follower's body stays in (flight_volume.hpp)
   int samples_per_element = 2;  ///< obstacle samples per element (at τ = Δt·k/K, k = 1..K)
 };
 

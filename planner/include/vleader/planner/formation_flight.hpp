@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "vleader/planner/control_element.hpp"
+#include "vleader/planner/flight_volume.hpp"
 #include "vleader/planner/formation_geometry.hpp"
 #include "vleader/planner/planner_settings.hpp"
 #include "vleader/results/events_file.hpp"
@@ -34,6 +35,7 @@ struct FlightSetup {
   double robot_radius = 0.15;
   double safety_distance = 0.2;
   double min_separation = 0.3;
+  FlightVolume flight_volume;  ///< the box the robots' bodies stay in (flight_volume.hpp)
   double max_time = 120.0;
   double settle_speed = 0.05;  ///< hover / "settled" below this speed [m/s]
   /// At the goal the followers must settle in place within this time, else the flight ends

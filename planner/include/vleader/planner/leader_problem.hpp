@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "vleader/planner/control_element.hpp"
+#include "vleader/planner/flight_volume.hpp"
 #include "vleader/planner/formation_geometry.hpp"
 #include "vleader/planner/nlp.hpp"
 #include "vleader/planner/planner_settings.hpp"
@@ -38,6 +39,8 @@ struct LeaderProblemSetup {
   MotionLimits limits;
   double robot_radius = 0.15;
   double safety_distance = 0.2;
+  /// The box the robots' bodies stay in (flight_volume.hpp); unbounded: no volume rows.
+  FlightVolume flight_volume;
   /// Which elements' α is a decision variable; the others are held at 0. The rotation penalty's
   /// ln(|bα|+1) funnel (b = 1000) makes α = 0 a numerically stiff point, so maneuvers are kept or
   /// removed where the initial guess has them (thesis 6.6 behaviour), not invented. Empty: all free.
@@ -112,6 +115,9 @@ class LeaderProblem : public NlpProblem {
   int goalConstraintIndex() const { return num_obstacle_rows_; }
   int formationConstraintIndex() const { return num_obstacle_rows_ + 3 + 6 * numElements(); }
   int numFormationConstraints() const { return num_formation_rows_; }
+  /// Then (a bounded flight volume) three volume rows per element: x, y, z at its end.
+  int volumeConstraintIndex() const { return formationConstraintIndex() + num_formation_rows_; }
+  int numVolumeConstraints() const { return num_volume_rows_; }
   int numSamples() const { return num_samples_; }
 
  private:
@@ -122,6 +128,7 @@ class LeaderProblem : public NlpProblem {
   void widenRows(const std::vector<std::vector<int>>& kept_rows, bool have_reference);
   void layOutRows();
   void setUpFormationRows(const std::vector<ControlElement>& reference);
+  void setUpVolumeRows(const std::vector<Pose>& ref_poses);
   // The evaluation's parts, in the order evaluateImpl calls them (leader_problem.cpp). Rows are
   // written in structure order; `jv` runs through the Jacobian values; `d` is the evaluation's
   // data (the samples and their Jacobian factors in d.chain).
@@ -138,6 +145,7 @@ class LeaderProblem : public NlpProblem {
                         size_t& jv) const;
   /// Formation rows from the entries the follower loop collected (rows, then Jacobian values).
   void formationRows(LeaderData& d, NlpEvaluation& out, bool deriv, size_t& jv) const;
+  void volumeRows(const LeaderData& d, NlpEvaluation& out, bool deriv, size_t& jv) const;
   void elementTerms(const std::vector<ControlElement>& elements, bool deriv, NlpEvaluation& out,
                     LeaderTerms& t) const;
   double smoothnessTerm(const Eigen::VectorXd& x, bool deriv, NlpEvaluation& out) const;
@@ -147,6 +155,8 @@ class LeaderProblem : public NlpProblem {
   int num_obstacle_rows_ = 0;
   int num_formation_rows_ = 0;
   std::vector<double> formation_lower_;  ///< per formation row: its lower bound
+  int num_volume_rows_ = 0;
+  std::vector<double> volume_lower_, volume_upper_;  ///< per volume row: its bounds
   std::vector<std::vector<int>> candidates_;  ///< per sample: obstacles queried there
   std::vector<std::vector<char>> penalized_;  ///< per sample and candidate: in the penalty term
   std::vector<std::vector<int>> follower_candidates_;

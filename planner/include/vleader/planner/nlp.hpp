@@ -30,7 +30,10 @@ class NlpProblem {
                       Eigen::VectorXd& g_u) const = 0;
   /// (row, col) of every structurally non-zero Jacobian entry.
   virtual const std::vector<std::pair<int, int>>& jacobianStructure() const = 0;
-  /// Fills `out` at x; `derivatives` false may skip grad and jac_values.
+  /// Fills `out` at x; `derivatives` false may skip grad and jac_values. A point the problem
+  /// cannot evaluate (non-finite x, or a trajectory that overflows) gives NaN values, never an
+  /// exception: every backend takes a non-finite evaluation as a failed point (a rejected step, or
+  /// the solve's end as a numerical failure).
   virtual void evaluate(const Eigen::VectorXd& x, bool derivatives, NlpEvaluation& out) const = 0;
   /// Optional second-order information for quasi-Newton methods: objective terms that each depend
   /// on one variable (a penalty's funnel), known exactly. `gradient`: their gradient; `curvature`:

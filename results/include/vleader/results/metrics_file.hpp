@@ -33,6 +33,10 @@ struct FlightMetrics {
   int leader_solves = 0;
   int leader_fallbacks = 0, follower_fallbacks = 0, follower_solver_failures = 0;
   double safety_distance = 0.0, min_separation = 0.0;
+  /// Lowest and highest centre of any follower [m] (against the scenario's flight_volume).
+  double min_altitude = 0.0, max_altitude = 0.0;
+  /// `initial: auto`: the clearance radius the path was planned for [m]; none otherwise.
+  std::optional<double> initial_path_clearance;
 };
 
 /// The objective terms of a leader plan (thesis 4.4, 5.3).
@@ -60,6 +64,8 @@ struct PlanMetrics {
   int iterations = 0;
   std::string message;  ///< the solver's summary
   SolveTimes leader_solve_ms;
+  /// `initial: auto`: the clearance radius the path was planned for [m]; none otherwise.
+  std::optional<double> initial_path_clearance;
 };
 
 /// One metrics.json: exactly one of the two is set.

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "vleader/common/figure_defaults.hpp"
+#include "vleader/planner/flight_volume.hpp"
 #include "vleader/planner/formation.hpp"
 #include "vleader/planner/planner_settings.hpp"
 #include "vleader/scene/obstacle.hpp"
@@ -106,6 +107,7 @@ struct Scenario {
   SimulationSpec simulation;
   RenderSpec render;
   std::optional<StatisticsSpec> statistics;
+  std::optional<FlightVolume> flight_volume;  ///< none: unbounded
 };
 
 }  // namespace vleader

@@ -5,18 +5,24 @@
 #include "vleader/planner/formation_flight.hpp"
 #include "vleader/results/metrics_file.hpp"
 #include "vleader/scenarios/scenario.hpp"
+#include "vleader/scenarios/scenario_setup.hpp"
 
 namespace vleader {
 
 /// The closed loop's inputs: start and goal checked against every obstacle, the formation, the
 /// initial trajectory built and checked against the obstacles known at the start (InputError
 /// naming the scenario's key otherwise), the settings copied.
-FlightSetup scenarioFlightSetup(const Scenario& s);
+/// With a flight volume, the planners see only the obstacles that reach into it: one wholly below
+/// its ground or above its ceiling (a floor slab, a roof) is kept away by the volume's rows instead
+/// of pushing the flight off its height through the obstacle term. `report` receives what
+/// `initial: auto` planned for.
+FlightSetup scenarioFlightSetup(const Scenario& s, AutoPathReport* report = nullptr);
 
 /// metrics.json of a flight (docs/outputs.md). `status` is "success" only when the formation
 /// reached the goal in place with clearance (leader and followers, 1 mm of round-off) and
 /// separation kept; a flight that reached the goal but broke one says which
-/// (`clearance_violated`, `separation_violated`); one that did not, why it ended.
-FlightMetrics scenarioFlightMetrics(const Scenario& s, const FlightResult& r);
+/// (`clearance_violated`, `separation_violated`, `left_flight_volume`: a follower's body outside
+/// the flight volume by more than 1 cm); one that did not, why it ended.
+FlightMetrics scenarioFlightMetrics(const Scenario& s, const FlightResult& r, const AutoPathReport* report = nullptr);
 
 }  // namespace vleader

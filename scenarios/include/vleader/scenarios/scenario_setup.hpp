@@ -3,6 +3,7 @@
 // leader problem. Errors that depend on the geometry (start inside an obstacle, an initial
 // trajectory that collides) are InputErrors naming the scenario file and key.
 
+#include <string>
 #include <vector>
 
 #include "vleader/planner/formation_geometry.hpp"
@@ -19,11 +20,25 @@ std::vector<Obstacle> obstaclesKnownAtStart(const Scenario& s);
 /// The formation with the leader on its migration circle; InputError at `formation` otherwise.
 FormationGeometry scenarioFormation(const Scenario& s);
 
+/// What `initial: auto` planned for (docs/scenario-format.md `initial`): the clearance radius
+/// the path keeps, the two it chose between, and the path's narrowest point.
+struct AutoPathReport {
+  double clearance = 0.0;  ///< [m] the one the whole path keeps: `preferred` or `required`
+  double required = 0.0;   ///< the formation squeezed to its narrowest shape (thesis 6.2)
+  double preferred = 0.0;  ///< the sphere around the nominal formation
+  double narrowest = 0.0;  ///< the path centre line's smallest obstacle distance [m]
+  Eigen::Vector3d narrowest_at = Eigen::Vector3d::Zero();
+};
+
+/// One line for the user: "initial path: auto, clearance ... (squeezed ... nominal ...), narrowest ...".
+std::string autoPathLine(const AutoPathReport& report);
+
 /// The initial trajectory's elements laid out as the extended vector (N fixed + M variable).
 /// `field` holds the obstacles the initial trajectory must avoid (used by `initial: auto`).
 /// `variable_elements` receives M (it may exceed planner.horizon_variable for long paths).
 std::vector<ControlElement> scenarioInitialTrajectory(const Scenario& s, const FormationGeometry& formation,
-                                                      const DistanceField& field, int* variable_elements);
+                                                      const DistanceField& field, int* variable_elements,
+                                                      AutoPathReport* report = nullptr);
 
 /// The leader problem from the scenario's start (or a given state) against `field`.
 LeaderProblemSetup scenarioLeaderSetup(const Scenario& s, const FormationGeometry& formation,
