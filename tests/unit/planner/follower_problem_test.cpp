@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "compare.hpp"
 #include "vleader/planner/kinematics.hpp"
@@ -240,4 +241,47 @@ TEST(FollowerProblem, SqpAndIpoptAgreeOnTheStepsOptimum) {
   EXPECT_EQ(b.message.rfind("slsqp", 0), 0u) << "SLSQP itself solved it, no Ipopt retry: " << b.message;
 }
 
+}  // namespace vleader
+
+namespace vleader {
+namespace {
+
+// Flight volume rows (follower_problem.cpp): per element end and axis, distance to the lower and
+// the upper bound, against finite differences; the volume 1 m above the fixture's follower start
+// makes the z rows the ones to check (x, y unbounded: far, constant rows).
+TEST(FollowerProblem, VolumeRowsMatchFiniteDifferences) {
+  Fixture fx;
+  FollowerProblemSetup s = fx.setup();
+  s.flight_volume.min.z() = 0.5;
+  s.flight_volume.max.z() = 1.4;
+  const FollowerProblem p(s);
+  EXPECT_EQ(p.numConstraints(), kN * 3 + 2 * kN + kN + 6 * kN + 6 * kN);
+  checkDerivatives(p, someX());
+  NlpEvaluation e;
+  p.evaluate(someX(), false, e);
+  const Eigen::VectorXd v = e.g.tail(6 * kN);
+  // z rows: z − (0.5 + 0.15) and (1.4 − 0.15) − z sum to the room between them at every element.
+  for (int j = 0; j < kN; ++j) EXPECT_NEAR(v[6 * j + 4] + v[6 * j + 5], 1.4 - 0.5 - 2 * 0.15, 1e-12);
+}
+
+// A non-finite point (a solver's NaN step) is never handed to a distance query, which would throw:
+// the evaluation is NaN, and an SLSQP solve that meets one ends as a numerical failure, no exception.
+TEST(FollowerProblem, NonFinitePointFailsTheSolveCleanly) {
+  Fixture fx;
+  const FollowerProblem p(fx.setup());
+  Eigen::VectorXd x = someX();
+  x[4] = std::numeric_limits<double>::quiet_NaN();
+  NlpEvaluation e;
+  EXPECT_NO_THROW(p.evaluate(x, true, e));
+  EXPECT_TRUE(std::isnan(e.f));
+  NlpSolverOptions o;
+  o.algorithm = NlpAlgorithm::Slsqp;
+  o.sqp_retry = false;
+  NlpSolver solver(o);
+  SolveSummary r;
+  EXPECT_NO_THROW(r = solver.solve(p, x));
+  EXPECT_EQ(r.status, SolveStatus::NumericalFailure);
+}
+
+}  // namespace
 }  // namespace vleader

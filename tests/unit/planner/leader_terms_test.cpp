@@ -13,6 +13,7 @@
 
 #include "compare.hpp"
 #include "leader_fixture.hpp"
+#include "vleader/planner/kinematics.hpp"
 
 namespace vleader {
 namespace {
@@ -152,6 +153,59 @@ TEST(LeaderTerms, FormationRowsJacobian) {
   // Below safety + reach (1.2 m) a row is not the constant cap.
   ASSERT_LT(e.g.segment(p.formationConstraintIndex(), p.numFormationConstraints()).minCoeff(), 1.0);
   expectRows(p, someX(), p.formationConstraintIndex(), p.numFormationConstraints(), "formation");
+}
+
+}  // namespace
+}  // namespace vleader
+
+namespace vleader {
+namespace {
+
+// Flight volume rows (x, y, z of each element's end, leader_problem.cpp): exact chain-rule
+// derivatives through the maneuvers of the fixture's point, and the values are the end points'
+// coordinates (the rows are positions, so they can be checked against the sampled trajectory).
+TEST(LeaderTerms, VolumeRowsJacobian) {
+  LeaderFixture fx;
+  LeaderProblemSetup s = fx.setup();
+  s.flight_volume.min = Eigen::Vector3d(-20.0, -20.0, 0.0);
+  s.flight_volume.max = Eigen::Vector3d(20.0, 20.0, 2.5);
+  const LeaderProblem p(s);
+  ASSERT_EQ(p.numVolumeConstraints(), 3 * p.numElements());
+  NlpEvaluation e;
+  p.evaluate(someX(), false, e);
+  SamplingOptions so;
+  so.samples_per_element = s.settings.samples_per_element;
+  so.jacobian = false;
+  const auto poses = sampleTrajectory(s.start, unpackElements(someX()), s.formation.migration, so).poses;
+  for (int j = 0; j < p.numElements(); ++j)
+    for (int a = 0; a < 3; ++a)  // 1e-12 m: the same arithmetic, only reordered
+      EXPECT_NEAR(e.g[p.volumeConstraintIndex() + 3 * j + a],
+                  poses[(j + 1) * s.settings.samples_per_element].position[a], 1e-9);
+  expectRows(p, someX(), p.volumeConstraintIndex(), p.numVolumeConstraints(), "volume");
+  // The bounds are the volume less the robot's radius (the followers fly at r = 0 here).
+  Eigen::VectorXd xl, xu, gl, gu;
+  p.bounds(xl, xu, gl, gu);
+  const int last = p.volumeConstraintIndex() + p.numVolumeConstraints() - 1;  // z of the last element
+  EXPECT_DOUBLE_EQ(gl[last], 0.0 + s.robot_radius);
+  EXPECT_DOUBLE_EQ(gu[last], 2.5 - s.robot_radius);
+}
+
+TEST(LeaderTerms, NoVolumeRowsWithoutAFlightVolume) {
+  LeaderFixture fx;
+  const LeaderProblem p(fx.setup());
+  EXPECT_EQ(p.numVolumeConstraints(), 0);
+}
+
+// A point whose trajectory is not finite is not queried (distance queries throw on one): NaN
+// values, which every backend treats as a failed point.
+TEST(LeaderTerms, NonFinitePointGivesNaNNotAnException) {
+  LeaderFixture fx;
+  const LeaderProblem p(fx.setup());
+  Eigen::VectorXd x = someX();
+  x[1] = std::numeric_limits<double>::quiet_NaN();
+  NlpEvaluation e;
+  EXPECT_NO_THROW(p.evaluate(x, true, e));
+  EXPECT_TRUE(std::isnan(e.f));
 }
 
 }  // namespace
