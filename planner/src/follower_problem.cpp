@@ -238,8 +238,10 @@ class FollowerEvaluation {
         out_.g[row] = std::isfinite(lo) ? P - lo : kFarRow;
         out_.g[row + 1] = std::isfinite(hi) ? hi - P : kFarRow;
         if (!deriv_) continue;
-        for (int side = 0; side < 2; ++side)
-          for (int c = 0; c < cols; ++c) out_.jac_values[jv_++] = (side == 0 ? 1.0 : -1.0) * Jpos_(a, c);
+        for (int side = 0; side < 2; ++side) {
+          const double sign = side == 0 ? (std::isfinite(lo) ? 1.0 : 0.0) : (std::isfinite(hi) ? -1.0 : 0.0);
+          for (int c = 0; c < cols; ++c) out_.jac_values[jv_++] = sign * Jpos_(a, c);
+        }
       }
     }
   }

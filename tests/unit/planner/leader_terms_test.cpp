@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <ostream>
@@ -182,12 +183,19 @@ TEST(LeaderTerms, VolumeRowsJacobian) {
       EXPECT_NEAR(e.g[p.volumeConstraintIndex() + 3 * j + a],
                   poses[(j + 1) * s.settings.samples_per_element].position[a], 1e-9);
   expectRows(p, someX(), p.volumeConstraintIndex(), p.numVolumeConstraints(), "volume");
-  // The bounds are the volume less the robot's radius (the followers fly at r = 0 here).
+  // The bounds are the volume less the robot's radius and, in z, the followers' heights r above
+  // and below the leader (thesis 4.5: a follower flies at the leader's z + r).
+  double below = 0.0, above = 0.0;
+  for (const auto& o : s.formation.offsets) {
+    below = std::max(below, -o.r);
+    above = std::max(above, o.r);
+  }
   Eigen::VectorXd xl, xu, gl, gu;
   p.bounds(xl, xu, gl, gu);
   const int last = p.volumeConstraintIndex() + p.numVolumeConstraints() - 1;  // z of the last element
-  EXPECT_DOUBLE_EQ(gl[last], 0.0 + s.robot_radius);
-  EXPECT_DOUBLE_EQ(gu[last], 2.5 - s.robot_radius);
+  EXPECT_DOUBLE_EQ(gl[last], 0.0 + s.robot_radius + below);
+  EXPECT_DOUBLE_EQ(gu[last], 2.5 - s.robot_radius - above);
+  EXPECT_DOUBLE_EQ(gl[last - 2], -20.0 + s.robot_radius);  // x
 }
 
 TEST(LeaderTerms, NoVolumeRowsWithoutAFlightVolume) {
