@@ -1,5 +1,5 @@
 name: office_door
-description: "The office.yaml formation (thesis table 3) through a 1.2 m door on an automatic path: the imported OSRF first office with a partition wall across its hall"
+description: "Thesis 6.2 in a building: the office.yaml formation (table 3) deforms through a 1.2 m door on an automatic path, the imported OSRF first office with a partition wall across its hall"
 
 # The imported office is one open hall at flight height (x -11.4..11.4, y -6.2..6.2; no interior
 # door), so a partition with a door is added across it at x = -4: walls from the outer walls to
@@ -15,8 +15,8 @@ map:
     - {name: partition_north, type: box, center: [-4.0, 3.425, 1.5], size: [0.1, 5.65, 3.0], yaw: 0}
     - {name: partition_lintel, type: box, center: [-4.0, 0.0, 2.55], size: [0.1, 1.2, 0.9], yaw: 0}
 
-start: {position: [-8.0, -2.5, 1.2], yaw: 0.3}
-goal: {position: [-0.5, 2.0, 1.2], tolerance: 0.3}
+start: {position: [-8.0, -2.5, 1.3], yaw: 0.3}
+goal: {position: [-0.5, 2.0, 1.3], tolerance: 0.3}
 
 flight_volume: {z_min: 0.0, z_max: 2.7}
 

@@ -1,5 +1,5 @@
 name: small_house_auto
-description: "The office.yaml formation (thesis table 3) on an automatic path through a 1.2 m door in AWS RoboMaker's small house, from the bedroom to the kitchen"
+description: "Thesis 6.2 in a building: the office.yaml formation (table 3) deforms through a 1.2 m door on an automatic path in AWS RoboMaker's small house, from the bedroom to the kitchen"
 
 # The small house (maps/aws_small_house.yaml) opens from the bedroom (x < -2.5) to the living
 # room at flight height between its two open folding doors (y -2.80 .. 0.59 at x = -2.5, 3.4 m):

@@ -37,9 +37,7 @@ const Fields<FlightMetrics>& flightFields() {
        {"final_leader_goal_distance", &M::final_leader_goal_distance},
        {"final_formation_goal_distance", &M::final_formation_goal_distance},
        {"safety_distance", &M::safety_distance},
-       {"min_separation", &M::min_separation},
-       {"min_altitude", &M::min_altitude},
-       {"max_altitude", &M::max_altitude}},
+       {"min_separation", &M::min_separation}},
       {{"rotation_maneuvers", &M::rotation_maneuvers},
        {"leader_solves", &M::leader_solves},
        {"steps", &M::steps},
@@ -145,6 +143,10 @@ FlightMetrics readFlight(const JsonReader& in, const json& j) {
   if (const json* s = in.optional(j, "status_message")) m.status_message = in.string(*s, "status_message");
   if (const json* c = in.optional(j, "initial_path_clearance"))
     m.initial_path_clearance = in.number(*c, "initial_path_clearance");
+  // Written since the flight volume; a result directory from before has none (read as 0).
+  for (auto [key, field] : {std::pair{"min_altitude", &FlightMetrics::min_altitude},
+                            std::pair{"max_altitude", &FlightMetrics::max_altitude}})
+    if (const json* a = in.optional(j, key)) m.*field = in.number(*a, key);
   const json& dev = in.member(j, "max_deviation", "");
   if (!dev.is_object()) in.fail("expected an object", "max_deviation");
   for (int i = 1; i <= static_cast<int>(dev.size()); ++i)
@@ -189,7 +191,8 @@ bool operator==(const SolveTimes& a, const SolveTimes& b) {
 bool operator==(const FlightMetrics& a, const FlightMetrics& b) {
   return sameFields(a, b, flightFields()) && a.status_message == b.status_message &&
          a.max_deviation == b.max_deviation && a.leader_solve_ms == b.leader_solve_ms &&
-         a.follower_solve_ms == b.follower_solve_ms && a.initial_path_clearance == b.initial_path_clearance;
+         a.follower_solve_ms == b.follower_solve_ms && a.initial_path_clearance == b.initial_path_clearance &&
+         a.min_altitude == b.min_altitude && a.max_altitude == b.max_altitude;
 }
 
 bool operator==(const PlanOutcome& a, const PlanOutcome& b) {
@@ -213,6 +216,8 @@ void writeMetricsJson(const std::string& path, const FlightMetrics& m) {
   j["follower_solve_ms"] = timesJson(m.follower_solve_ms);
   if (!m.status_message.empty()) j["status_message"] = m.status_message;
   if (m.initial_path_clearance) j["initial_path_clearance"] = *m.initial_path_clearance;
+  j["min_altitude"] = m.min_altitude;
+  j["max_altitude"] = m.max_altitude;
   writeJsonFile(path, j);
 }
 

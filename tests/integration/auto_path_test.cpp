@@ -108,5 +108,41 @@ TEST(AutoPath, ThroughTheImportedOffice) {
   expectClear(f, *p, 0.3);
 }
 
+// planFormationPath (docs/scenario-format.md `initial`): a wall across x = 0 with a door of
+// `width` at y in [−w/2, w/2]. The nominal formation's sphere (1.48 m) passes no such door.
+std::vector<Obstacle> wallWithDoor(double width) {
+  const double h = width / 2;
+  return {makeBox("south", {0, -(h + 5.0) / 2, 1.5}, {0.1, 5.0 - h, 3.0}),
+          makeBox("north", {0, (h + 5.0) / 2, 1.5}, {0.1, 5.0 - h, 3.0})};
+}
+
+TEST(FormationPath, SqueezedThroughADoorAndDownItsMiddle) {
+  DistanceField f(wallWithDoor(1.2));
+  const PathClearance c{0.45, 1.48, 0.0};
+  const FormationPathPlan plan =
+      planFormationPath(f, {-3, -2, 1.5}, {3, 2, 1.5}, c, 0.3, box({-5, -5, 0.5}, {5, 5, 2.5}), 5.0, 3);
+  ASSERT_TRUE(plan.found());
+  EXPECT_EQ(plan.clearance, 0.45);
+  expectClear(f, plan.path, 0.45);
+  // Widened to the middle: the narrowest point is the door's, 0.6 m from both jambs within 1 cm
+  // (the band's last step), not 0.45 m from one of them.
+  EXPECT_NEAR(plan.narrowest, 0.6, 0.01);
+  EXPECT_NEAR(plan.narrowest_at.x(), 0.0, 0.06);
+}
+
+TEST(FormationPath, NoPathSaysWhereAndHowWide) {
+  DistanceField f(wallWithDoor(0.8));  // 0.4 m half-width: less than the squeezed 0.45 m
+  const PathClearance c{0.45, 1.48, 0.0};
+  const FormationPathPlan plan =
+      planFormationPath(f, {-3, -2, 1.5}, {3, 2, 1.5}, c, 0.3, box({-5, -5, 0.5}, {5, 5, 2.5}), 1.0, 3);
+  ASSERT_FALSE(plan.found());
+  EXPECT_LT(plan.nearest_approach.x(), 0.0);  // the search stayed on the start's side
+  EXPECT_GT(plan.nearest_goal_distance, 2.5);
+  // A single robot gets through; the narrowest gap on its way is the door (0.4 m to each jamb).
+  EXPECT_NEAR(plan.widest_available, 0.4, 0.01);
+  EXPECT_NEAR(plan.widest_narrowest_at.x(), 0.0, 0.06);
+  EXPECT_NEAR(plan.widest_narrowest_at.y(), 0.0, 0.05);
+}
+
 }  // namespace
 }  // namespace vleader

@@ -79,10 +79,10 @@ void flyThroughTheDoor(const DoorCase& c) {
   EXPECT_TRUE(crossed);
 }
 
-TEST(DoorFlight, OfficeFormationThroughADoorOfTheOffice) { flyThroughTheDoor({"office_door.yaml", -4.0, 0.0, 1.2}); }
+TEST(DoorFlight, OfficeFormationThroughADoorOfTheOffice) { flyThroughTheDoor({"office_door.yaml", -4.0, 0.0, 1.3}); }
 
 TEST(DoorFlight, OfficeFormationThroughADoorOfTheSmallHouse) {
-  flyThroughTheDoor({"small_house_auto.yaml", -2.46, -1.25, 1.2});
+  flyThroughTheDoor({"small_house_auto.yaml", -2.46, -1.25, 1.3});
 }
 
 }  // namespace
