@@ -142,6 +142,12 @@ FlightMetrics readFlight(const JsonReader& in, const json& j) {
   FlightMetrics m;
   getFields(in, j, "", m, flightFields());
   if (const json* s = in.optional(j, "status_message")) m.status_message = in.string(*s, "status_message");
+  if (const json* c = in.optional(j, "initial_path_clearance"))
+    m.initial_path_clearance = in.number(*c, "initial_path_clearance");
+  // Written since the flight volume; a result directory from before has none (read as 0).
+  for (auto [key, field] : {std::pair{"min_altitude", &FlightMetrics::min_altitude},
+                            std::pair{"max_altitude", &FlightMetrics::max_altitude}})
+    if (const json* a = in.optional(j, key)) m.*field = in.number(*a, key);
   const json& dev = in.member(j, "max_deviation", "");
   if (!dev.is_object()) in.fail("expected an object", "max_deviation");
   for (int i = 1; i <= static_cast<int>(dev.size()); ++i)
@@ -156,6 +162,8 @@ PlanMetrics readPlan(const JsonReader& in, const json& j) {
   m.plan = readOutcome(in, j, "");
   m.initial = readOutcome(in, in.member(j, "initial", ""), "initial");
   getFields(in, j, "", m, planFields());
+  if (const json* c = in.optional(j, "initial_path_clearance"))
+    m.initial_path_clearance = in.number(*c, "initial_path_clearance");
   m.leader_solve_ms = readTimes(in, j, "leader_solve_ms");
   return m;
 }
@@ -184,7 +192,8 @@ bool operator==(const SolveTimes& a, const SolveTimes& b) {
 bool operator==(const FlightMetrics& a, const FlightMetrics& b) {
   return sameFields(a, b, flightFields()) && a.status_message == b.status_message &&
          a.max_deviation == b.max_deviation && a.leader_solve_ms == b.leader_solve_ms &&
-         a.follower_solve_ms == b.follower_solve_ms;
+         a.follower_solve_ms == b.follower_solve_ms && a.initial_path_clearance == b.initial_path_clearance &&
+         a.min_altitude == b.min_altitude && a.max_altitude == b.max_altitude;
 }
 
 bool operator==(const PlanOutcome& a, const PlanOutcome& b) {
@@ -194,7 +203,7 @@ bool operator==(const PlanOutcome& a, const PlanOutcome& b) {
 
 bool operator==(const PlanMetrics& a, const PlanMetrics& b) {
   return a.plan == b.plan && a.initial == b.initial && sameFields(a, b, planFields()) &&
-         a.leader_solve_ms == b.leader_solve_ms;
+         a.leader_solve_ms == b.leader_solve_ms && a.initial_path_clearance == b.initial_path_clearance;
 }
 
 void writeMetricsJson(const std::string& path, const FlightMetrics& m, const Provenance& p) {
@@ -207,6 +216,9 @@ void writeMetricsJson(const std::string& path, const FlightMetrics& m, const Pro
   j["leader_solve_ms"] = timesJson(m.leader_solve_ms);
   j["follower_solve_ms"] = timesJson(m.follower_solve_ms);
   if (!m.status_message.empty()) j["status_message"] = m.status_message;
+  if (m.initial_path_clearance) j["initial_path_clearance"] = *m.initial_path_clearance;
+  j["min_altitude"] = m.min_altitude;
+  j["max_altitude"] = m.max_altitude;
   addProvenance(j, p);
   writeJsonFile(path, j);
 }
@@ -220,6 +232,7 @@ void writeMetricsJson(const std::string& path, const PlanMetrics& m, const Prove
   j["min_inter_robot_distance"] = nullptr;
   j["steps"] = 1;
   j["initial"] = outcomeJson(m.initial);
+  if (m.initial_path_clearance) j["initial_path_clearance"] = *m.initial_path_clearance;
   addProvenance(j, p);
   writeJsonFile(path, j);
 }
