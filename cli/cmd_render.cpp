@@ -1,5 +1,5 @@
-// `vleader render DIR [--width W --height H]`: redraws every figure of a result directory from
-// its logs (no planning) into DIR/figures/.
+// `vleader render DIR [--width W --height H] [--format png|svg|pdf]`: redraws every figure of a
+// result directory from its logs (no planning) into DIR/figures/.
 
 #include <filesystem>
 #include <memory>
@@ -19,6 +19,7 @@ struct RenderArgs {
   double azimuth = kFigureAzimuthDeg;
   double elevation = kFigureElevationDeg;
   int snapshots = 5;
+  std::string format = "png";
 };
 
 VLEADER_COMMAND("render", "Redraw every figure of a result directory (no planning)", 30,
@@ -38,6 +39,10 @@ VLEADER_COMMAND("render", "Redraw every figure of a result directory (no plannin
                   sub.add_option("--snapshots", a->snapshots, "Robot glyphs at this many times")
                       ->check(CLI::Range(0, 100))
                       ->capture_default_str();
+                  sub.add_option("--format", a->format,
+                                 "File format of the figures: png, or vector svg / pdf (3D views embedded as images)")
+                      ->check(CLI::IsMember({"png", "svg", "pdf"}))
+                      ->capture_default_str();
                   return [a, &g]() {
                     const render::ResultData data = render::readResultDirectory(a->dir);
                     render::FigureOptions opt;
@@ -46,6 +51,7 @@ VLEADER_COMMAND("render", "Redraw every figure of a result directory (no plannin
                     opt.azimuth_deg = a->azimuth;
                     opt.elevation_deg = a->elevation;
                     opt.snapshots = a->snapshots;
+                    opt.format = render::parseFigureFormat(a->format).value_or(render::FigureFormat::Png);
                     const auto out = (std::filesystem::path(a->dir) / "figures").string();
                     const auto files = render::renderResultFigures(data, opt, out);
                     for (const auto& f : files) info(g, "wrote " + f);

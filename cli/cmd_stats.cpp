@@ -65,13 +65,22 @@ int writeOutputs(const std::string& dir, const StatsBatch& b, std::vector<StatsR
   writeStatsTableMarkdown(dir + "/table.md", table);
   writeBatchJson(dir + "/batch.json", b);
   if (figures) {
-    render::writeStatsBoxPlots(dir, results, b.weights);
+    // The scenario's render.format (PNG when the scenario cannot be read again: no examples then).
+    std::optional<Scenario> s;
+    try {
+      s = loadScenario(b.scenario);
+    } catch (const InputError& e) {
+      info(g, std::string("stats: no examples figure: ") + e.what());
+    }
+    const render::FigureFormat format =
+        render::parseFigureFormat(s ? s->render.format : "png").value_or(render::FigureFormat::Png);
+    render::writeStatsBoxPlots(dir, results, b.weights, format);
     std::vector<int> example_runs;
     for (const auto& r : results)
       if (example_runs.size() < 4 && (example_runs.empty() || example_runs.back() != r.run))
         example_runs.push_back(r.run);
     try {
-      writeExamples(dir + "/examples.png", loadScenario(b.scenario), b, example_runs);
+      if (s) writeExamples(dir + "/examples." + render::extension(format), *s, b, example_runs);
     } catch (const InputError& e) {
       info(g, std::string("stats: no examples figure: ") + e.what());
     }

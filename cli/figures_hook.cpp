@@ -10,6 +10,8 @@ int renderFiguresFor(const std::string& dir, const RenderSpec& spec, const Globa
   o.height = spec.height;
   o.azimuth_deg = spec.azimuth_deg;
   o.elevation_deg = spec.elevation_deg;
+  // The loader accepted only png, svg and pdf.
+  o.format = render::parseFigureFormat(spec.format).value_or(render::FigureFormat::Png);
   const auto has = [&](const char* v) {
     for (const auto& s : spec.views)
       if (s == v) return true;

@@ -8,8 +8,8 @@
 
 namespace vleader::cli {
 
-/// Reads DIR back (as `vleader render` would) and writes DIR/figures/*.png with the scenario's
-/// render settings. Returns the number of figures written.
+/// Reads DIR back (as `vleader render` would) and writes DIR/figures/ (PNG, SVG or PDF) with the
+/// scenario's render settings. Returns the number of figures written.
 int renderFiguresFor(const std::string& dir, const RenderSpec& spec, const GlobalOptions& g);
 
 }  // namespace vleader::cli

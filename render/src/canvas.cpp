@@ -42,9 +42,24 @@ void Canvas::setClip(const std::optional<Rect>& clip) {
   clip_ = std::array<int, 4>{x0, y0, x1 - x0, y1 - y0};
 }
 
+void Canvas::beginRaster(const Rect& area) {
+  regions_.push_back({area});
+  region_ = int(regions_.size()) - 1;
+}
+
+void Canvas::endRaster() { region_ = -1; }
+
+void Canvas::record(const Nest& n, Shape s) {
+  if (!n.outer()) return;
+  s.clip = clip_;
+  s.region = region_;
+  shapes_.push_back(std::move(s));
+}
+
 Batch& Canvas::current() {
-  if (batches_.empty() || batches_.back().depth != depth_ || batches_.back().scissor != clip_) {
-    batches_.push_back(Batch{depth_, clip_, {}});
+  if (batches_.empty() || batches_.back().depth != depth_ || batches_.back().scissor != clip_ ||
+      batches_.back().region != region_) {
+    batches_.push_back(Batch{depth_, clip_, region_, {}});
   }
   return batches_.back();
 }
@@ -54,6 +69,11 @@ void Canvas::triangle(const P& a, const P& b, const P& c, const Color& color) {
 }
 
 void Canvas::triangle(const P& a, const P& b, const P& c, const Color& ca, const Color& cb, const Color& cc) {
+  const Nest n(nest_);
+  Shape s;
+  s.points = {a, b, c};
+  s.color = ca;  // vector output has no per-vertex colour: only 3D content (rasterised) uses it
+  record(n, std::move(s));
   auto& v = current().vertices;
   v.push_back(vtx(a, ca));
   v.push_back(vtx(b, cb));
@@ -61,11 +81,21 @@ void Canvas::triangle(const P& a, const P& b, const P& c, const Color& ca, const
 }
 
 void Canvas::polygon(const std::vector<P>& points, const Color& color) {
+  const Nest n(nest_);
+  Shape s;
+  s.points = points;
+  s.color = color;
+  record(n, std::move(s));
   for (std::size_t i = 1; i + 1 < points.size(); ++i) triangle(points[0], points[i], points[i + 1], color);
 }
 
 void Canvas::rect(const Rect& r, const Color& color) {
   const P a{r.x, r.y}, b{r.right(), r.y}, c{r.right(), r.bottom()}, d{r.x, r.bottom()};
+  const Nest n(nest_);
+  Shape s;
+  s.points = {a, b, c, d};
+  s.color = color;
+  record(n, std::move(s));
   triangle(a, b, c, color);
   triangle(a, c, d, color);
 }
@@ -89,11 +119,20 @@ void Canvas::segmentQuad(const P& a, const P& b, double half, const Color& color
 void Canvas::polyline(const std::vector<P>& points, double width, const Color& color, Dash dash,
                       bool closed) {
   if (points.size() < 2) return;
+  const Nest n(nest_);
+  Shape shape;
+  shape.kind = Shape::Stroke;
+  shape.points = points;
+  shape.color = color;
+  shape.width = width;
+  shape.dash = dash;
+  shape.closed = closed;
+  record(n, std::move(shape));
   std::vector<P> pts = points;
   if (closed) pts.push_back(points.front());
   const double half = width / 2;
   // Round joins: a disc at every vertex; only worth it when the line is thick enough to show gaps.
-  const bool joins = width > 1.6;
+  const bool joins = width > kRoundJoinWidth;
   if (dash.on <= 0) {
     for (std::size_t i = 0; i + 1 < pts.size(); ++i) segmentQuad(pts[i], pts[i + 1], half, color);
     if (joins) {
@@ -132,6 +171,13 @@ void Canvas::line(const P& a, const P& b, double width, const Color& color, Dash
 }
 
 void Canvas::disc(const P& center, double radius, const Color& color) {
+  const Nest nest(nest_);
+  Shape s;
+  s.kind = Shape::Disc;
+  s.points = {center};
+  s.radius = radius;
+  s.color = color;
+  record(nest, std::move(s));
   const int n = circleSegments(radius);
   P prev{center.x + radius, center.y, center.z};
   for (int i = 1; i <= n; ++i) {
@@ -143,6 +189,14 @@ void Canvas::disc(const P& center, double radius, const Color& color) {
 }
 
 void Canvas::ring(const P& center, double radius, double width, const Color& color) {
+  const Nest nest(nest_);
+  Shape s;
+  s.kind = Shape::Ring;
+  s.points = {center};
+  s.radius = radius;
+  s.width = width;
+  s.color = color;
+  record(nest, std::move(s));
   const int n = circleSegments(radius);
   const double r0 = radius - width / 2, r1 = radius + width / 2;
   for (int i = 0; i < n; ++i) {
@@ -191,6 +245,12 @@ void Canvas::marker(MarkerShape shape, const P& c, double size, const Color& col
         const double rr = (i % 2 == 0) ? r * 1.15 : r * 0.48;
         pts.push_back({c.x + rr * std::cos(a), c.y + rr * std::sin(a), c.z});
       }
+      // One star outline for vector output; the triangles of its fan are not recorded.
+      const Nest n(nest_);
+      Shape s;
+      s.points = pts;
+      s.color = color;
+      record(n, std::move(s));
       for (int i = 0; i < 10; ++i) triangle(c, pts[i], pts[(i + 1) % 10], color);
       return;
     }

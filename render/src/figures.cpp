@@ -8,6 +8,7 @@
 #include "canvas.hpp"
 #include "layout.hpp"
 #include "plot_internal.hpp"
+#include "vector_writer.hpp"
 #include "views.hpp"
 #include "vleader/common/atomic_file.hpp"
 #include "vleader/render/image.hpp"
@@ -215,8 +216,9 @@ std::string flightTitle(const ResultData& d, const std::string& view) {
   return t + ")";
 }
 
+// PNG, SVG or PDF by the file's extension (the names renderResultFigures chooses).
 std::string writeCanvas(const Canvas& c, const std::string& path) {
-  writePng(rasterize(c), path);
+  detail::writeCanvas(c, path, formatOfPath(path));
   return path;
 }
 
@@ -404,23 +406,26 @@ std::vector<std::string> renderResultFigures(const ResultData& d, const FigureOp
   checkOutputDirectory(out_dir);
   fs::create_directories(out_dir);
   std::vector<std::string> written;
-  const auto path = [&](const char* name) { return (fs::path(out_dir) / name).string(); };
+  // Every figure in the chosen format: flight_top.svg, objectives.pdf, ...
+  const auto path = [&](const char* name) {
+    return (fs::path(out_dir) / (std::string(name) + "." + extension(opt.format))).string();
+  };
   const SceneContent flight = flightContent(d, opt);
   for (const bool perspective : {true, false}) {
     if (!(perspective ? opt.flight_3d : opt.flight_top)) continue;
-    written.push_back(path(perspective ? "flight_3d.png" : "flight_top.png"));
+    written.push_back(path(perspective ? "flight_3d" : "flight_top"));
     writeFlightView(d, opt, flight, perspective, written.back());
   }
   const RobotTrack* initial = d.track("initial");
   const RobotTrack* leader = d.track("leader");
   if (initial && opt.plan) {
-    written.push_back(path("plan.png"));
+    written.push_back(path("plan"));
     writePlanFigure(d, opt, *initial, leader, written.back());
   }
-  if (d.objectives && opt.objectives && writeObjectivesFigure(d, opt, path("objectives.png")))
-    written.push_back(path("objectives.png"));
+  if (d.objectives && opt.objectives && writeObjectivesFigure(d, opt, path("objectives")))
+    written.push_back(path("objectives"));
   if (leader && opt.leader_state) {
-    written.push_back(path("leader_state.png"));
+    written.push_back(path("leader_state"));
     writeLeaderStateFigure(d, opt, *leader, written.back());
   }
   return written;

@@ -155,9 +155,8 @@ class GlContext {
   int fbo_w_ = 0, fbo_h_ = 0;
 };
 
-}  // namespace
-
-Image rasterize(const Canvas& canvas) {
+// Every batch (region < 0) or only those of one raster region.
+Image drawBatches(const Canvas& canvas, int region) {
   const int w = canvas.width(), h = canvas.height();
   if (w <= 0 || h <= 0 || w > 8192 || h > 8192)
     throw std::runtime_error("render: figure size " + std::to_string(w) + "x" + std::to_string(h) +
@@ -184,7 +183,7 @@ Image rasterize(const Canvas& canvas) {
     glBindVertexArray(gl.vao());
     glBindBuffer(GL_ARRAY_BUFFER, gl.vbo());
     for (const auto& b : canvas.batches()) {
-      if (b.vertices.empty()) continue;
+      if (b.vertices.empty() || (region >= 0 && b.region != region)) continue;
       switch (b.depth) {
         case DepthMode::None:
           glDisable(GL_DEPTH_TEST);
@@ -226,8 +225,17 @@ Image rasterize(const Canvas& canvas) {
       std::copy_n(&rows[std::size_t(h - 1 - y) * w * 4], std::size_t(w) * 4, image.pixel(0, y));
   }
   for (auto* p = image.rgba.data(); p != image.rgba.data() + image.rgba.size(); p += 4) p[3] = 255;
+  return image;
+}
+
+}  // namespace
+
+Image rasterize(const Canvas& canvas) {
+  Image image = drawBatches(canvas, -1);
   for (const auto& t : canvas.texts()) drawText(image, t);
   return image;
 }
+
+Image rasterizeRegion(const Canvas& canvas, int region) { return drawBatches(canvas, region); }
 
 }  // namespace vleader::render::detail

@@ -8,6 +8,7 @@
 #include "canvas.hpp"
 #include "layout.hpp"
 #include "plot_internal.hpp"
+#include "vector_writer.hpp"
 #include "views.hpp"
 
 namespace vleader::render {
@@ -377,16 +378,22 @@ std::vector<Rect> gridCells(const Canvas& c, const Style& st, const std::string&
 
 }  // namespace detail
 
-Image renderFigure(const FigureSpec& figure) {
+namespace {
+
+detail::Canvas drawFigure(const FigureSpec& figure) {
   detail::Canvas c(figure.width, figure.height);
   const detail::Style st(c.scale());
   const auto cells = detail::gridCells(c, st, figure.title, int(figure.panels.size()), figure.columns, &c);
   for (std::size_t i = 0; i < figure.panels.size(); ++i) detail::drawPanel(c, st, figure.panels[i], cells[i]);
-  return detail::rasterize(c);
+  return c;
 }
 
-void writeFigure(const FigureSpec& figure, const std::string& png_path) {
-  writePng(renderFigure(figure), png_path);
+}  // namespace
+
+Image renderFigure(const FigureSpec& figure) { return detail::rasterize(drawFigure(figure)); }
+
+void writeFigure(const FigureSpec& figure, const std::string& path) {
+  detail::writeCanvas(drawFigure(figure), path, formatOfPath(path));
 }
 
 }  // namespace vleader::render

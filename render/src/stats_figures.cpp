@@ -11,7 +11,9 @@ namespace vleader::render {
 namespace {
 
 void writeFigureAtomically(const FigureSpec& f, const std::string& path) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + ".png";
+  // The temporary name keeps the extension: it chooses the format.
+  const std::string tmp =
+      path + ".tmp." + std::to_string(::getpid()) + "." + extension(formatOfPath(path));
   writeFigure(f, tmp);
   std::filesystem::rename(tmp, path);
 }
@@ -43,12 +45,13 @@ std::string boxPlot(const std::string& path, const std::string& title, const std
 }  // namespace
 
 std::vector<std::string> writeStatsBoxPlots(const std::string& dir, const std::vector<StatsRunResult>& results,
-                                            const std::vector<double>& weights) {
-  return {boxPlot(dir + "/box_min_obstacle_distance.png", "Minimal distance to obstacles", "distance [m]", results,
-                  weights, [](const StatsRunResult& r) { return r.min_obstacle_distance; }),
-          boxPlot(dir + "/box_time_of_flight.png", "Time of flight", "time of flight [s]", results, weights,
+                                            const std::vector<double>& weights, FigureFormat format) {
+  const std::string ext = std::string(".") + extension(format);
+  return {boxPlot(dir + "/box_min_obstacle_distance" + ext, "Minimal distance to obstacles", "distance [m]",
+                  results, weights, [](const StatsRunResult& r) { return r.min_obstacle_distance; }),
+          boxPlot(dir + "/box_time_of_flight" + ext, "Time of flight", "time of flight [s]", results, weights,
                   [](const StatsRunResult& r) { return r.time_of_flight; }),
-          boxPlot(dir + "/box_curvature.png", "Trajectory curvature", "curvature [rad]", results, weights,
+          boxPlot(dir + "/box_curvature" + ext, "Trajectory curvature", "curvature [rad]", results, weights,
                   [](const StatsRunResult& r) { return r.curvature; })};
 }
 

@@ -15,14 +15,17 @@ namespace vleader::render::detail {
 namespace {
 
 struct Glyph {
+  unsigned index = 0;  // in the font file
   int width = 0, rows = 0, left = 0, top = 0;
   long advance = 0;  // 26.6 fixed point
   std::vector<unsigned char> bitmap;
 };
 
-std::vector<char32_t> decodeUtf8(const std::string& s) {
+// Code points; `starts` (when given) receives the byte offset each one starts at.
+std::vector<char32_t> decodeUtf8(const std::string& s, std::vector<std::size_t>* starts = nullptr) {
   std::vector<char32_t> out;
   for (std::size_t i = 0; i < s.size();) {
+    if (starts) starts->push_back(i);
     const unsigned char c = static_cast<unsigned char>(s[i]);
     char32_t cp = 0;
     int extra = 0;
@@ -83,6 +86,7 @@ class Font {
     if (it != cache_.end()) return it->second;
     setSize(px);
     Glyph g;
+    g.index = FT_Get_Char_Index(face_, cp);
     if (FT_Load_Char(face_, cp, FT_LOAD_RENDER | FT_LOAD_TARGET_NORMAL) == 0) {
       const FT_GlyphSlot s = face_->glyph;
       g.width = int(s->bitmap.width);
@@ -110,9 +114,11 @@ class Font {
   std::map<std::uint64_t, Glyph> cache_;
 };
 
-int pixelSize(double size_px) { return std::max(6, int(std::lround(size_px))); }
+int pixelSize(double size_px) { return fontPixelSize(size_px); }
 
 }  // namespace
+
+int fontPixelSize(double size_px) { return std::max(6, int(std::lround(size_px))); }
 
 std::string fontPath() { return "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"; }
 
@@ -130,6 +136,27 @@ TextExtent measureText(const std::string& text, double size_px) {
   e.ascent = std::min(e.ascent, 0.8 * px);
   e.descent = std::min(e.descent, 0.25 * px);
   return e;
+}
+
+std::vector<PlacedGlyph> layoutText(const std::string& text, double size_px) {
+  auto& font = Font::instance();
+  std::lock_guard<std::mutex> lock(font.mutex);
+  font.load();
+  const int px = pixelSize(size_px);
+  std::vector<PlacedGlyph> out;
+  long pen = 0;
+  std::vector<std::size_t> starts;
+  const auto cps = decodeUtf8(text, &starts);
+  for (std::size_t i = 0; i < cps.size(); ++i) {
+    const Glyph& g = font.glyph(px, cps[i]);
+    PlacedGlyph pg;
+    pg.index = g.index;
+    pg.x = double(std::lround(pen / 64.0));  // as drawText places the glyph's origin
+    pg.byte = starts[i];
+    out.push_back(pg);
+    pen += g.advance;
+  }
+  return out;
 }
 
 void drawText(Image& image, const TextItem& item) {

@@ -444,6 +444,7 @@ void drawObstacles3d(Canvas& c, const Style& st, const SceneContent& s, const Ca
 
 void drawPerspectiveView(Canvas& c, const Style& st, const SceneContent& s, const Rect& area,
                          const ViewOptions& opt) {
+  const RasterScope raster(c, area);  // depth-tested 3D: an image in vector output
   const double top = area.y + headerHeight(c, st, s, area, opt);
   const Camera3d cam = makeCamera(s, opt);
   const double mx = st.tick_font * 5.0, my = st.tick_font * 3.2;

@@ -15,7 +15,11 @@ void ResultDirectory::removeStale() const {
   namespace fs = std::filesystem;
   std::vector<std::string> owned = {"trajectory.csv", "scene.json", "metrics.json", "events.json",
                                     "objectives.csv"};
-  for (const auto& [sub, ext] : {std::pair<const char*, const char*>{"mrs", ".txt"}, {"figures", ".png"}}) {
+  // Figures in every format render.format can choose: a PNG run after an SVG one leaves no SVG.
+  for (const auto& [sub, ext] : {std::pair<const char*, const char*>{"mrs", ".txt"},
+                                 {"figures", ".png"},
+                                 {"figures", ".svg"},
+                                 {"figures", ".pdf"}}) {
     std::error_code ec;
     for (fs::directory_iterator it(fs::path(dir_) / sub, ec), end; !ec && it != end; it.increment(ec))
       if (it->path().extension() == ext) owned.push_back(std::string(sub) + "/" + it->path().filename().string());

@@ -798,7 +798,7 @@ void readSimulation(const Value& v, SimulationSpec& sim, double max_deviation) {
 }
 
 void readRender(const Value& v, RenderSpec& r) {
-  const Mapping m(v, {"width", "height", "views", "azimuth", "elevation"});
+  const Mapping m(v, {"width", "height", "views", "azimuth", "elevation", "format"});
   m.integer("width", r.width, 16, 16384);
   m.integer("height", r.height, 16, 16384);
   if (auto views = m.get("views")) {
@@ -815,6 +815,7 @@ void readRender(const Value& v, RenderSpec& r) {
   m.number("azimuth", r.azimuth_deg).number("elevation", r.elevation_deg);
   m.range("azimuth", r.azimuth_deg, -360.0, 360.0);
   m.range("elevation", r.elevation_deg, -90.0, 90.0);
+  if (auto format = m.get("format")) r.format = format->word({"png", "svg", "pdf"});
 }
 
 void readMinMax(const Value& v, Eigen::Vector3d& lo, Eigen::Vector3d& hi, bool positive) {

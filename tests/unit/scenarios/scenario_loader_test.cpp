@@ -489,6 +489,10 @@ TEST(ScenarioLoaderErrors, UnknownView) {
   expectError(yaml, "render.views[1]", "- side", "unknown value 'side'");
 }
 
+TEST(ScenarioLoaderErrors, UnknownFigureFormat) {
+  expectError(kMinimal + "render: {format: eps}\n", "render.format", "render", "unknown value 'eps'");
+}
+
 TEST(ScenarioLoaderErrors, EmptyWaypoints) {
   expectError(kMinimal + "initial:\n  type: waypoints\n  waypoints: []\n", "initial.waypoints",
               "waypoints: []", "at least one waypoint");
@@ -661,6 +665,7 @@ TEST(ScenarioLoaderDefaults, MinimalScenarioGetsDocumentedDefaults) {
   EXPECT_EQ(s.simulation.seed, 1u);
   EXPECT_EQ(s.render.width, 1600);
   EXPECT_EQ(s.render.views, (std::vector<std::string>{"perspective", "top"}));
+  EXPECT_EQ(s.render.format, "png");
   EXPECT_FALSE(s.statistics.has_value());
 }
 
@@ -681,7 +686,7 @@ TEST(ScenarioLoaderDefaults, EverySectionIsRead) {
       "initial: {type: controls, controls: [{alpha: 1.0, vt: 0.5, vn: 0, omega: 0.2, dt: 2}],"
       " corners: arc, speed: 0.6, arc_radius: 0.8, time_limit: 3, margin: 0.1}\n"
       "simulation: {max_time: 60, seed: 42, goal_settle_speed: 0.1}\n"
-      "render: {width: 800, height: 600, views: [top], azimuth: 30, elevation: 60}\n"
+      "render: {width: 800, height: 600, views: [top], azimuth: 30, elevation: 60, format: pdf}\n"
       "statistics: {obstacles_per_run: 3, region: {min: [0, -1, 1], max: [5, 1, 2]},"
       " size: {min: [0.2, 0.2, 0.2], max: [1, 1, 1]}, min_clearance: 0.5,"
       " weights: [0, 75], runs: 10}\n";
@@ -703,6 +708,7 @@ TEST(ScenarioLoaderDefaults, EverySectionIsRead) {
   EXPECT_EQ(s.simulation.seed, 42u);
   EXPECT_DOUBLE_EQ(s.render.azimuth_deg, 30.0);
   EXPECT_EQ(s.render.views, std::vector<std::string>{"top"});
+  EXPECT_EQ(s.render.format, "pdf");
   ASSERT_TRUE(s.statistics.has_value());
   EXPECT_EQ(s.statistics->obstacles_per_run, 3);
   EXPECT_DOUBLE_EQ(s.statistics->region_max.y(), 1.0);

@@ -7,6 +7,7 @@
 
 #include "vleader/render/result_data.hpp"
 #include "vleader/common/figure_defaults.hpp"
+#include "vleader/render/figure_format.hpp"
 #include "vleader/scene/obstacle.hpp"
 
 namespace vleader::render {
@@ -17,6 +18,7 @@ struct FigureOptions {
   double azimuth_deg = kFigureAzimuthDeg;      ///< camera direction about +Z, from +X (matplotlib's azim)
   double elevation_deg = kFigureElevationDeg;  ///< above the horizon
   int snapshots = 5;            ///< robot glyphs at this many evenly spaced times (plus maneuvers)
+  FigureFormat format = FigureFormat::Png;  ///< every figure's file format (and extension)
   // Which figures to draw (each still needs its data).
   bool flight_3d = true;
   bool flight_top = true;
@@ -26,8 +28,9 @@ struct FigureOptions {
 };
 
 /// Writes into `out_dir` (created when missing) every figure the data allows:
-/// flight_3d.png, flight_top.png (always), plan.png (when an "initial" track exists),
-/// objectives.png (objectives.csv present), leader_state.png (a leader track exists).
+/// flight_3d, flight_top (always), plan (when an "initial" track exists), objectives
+/// (objectives.csv present), leader_state (a leader track exists), each with the extension of
+/// options.format (.png, .svg, .pdf).
 /// Returns the written paths in that order. Throws std::runtime_error on rendering or I/O
 /// failure.
 std::vector<std::string> renderResultFigures(const ResultData& data, const FigureOptions& options,
@@ -41,7 +44,8 @@ struct PreviewOptions {  // two panels side by side: twice as wide as high
   double elevation_deg = kFigureElevationDeg;
 };
 
-/// The import preview: top view and perspective of the hulls side by side, written to `png_path`.
+/// The import preview: top view and perspective of the hulls side by side, written to `png_path`
+/// (SVG or PDF when its extension says so).
 void renderMapPreview(const std::vector<Obstacle>& obstacles, const std::string& png_path,
                       const PreviewOptions& options = {});
 

@@ -137,7 +137,8 @@ struct FigureSpec {
 /// Renders offscreen (OSMesa). Throws std::runtime_error when rendering is impossible
 /// (no context, missing font).
 Image renderFigure(const FigureSpec& figure);
-/// renderFigure + writePng.
-void writeFigure(const FigureSpec& figure, const std::string& png_path);
+/// Draws the figure into `path` (atomically): PNG (renderFigure + writePng), or SVG or PDF when
+/// the path ends in .svg or .pdf (vector output of the same drawing, docs/outputs.md).
+void writeFigure(const FigureSpec& figure, const std::string& path);
 
 }  // namespace vleader::render

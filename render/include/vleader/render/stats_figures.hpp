@@ -7,15 +7,18 @@
 #include <string>
 #include <vector>
 
+#include "vleader/render/figure_format.hpp"
 #include "vleader/results/stats_runs_file.hpp"
 #include "vleader/scene/obstacle.hpp"
 
 namespace vleader::render {
 
-/// box_min_obstacle_distance.png, box_time_of_flight.png and box_curvature.png in `dir`: one box
-/// per weight over the feasible runs (whiskers at 1.5 IQR, outliers drawn). Returns the paths.
+/// box_min_obstacle_distance, box_time_of_flight and box_curvature in `dir`, with the extension of
+/// `format`: one box per weight over the feasible runs (whiskers at 1.5 IQR, outliers drawn).
+/// Returns the paths.
 std::vector<std::string> writeStatsBoxPlots(const std::string& dir, const std::vector<StatsRunResult>& results,
-                                            const std::vector<double>& weights);
+                                            const std::vector<double>& weights,
+                                            FigureFormat format = FigureFormat::Png);
 
 /// One generated scenario of the batch: its obstacles, the leader's initial and optimised paths.
 struct StatsExample {
@@ -28,7 +31,8 @@ struct StatsExample {
   Eigen::Vector3d goal = Eigen::Vector3d::Zero();
 };
 
-/// The examples figure: a top view per example, two columns, solved at `weight`.
+/// The examples figure: a top view per example, two columns, solved at `weight`; PNG, or SVG or
+/// PDF when `path` ends in .svg or .pdf.
 void writeStatsExamples(const std::string& path, double weight, const std::vector<StatsExample>& examples);
 
 }  // namespace vleader::render

@@ -2,7 +2,7 @@
 // The files one `run` or `plan` writes into its output directory (docs/outputs.md). A directory
 // never mixes two results: once the logs are written, removeStale() deletes the files of an
 // earlier result that this one did not overwrite — only the names vleader writes (trajectory.csv,
-// scene.json, metrics.json, events.json, objectives.csv, mrs/*.txt, figures/*.png), never other
+// scene.json, metrics.json, events.json, objectives.csv, mrs/*.txt, figures/*.png, .svg, .pdf), never other
 // files. The figures are drawn after it from the logs alone, so no earlier log or figure can leak
 // into them.
 

@@ -59,6 +59,7 @@ struct RenderSpec {
   int width = kFigureWidth, height = kFigureHeight;
   std::vector<std::string> views = {"perspective", "top"};
   double azimuth_deg = kFigureAzimuthDeg, elevation_deg = kFigureElevationDeg;
+  std::string format = "png";  ///< the figures' file format: png, svg or pdf
 };
 
 /// What a random obstacle of the statistical analysis is placed near (thesis 6.6: where it can
