@@ -116,7 +116,7 @@ VLEADER_COMMAND(
           ->capture_default_str();
       sub.add_option("--scale", a->options.scale, "Extra scale after the file's units")
           ->capture_default_str();
-      sub.add_option("--preview", a->preview, "Write a preview figure (PNG)");
+      sub.add_option("--preview", a->preview, "Write a preview figure (PNG; SVG or PDF by the extension .svg, .pdf)");
       sub.add_option("--tolerance", a->options.convex_tolerance, "[m] nearly-convex and coverage tolerance")
           ->capture_default_str();
       sub.add_option("--slab-thickness", a->options.slab_thickness,

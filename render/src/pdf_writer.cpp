@@ -2,6 +2,7 @@
 // dashes, fills, circles, clip rectangles, text as DejaVu Sans glyphs (embedded, subset, with
 // their Unicode text) and raster regions (3D views) as images at one pixel per figure pixel.
 // The page is the figure at 96 pixels per inch (a pixel is 0.75 pt), the size CSS gives an SVG.
+// Equal figures give equal files (no date in them).
 
 #include <cairo-ft.h>
 #include <cairo-pdf.h>
@@ -156,6 +157,8 @@ void writePdf(const Canvas& c, const std::string& path) {
     cairo_surface_t* surf = cairo_pdf_surface_create_for_stream(appendBytes, &bytes, c.width() * kPointsPerPixel,
                                                                 c.height() * kPointsPerPixel);
     cairo_pdf_surface_set_metadata(surf, CAIRO_PDF_METADATA_CREATOR, "vleader");
+    // No creation date (cairo writes the clock's by default): the bytes depend on the figure only.
+    cairo_pdf_surface_set_metadata(surf, CAIRO_PDF_METADATA_CREATE_DATE, "");
     cairo_t* cr = cairo_create(surf);
     cairo_scale(cr, kPointsPerPixel, kPointsPerPixel);
     drawCanvas(cr, c);

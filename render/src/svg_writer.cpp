@@ -136,19 +136,30 @@ std::string pngDataUri(const Image& img) {
   return "data:image/png;base64," + base64(png);
 }
 
-// Each character at the x the PNG puts its glyph (text.hpp layoutText): the text lines up with
-// the PNG's, and keeps its layout in a viewer that substitutes another font.
+// Each character at the x the PNG puts its glyph (text.hpp layoutText), so the text lines up with
+// the PNG's and keeps its layout where another font is substituted; each word a <tspan> starting
+// at its own x, for renderers that honour only the first x of a run (librsvg).
 void writeText(std::ostream& out, TextItem t) {
   t.text = validUtf8(t.text);
   if (t.text.empty()) return;
   const TextOrigin o = textOrigin(t);
   const double x0 = t.vertical ? o.u : t.x + o.u, y0 = t.vertical ? o.v : t.y + o.v;
-  std::string xs;
-  for (const auto& g : layoutText(t.text, t.size_px)) xs += (xs.empty() ? "" : " ") + num(x0 + g.x);
-  out << "<text font-size=\"" << o.size_px << "\" " << paint("fill", t.color);
-  if (t.vertical)
-    out << " transform=\"translate(" << num(t.x) << "," << num(t.y) << ") rotate(-90)\"";
-  out << " x=\"" << xs << "\" y=\"" << num(y0) << "\">" << escapeXml(t.text) << "</text>\n";
+  out << "<text xml:space=\"preserve\" font-size=\"" << o.size_px << "\" " << paint("fill", t.color);
+  if (t.vertical) out << " transform=\"translate(" << num(t.x) << "," << num(t.y) << ") rotate(-90)\"";
+  out << " y=\"" << num(y0) << "\">";
+  const auto glyphs = layoutText(t.text, t.size_px);
+  std::size_t i = 0;
+  while (i < glyphs.size()) {
+    std::size_t j = i + 1;  // the word: up to and including the next space
+    while (j < glyphs.size() && t.text[glyphs[j - 1].byte] != ' ') ++j;
+    std::string xs;
+    for (std::size_t k = i; k < j; ++k) xs += (xs.empty() ? "" : " ") + num(x0 + glyphs[k].x);
+    const std::size_t end = j < glyphs.size() ? glyphs[j].byte : t.text.size();
+    out << "<tspan x=\"" << xs << "\">" << escapeXml(t.text.substr(glyphs[i].byte, end - glyphs[i].byte))
+        << "</tspan>";
+    i = j;
+  }
+  out << "</text>\n";
 }
 
 // Shapes in order, a run with the same clip in one group; a raster region's shapes are replaced

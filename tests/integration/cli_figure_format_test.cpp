@@ -27,6 +27,18 @@ std::set<std::string> figureNames(const fs::path& dir) {
   return out;
 }
 
+// The character data of an SVG: its tags dropped (a text's words are <tspan>s).
+std::string characterData(const std::string& svg) {
+  std::string out;
+  bool in_tag = false;
+  for (const char c : svg) {
+    if (c == '<') in_tag = true;
+    if (!in_tag) out += c;
+    if (c == '>') in_tag = false;
+  }
+  return out;
+}
+
 const char* kSmall =
     "name: small\nstart: {position: [0, 0, 1.5], yaw: 0}\ngoal: {position: [4, 0, 1.5], tolerance: 0.3}\n"
     "map:\n  obstacles:\n    - {name: block, type: box, center: [2, 0.9, 1.5], size: [0.6, 0.6, 3]}\n"
@@ -59,10 +71,30 @@ TEST(CliFigureFormat, ScenarioRenderFormatAndStaleFigures) {
   ASSERT_TRUE(rc == 0 || rc == 1) << out;
   EXPECT_EQ(figureNames(dir / "out"), (std::set<std::string>{"flight_3d.svg", "flight_top.svg", "plan.svg",
                                                               "leader_state.svg"}));
-  EXPECT_NE(readText(dir / "out" / "figures" / "plan.svg").find(">Initial and optimised leader trajectory</text>"),
+  EXPECT_NE(characterData(readText(dir / "out" / "figures" / "plan.svg"))
+                .find("Initial and optimised leader trajectory"),
             std::string::npos);
   rc = runVleader("plan " + quoted(dir / "png.yaml") + " -o " + quoted(dir / "out"), &out);
   ASSERT_TRUE(rc == 0 || rc == 1) << out;
   EXPECT_EQ(figureNames(dir / "out"), (std::set<std::string>{"flight_3d.png", "flight_top.png", "plan.png",
                                                               "leader_state.png"}));
+}
+
+// `vleader stats` writes its box plots and examples figure in the scenario's render.format.
+TEST(CliFigureFormat, StatsFiguresInTheScenarioFormat) {
+  const fs::path dir = scratchDir("stats_format");
+  writeText(dir / "stats.yaml",
+            readText(fs::path(VLEADER_SCENARIOS_DIR) / "statistics.yaml") + "\nrender: {format: svg}\n");
+  std::string out;
+  const int rc = runVleader("stats " + quoted(dir / "stats.yaml") + " -o " + quoted(dir / "out") +
+                                " --runs 2 --weights 0,1000 --jobs 2",
+                            &out);
+  ASSERT_TRUE(rc == 0 || rc == 1) << out;
+  for (const char* name : {"box_min_obstacle_distance.svg", "box_time_of_flight.svg", "box_curvature.svg",
+                           "examples.svg"}) {
+    EXPECT_TRUE(fs::is_regular_file(dir / "out" / name)) << name << "\n" << out;
+    EXPECT_NE(readText(dir / "out" / name).find("</svg>"), std::string::npos) << name;
+  }
+  EXPECT_FALSE(fs::exists(dir / "out" / "box_curvature.png"));
+  EXPECT_NE(characterData(readText(dir / "out" / "examples.svg")).find("Generated scenarios"), std::string::npos);
 }

@@ -185,13 +185,13 @@ vr::Image blocks(const vr::Image& a, int k) {
 // outlines with exact-area coverage (the largest delta is 255 on every figure, the mean 1-2.7).
 // Averaged over 8×8 blocks (a 1280×800 figure becomes 160×100, finer than a legend swatch or a
 // robot glyph) those edge differences mostly cancel, while an element moved, missing or recoloured
-// changes its block as a whole. Measured on the fixtures' figures: PDF largest block delta 43-52,
-// mean <= 0.85; SVG 65-106, mean <= 0.94 (librsvg lays text out itself, ignoring the per-glyph x
-// positions the SVG gives, so long strings drift by a pixel or two); the control below (robots at
-// other times) 180. Thresholds: max 96 (PDF) / 128 (SVG), mean 1.5.
+// changes its block as a whole. Measured on the fixtures' eight figures at 1280×800: largest block
+// delta 42-58 and mean <= 0.85 for both PDF and SVG (largest 78, mean <= 0.79 on the rotation maneuver's
+// 1600×1000 figures); the control below (robots drawn at other times) 180. Thresholds: largest
+// block delta 96, mean 1.5 — room for another poppler or librsvg, well below the control.
 constexpr int kBlock = 8;
 constexpr vr::CompareThresholds kPdfThresholds{96.0, 1.5};
-constexpr vr::CompareThresholds kSvgThresholds{128.0, 1.5};
+constexpr vr::CompareThresholds kSvgThresholds = kPdfThresholds;
 
 vr::CompareResult compareBlocks(const vr::Image& actual, const vr::Image& expected,
                                 const vr::CompareThresholds& t) {
@@ -251,6 +251,9 @@ TEST(VectorFigures, PdfIsAPdfWithItsText) {
     EXPECT_NE(slurp(info).find("960 x 600 pts"), std::string::npos) << slurp(info);
   }
   EXPECT_NE(slurp(dir / "plan.txt").find("Initial and optimised leader trajectory"), std::string::npos);
+  // Drawn again, the same bytes: no date or random name in the file.
+  const auto again = renderFixture("plan", vr::FigureFormat::Pdf, dir / "again");
+  for (std::size_t i = 0; i < files.size(); ++i) EXPECT_EQ(slurp(files[i]), slurp(again[i])) << files[i];
   EXPECT_NE(slurp(dir / "leader_state.txt").find("leader's velocity"), std::string::npos);
   fs::remove_all(dir);
 }
