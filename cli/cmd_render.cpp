@@ -40,7 +40,7 @@ VLEADER_COMMAND("render", "Redraw every figure of a result directory (no plannin
                       ->check(CLI::Range(0, 100))
                       ->capture_default_str();
                   sub.add_option("--format", a->format,
-                                 "File format of the figures: png, or vector svg / pdf (3D views embedded as images)")
+                                 "File format of the figures: png, or vector svg or pdf (3D views as images)")
                       ->check(CLI::IsMember({"png", "svg", "pdf"}))
                       ->capture_default_str();
                   return [a, &g]() {

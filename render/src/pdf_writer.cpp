@@ -154,8 +154,8 @@ void writePdf(const Canvas& c, const std::string& path) {
     // cairo's FreeType face is shared: one PDF at a time.
     static std::mutex mutex;
     std::lock_guard<std::mutex> lock(mutex);
-    cairo_surface_t* surf = cairo_pdf_surface_create_for_stream(appendBytes, &bytes, c.width() * kPointsPerPixel,
-                                                                c.height() * kPointsPerPixel);
+    cairo_surface_t* surf = cairo_pdf_surface_create_for_stream(
+        appendBytes, &bytes, c.width() * kPointsPerPixel, c.height() * kPointsPerPixel);
     cairo_pdf_surface_set_metadata(surf, CAIRO_PDF_METADATA_CREATOR, "vleader");
     // No creation date (cairo writes the clock's by default): the bytes depend on the figure only.
     cairo_pdf_surface_set_metadata(surf, CAIRO_PDF_METADATA_CREATE_DATE, "");
@@ -171,7 +171,8 @@ void writePdf(const Canvas& c, const std::string& path) {
       throw std::runtime_error(std::string("render: cairo PDF output failed: ") +
                                cairo_status_to_string(drawn != CAIRO_STATUS_SUCCESS ? drawn : finished));
   }
-  writeFileAtomically(path, [&](std::ostream& out) { out.write(bytes.data(), std::streamsize(bytes.size())); });
+  writeFileAtomically(path,
+                      [&](std::ostream& out) { out.write(bytes.data(), std::streamsize(bytes.size())); });
 }
 
 }  // namespace vleader::render::detail

@@ -170,8 +170,8 @@ void writeBody(std::ostream& out, const Canvas& c) {
     if (s.clip && !clip_ids.count(*s.clip)) clip_ids.emplace(*s.clip, int(clip_ids.size()));
   out << "<defs>\n";
   for (const auto& [r, id] : clip_ids)
-    out << "<clipPath id=\"clip" << id << "\"><rect x=\"" << r[0] << "\" y=\"" << r[1] << "\" width=\"" << r[2]
-        << "\" height=\"" << r[3] << "\"/></clipPath>\n";
+    out << "<clipPath id=\"clip" << id << "\"><rect x=\"" << r[0] << "\" y=\"" << r[1] << "\" width=\""
+        << r[2] << "\" height=\"" << r[3] << "\"/></clipPath>\n";
   out << "</defs>\n";
   std::optional<std::array<int, 4>> open;
   bool in_group = false;

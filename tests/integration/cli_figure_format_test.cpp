@@ -50,13 +50,15 @@ TEST(CliFigureFormat, RenderWritesTheChosenFormatOnly) {
   const fs::path dir = scratchDir("render_format");
   fs::copy(fs::path(VLEADER_GOLDEN_DIR) / "fixtures" / "flight", dir / "result");
   std::string out;
-  ASSERT_EQ(runVleader("render " + quoted(dir / "result") + " --format pdf --width 800 --height 500", &out), 0)
+  ASSERT_EQ(runVleader("render " + quoted(dir / "result") + " --format pdf --width 800 --height 500", &out),
+            0)
       << out;
-  EXPECT_EQ(figureNames(dir / "result"), (std::set<std::string>{"flight_3d.pdf", "flight_top.pdf",
-                                                                 "objectives.pdf", "leader_state.pdf"}));
+  EXPECT_EQ(figureNames(dir / "result"),
+            (std::set<std::string>{"flight_3d.pdf", "flight_top.pdf", "objectives.pdf", "leader_state.pdf"}));
   EXPECT_EQ(readText(dir / "result" / "figures" / "flight_top.pdf").rfind("%PDF-", 0), 0u);
   ASSERT_EQ(runVleader("render " + quoted(dir / "result") + " --format svg", &out), 0) << out;
-  EXPECT_EQ(readText(dir / "result" / "figures" / "objectives.svg").find("<svg"), 39u) << "after the XML declaration";
+  EXPECT_EQ(readText(dir / "result" / "figures" / "objectives.svg").find("<svg"), 39u)
+      << "after the XML declaration";
   // A format vleader does not write is bad input: exit code 2, naming the option.
   EXPECT_EQ(runVleader("render " + quoted(dir / "result") + " --format eps", &out), 2) << out;
   EXPECT_NE(out.find("--format"), std::string::npos) << out;
@@ -69,15 +71,15 @@ TEST(CliFigureFormat, ScenarioRenderFormatAndStaleFigures) {
   std::string out;
   int rc = runVleader("plan " + quoted(dir / "svg.yaml") + " -o " + quoted(dir / "out"), &out);
   ASSERT_TRUE(rc == 0 || rc == 1) << out;
-  EXPECT_EQ(figureNames(dir / "out"), (std::set<std::string>{"flight_3d.svg", "flight_top.svg", "plan.svg",
-                                                              "leader_state.svg"}));
+  EXPECT_EQ(figureNames(dir / "out"),
+            (std::set<std::string>{"flight_3d.svg", "flight_top.svg", "plan.svg", "leader_state.svg"}));
   EXPECT_NE(characterData(readText(dir / "out" / "figures" / "plan.svg"))
                 .find("Initial and optimised leader trajectory"),
             std::string::npos);
   rc = runVleader("plan " + quoted(dir / "png.yaml") + " -o " + quoted(dir / "out"), &out);
   ASSERT_TRUE(rc == 0 || rc == 1) << out;
-  EXPECT_EQ(figureNames(dir / "out"), (std::set<std::string>{"flight_3d.png", "flight_top.png", "plan.png",
-                                                              "leader_state.png"}));
+  EXPECT_EQ(figureNames(dir / "out"),
+            (std::set<std::string>{"flight_3d.png", "flight_top.png", "plan.png", "leader_state.png"}));
 }
 
 // `vleader stats` writes its box plots and examples figure in the scenario's render.format.
@@ -90,11 +92,12 @@ TEST(CliFigureFormat, StatsFiguresInTheScenarioFormat) {
                                 " --runs 2 --weights 0,1000 --jobs 2",
                             &out);
   ASSERT_TRUE(rc == 0 || rc == 1) << out;
-  for (const char* name : {"box_min_obstacle_distance.svg", "box_time_of_flight.svg", "box_curvature.svg",
-                           "examples.svg"}) {
+  for (const char* name :
+       {"box_min_obstacle_distance.svg", "box_time_of_flight.svg", "box_curvature.svg", "examples.svg"}) {
     EXPECT_TRUE(fs::is_regular_file(dir / "out" / name)) << name << "\n" << out;
     EXPECT_NE(readText(dir / "out" / name).find("</svg>"), std::string::npos) << name;
   }
   EXPECT_FALSE(fs::exists(dir / "out" / "box_curvature.png"));
-  EXPECT_NE(characterData(readText(dir / "out" / "examples.svg")).find("Generated scenarios"), std::string::npos);
+  EXPECT_NE(characterData(readText(dir / "out" / "examples.svg")).find("Generated scenarios"),
+            std::string::npos);
 }

@@ -8,8 +8,8 @@
 #include <unistd.h>
 
 #include <cctype>
-#include <cstdio>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -33,7 +33,8 @@ namespace {
 constexpr int kW = 1280, kH = 800;
 
 fs::path outDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("vleader_vector_" + std::to_string(::getpid()) + "_" + name);
+  const fs::path d =
+      fs::temp_directory_path() / ("vleader_vector_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -112,7 +113,8 @@ XmlSummary readXml(const std::string& doc) {
       continue;
     }
     if (tag[0] == '/') {
-      if (stack.empty() || stack.back() != tag.substr(1)) return s.error = "mismatched </" + tag.substr(1) + ">", s;
+      if (stack.empty() || stack.back() != tag.substr(1))
+        return s.error = "mismatched </" + tag.substr(1) + ">", s;
       if (stack.back() == "text") s.texts.push_back(text), in_text = false;
       stack.pop_back();
     } else {
@@ -214,9 +216,9 @@ TEST(VectorFigures, SvgIsWellFormedWithStrokesCirclesAndText) {
   const auto data = fixture("flight");
   EXPECT_GE(top.elements.count("polyline") ? top.elements.at("polyline") : 0, int(data.tracks.size()));
   EXPECT_LT(top.elements.at("polygon") + top.elements.at("polyline"), 2000);
-  EXPECT_GE(top.elements.at("circle"), 1);      // the goal tolerance, the rotor rings are polylines
-  EXPECT_EQ(top.elements.count("image"), 0u);   // a top view has no raster part
-  EXPECT_GE(top.elements.at("clipPath"), 1);    // the plot area
+  EXPECT_GE(top.elements.at("circle"), 1);     // the goal tolerance, the rotor rings are polylines
+  EXPECT_EQ(top.elements.count("image"), 0u);  // a top view has no raster part
+  EXPECT_GE(top.elements.at("clipPath"), 1);   // the plot area
   EXPECT_TRUE(containsText(top.texts, "Formation flight, top view")) << "title missing";
   EXPECT_TRUE(containsText(top.texts, "x [m]"));
   EXPECT_TRUE(containsText(top.texts, "leader"));  // the legend
