@@ -51,6 +51,8 @@ void Canvas::endRaster() { region_ = -1; }
 
 void Canvas::record(const Nest& n, Shape s) {
   if (!n.outer()) return;
+  // A raster region is drawn as one image where its first shape is: one shape marks the place.
+  if (region_ >= 0 && !shapes_.empty() && shapes_.back().region == region_) return;
   s.clip = clip_;
   s.region = region_;
   shapes_.push_back(std::move(s));
