@@ -1,5 +1,5 @@
-// `vleader render DIR [--width W --height H]`: redraws every figure of a result directory from
-// its logs (no planning) into DIR/figures/. What is not given on the command line is the
+// `vleader render DIR [--width W --height H] [--format png|svg|pdf]`: redraws every figure of a
+// result directory from its logs (no planning) into DIR/figures/. What is not given on the command line is the
 // scenario's `render` settings as scene.json recorded them (so it redraws what `run` drew),
 // else the built-in defaults.
 
@@ -23,6 +23,7 @@ struct RenderArgs {
   double elevation = kFigureElevationDeg;
   int snapshots = 5;
   CLI::Option *width_opt = nullptr, *height_opt = nullptr, *azimuth_opt = nullptr, *elevation_opt = nullptr;
+  std::string format = "png";
 };
 
 render::FigureOptions figureOptions(const RenderArgs& a, const render::ResultData& data) {
@@ -32,6 +33,7 @@ render::FigureOptions figureOptions(const RenderArgs& a, const render::ResultDat
   opt.azimuth_deg = a.azimuth;
   opt.elevation_deg = a.elevation;
   opt.snapshots = a.snapshots;
+  opt.format = render::parseFigureFormat(a.format).value_or(render::FigureFormat::Png);
   if (const auto& r = data.scene.render) {
     if (a.width_opt->count() == 0) opt.width = r->width;
     if (a.height_opt->count() == 0) opt.height = r->height;
@@ -67,6 +69,10 @@ VLEADER_COMMAND("render", "Redraw every figure of a result directory (no plannin
                                          ->capture_default_str();
                   sub.add_option("--snapshots", a->snapshots, "Robot glyphs at this many times")
                       ->check(CLI::Range(0, 100))
+                      ->capture_default_str();
+                  sub.add_option("--format", a->format,
+                                 "File format of the figures: png, or vector svg or pdf (3D views as images)")
+                      ->check(CLI::IsMember({"png", "svg", "pdf"}))
                       ->capture_default_str();
                   return [a, &g]() {
                     const render::ResultData data = render::readResultDirectory(a->dir);

@@ -582,6 +582,7 @@ double hiddenPathShare(const SceneContent& scene, const ViewOptions& opt) {
 void drawPerspectiveView(Canvas& c, const Style& st, const SceneContent& scene, const Rect& area,
                          const ViewOptions& opt) {
   const SceneContent s = cutContent(scene, opt);
+  const RasterScope raster(c, area);  // depth-tested 3D: an image in vector output
   const double top = area.y + headerHeight(c, st, s, area, opt);
   const Camera3d cam = makeCamera(s, opt);
   const double mx = st.tick_font * 5.0, my = st.tick_font * 3.2;
