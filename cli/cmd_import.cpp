@@ -1,8 +1,13 @@
 // `vleader import MESH -o MAP.yaml`: CAD mesh -> convex obstacles (map file) + preview figure
 // (docs/import.md). The importers library does the work; this file only parses, reports and writes.
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <cctype>
 #include <cstdlib>
+#include <fstream>
+#include <new>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -28,6 +33,51 @@ struct ImportArgs {
   ImportOptions options;
   std::vector<std::string> model_paths;  // Gazebo worlds: where model:// URIs are looked up
   bool skip_missing = false;
+  double memory_limit_gib = 4.0;
+};
+
+// The import's memory budget (docs/import.md "Budgets"): while it runs, the process may take at
+// most `gib` GiB of address space beyond what it holds when the import starts, so an allocation
+// beyond it fails as std::bad_alloc — refused, exit 2 — rather than the machine swapping or the
+// kernel killing the process. The old limit is restored afterwards (the preview figure and
+// writing the map are not counted).
+class MemoryBudget {
+ public:
+  MemoryBudget(double gib, const std::string& file) : file_(file), gib_(gib) {
+    if (getrlimit(RLIMIT_AS, &old_) != 0) return;
+    std::size_t pages = 0;
+    std::ifstream("/proc/self/statm") >> pages;
+    const double held = double(pages) * double(sysconf(_SC_PAGESIZE));
+    const double limit = held + gib * double(1ull << 30);
+    if (old_.rlim_cur != RLIM_INFINITY && limit >= double(old_.rlim_cur)) return;  // a lower limit stays
+    rlimit lowered = old_;
+    lowered.rlim_cur = rlim_t(limit);
+    active_ = setrlimit(RLIMIT_AS, &lowered) == 0;
+  }
+  ~MemoryBudget() {
+    if (active_) setrlimit(RLIMIT_AS, &old_);
+  }
+  MemoryBudget(const MemoryBudget&) = delete;
+  MemoryBudget& operator=(const MemoryBudget&) = delete;
+
+  /// Runs `f`; an allocation that fails inside it is the file's excess over the budget.
+  template <class F>
+  auto operator()(F f) -> decltype(f()) {
+    try {
+      return f();
+    } catch (const std::bad_alloc&) {
+      std::ostringstream s;
+      s << "the import needs more memory than its budget of " << gib_
+        << " GiB (--memory-limit): simplify or split the mesh, or raise --memory-limit";
+      throw InputError({file_, "", 0, 0}, s.str());
+    }
+  }
+
+ private:
+  std::string file_;
+  double gib_;
+  rlimit old_{};
+  bool active_ = false;
 };
 
 std::string summary(const ImportResult& r, const std::string& out) {
@@ -63,7 +113,7 @@ bool isWorldFile(const std::string& path) {
 }
 
 std::vector<Obstacle> importMeshFile(const ImportArgs& a, const std::string& name, const GlobalOptions& g) {
-  const ImportResult r = importMesh(a.mesh, a.options);
+  const ImportResult r = MemoryBudget(a.memory_limit_gib, a.mesh)([&] { return importMesh(a.mesh, a.options); });
   for (const auto& w : r.warnings) std::cerr << "vleader: warning: " << w << "\n";
   if (!r.coverage_ok)
     std::cerr << "vleader: WARNING: the map does not cover the mesh (worst gap " << r.worst_uncovered_distance
@@ -90,7 +140,7 @@ std::vector<Obstacle> importWorldFile(const ImportArgs& a, const std::string& na
   o.model_paths = modelPaths(a);
   o.skip_missing = a.skip_missing;
   o.mesh = a.options;
-  const WorldImportResult r = importWorld(a.mesh, o);
+  const WorldImportResult r = MemoryBudget(a.memory_limit_gib, a.mesh)([&] { return importWorld(a.mesh, o); });
   for (const auto& w : r.warnings) std::cerr << "vleader: warning: " << w << "\n";
   for (const auto& s : r.skipped) std::cerr << "vleader: warning: skipped " << s << "\n";
   writeFileAtomically(a.output, worldMapYaml(r, name));
@@ -132,6 +182,16 @@ VLEADER_COMMAND(
           ->capture_default_str();
       sub.add_option("--nef-time-limit", a->options.nef_time_limit,
                      "[s] total CPU-time budget for Nef decompositions")
+          ->capture_default_str();
+      sub.add_option("--max-triangles", a->options.max_triangles,
+                     "A mesh with more triangles (after loading) is refused before the expensive steps")
+          ->capture_default_str();
+      sub.add_option("--time-limit", a->options.time_limit,
+                     "[s] CPU-time budget of the whole import of a mesh; a mesh that needs more is refused")
+          ->capture_default_str();
+      sub.add_option("--memory-limit", a->memory_limit_gib,
+                     "[GiB] memory budget of the import; a mesh that needs more is refused")
+          ->check(CLI::Range(0.0625, 1024.0))
           ->capture_default_str();
       sub.add_flag("--allow-uncovered", a->allow_uncovered,
                    "Write the map even when the coverage check fails (warns loudly)");

@@ -59,7 +59,15 @@ vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/golden test_golden ${_all})
 # Seeded hostile variants of every shipped scenario and map through the loader and the binary
 # (label `fuzz`, docs/scenario-format.md "Hostile input").
 vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/fuzz test_fuzz vleader::scenarios LABEL fuzz)
-foreach(t test_integration test_golden test_fuzz)
+# Every file of Debian's assimp-testmodels corpus and every mesh of the repository through
+# `vleader import` under time and memory limits (label `corpus`; the corpus chunks are skipped
+# when the package is not installed: scripts/setup installs it, docs/import.md "Budgets").
+set(VLEADER_ASSIMP_MODELS "/usr/share/assimp/models" CACHE PATH "assimp test-model corpus for the corpus test")
+vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/corpus test_corpus vleader::common LABEL corpus)
+if(TARGET test_corpus)
+  target_compile_definitions(test_corpus PRIVATE VLEADER_ASSIMP_MODELS="${VLEADER_ASSIMP_MODELS}")
+endif()
+foreach(t test_integration test_golden test_fuzz test_corpus)
   if(TARGET ${t})
     add_dependencies(${t} vleader)
   endif()

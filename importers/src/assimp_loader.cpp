@@ -9,6 +9,7 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <new>
 #include <regex>
 
 #include "triangle_soup.hpp"
@@ -21,6 +22,12 @@ namespace vleader::importers_detail {
 namespace fs = std::filesystem;
 
 namespace {
+
+// Triangulating an n-gon (ear clipping) costs ~n^2: 1.2 s for a 16384-vertex star polygon. One
+// polygon beyond kMaxPolygonVertices, or polygons whose n^2 add up beyond kMaxTriangulationWork
+// (about 20 s), are refused before assimp triangulates them.
+constexpr unsigned kMaxPolygonVertices = 16384;
+constexpr double kMaxTriangulationWork = 4.0 * 1024 * 1024 * 1024;
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
   throw InputError({path, "", 0, 0}, what);
@@ -72,10 +79,23 @@ Eigen::Matrix4d toEigen(const aiMatrix4x4& m) {
   return r;
 }
 
-void collect(const aiScene* scene, const aiNode* node, const Eigen::Matrix4d& parent, LoadedMesh& out) {
+// Node transforms are applied on the way down. The scene is checked as it is walked (assimp's own
+// validation ran before, but a loader's bug must not become ours): every mesh index, vertex
+// array and face index in range, the node tree no deeper than kMaxNodeDepth (a cycle or a
+// hostile nesting would otherwise recurse until the stack overflows).
+constexpr int kMaxNodeDepth = 1000;
+
+void collect(const aiScene* scene, const aiNode* node, const Eigen::Matrix4d& parent, LoadedMesh& out,
+             const std::string& path, int depth = 0) {
+  if (!node) fail(path, "the file's scene has an empty node (a broken file, or a bug of its reader)");
+  if (depth > kMaxNodeDepth)
+    fail(path, "the file's node tree is deeper than " + std::to_string(kMaxNodeDepth) + " levels");
   const Eigen::Matrix4d world = parent * toEigen(node->mTransformation);
   for (unsigned k = 0; k < node->mNumMeshes; ++k) {
-    const aiMesh* mesh = scene->mMeshes[node->mMeshes[k]];
+    const unsigned index = node->mMeshes ? node->mMeshes[k] : scene->mNumMeshes;
+    const aiMesh* mesh = index < scene->mNumMeshes ? scene->mMeshes[index] : nullptr;
+    if (!mesh || (mesh->mNumVertices > 0 && !mesh->mVertices) || (mesh->mNumFaces > 0 && !mesh->mFaces))
+      fail(path, "the file's scene refers to a missing mesh (a broken file, or a bug of its reader)");
     const int base = int(out.soup.vertices.size());
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
       const aiVector3D& p = mesh->mVertices[v];
@@ -83,15 +103,53 @@ void collect(const aiScene* scene, const aiNode* node, const Eigen::Matrix4d& pa
     }
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];
-      if (face.mNumIndices != 3) {
+      if (face.mNumIndices != 3 || !face.mIndices) {
         ++out.non_triangle_primitives;
         continue;
       }
+      for (int c = 0; c < 3; ++c)
+        if (face.mIndices[c] >= mesh->mNumVertices)
+          fail(path, "a face refers to vertex " + std::to_string(face.mIndices[c]) + " of a mesh with " +
+                         std::to_string(mesh->mNumVertices) + " vertices");
       out.soup.triangles.push_back(
           {base + int(face.mIndices[0]), base + int(face.mIndices[1]), base + int(face.mIndices[2])});
     }
   }
-  for (unsigned c = 0; c < node->mNumChildren; ++c) collect(scene, node->mChildren[c], world, out);
+  if (node->mNumChildren > 0 && !node->mChildren) fail(path, "the file's scene has an empty node list");
+  for (unsigned c = 0; c < node->mNumChildren; ++c)
+    collect(scene, node->mChildren[c], world, out, path, depth + 1);
+}
+
+// The work the rest of the import does grows with the mesh: the loaded scene's faces (polygons
+// count as the triangles they become) and vertices are counted before assimp triangulates and
+// before the pipeline starts, and a scene beyond `max_triangles` is refused. A subdivision
+// surface that a reader evaluated (AC3D `subdiv`) is counted as what it became.
+void checkSceneSize(const aiScene* scene, const ImportOptions& options, const std::string& path) {
+  std::size_t triangles = 0, vertices = 0;
+  double work = 0.0;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes ? scene->mMeshes[m] : nullptr;
+    if (!mesh) continue;  // validation reports it
+    vertices += mesh->mNumVertices;
+    if (!mesh->mFaces) continue;
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const unsigned n = mesh->mFaces[f].mNumIndices;
+      // Ear clipping of one polygon costs ~n^2: a polygon beyond the limit is refused alone.
+      if (n > kMaxPolygonVertices)
+        fail(path, "a polygon has " + std::to_string(n) + " vertices (limit " +
+                       std::to_string(kMaxPolygonVertices) + "): too large to triangulate");
+      triangles += n >= 3 ? n - 2 : 0;
+      if (n > 4) work += double(n) * double(n);
+    }
+  }
+  if (work > kMaxTriangulationWork)
+    fail(path, "the mesh's polygons are too large to triangulate (the sum of their squared vertex counts is " +
+                   std::to_string(work) + ", limit " + std::to_string(kMaxTriangulationWork) + ")");
+  const std::size_t limit = options.max_triangles;
+  if (triangles > limit || vertices > 3 * limit)
+    fail(path, "the mesh has " + std::to_string(triangles) + " triangles and " + std::to_string(vertices) +
+                   " vertices, more than the import limit of " + std::to_string(limit) + " triangles (" +
+                   std::to_string(3 * limit) + " vertices; --max-triangles): simplify or split it");
 }
 
 // The file's units (LoadedMesh::unit_scale) and the transform that applies the ones assimp does
@@ -140,13 +198,30 @@ LoadedMesh loadMeshFile(const std::string& path, const ImportOptions& options) {
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   // FBX: keep assimp's default (file units) and apply the UnitScaleFactor metadata below, once.
   importer.SetPropertyBool(AI_CONFIG_FBX_CONVERT_TO_M, false);
+  // Animations are not obstacles; and the SMD reader, looking for its animation-list file beside a
+  // file read from memory, loops forever (the corpus' SMD/WusonSMD.smd).
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_SMD_LOAD_ANIMATION_LIST, false);
   // Points and lines cannot be obstacles: let assimp drop them rather than mix them in.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const aiScene* scene = importer.ReadFileFromMemory(
-      bytes.data(), bytes.size(), aiProcess_Triangulate | aiProcess_SortByPType, out.format.c_str());
+  // Two steps: read (no post-processing), check the scene's size, then validate and triangulate.
+  // A scene too large for the budget is refused before any step whose cost grows with it.
+  const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), 0, out.format.c_str());
+  if (scene && scene->mNumMeshes == 0)  // before validation, which has no kinder words for it
+    fail(path, "file contains no triangle meshes (is it really a ." + out.format + " mesh?)");
+  if (scene) {
+    checkSceneSize(scene, options, path);
+    scene = importer.ApplyPostProcessing(aiProcess_ValidateDataStructure | aiProcess_Triangulate |
+                                         aiProcess_SortByPType);
+  }
   if (!scene) {
     std::string why = importer.GetErrorString();
+    if (why.find("bad_alloc") != std::string::npos) throw std::bad_alloc();  // a budget, not the file's fault
     if (why.empty()) why = "unknown error";
+    if (why.find("Validation failed") != std::string::npos)
+      fail(path, "cannot read mesh (" + out.format + "): its reader built an invalid scene (" + why +
+                     ") — the file is broken or uses what assimp's reader cannot handle");
+    if (why.find("No suitable reader") != std::string::npos)
+      fail(path, "no mesh reader for the extension '" + out.format + "' (docs/import.md lists the formats)");
     fail(path, "cannot read mesh (" + (out.format.empty() ? std::string("no extension") : out.format) +
                    "): " + why + " — the file is truncated, corrupt or not in the format its extension says");
   }
@@ -179,7 +254,7 @@ LoadedMesh loadMeshFile(const std::string& path, const ImportOptions& options) {
   Eigen::Matrix4d user = Eigen::Matrix4d::Identity();
   user.topLeftCorner<3, 3>() *= options.scale;
 
-  collect(scene, scene->mRootNode, user * to_z_up * root, out);
+  collect(scene, scene->mRootNode, user * to_z_up * root, out, path);
   if (out.soup.triangles.empty()) fail(path, "file contains no triangles");
   for (const auto& v : out.soup.vertices)
     if (!v.allFinite()) fail(path, "mesh has non-finite (NaN or infinite) vertex coordinates");

@@ -51,6 +51,8 @@ std::string ImportOptions::validate() const {
   if (!finite_pos(slab_thickness)) return "slab thickness must be a finite number > 0";
   if (!std::isfinite(min_piece_size) || min_piece_size < 0.0) return "minimum piece size must be >= 0";
   if (!std::isfinite(nef_time_limit) || nef_time_limit < 0.0) return "Nef time limit must be >= 0";
+  if (!(time_limit > 0.0) || time_limit > 1e5) return "time limit must be > 0 and at most 100000 s";
+  if (max_triangles < 1 || max_triangles > 100000000) return "maximum triangles must be 1 to 100000000";
   return {};
 }
 
@@ -73,6 +75,35 @@ std::string fmt(double v, int precision = 3) {
   std::ostringstream s;
   s << std::setprecision(precision) << v;
   return s.str();
+}
+
+// The whole-import CPU budget (ImportOptions::time_limit, docs/import.md "Budgets"). Every loop
+// whose cost grows with the mesh charges its work (about one unit per triangle or point visited);
+// the thread's CPU clock is read once per kClockEvery units, so the check costs nothing measurable
+// and a stage overruns the budget by well under a second.
+class CpuBudget {
+ public:
+  CpuBudget(double limit, std::string file) : limit_(limit), start_(threadCpuSeconds()), file_(std::move(file)) {}
+  void charge(std::size_t work, const char* stage) {
+    pending_ += work;
+    if (pending_ < kClockEvery) return;
+    pending_ = 0;
+    if (threadCpuSeconds() - start_ <= limit_) return;
+    throw InputError({file_, "", 0, 0}, "the import used up its CPU-time budget of " + fmt(limit_) +
+                                            " s (--time-limit) while " + stage +
+                                            ": simplify or split the mesh, or raise --time-limit");
+  }
+
+ private:
+  static constexpr std::size_t kClockEvery = 1 << 18;
+  double limit_, start_;
+  std::string file_;
+  std::size_t pending_ = 0;
+};
+
+// Charges `work` when there is a budget (the exposed coverage check runs without one).
+void charge(CpuBudget* budget, std::size_t work, const char* stage) {
+  if (budget) budget->charge(work, stage);
 }
 
 struct UnionFind {
@@ -98,7 +129,7 @@ struct CellHash {
 // Merges vertices closer than eps (CAD exports duplicate them per normal/UV), drops triangles
 // that collapse or have no area, and drops duplicates (double-sided faces would otherwise make
 // an open wall look closed).
-TriangleSoup weld(const TriangleSoup& in, double eps, std::size_t& degenerate) {
+TriangleSoup weld(const TriangleSoup& in, double eps, std::size_t& degenerate, CpuBudget& budget) {
   TriangleSoup out;
   std::unordered_map<CellKey, std::vector<int>, CellHash> grid;
   std::vector<int> remap(in.vertices.size(), -1);
@@ -107,6 +138,7 @@ TriangleSoup weld(const TriangleSoup& in, double eps, std::size_t& degenerate) {
                    int64_t(std::floor(p.z() / eps))};
   };
   for (std::size_t i = 0; i < in.vertices.size(); ++i) {
+    budget.charge(1, "welding vertices");
     const Eigen::Vector3d& p = in.vertices[i];
     const CellKey c = cell(p);
     int found = -1;
@@ -221,7 +253,7 @@ double distanceToSurface(const Eigen::Vector3d& p, const TriangleSoup& s, double
 // "Nearly convex": every sampled point of the hull's boundary is within `tol` of the piece's
 // surface, i.e. the hull adds no more than `tol` of space the piece does not bound. A box
 // missing its bottom face passes (thin walls often do in CAD); an L passes only if it is thin.
-bool nearlyConvex(const Polytope& hull, const TriangleSoup& piece, double tol) {
+bool nearlyConvex(const Polytope& hull, const TriangleSoup& piece, double tol, CpuBudget& budget) {
   for (const auto& t : hull.triangles) {
     const Eigen::Vector3d &a = hull.vertices[t[0]], &b = hull.vertices[t[1]], &c = hull.vertices[t[2]];
     const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
@@ -230,6 +262,7 @@ bool nearlyConvex(const Polytope& hull, const TriangleSoup& piece, double tol) {
       for (int j = 0; i + j <= n; ++j) {
         const double u = double(i) / n, v = double(j) / n;
         const Eigen::Vector3d p = a + u * (b - a) + v * (c - a);
+        budget.charge(piece.triangles.size(), "testing a piece for convexity");
         if (distanceToSurface(p, piece, tol) > tol) return false;
       }
   }
@@ -266,7 +299,7 @@ struct Patch {
 // Region growing across shared edges: same plane (normal within ~5 degrees, vertices within
 // tol/2 of the seed plane) and the patch stays convex in its plane (its 2D hull adds < 2 % of
 // area), so a wall around a door opening becomes several slabs and the door stays open.
-std::vector<Patch> planarPatches(const TriangleSoup& s, double tol) {
+std::vector<Patch> planarPatches(const TriangleSoup& s, double tol, CpuBudget& budget) {
   const int nt = int(s.triangles.size());
   std::vector<Eigen::Vector3d> normals(nt);
   std::vector<double> areas(nt);
@@ -306,6 +339,7 @@ std::vector<Patch> planarPatches(const TriangleSoup& s, double tol) {
           for (int m = 0; m < 3; ++m)
             if (std::abs(n.dot(s.vertices[s.triangles[nb][m]]) - d) > 0.5 * tol) on_plane = false;
           if (!on_plane) continue;
+          budget.charge(pts2.size() + 1, "growing planar patches");
           std::vector<Eigen::Vector2d> trial = pts2;
           add_points(nb, trial);
           const double union_area = patch.area + areas[nb];
@@ -331,7 +365,7 @@ std::vector<Patch> planarPatches(const TriangleSoup& s, double tol) {
 // the pair may add at most min(rel * their volume, cap) of volume. Nef decompositions split at
 // every reflex edge and region growing stops at T-junctions, so both leave many parts that
 // together are still convex; fewer obstacles make distance queries cheaper.
-void mergeConvex(std::vector<Polytope>& parts, double rel, double cap) {
+void mergeConvex(std::vector<Polytope>& parts, double rel, double cap, CpuBudget& budget) {
   std::vector<bool> alive(parts.size(), true);
   bool changed = true;
   while (changed) {
@@ -340,10 +374,12 @@ void mergeConvex(std::vector<Polytope>& parts, double rel, double cap) {
       if (!alive[i]) continue;
       for (std::size_t j = i + 1; j < parts.size(); ++j) {
         if (!alive[j]) continue;
+        budget.charge(1, "merging convex parts");
         const Polytope &a = parts[i], &b = parts[j];
         if ((a.min.array() > b.max.array() + 1e-6).any() || (b.min.array() > a.max.array() + 1e-6).any())
           continue;
         std::vector<Eigen::Vector3d> pts = a.vertices;
+        budget.charge(a.vertices.size() + b.vertices.size(), "merging convex parts");
         pts.insert(pts.end(), b.vertices.begin(), b.vertices.end());
         auto h = importers_detail::convexHull(pts, 1e-9);
         const double sum = a.volume + b.volume;
@@ -377,6 +413,7 @@ struct Builder {
   std::vector<Polytope> hulls;                       // parallel to result.obstacles
   std::vector<std::array<Eigen::Vector3d, 3>> kept;  // triangles the coverage check samples
   double nef_seconds = 0.0;
+  CpuBudget& budget;
 
   void add(const std::string& name, Polytope h) {
     result.obstacles.push_back(makeObstacle(name, h));
@@ -395,7 +432,7 @@ struct Builder {
   std::size_t slabs(const TriangleSoup& s, int piece_index, PieceReport& report) {
     std::size_t made = 0;
     std::vector<Polytope> made_slabs;
-    const auto patches = planarPatches(s, opt.convex_tolerance);
+    const auto patches = planarPatches(s, opt.convex_tolerance, budget);
     for (const auto& patch : patches) {
       std::vector<int> verts;
       for (int t : patch.triangles)
@@ -424,7 +461,7 @@ struct Builder {
       made_slabs.push_back(std::move(*h));
     }
     // A merge may fill at most 0.1 m2 of slab area: less than any door or window.
-    mergeConvex(made_slabs, 0.02, 0.1 * opt.slab_thickness);
+    mergeConvex(made_slabs, 0.02, 0.1 * opt.slab_thickness, budget);
     for (auto& h : made_slabs)
       add("piece_" + std::to_string(piece_index) + "_" + std::to_string(report.obstacles + made++),
           std::move(h));
@@ -456,7 +493,7 @@ struct Builder {
       if (auto h = importers_detail::convexHull(pts, flatTol(pts))) parts.push_back(std::move(*h));
     // Parts of an exact decomposition are interior-disjoint: merge only exactly convex unions.
     const std::size_t slivers = dec.parts.size() - parts.size();
-    mergeConvex(parts, 1e-6, 1e-6);
+    mergeConvex(parts, 1e-6, 1e-6, budget);
     if (parts.empty()) {
       why = "decomposition gave only flat parts";
       return false;
@@ -498,7 +535,7 @@ struct Builder {
     }
 
     auto hull = importers_detail::convexHull(s.vertices, flatTol(s.vertices));
-    if (hull && nearlyConvex(*hull, s, opt.convex_tolerance)) {
+    if (hull && nearlyConvex(*hull, s, opt.convex_tolerance, budget)) {
       r.kind = PieceKind::Hull;
       r.obstacles = 1;
       for (const auto& t : s.triangles) keep(s, t);
@@ -534,9 +571,11 @@ struct Builder {
 
 // Worst distance of `points` to the union of `hulls` and `solids` (0 when covered).
 double worstDistance(const std::vector<Eigen::Vector3d>& points, const std::vector<Polytope>& hulls,
-                     Eigen::Vector3d* worst_point, const std::vector<ObstacleGeometry>& solids = {}) {
+                     Eigen::Vector3d* worst_point, const std::vector<ObstacleGeometry>& solids = {},
+                     CpuBudget* budget = nullptr) {
   double worst = 0.0;
   for (const auto& p : points) {
+    charge(budget, hulls.size() + solids.size() + 1, "checking that the obstacles cover the mesh");
     double best = std::numeric_limits<double>::infinity();
     for (const auto& s : solids) best = std::min(best, std::max(0.0, s.signedDistance(p).distance));
     // Cheap pass: a hull whose box holds the point and whose planes all have it inside.
@@ -563,7 +602,7 @@ double worstDistance(const std::vector<Eigen::Vector3d>& points, const std::vect
 }
 
 ImportResult runPipeline(const TriangleSoup& raw, const ImportOptions& opt, const std::string& name,
-                         ImportResult result) {
+                         ImportResult result, CpuBudget& budget) {
   const auto t0 = Clock::now();
   const InputLocation where{name, "", 0, 0};
   if (raw.triangles.empty()) throw InputError(where, "mesh contains no triangles");
@@ -579,7 +618,7 @@ ImportResult runPipeline(const TriangleSoup& raw, const ImportOptions& opt, cons
     throw InputError(where, "mesh is " + fmt(extent, 6) + " m across after units and scale (limit " +
                                 fmt(kMaxExtent, 6) + " m): wrong unit or --scale?");
 
-  const TriangleSoup mesh = weld(raw, std::max(1e-9, 1e-7 * extent), result.degenerate_triangles);
+  const TriangleSoup mesh = weld(raw, std::max(1e-9, 1e-7 * extent), result.degenerate_triangles, budget);
   if (mesh.triangles.empty())
     throw InputError(where, "all " + std::to_string(raw.triangles.size()) +
                                 " triangles are degenerate (zero area): nothing to import");
@@ -590,7 +629,7 @@ ImportResult runPipeline(const TriangleSoup& raw, const ImportOptions& opt, cons
   for (const auto& t : mesh.triangles)
     for (int k : t) result.mesh_bounds.extend(mesh.vertices[k]);
 
-  Builder b{opt, {result.mesh_bounds.min, result.mesh_bounds.max}, result, {}, {}, 0.0};
+  Builder b{opt, {result.mesh_bounds.min, result.mesh_bounds.max}, result, {}, {}, 0.0, budget};
   const auto pieces = connectedPieces(mesh);
   for (std::size_t i = 0; i < pieces.size(); ++i)
     b.piece(pieces[i].soup, pieces[i].min, pieces[i].max, int(i));
@@ -612,7 +651,7 @@ ImportResult runPipeline(const TriangleSoup& raw, const ImportOptions& opt, cons
     samples.push_back((t[0] + t[1] + t[2]) / 3.0);
   }
   result.coverage_samples = samples.size();
-  result.worst_uncovered_distance = worstDistance(samples, b.hulls, &result.worst_uncovered_point);
+  result.worst_uncovered_distance = worstDistance(samples, b.hulls, &result.worst_uncovered_point, {}, &budget);
   result.coverage_ok = result.worst_uncovered_distance <= opt.convex_tolerance;
   if (!result.coverage_ok) {
     const auto& p = result.worst_uncovered_point;
@@ -646,12 +685,14 @@ ImportResult importTriangles(const std::vector<Eigen::Vector3d>& vertices,
   if (const std::string bad = options.validate(); !bad.empty()) throw InputError({name, "", 0, 0}, bad);
   ImportResult result;
   result.source_file = name;
-  return runPipeline({vertices, triangles}, options, name, std::move(result));
+  CpuBudget budget(options.time_limit, name);
+  return runPipeline({vertices, triangles}, options, name, std::move(result), budget);
 }
 
 ImportResult importMesh(const std::string& path, const ImportOptions& options) {
   if (const std::string bad = options.validate(); !bad.empty()) throw InputError({path, "", 0, 0}, bad);
   const auto t0 = Clock::now();
+  CpuBudget budget(options.time_limit, path);  // from the start: reading the file counts too
   auto loaded = importers_detail::loadMeshFile(path, options);
   ImportResult result;
   result.source_file = path;
@@ -663,7 +704,7 @@ ImportResult importMesh(const std::string& path, const ImportOptions& options) {
     result.warnings.push_back("ignored " + std::to_string(loaded.non_triangle_primitives) +
                               " point/line primitives");
   result.seconds = secondsSince(t0);
-  result = runPipeline(loaded.soup, options, path, std::move(result));
+  result = runPipeline(loaded.soup, options, path, std::move(result), budget);
   if (const std::string doubt = upAxisDoubt(result); !doubt.empty()) result.warnings.push_back(doubt);
   return result;
 }

@@ -35,6 +35,15 @@ struct ImportOptions {
   /// closed non-convex pieces fall back to slabs. A safety net for pathological meshes:
   /// nef_max_faces is the guard that does not depend on the machine.
   double nef_time_limit = 20.0;
+  /// Budgets of the whole import (docs/import.md "Budgets"): a file beyond them is refused
+  /// (InputError naming the file and the budget), never a hang. Neither changes a map that is
+  /// written, so neither is recorded in it.
+  /// Triangles after loading (polygons count as the triangles they become; vertices up to three
+  /// times as many), checked before assimp triangulates and before the pipeline starts.
+  std::size_t max_triangles = 1000000;
+  /// [s] CPU time of the whole pipeline after loading (this thread's), checked inside every loop
+  /// whose cost grows with the mesh; once spent, the import stops.
+  double time_limit = 120.0;
   /// Coverage: fail (InputError) instead of only reporting when the worst uncovered distance
   /// exceeds convex_tolerance.
   bool fail_on_uncovered = true;
