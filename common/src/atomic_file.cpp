@@ -64,6 +64,11 @@ std::string resolveOutputFile(const std::string& path) {
   const fs::path target = followLinks(path);
   std::error_code ec;
   const fs::file_status st = fs::status(target, ec);
+  // A dangling link is refused rather than written through: its target can be anywhere (a stale
+  // link into another tree, or one planted to make us create a file there).
+  if (target != fs::path(path) && !fs::exists(st))
+    refuse(path, "is a symbolic link to " + target.string() +
+                     ", which does not exist: refusing to create a file through it (remove the link or create its target)");
   if (fs::exists(st) && !fs::is_regular_file(st))
     refuse(path, "exists and is " + kindOf(st.type()) + ", not a regular file: refusing to replace it");
   for (fs::path dir = target.parent_path(); !dir.empty(); dir = dir.parent_path()) {

@@ -725,8 +725,18 @@ FlightResult FormationFlight::finish() {
     R.final_formation_goal_distance =
         std::max(R.final_formation_goal_distance, (followers[i].pose.position - place).norm());
   }
-  if (R.status == FlightStatus::MaxTime)
+  if (R.status == FlightStatus::MaxTime) {
     R.status_message = "the formation did not reach the goal within the maximum time";
+    // A flight that ends no closer to the goal than it began (by less than the goal tolerance)
+    // made no progress: say so, with both distances, rather than only that time ran out.
+    const double at_start = (S.goal - S.start.position).norm();
+    if (at_start - R.final_leader_goal_distance < S.goal_tolerance) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf, " and made no progress: the leader ended %.3g m from the goal, %.3g m at the start",
+                    R.final_leader_goal_distance, at_start);
+      R.status_message += buf;
+    }
+  }
   return R;
 }
 

@@ -1,6 +1,8 @@
 #include <png.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -18,6 +20,16 @@ struct FileCloser {
   }
 };
 
+// A write that fails (a full disk, a file-size limit) is an output that cannot be written, named
+// like every other (docs/outputs.md), not an internal error.
+[[noreturn]] void writeFailed(const std::string& path, int err) {
+  throw InputError({path, "", 0, 0}, std::string("write failed (") + (err ? std::strerror(err) : "is the disk full?") +
+                                         ")");
+}
+
+// libpng's default handler prints its own line before the jump; the message above says it all.
+void quietPngError(png_structp png, png_const_charp) { png_longjmp(png, 1); }
+
 }  // namespace
 
 void writePng(const Image& image, const std::string& path) {
@@ -26,8 +38,8 @@ void writePng(const Image& image, const std::string& path) {
   const std::string& tmp = target.temporary;
   {
     std::unique_ptr<std::FILE, FileCloser> f(std::fopen(tmp.c_str(), "wb"));
-    if (!f) throw std::runtime_error("cannot write " + path);
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+    if (!f) writeFailed(path, errno);
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, quietPngError, nullptr);
     png_infop info = png ? png_create_info_struct(png) : nullptr;
     if (!png || !info) {
       png_destroy_write_struct(&png, &info);
@@ -36,9 +48,10 @@ void writePng(const Image& image, const std::string& path) {
     std::vector<png_byte> row(std::size_t(image.width) * 3);
     if (setjmp(png_jmpbuf(png))) {
       png_destroy_write_struct(&png, &info);
+      const int err = std::ferror(f.get()) ? errno : 0;
       f.reset();
       std::remove(tmp.c_str());
-      throw std::runtime_error("PNG write failed: " + path);
+      writeFailed(path, err);
     }
     png_init_io(png, f.get());
     // Fixed settings: the file depends only on the pixels. Level 3 with the "up"/"sub" filters is
@@ -59,10 +72,11 @@ void writePng(const Image& image, const std::string& path) {
     }
     png_write_end(png, nullptr);
     png_destroy_write_struct(&png, &info);
-    if (std::fflush(f.get()) != 0) {
+    if (std::fflush(f.get()) != 0 || std::fclose(f.release()) != 0) {
+      const int err = errno;
       f.reset();
       std::remove(tmp.c_str());
-      throw std::runtime_error("cannot write " + path);
+      writeFailed(path, err);
     }
   }
   commitAtomicWrite(target);

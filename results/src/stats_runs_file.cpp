@@ -7,6 +7,7 @@
 
 #include "stats_text.hpp"
 #include "vleader/common/atomic_file.hpp"
+#include "vleader/common/input_error.hpp"
 
 namespace vleader {
 
@@ -129,12 +130,15 @@ void readTimingCsv(const std::string& path, std::vector<StatsRunResult>& results
   applyTimingCsv(readFile(path, kMaxLargeInputBytes), path, results);
 }
 
-PartialRunsFile::PartialRunsFile(const std::string& path, const std::vector<StatsRunResult>& kept) {
+PartialRunsFile::PartialRunsFile(const std::string& path, const std::vector<StatsRunResult>& kept) : path_(path) {
   writeFileAtomically(path, joinLines(partialCsvHeader(), kept, partialCsvLine));
   out_.open(path, std::ios::app);
-  if (!out_) throw std::runtime_error("cannot append to " + path);
+  if (!out_) throw InputError({path, "", 0, 0}, "cannot open for appending");
 }
 
-void PartialRunsFile::append(const StatsRunResult& r) { out_ << partialCsvLine(r) << "\n" << std::flush; }
+void PartialRunsFile::append(const StatsRunResult& r) {
+  out_ << partialCsvLine(r) << "\n" << std::flush;
+  if (!out_) throw InputError({path_, "", 0, 0}, "write failed (is the disk full?)");
+}
 
 }  // namespace vleader

@@ -1,5 +1,10 @@
 #include "vleader/scenarios/scenario_flight.hpp"
 
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
 #include "vleader/scenarios/scenario_setup.hpp"
 #include "vleader/scene/distance_field.hpp"
 
@@ -42,6 +47,21 @@ FlightMetrics scenarioFlightMetrics(const Scenario& s, const FlightResult& r) {
                  ? "success"
                  : (reached ? (clear ? "separation_violated" : "clearance_violated") : toString(r.status));
   m.status_message = r.status_message;
+  // `status` is one word; every other broken rule is added to the message, so a flight that ran
+  // out of time with robots too close says both (docs/outputs.md).
+  std::vector<std::string> also;
+  char buf[160];
+  if (!clear && !(reached && m.status == "clearance_violated")) {
+    std::snprintf(buf, sizeof buf, "clearance violated (%.3g m from an obstacle, safety distance %.3g m)",
+                  std::min(r.min_obstacle_distance, r.min_leader_obstacle_distance), s.safety_distance);
+    also.push_back(buf);
+  }
+  if (!separated && !(reached && m.status == "separation_violated")) {
+    std::snprintf(buf, sizeof buf, "separation violated (%.3g m between two followers, minimum %.3g m)",
+                  r.min_inter_robot_distance, s.min_separation);
+    also.push_back(buf);
+  }
+  for (const auto& a : also) m.status_message += (m.status_message.empty() ? "" : "; also ") + a;
   m.reached_goal = reached;
   m.time_of_flight = r.time_of_flight;
   m.steps = r.steps;

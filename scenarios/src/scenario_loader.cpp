@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -39,6 +40,9 @@ constexpr double kMaxSize = 1e5;        // [m] edge lengths, radii, distances
 // list whose length multiplies a problem's size.
 constexpr double kMaxAngle = 2 * kPi;   // [rad] yaw
 constexpr double kMaxTime = 1e5;        // [s] durations, time limits
+// [s] OMPL search of initial.type auto: minutes at most (a search that finds nothing in that time
+// will not find a path the formation can fly), so a scenario cannot ask for a day-long search.
+constexpr double kMaxAutoPathTime = 300.0;
 constexpr double kMaxSpeed = 1e3;       // [m/s], also [m/s^2] for accelerations
 constexpr double kMaxRate = 100.0;      // [rad/s], [rad/s^2]
 constexpr double kMaxWeight = 1e9;      // objective weights and penalty factors
@@ -63,6 +67,40 @@ int column1(const YAML::Mark& m) { return m.is_null() ? 0 : m.column + 1; }
 [[noreturn]] void fail(const Source& src, const std::string& path, const YAML::Mark& mark,
                        const std::string& what) {
   throw InputError(InputLocation{src.file, path, line1(mark), column1(mark)}, what);
+}
+
+// The offset of the first byte that does not belong to a well-formed UTF-8 sequence (overlong
+// forms, surrogates and code points beyond U+10FFFF included), npos when there is none.
+std::size_t invalidUtf8At(const std::string& s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    int n = 0;
+    unsigned lo = 0x80, hi = 0xBF;  // the allowed range of the second byte
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if (c >= 0xC2 && c <= 0xDF) {
+      n = 1;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      n = 2;
+      if (c == 0xE0) lo = 0xA0;
+      if (c == 0xED) hi = 0x9F;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      n = 3;
+      if (c == 0xF0) lo = 0x90;
+      if (c == 0xF4) hi = 0x8F;
+    } else {
+      return i;
+    }
+    for (int k = 1; k <= n; ++k) {
+      if (i + k >= s.size()) return i;
+      const auto d = static_cast<unsigned char>(s[i + k]);
+      if (d < (k == 1 ? lo : 0x80) || d > (k == 1 ? hi : 0xBF)) return i;
+    }
+    i += n + 1;
+  }
+  return std::string::npos;
 }
 
 std::string joinKey(const std::string& path, const std::string& key) {
@@ -198,7 +236,17 @@ class Value {
     fail("expected true or false, got '" + shown() + "'");
   }
 
-  std::string string() const { return scalar("a string"); }
+  /// Names flow into JSON outputs, which must be UTF-8: an invalid byte is refused here, with
+  /// its offset, rather than after files have been written.
+  std::string string() const {
+    const std::string& s = scalar("a string");
+    if (const std::size_t bad = invalidUtf8At(s); bad != std::string::npos) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned char>(s[bad]));
+      fail("not valid UTF-8: byte " + std::string(hex) + " at offset " + std::to_string(bad) + " of the string");
+    }
+    return s;
+  }
 
   /// A scalar that must be one of `allowed` (an enum).
   std::string word(const std::vector<std::string>& allowed) const {
@@ -318,6 +366,10 @@ class Mapping {
   }
   void range(const std::string& key, double v, double lo, double hi) const {
     if (!(v >= lo && v <= hi)) failAt(key, "must be in [" + fmt(lo) + ", " + fmt(hi) + "], got " + fmt(v));
+  }
+  /// (lo, hi]: above lo, at most hi.
+  void aboveAtMost(const std::string& key, double v, double lo, double hi) const {
+    if (!(v > lo && v <= hi)) failAt(key, "must be in (" + fmt(lo) + ", " + fmt(hi) + "], got " + fmt(v));
   }
 
   static std::string fmt(double v) {
@@ -772,9 +824,10 @@ void readInitial(const Value& v, Scenario& s) {
     in.corners = c->word({"maneuver", "arc"}) == "arc" ? CornerMode::Arc : CornerMode::Maneuver;
   m.number("speed", in.speed).number("arc_radius", in.arc_radius);
   m.number("time_limit", in.auto_time_limit).number("margin", in.auto_margin);
-  m.range("speed", in.speed, std::max(s.limits.vt_min, 1e-9), s.limits.vt_max);
+  // The open interval docs/scenario-format.md gives: above vt_min (0 would never arrive).
+  m.aboveAtMost("speed", in.speed, std::max(s.limits.vt_min, 0.0), s.limits.vt_max);
   m.positiveAtMost("arc_radius", in.arc_radius, kMaxSize);
-  m.positiveAtMost("time_limit", in.auto_time_limit, kMaxTime);
+  m.positiveAtMost("time_limit", in.auto_time_limit, kMaxAutoPathTime);
   m.range("margin", in.auto_margin, 0.0, kMaxSize);
 }
 
@@ -799,8 +852,10 @@ void readSimulation(const Value& v, SimulationSpec& sim, double max_deviation) {
 
 void readRender(const Value& v, RenderSpec& r) {
   const Mapping m(v, {"width", "height", "views", "azimuth", "elevation"});
-  m.integer("width", r.width, 16, 16384);
-  m.integer("height", r.height, 16, 16384);
+  // The renderer's largest framebuffer (render/): a larger figure would be refused after the
+  // flight, with the result files already written.
+  m.integer("width", r.width, 16, 8192);
+  m.integer("height", r.height, 16, 8192);
   if (auto views = m.get("views")) {
     const auto items = views->list();
     if (items.empty()) views->fail("give at least one view");

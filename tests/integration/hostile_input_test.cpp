@@ -3,10 +3,14 @@
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <regex>
 #include <string>
+#include <vector>
 
 #include "cli_run.hpp"
 
@@ -338,6 +342,167 @@ TEST(HostileOutput, RegularFileAsOutputDirectoryIsRefusedAndKept) {
   EXPECT_EQ(readText(dir / "results"), "mine\n");
   EXPECT_TRUE(fs::is_symlink(dir / "results_link"));
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 3) << "stray files";
+}
+
+// A dangling symbolic link as an output was written through: the file, and its missing
+// directories, were created wherever the link pointed. It is refused and left as it is.
+TEST(HostileOutput, DanglingSymlinkIsRefusedAndLeftAlone) {
+  const fs::path dir = scratchDir("dangling_out");
+  fs::create_symlink("elsewhere/map.yaml", dir / "link.yaml");
+  fs::create_symlink("gone", dir / "results_link");
+  writeText(dir / "small.yaml", kSmallScenario);
+  std::string out;
+  EXPECT_EQ(runVleader("import " + kMesh + " -o " + quoted(dir / "link.yaml"), &out), 2) << out;
+  EXPECT_NE(out.find("link.yaml: is a symbolic link to"), std::string::npos) << out;
+  EXPECT_NE(out.find("which does not exist"), std::string::npos) << out;
+  for (const std::string cmd : {"run", "plan"}) {
+    EXPECT_EQ(runVleader(cmd + " " + quoted(dir / "small.yaml") + " -o " + quoted(dir / "results_link") +
+                             " --no-figures",
+                         &out),
+              2)
+        << out;
+    EXPECT_NE(out.find("results_link: is a symbolic link to"), std::string::npos) << out;
+  }
+  EXPECT_FALSE(fs::exists(dir / "elsewhere"));
+  EXPECT_FALSE(fs::exists(dir / "gone"));
+  EXPECT_TRUE(fs::is_symlink(dir / "link.yaml"));
+  EXPECT_TRUE(fs::is_symlink(dir / "results_link"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 3) << "stray files";
+}
+
+// A scenario name with byte 0xFF passed validation, then the JSON writer failed after
+// trajectory.csv had been written: "bad input, nothing written" was not true.
+TEST(HostileInput, InvalidUtf8NameIsRefusedBeforeAnythingIsWritten) {
+  const fs::path dir = scratchDir("utf8_name");
+  std::string yaml = kSmallScenario;
+  yaml.replace(0, 11, "name: \"sm\xff" "all\"\n");
+  writeText(dir / "bad.yaml", yaml);
+  for (const std::string cmd : {"validate", "run", "plan"}) {
+    std::string out;
+    const std::string args = cmd == "validate" ? "" : " -o " + quoted(dir / "out") + " --no-figures";
+    EXPECT_EQ(runVleader(cmd + " " + quoted(dir / "bad.yaml") + args, &out), 2) << cmd << "\n" << out;
+    EXPECT_NE(out.find("bad.yaml:1:"), std::string::npos) << out;
+    EXPECT_NE(out.find("not valid UTF-8"), std::string::npos) << out;
+    EXPECT_FALSE(fs::exists(dir / "out")) << cmd;
+  }
+}
+
+// render.width 16384 was accepted, then refused by the renderer after the flight as an internal
+// error, beside the files already written.
+TEST(HostileInput, FigureTooLargeToRenderIsRefusedBeforeTheFlight) {
+  const fs::path dir = scratchDir("huge_figure");
+  writeText(dir / "wide.yaml", std::string(kSmallScenario) + "render: {width: 16384}\n");
+  std::string out;
+  EXPECT_EQ(runVleader("run " + quoted(dir / "wide.yaml") + " -o " + quoted(dir / "out"), &out), 2) << out;
+  EXPECT_NE(out.find("render.width"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+// A run that ends at max_time no closer to the goal than it began says that it made no progress,
+// not only that time ran out. Half a second from rest moves the leader a few centimetres.
+TEST(HostileInput, ARunThatMakesNoProgressSaysSo) {
+  const fs::path dir = scratchDir("no_progress");
+  std::string yaml = kSmallScenario;
+  yaml.replace(yaml.find("max_time: 30"), 12, "max_time: 0.5");
+  writeText(dir / "stuck.yaml", yaml);
+  std::string out;
+  EXPECT_EQ(runVleader("run " + quoted(dir / "stuck.yaml") + " -o " + quoted(dir / "out") + " --no-figures", &out),
+            1)
+      << out;
+  EXPECT_NE(out.find("made no progress"), std::string::npos) << out;
+  const std::string metrics = readText(dir / "out" / "metrics.json");
+  EXPECT_NE(metrics.find("\"status\": \"max_time\""), std::string::npos) << metrics;
+  EXPECT_NE(metrics.find("made no progress: the leader ended"), std::string::npos) << metrics;
+}
+
+// The office's outputs (the hull vertex order in scene.json, and flight_3d.png) changed with the
+// length of the -o path. Two plans into a short and a 200-character path must be byte-identical.
+TEST(HostileOutput, ResultsDoNotDependOnTheOutputPath) {
+  const fs::path dir = scratchDir("path_length");
+  const fs::path short_out = dir / "a";
+  const fs::path long_out = dir / (std::string(100, 'x') + "/" + std::string(100, 'y'));
+  const std::string office = quoted(fs::path(VLEADER_SCENARIOS_DIR) / "office.yaml");
+  std::string out;
+  for (const fs::path& o : {short_out, long_out}) {
+    const int rc = runVleader("plan " + office + " -o " + quoted(o), &out);
+    ASSERT_TRUE(rc == 0 || rc == 1) << out;
+  }
+  for (const std::string f : {"scene.json", "trajectory.csv", "figures/flight_3d.png", "figures/flight_top.png",
+                              "figures/plan.png"}) {
+    const std::string a = readText(short_out / f), b = readText(long_out / f);
+    EXPECT_FALSE(a.empty()) << f;
+    EXPECT_TRUE(a == b) << f << " differs between -o paths of " << short_out.string().size() << " and "
+                        << long_out.string().size() << " characters";
+  }
+}
+
+// A full disk while the figures were written ended as an "internal error" (exit 3) with libpng's
+// own line on the console. A file-size limit makes every write past 4 KiB fail as a full disk
+// does (SIGXFSZ ignored, so write() returns the error): the result logs, smaller, are written
+// whole; the first figure fails, named, with exit code 2 and no temporary file left behind.
+TEST(HostileOutput, AFullDiskIsAWriteErrorNamingTheFile) {
+  const fs::path dir = scratchDir("full_disk");
+  writeText(dir / "small.yaml", kSmallScenario);
+  const fs::path log = dir / "console.txt";
+  const std::string cmd = "bash -c \"trap '' XFSZ; ulimit -f 4; '" + std::string(VLEADER_BINARY) + "' run " +
+                          quoted(dir / "small.yaml") + " -o " + quoted(dir / "out") + "\" < /dev/null > " +
+                          quoted(log) + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  const std::string out = readText(log);
+  ASSERT_TRUE(WIFEXITED(status)) << out;
+  EXPECT_EQ(WEXITSTATUS(status), 2) << out;
+  EXPECT_NE(out.find("figures/"), std::string::npos) << out;
+  EXPECT_NE(out.find(".png: write failed"), std::string::npos) << out;
+  EXPECT_EQ(out.find("internal error"), std::string::npos) << out;
+  EXPECT_EQ(out.find("libpng"), std::string::npos) << out;
+  EXPECT_NE(readText(dir / "out" / "metrics.json").find("\"status\""), std::string::npos);
+  for (const auto& e : fs::recursive_directory_iterator(dir / "out"))
+    EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << "left behind: " << e.path();
+}
+
+// `stats` ignored write errors on its partial-results file and solved on to the end of the batch
+// with nothing recorded. A 1 KiB file-size limit (SIGXFSZ ignored) fails the appends after a few
+// runs: the batch stops there with exit code 2, naming the file, and writes no runs.csv.
+TEST(HostileOutput, AStatisticsBatchStopsAtAWriteErrorOfItsPartialResults) {
+  const fs::path dir = scratchDir("stats_full_disk");
+  const fs::path log = dir / "console.txt";
+  const std::string cmd = "bash -c \"trap '' XFSZ; ulimit -f 1; '" + std::string(VLEADER_BINARY) + "' stats " +
+                          quoted(fs::path(VLEADER_SCENARIOS_DIR) / "statistics.yaml") + " -o " +
+                          quoted(dir / "out") + " --runs 40 --weights 0 --jobs 1 --no-figures\" < /dev/null > " +
+                          quoted(log) + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  const std::string out = readText(log);
+  ASSERT_TRUE(WIFEXITED(status)) << out;
+  EXPECT_EQ(WEXITSTATUS(status), 2) << out;
+  EXPECT_NE(out.find("runs.partial.csv: write failed"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(dir / "out" / "runs.csv"));
+}
+
+// The Slurm example of docs/statistics.md put `-q` after the subcommand, where vleader refuses it.
+// Every command line the docs show keeps the global flags (-q, -v) before the subcommand, and the
+// binary refuses them after it, so a documented line that does so would fail for the user.
+TEST(HostileInput, DocumentedCommandsPutGlobalFlagsFirst) {
+  const fs::path root = fs::path(VLEADER_SCENARIOS_DIR).parent_path();
+  std::vector<fs::path> docs{root / "README.md"};
+  for (const auto& e : fs::directory_iterator(root / "docs"))
+    if (e.path().extension() == ".md") docs.push_back(e.path());
+  for (const fs::path& dir : {root / "scripts", root / "scripts" / "slurm"})
+    for (const auto& e : fs::directory_iterator(dir))
+      if (e.is_regular_file()) docs.push_back(e.path());
+  const std::regex command(R"(vleader\s+(run|plan|import|export|compare|validate|stats|stats-merge|render|scenarios)\b([^`\n|]*))");
+  const std::regex global_flag(R"((^|\s)(-q|--quiet|-v|--verbose)(\s|$))");
+  std::size_t commands = 0;
+  for (const auto& d : docs) {
+    const std::string text = readText(d);
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), command); it != std::sregex_iterator(); ++it) {
+      ++commands;
+      EXPECT_FALSE(std::regex_search((*it)[2].str(), global_flag)) << d.filename() << ": " << it->str();
+    }
+  }
+  EXPECT_GT(commands, 20u);
+  std::string out;
+  EXPECT_EQ(runVleader("validate -q " + quoted(fs::path(VLEADER_SCENARIOS_DIR) / "corridor.yaml"), &out), 2) << out;
+  EXPECT_EQ(runVleader("-q validate " + quoted(fs::path(VLEADER_SCENARIOS_DIR) / "corridor.yaml"), &out), 0) << out;
 }
 
 }  // namespace

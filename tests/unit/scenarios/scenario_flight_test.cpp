@@ -74,5 +74,29 @@ TEST(ScenarioFlight, SuccessNeedsGoalClearanceAndSeparation) {
   EXPECT_FALSE(m.reached_goal);
 }
 
+// When two rules break, `status` names one and the message the other: a flight that ran out of
+// time showed only `max_time` and hid a separation of 0.209 m under the 0.3 m minimum.
+TEST(ScenarioFlight, EveryBrokenRuleIsInTheMessage) {
+  const Scenario s = loadScenarioFromString(kScenario, "t.yaml");
+  FlightResult r;
+  r.status = FlightStatus::MaxTime;
+  r.status_message = "the formation did not reach the goal within the maximum time";
+  r.min_obstacle_distance = r.min_leader_obstacle_distance = 1.0;
+  r.min_inter_robot_distance = s.min_separation - 0.091;
+  const FlightMetrics m = scenarioFlightMetrics(s, r);
+  EXPECT_EQ(m.status, "max_time");
+  EXPECT_NE(m.status_message.find("within the maximum time; also separation violated"), std::string::npos)
+      << m.status_message;
+  // Reached, but both too close to an obstacle and to each other: the status names the clearance,
+  // the message the separation.
+  r.status = FlightStatus::ReachedGoal;
+  r.status_message.clear();
+  r.min_obstacle_distance = s.safety_distance - 0.05;
+  const FlightMetrics both = scenarioFlightMetrics(s, r);
+  EXPECT_EQ(both.status, "clearance_violated");
+  EXPECT_NE(both.status_message.find("separation violated"), std::string::npos) << both.status_message;
+  EXPECT_EQ(both.status_message.find("clearance"), std::string::npos) << both.status_message;
+}
+
 }  // namespace
 }  // namespace vleader

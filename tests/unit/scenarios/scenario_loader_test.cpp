@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <sstream>
 #include <fstream>
 #include <optional>
 #include <set>
@@ -768,6 +769,74 @@ TEST(ShippedScenarios, FormationsMatchThesisTables) {
   EXPECT_EQ(st.initial.kind, InitialKind::Waypoints);
   EXPECT_EQ(st.initial.corners, CornerMode::Maneuver);
   EXPECT_EQ(st.statistics->weights, (std::vector<double>{0, 25, 50, 75, 150, 300, 1000}));
+}
+
+// --- Hostile input (docs/robustness.md): each test is the regression test of one case found by
+// trying the loader as a hostile user would.
+
+// A name with byte 0xFF passed the loader and broke the JSON writer after trajectory.csv was
+// written (an "internal error" with a lone file left behind).
+TEST(ScenarioLoaderHostile, NameWithAnInvalidUtf8ByteIsRefused) {
+  std::string yaml = kMinimal;
+  yaml.replace(0, 7, "name: \"a\xff" "b\"\n");
+  expectError(yaml, "name", "name:", "not valid UTF-8: byte 0xFF at offset 1");
+  // Valid multi-byte UTF-8 (a 2-, 3- and 4-byte sequence) is a name like any other.
+  std::string ok = kMinimal;
+  ok.replace(0, 7, "name: \"\xc3\xa9\xe2\x82\xac\xf0\x9f\x9a\x81\"\n");
+  EXPECT_FALSE(errorOf(ok).has_value());
+  // Overlong forms and surrogates are not UTF-8 either.
+  for (const char* bad : {"\xc0\xaf", "\xed\xa0\x80", "\xf4\x90\x80\x80", "\xe2\x82"}) {
+    std::string y = kMinimal;
+    y.replace(0, 7, std::string("name: \"x") + bad + "\"\n");
+    expectError(y, "name", "name:", "not valid UTF-8");
+  }
+}
+
+// render.width 16384 was accepted by the loader and refused by the renderer (at 8192) after the
+// flight, as an internal error.
+TEST(ScenarioLoaderHostile, FigureLargerThanTheRendererDrawsIsRefused) {
+  expectError(kMinimal + "render: {width: 16384}\n", "render.width", "render:", "must be an integer in [16, 8192]");
+  expectError(kMinimal + "render: {height: 8193}\n", "render.height", "render:", "[16, 8192]");
+  EXPECT_FALSE(errorOf(kMinimal + "render: {width: 8192, height: 8192}\n").has_value());
+}
+
+// initial.speed == limits.vt_min was accepted where the documented range is open at vt_min.
+TEST(ScenarioLoaderHostile, InitialSpeedAtVtMinIsRefused) {
+  expectError(kMinimal + "limits: {vt_min: 0.2}\ninitial: {waypoints: [[2, 0, 1.5]], speed: 0.2}\n",
+              "initial.speed", "initial", "must be in (0.2, ");
+  EXPECT_FALSE(errorOf(kMinimal + "limits: {vt_min: 0.2}\ninitial: {waypoints: [[2, 0, 1.5]], speed: 0.21}\n")
+                   .has_value());
+}
+
+// initial.time_limit allowed 1e5 s: a 27-hour OMPL search.
+TEST(ScenarioLoaderHostile, AutoPathSearchTimeIsBounded) {
+  expectError(kMinimal + "initial: {type: auto, time_limit: 301}\n", "initial.time_limit", "initial",
+              "at most 300");
+  EXPECT_FALSE(errorOf(kMinimal + "initial: {type: auto, time_limit: 300}\n").has_value());
+}
+
+// simulation.position_noise and render.snapshot_interval were documented but did nothing; they are
+// gone, and a file that still sets them is told so instead of being silently ignored.
+TEST(ScenarioLoaderHostile, SettingsThatDoNothingAreUnknownKeys) {
+  expectError(kMinimal + "simulation: {position_noise: 0.05}\n", "simulation.position_noise", "simulation:",
+              "unknown key 'position_noise'");
+  expectError(kMinimal + "render: {snapshot_interval: 2}\n", "render.snapshot_interval", "render:",
+              "unknown key 'snapshot_interval'");
+  const std::string doc = [] {
+    std::ifstream in(fs::path(VLEADER_SCENARIOS_DIR).parent_path() / "docs" / "scenario-format.md");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  }();
+  ASSERT_FALSE(doc.empty());
+  EXPECT_EQ(doc.find("position_noise"), std::string::npos);
+  EXPECT_EQ(doc.find("snapshot_interval"), std::string::npos);
+}
+
+// A waypoint at 1e9 m ended in std::bad_alloc with no key named (the horizon grew with it).
+TEST(ScenarioLoaderHostile, WaypointFarBeyondAnyMapIsRefused) {
+  expectError(kMinimal + "initial: {waypoints: [[1e9, 0, 1.5]]}\n", "initial.waypoints[0][0]", "initial",
+              "within +-1e6 m");
 }
 
 }  // namespace

@@ -60,10 +60,13 @@ void readTimingCsv(const std::string& path, std::vector<StatsRunResult>& results
 class PartialRunsFile {
  public:
   PartialRunsFile(const std::string& path, const std::vector<StatsRunResult>& kept);
+  /// Throws InputError naming the file when the line cannot be written (a full disk): a batch
+  /// must not solve on for hours with nothing recorded.
   void append(const StatsRunResult& r);
   void close() { out_.close(); }
 
  private:
+  std::string path_;
   std::ofstream out_;
 };
 
