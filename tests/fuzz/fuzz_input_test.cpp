@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -28,7 +29,9 @@ constexpr std::uint64_t kSeed = 20240611;
 // A message quotes at most one line of the file, cut at 60 characters; the key path and the
 // reason come on top (docs/scenario-format.md).
 constexpr std::size_t kMaxMessage = 1000;
-constexpr double kMaxValidateSeconds = 10.0;  // one variant through the loader
+// One variant through the loader, in CPU seconds of this process (the loader is single-threaded):
+// a hang detector that a loaded machine does not trip (wall time did, at 11 s under a load of 12).
+constexpr double kMaxValidateSeconds = 10.0;
 constexpr int kBinarySeconds = 60;            // one `vleader` run (its timeout)
 constexpr std::size_t kValidateThroughBinaryEvery = 25;
 constexpr std::size_t kPlans = 12;
@@ -121,7 +124,7 @@ TEST_F(FuzzInput, EveryVariantIsAcceptedOrRefusedByTheLoaderNamingTheFile) {
   ASSERT_GE(variants.size(), 1000u);
   std::size_t refused = 0;
   for (const auto& w : variants) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t t0 = std::clock();
     std::vector<std::string> problems;
     try {
       problems = validateFile(w.path.string());
@@ -129,7 +132,7 @@ TEST_F(FuzzInput, EveryVariantIsAcceptedOrRefusedByTheLoaderNamingTheFile) {
       ADD_FAILURE() << w.what << ": not an InputError: " << e.what();
       continue;
     }
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double s = double(std::clock() - t0) / CLOCKS_PER_SEC;
     EXPECT_LT(s, kMaxValidateSeconds) << w.what;
     if (problems.empty()) continue;
     ++refused;

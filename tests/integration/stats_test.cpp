@@ -114,6 +114,23 @@ TEST_F(StatsBatch, InterruptedBatchResumesWithoutRecomputing) {
   EXPECT_FALSE(fs::exists(dir("resumed") + "/runs.partial.csv"));
 }
 
+// A batch ended by a signal at some moment (SIGKILL, SIGTERM, SIGINT, SIGHUP after 2 s, or
+// before it starts solving when the machine is slow) resumes to runs.csv byte for byte as the
+// batch that was never interrupted.
+TEST_F(StatsBatch, KilledBatchResumesToTheSameRunsCsv) {
+  for (const std::string sig : {"KILL", "TERM", "INT", "HUP"}) {
+    const std::string out = dir("killed_" + sig);
+    const std::string args = "stats " + kScenario + " -o " + out + kBatch + " --jobs 2";
+    const int status = std::system(("timeout -s " + sig + " 2 " + kBinary + " " + args + " >/dev/null 2>&1").c_str());
+    (void)status;  // ended by the signal, or finished within the 2 s
+    std::string err;
+    const int code = vleader(args, &err);
+    ASSERT_TRUE(code == 0 || code == 1) << sig << ": " << err;
+    EXPECT_EQ(slurp(out + "/runs.csv"), slurp(dir("all") + "/runs.csv")) << sig;
+    EXPECT_FALSE(fs::exists(out + "/runs.partial.csv")) << sig;
+  }
+}
+
 TEST_F(StatsBatch, EveryRunIsFeasible) {
   for (const auto& r : parseRunsCsv(slurp(dir("all") + "/runs.csv"), "runs.csv"))
     EXPECT_TRUE(r.feasible) << "run " << r.run << " weight " << r.weight << ": " << r.status;
