@@ -754,7 +754,16 @@ std::string FormationFlight::maxTimeMessage() const {
                 "nearer than %.3f m after t = %.1f s (stalled for %.1f s)",
                 S.max_time, R.final_leader_goal_distance, S.goal_tolerance, R.final_formation_goal_distance,
                 std::min(best, R.final_leader_goal_distance), since, t - since);
-  return buf;
+  std::string message = buf;
+  // A flight that ends no closer to the goal than it began (by less than the goal tolerance)
+  // made no progress: say so, with both distances, rather than only that time ran out.
+  const double at_start = (S.goal - S.start.position).norm();
+  if (at_start - R.final_leader_goal_distance < S.goal_tolerance) {
+    std::snprintf(buf, sizeof buf, "; it made no progress: the leader ended %.3g m from the goal, %.3g m at the start",
+                  R.final_leader_goal_distance, at_start);
+    message += buf;
+  }
+  return message;
 }
 
 void FormationFlight::begin() {
