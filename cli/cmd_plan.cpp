@@ -17,6 +17,7 @@
 #include "vleader/results/result_directory.hpp"
 #include "vleader/results/scene_file.hpp"
 #include "vleader/results/trajectory_file.hpp"
+#include "vleader/scenarios/scenario_checks.hpp"
 #include "vleader/scenarios/scenario_setup.hpp"
 
 namespace vleader::cli {
@@ -55,13 +56,12 @@ int runPlan(const std::string& scenario_path, const std::string& out_dir, bool f
   // A global plan knows the whole map, including obstacles that a flight discovers later; the
   // initial trajectory (thesis 4.4: feasible) is built and checked as `run` builds it, against the
   // obstacles known at the start — one found later is the optimiser's to avoid (thesis 6.2).
+  // Every rule `vleader validate` checks (scenario_checks.hpp), as `run` refuses them.
+  const PlanningStart checked = requirePlannable(s);
   const DistanceField field(s.obstacles);
-  checkStartAndGoal(s, field);
-  const FormationGeometry formation = scenarioFormation(s);
-  const DistanceField known_field(obstaclesKnownAtStart(s));
-  int M = 0;
-  const auto initial = scenarioInitialTrajectory(s, formation, known_field, &M);
-  checkInitialTrajectory(s, formation, known_field, initial);
+  const FormationGeometry& formation = checked.formation;
+  const int M = checked.variable_elements;
+  const auto& initial = checked.initial;
 
   const LeaderProblemSetup setup = scenarioLeaderSetup(s, formation, field, M);
   LeaderPlanner planner;

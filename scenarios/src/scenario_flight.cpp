@@ -1,19 +1,17 @@
 #include "vleader/scenarios/scenario_flight.hpp"
 
-#include "vleader/scenarios/scenario_setup.hpp"
-#include "vleader/scene/distance_field.hpp"
+#include "vleader/scenarios/scenario_checks.hpp"
 
 namespace vleader {
 
 FlightSetup scenarioFlightSetup(const Scenario& s) {
-  const DistanceField all(s.obstacles);
-  checkStartAndGoal(s, all);
+  // Every rule `vleader validate` checks (scenario_checks.hpp); the initial trajectory avoids the
+  // obstacles known at the start.
+  PlanningStart p = requirePlannable(s);
   FlightSetup fs;
-  fs.formation = scenarioFormation(s);
-  // The initial trajectory must avoid the obstacles known at the start.
-  const DistanceField known_field(obstaclesKnownAtStart(s));
-  fs.initial = scenarioInitialTrajectory(s, fs.formation, known_field, &fs.variable_elements);
-  checkInitialTrajectory(s, fs.formation, known_field, fs.initial);
+  fs.formation = std::move(p.formation);
+  fs.initial = std::move(p.initial);
+  fs.variable_elements = p.variable_elements;
   fs.start = Pose{s.start.position, s.start.yaw};
   fs.goal = s.goal;
   fs.goal_tolerance = s.goal_tolerance;

@@ -24,7 +24,8 @@
 #include "vleader/common/atomic_file.hpp"
 #include "vleader/common/input_error.hpp"
 #include "vleader/common/constants.hpp"
-#include "vleader/scene/obstacle_geometry.hpp"
+#include "vleader/scenarios/scenario_checks.hpp"
+#include "vleader/scenarios/scenario_setup.hpp"
 #include "vleader/scenarios/statistics.hpp"
 
 namespace vleader {
@@ -55,6 +56,8 @@ struct Source {
   std::string file;
   fs::path base_dir;
   const std::string* text = nullptr;  ///< the file's contents, for excerpts in messages
+  /// Where each key path read is (the scenario file's own keys: Scenario::key_positions).
+  std::map<std::string, std::pair<int, int>>* positions = nullptr;
 };
 
 int line1(const YAML::Mark& m) { return m.is_null() ? 0 : m.line + 1; }
@@ -127,6 +130,7 @@ class Value {
       : src_(&src), node_(std::move(node)), path_(std::move(path)) {
     const YAML::Mark m = node_.Mark();
     mark_ = m.is_null() ? fallback : m;
+    if (src.positions && line1(mark_) > 0) src.positions->emplace(path_, std::make_pair(line1(mark_), column1(mark_)));
   }
 
   const std::string& path() const { return path_; }
@@ -555,6 +559,11 @@ std::vector<ReadObstacle> readMapFile(const std::string& path, const Source* inc
 void readStart(const Value& v, Scenario& s) {
   const Mapping m(v, {"position", "yaw"});
   s.start.position = m.require("position").vec3();
+  // `yaw: auto` faces the first leg of the initial trajectory (set once that is read).
+  if (auto y = m.get("yaw"); y && y->node().IsScalar() && y->node().Tag() != "!" && y->node().Scalar() == "auto") {
+    s.start.yaw_auto = true;
+    return;
+  }
   m.number("yaw", s.start.yaw);
   m.range("yaw", s.start.yaw, -kMaxAngle, kMaxAngle);
 }
@@ -587,20 +596,8 @@ void readFormation(const Value& v, Scenario& s) {
     f.range("r", o.r, -kMaxSize, kMaxSize);
     s.formation.followers.push_back(o);
   }
-  // Followers start at their offsets behind the leader (thesis 4.5): on a straight path two of
-  // them are as far apart as their offsets are.
-  const auto& fs_ = s.formation.followers;
-  for (size_t j = 1; j < fs_.size(); ++j)
-    for (size_t i = 0; i < j; ++i) {
-      const double d = std::sqrt(std::pow(fs_[i].p - fs_[j].p, 2) + std::pow(fs_[i].q - fs_[j].q, 2) +
-                                 std::pow(fs_[i].r - fs_[j].r, 2));
-      if (d == 0.0)
-        items[j].fail("follower " + std::to_string(j + 1) + " has the same offset as follower " +
-                      std::to_string(i + 1));
-      if (d < s.min_separation)
-        items[j].fail("follower " + std::to_string(j + 1) + " is " + Fmt::fmt(d) + " m from follower " +
-                      std::to_string(i + 1) + ", less than min_separation " + Fmt::fmt(s.min_separation));
-    }
+  // The formation's geometry (followers distinct and min_separation apart, the leader in front) is
+  // checked with the other rules of planning, all reported at once (scenario_checks.hpp).
 }
 
 void readLimits(const Value& v, MotionLimits& l) {
@@ -876,32 +873,6 @@ void readStatistics(const Value& v, StatisticsSpec& st) {
                          " runs a batch may have");
 }
 
-/// Signed clearance of a point from an obstacle (the scene's exact distance, thesis 5.4.1). Convex
-/// point sets of more than 40 points (docs/scenario-format.md), and hulls too thin for the scene,
-/// are left to the run's distance field, so that loading a large imported map computes no hulls.
-std::optional<double> clearance(const Obstacle& o, const Eigen::Vector3d& p) {
-  if (o.shape == ObstacleShape::Convex && o.points.size() > 40) return std::nullopt;
-  try {
-    return ObstacleGeometry(o).signedDistance(p).distance;
-  } catch (const std::invalid_argument&) {
-    return std::nullopt;
-  }
-}
-
-void checkNotInside(const Source& src, const std::string& key, const YAML::Mark& mark,
-                    const Eigen::Vector3d& p, const Scenario& s) {
-  for (const auto& o : s.obstacles) {
-    const auto c = clearance(o, p);
-    if (!c) continue;
-    const bool convex = o.shape == ObstacleShape::Convex;
-    if ((convex && *c < 0.0) || (!convex && *c < s.robot_radius))
-      fail(src, key, mark,
-           *c < 0.0 ? "lies inside obstacle '" + o.name + "'"
-                    : "is " + Fmt::fmt(*c) + " m from obstacle '" + o.name + "', less than robot_radius " +
-                          Fmt::fmt(s.robot_radius));
-  }
-}
-
 // `map:` — included map files (relative to the scenario) and inline obstacles.
 std::vector<Obstacle> readMap(const Value& v, const Source& src) {
   std::vector<ReadObstacle> obstacles;
@@ -923,7 +894,7 @@ std::vector<Obstacle> readMap(const Value& v, const Source& src) {
   return finishObstacles(std::move(obstacles));
 }
 
-// `start:` and `goal:`, neither inside an obstacle, the goal beyond its tolerance of the start.
+// `start:` and `goal:`, the goal beyond its tolerance of the start.
 void readStartAndGoal(const Mapping& top, const Source& src, Scenario& s) {
   const Value start = top.require("start");
   readStart(start, s);
@@ -932,18 +903,18 @@ void readStartAndGoal(const Mapping& top, const Source& src, Scenario& s) {
   if ((s.goal - s.start.position).norm() <= s.goal_tolerance)
     fail(src, "goal.position", Mapping(goal, {"position", "tolerance"}).require("position").mark(),
          "the goal is within tolerance " + Fmt::fmt(s.goal_tolerance) + " m of the start");
-  checkNotInside(src, "start.position", Mapping(start, {"position", "yaw"}).require("position").mark(),
-                 s.start.position, s);
-  checkNotInside(src, "goal.position", Mapping(goal, {"position", "tolerance"}).require("position").mark(),
-                 s.goal, s);
+  // Their clearance from the obstacles, for every robot of the formation, is a rule of planning
+  // (scenario_checks.hpp), checked with the others.
 }
 
-Scenario readScenario(const YAML::Node& root, const Source& src, const std::string& default_name) {
+Scenario readScenario(const YAML::Node& root, const Source& file, const std::string& default_name) {
+  Scenario s;
+  Source src = file;
+  src.positions = &s.key_positions;
   const Mapping top(
       topLevel(root, src),
       {"name", "description", "map", "start", "goal", "formation", "robot_radius", "safety_distance",
        "min_separation", "limits", "planner", "follower", "initial", "simulation", "render", "statistics"});
-  Scenario s;
   s.name = default_name;
   s.source_file = src.file;
   top.string("name", s.name);
@@ -989,6 +960,14 @@ Scenario readScenario(const YAML::Node& root, const Source& src, const std::stri
     top.failAt("simulation", "simulation.max_time " + Fmt::fmt(s.simulation.max_time) + " s at planner.dt " +
                                  Fmt::fmt(s.planner.dt) + " s is more than " + std::to_string(kMaxSimulationSteps) +
                                  " MPC steps");
+  if (s.start.yaw_auto) {
+    const Value start = top.require("start");
+    const Value yaw = *Mapping(start, {"position", "yaw"}).get("yaw");
+    if (s.initial.kind == InitialKind::Controls)
+      yaw.fail("yaw: auto faces the first leg of waypoints or of initial: auto; controls are flown relative "
+               "to a given yaw: give it as a number");
+    s.start.yaw = startYawFacingFirstLeg(s);
+  }
   if (auto v = top.get("render")) readRender(*v, s.render);
   if (auto v = top.get("statistics")) {
     s.statistics.emplace();
@@ -1038,7 +1017,10 @@ VleaderFileKind detectFileKind(const std::string& path) {
 std::vector<std::string> validateFile(const std::string& path) {
   try {
     if (detectFileKind(path) == VleaderFileKind::Scenario) {
-      loadScenario(path);
+      // What `run` and `plan` would refuse before planning, every finding (scenario_checks.hpp).
+      std::vector<std::string> problems;
+      for (const auto& f : checkScenario(loadScenario(path))) problems.push_back(f.message());
+      return problems;
     } else {
       loadMap(path);
     }

@@ -2,18 +2,25 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
 #include "vleader/common/input_error.hpp"
 #include "vleader/planner/auto_path.hpp"
 #include "vleader/planner/initial_trajectory.hpp"
+#include "vleader/common/constants.hpp"
 
 namespace vleader {
 
 namespace {
 InputError errorAt(const Scenario& s, const std::string& key, const std::string& what) {
-  return InputError(InputLocation{s.source_file, key, 0, 0}, what);
+  return InputError(s.where(key), what);
+}
+std::string fmtMetres(double v) {
+  char b[48];
+  std::snprintf(b, sizeof b, "%.3f m", v);
+  return b;
 }
 std::string fmt(const Eigen::Vector3d& p) {
   std::ostringstream o;
@@ -48,14 +55,6 @@ std::vector<Obstacle> obstaclesKnownAtStart(const Scenario& s) {
   return known;
 }
 
-FormationGeometry scenarioFormation(const Scenario& s) {
-  try {
-    return prepareFormation(s.formation);
-  } catch (const std::invalid_argument& e) {
-    throw errorAt(s, "formation", e.what());
-  }
-}
-
 std::vector<ControlElement> scenarioInitialTrajectory(const Scenario& s, const FormationGeometry& formation,
                                                       const DistanceField& field, int* variable_elements) {
   std::vector<ControlElement> legs;
@@ -73,8 +72,12 @@ std::vector<ControlElement> scenarioInitialTrajectory(const Scenario& s, const F
         // so the path starts at the centre; with arcs the leader itself follows it.
         const double clearance =
             formation.bounding_radius + s.robot_radius + s.safety_distance + s.initial.auto_margin;
+        // With `start.yaw: auto` the search starts at the leader, which does not move with the yaw:
+        // from the centre, a path round an obstacle straight ahead went round the other side each
+        // time the yaw turned to one (the centre then lies on the other). Facing the path's first
+        // leg, the centre is on that leg's line behind the leader.
         Eigen::Vector3d from = s.start.position;
-        if (s.initial.corners == CornerMode::Maneuver) {
+        if (s.initial.corners == CornerMode::Maneuver && !s.start.yaw_auto) {
           const double c = std::cos(s.start.yaw), sn = std::sin(s.start.yaw);
           const Eigen::Vector2d& off = formation.migration.center_offset;
           from.head<2>() += Eigen::Vector2d(c * off.x() - sn * off.y(), sn * off.x() + c * off.y());
@@ -84,12 +87,13 @@ std::vector<ControlElement> scenarioInitialTrajectory(const Scenario& s, const F
           if (d.obstacle >= 0 && d.distance <= 0.0)
             throw errorAt(s, key,
                           "the " + what + " " + fmt(p) + " is closer than the formation's clearance (" +
-                              std::to_string(clearance) + " m) to obstacle '" +
+                              fmtMetres(clearance) + ") to obstacle '" +
                               field.obstacles()[d.obstacle].name +
                               "'; no collision-free path can start there");
         };
         clear(from, "start.position",
-              s.initial.corners == CornerMode::Maneuver ? "formation centre at the start" : "start");
+              s.initial.corners == CornerMode::Maneuver && !s.start.yaw_auto ? "formation centre at the start"
+                                                                              : "start");
         clear(s.goal, "goal.position", "goal");
         // Bounds: the obstacles' bounds a few metres wider, clipped in z around start and goal.
         Aabb box;
@@ -148,34 +152,37 @@ LeaderProblemSetup scenarioLeaderSetup(const Scenario& s, const FormationGeometr
   return p;
 }
 
-void checkStartAndGoal(const Scenario& s, const DistanceField& field) {
-  const auto& obs = field.obstacles();
-  const DistanceResult a = field.query(s.start.position, s.robot_radius);
-  if (a.obstacle >= 0 && a.distance < s.safety_distance)
-    throw errorAt(s, "start.position",
-                  "the start " + fmt(s.start.position) + " is " +
-                      (a.distance < 0 ? "inside" : "within the safety distance of") + " obstacle '" +
-                      obs[a.obstacle].name + "'");
-  const DistanceResult b = field.query(s.goal, s.robot_radius);
-  if (b.obstacle >= 0 && b.distance < s.safety_distance)
-    throw errorAt(s, "goal.position",
-                  "the goal " + fmt(s.goal) + " is " +
-                      (b.distance < 0 ? "inside" : "within the safety distance of") + " obstacle '" +
-                      obs[b.obstacle].name + "'");
+double startYawFacingFirstLeg(const Scenario& s) {
+  Eigen::Vector3d towards = s.goal;
+  if (s.initial.kind == InitialKind::Waypoints)
+    for (const auto& w : s.initial.waypoints)
+      if ((w - s.start.position).head<2>().norm() > 1e-6) {
+        towards = w;
+        break;
+      }
+  Scenario t = s;
+  t.start.yaw = std::atan2(towards.y() - s.start.position.y(), towards.x() - s.start.position.x());
+  if (s.initial.kind == InitialKind::Controls) return t.start.yaw;
+  try {
+    const FormationGeometry g = prepareFormation(s.formation);
+    const DistanceField known(obstaclesKnownAtStart(s));
+    // The first element's α turns the leader onto its first leg (thesis 5.2.2: the heading after a
+    // migration is θ + α); with maneuver corners the legs start at the formation's centre, which
+    // turns with the yaw, so a second build refines the first. An auto path is then searched from
+    // the leader's own start, which does not move with the yaw (scenarioInitialTrajectory).
+    for (int k = 0; k < 4; ++k) {
+      int M = 0;
+      const auto legs = scenarioInitialTrajectory(t, g, known, &M);
+      if (legs.empty() || legs.front().alpha == 0.0) break;
+      t.start.yaw = std::remainder(t.start.yaw + legs.front().alpha, 2 * kPi);
+    }
+  } catch (const InputError&) {
+  } catch (const std::invalid_argument&) {
+  }
+  return t.start.yaw;
 }
 
-void checkInitialTrajectory(const Scenario& s, const FormationGeometry& formation, const DistanceField& field,
-                            const std::vector<ControlElement>& elements) {
-  const Pose start{s.start.position, s.start.yaw};
-  const ClearanceReport r = checkClearance(start, elements, formation.migration, field, s.robot_radius, 0.05);
-  if (r.obstacle >= 0 && r.min_clearance < s.safety_distance) {
-    std::ostringstream o;
-    o.precision(3);
-    o << "the initial trajectory is infeasible: at t = " << r.time << " s it passes " << fmt(r.where)
-      << " with " << r.min_clearance << " m clearance to obstacle '" << field.obstacles()[r.obstacle].name
-      << "' (safety distance " << s.safety_distance << " m)";
-    throw errorAt(s, "initial", o.str());
-  }
-}
+// checkStartAndGoal, checkInitialTrajectory and scenarioFormation: scenario_checks.cpp (the same
+// rules as `vleader validate`).
 
 }  // namespace vleader

@@ -163,12 +163,14 @@ TEST(FormationBroken, AFollowerWhosePlaceIsBlockedBreaksTheFormation) {
 
 // The leader reaches the goal, but the follower's place there (q = 3 m to the left) lies inside a
 // block: it cannot settle in place, which is not the formation reaching the goal. The break
-// distance is set beyond the 1.35 m it stays away, so only the settle time ends the flight.
+// distance is set beyond the 1.35 m it stays away, so only the settle time ends the flight. The
+// block is found half a second into the flight: known from the start, `run` would refuse the
+// scenario before planning (the place at the goal is a planning rule, docs/scenario-format.md).
 const char* kPlaceInsideAtTheGoal = R"(name: place_inside_at_the_goal
 description: "the follower's place at the goal lies inside a block"
 map:
   obstacles:
-    - {name: block, type: box, center: [6.25, 3.25, 1.5], size: [3.5, 2.5, 3.0]}
+    - {name: block, type: box, center: [6.25, 3.25, 1.5], size: [3.5, 2.5, 3.0], discovered_at: 0.5}
 start: {position: [0, 0, 1.5], yaw: 0}
 goal: {position: [6, 0, 1.5], tolerance: 0.3}
 formation: {followers: [{p: 0.5, q: 3.0}]}

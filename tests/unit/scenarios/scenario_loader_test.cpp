@@ -9,6 +9,7 @@
 #include <set>
 
 #include "vleader/common/input_error.hpp"
+#include "vleader/scenarios/scenario_checks.hpp"
 #include "vleader/scenarios/scenario_loader.hpp"
 
 namespace vleader {
@@ -58,6 +59,21 @@ void expectError(const std::string& yaml, const std::string& key_path, const std
     EXPECT_EQ(e->where().line, lineOf(yaml, line_needle)) << msg;
     EXPECT_NE(msg.find("test.yaml:" + std::to_string(e->where().line)), std::string::npos) << msg;
   }
+}
+
+/// A rule of planning rather than of the file (scenario_checks.hpp): the file loads, and one of
+/// the checks' findings names `key_path` at the line holding `line_needle`, with `words`.
+void expectFinding(const std::string& yaml, const std::string& key_path, const std::string& line_needle,
+                   const std::string& words) {
+  const auto findings = checkScenario(loadScenarioFromString(yaml, "test.yaml", "."));
+  for (const auto& f : findings) {
+    if (f.where.key_path != key_path || f.problem.find(words) == std::string::npos) continue;
+    EXPECT_EQ(f.where.file, "test.yaml");
+    EXPECT_EQ(f.where.line, lineOf(yaml, line_needle)) << f.message();
+    return;
+  }
+  ADD_FAILURE() << "no finding at " << key_path << " with '" << words << "' among " << findings.size();
+  for (const auto& f : findings) ADD_FAILURE() << f.message();
 }
 
 class TempDir {
@@ -265,7 +281,7 @@ TEST(ScenarioLoaderErrors, NoFollowers) {
 TEST(ScenarioLoaderErrors, IdenticalFollowerOffsets) {
   const std::string yaml =
       kHead + "formation:\n  followers:\n    - {p: 0.3, q: 0.3}\n    - {p: 0.3, q: 0.3, r: 0}\n";
-  expectError(yaml, "formation.followers[1]", "r: 0}", "same offset as follower 1");
+  expectFinding(yaml, "formation.followers[1]", "r: 0}", "same offset as follower 1");
 }
 
 TEST(ScenarioLoaderErrors, StartEqualsGoal) {
@@ -277,7 +293,7 @@ TEST(ScenarioLoaderErrors, StartEqualsGoal) {
 TEST(ScenarioLoaderErrors, StartInsideObstacle) {
   const std::string yaml =
       kMinimal + "map:\n  obstacles:\n    - {name: b, type: box, center: [0, 0, 1.5], size: [1, 1, 1]}\n";
-  expectError(yaml, "start.position", "start:", "inside obstacle 'b'");
+  expectFinding(yaml, "start.position", "start:", "inside obstacle 'b'");
 }
 
 TEST(ScenarioLoaderErrors, GoalInsideConvexObstacle) {
@@ -285,7 +301,7 @@ TEST(ScenarioLoaderErrors, GoalInsideConvexObstacle) {
       kMinimal +
       "map:\n  obstacles:\n    - {name: h, type: convex, vertices: [[4,-1,0],[6,-1,0],[5,1,0],"
       "[5,0,3]]}\n";
-  expectError(yaml, "goal.position", "goal:", "inside obstacle 'h'");
+  expectFinding(yaml, "goal.position", "goal:", "inside obstacle 'h'");
 }
 
 TEST(ScenarioLoaderErrors, MinSeparationBelowRobotDiameter) {
@@ -405,12 +421,12 @@ TEST(ScenarioLoaderCylinder, ErrorsNameFileKeyAndLine) {
 
 TEST(ScenarioLoaderCylinder, StartNearOrInsideACylinder) {
   // The start (0, 0, 1.5) is 0.1 m from the side: closer than robot_radius 0.15.
-  expectError(kMinimal +
+  expectFinding(kMinimal +
                   "map:\n  obstacles:\n    - {name: c, type: cylinder, center: [0.6, 0, 1], radius: 0.5, "
                   "length: 2}\n",
-              "start.position", "start:", "from obstacle 'c', less than robot_radius");
+              "start.position", "start:", "inside obstacle 'c' (the robot overlaps it by 0.050 m)");
   // Inside, by the cap: the start is 0.5 m below the top.
-  expectError(
+  expectFinding(
       kMinimal +
           "map:\n  obstacles:\n    - {name: c, type: cylinder, center: [0, 0, 0], radius: 1, length: 4}\n",
       "start.position", "start:", "inside obstacle 'c'");

@@ -3,11 +3,13 @@
 // value; docs/scenario-format.md documents every key, its default and unit.
 
 #include <Eigen/Core>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "vleader/common/figure_defaults.hpp"
+#include "vleader/common/input_error.hpp"
 #include "vleader/planner/formation.hpp"
 #include "vleader/planner/planner_settings.hpp"
 #include "vleader/scene/obstacle.hpp"
@@ -18,6 +20,8 @@ namespace vleader {
 struct StartPose {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   double yaw = 0.0;
+  /// `yaw: auto`: the loader set `yaw` facing the first leg of the initial trajectory.
+  bool yaw_auto = false;
 };
 
 /// One control element as written in a scenario (thesis 5.2, figure 8).
@@ -87,6 +91,13 @@ struct Scenario {
   std::string name;         ///< file stem unless given
   std::string description;  ///< one line
   std::string source_file;  ///< the path it was loaded from
+  /// Line and column (1-based) of every key path the loader read in the scenario file itself
+  /// (not in included maps), so that checks after loading name the line as the loader does.
+  std::map<std::string, std::pair<int, int>> key_positions;
+
+  /// Where `key_path` is in the scenario file: its own position, else that of the nearest
+  /// enclosing key that was read ("initial.waypoints[2]" -> "initial.waypoints" -> "initial").
+  InputLocation where(const std::string& key_path) const;
 
   std::vector<Obstacle> obstacles;  ///< inline and included maps, in file order
 

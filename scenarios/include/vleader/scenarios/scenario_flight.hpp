@@ -8,9 +8,9 @@
 
 namespace vleader {
 
-/// The closed loop's inputs: start and goal checked against every obstacle, the formation, the
-/// initial trajectory built and checked against the obstacles known at the start (InputError
-/// naming the scenario's key otherwise), the settings copied.
+/// The closed loop's inputs: the scenario checked as `vleader validate` checks it
+/// (requirePlannable: InputError naming the scenario's key and line otherwise), the formation and
+/// the initial trajectory built on the way, the settings copied.
 FlightSetup scenarioFlightSetup(const Scenario& s);
 
 /// metrics.json of a flight (docs/outputs.md). `status` is "success" only when the formation

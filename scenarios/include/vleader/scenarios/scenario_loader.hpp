@@ -25,9 +25,11 @@ std::vector<Obstacle> loadMap(const std::string& path);
 enum class VleaderFileKind { Scenario, Map };
 VleaderFileKind detectFileKind(const std::string& path);
 
-/// Validates any file (scenario or map); returns all problems found as one-line messages
-/// (InputError only: any other exception is a bug and propagates)
-/// (the loader stops at the first problem per file, so this is 0 or 1 entries per file).
+/// Validates any file (scenario or map); returns the problems found, each "file:line:column: key:
+/// problem" with, for a scenario's planning rules, a second line "  hint: ..." (InputError only:
+/// any other exception is a bug and propagates). The loader stops at its first problem; a
+/// scenario that loads is then checked by every rule `run` and `plan` refuse before planning
+/// (scenario_checks.hpp), all findings reported.
 std::vector<std::string> validateFile(const std::string& path);
 
 }  // namespace vleader

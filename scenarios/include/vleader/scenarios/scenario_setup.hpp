@@ -16,7 +16,8 @@ namespace vleader {
 /// is built and checked against, by `run` and `plan` alike.
 std::vector<Obstacle> obstaclesKnownAtStart(const Scenario& s);
 
-/// The formation with the leader on its migration circle; InputError at `formation` otherwise.
+/// The formation with the leader on its migration circle; InputError at the formation's first
+/// finding otherwise (scenario_checks.hpp: followers distinct and apart, leader in front).
 FormationGeometry scenarioFormation(const Scenario& s);
 
 /// The initial trajectory's elements laid out as the extended vector (N fixed + M variable).
@@ -28,6 +29,14 @@ std::vector<ControlElement> scenarioInitialTrajectory(const Scenario& s, const F
 /// The leader problem from the scenario's start (or a given state) against `field`.
 LeaderProblemSetup scenarioLeaderSetup(const Scenario& s, const FormationGeometry& formation,
                                        const DistanceField& field, int variable_elements);
+
+/// `start.yaw: auto` (docs/scenario-format.md): the heading of the initial trajectory's first leg —
+/// for waypoints the first point (waypoint or goal) horizontally away from the start, for
+/// `initial: auto` the first leg of the path found — so that the formation needs no rotation
+/// maneuver to set off. The initial trajectory is built with a guess and the guess turned by its
+/// first maneuver until that is below the corner threshold (a few builds at most). When no
+/// trajectory can be built yet, the heading towards the goal (the checks then say why).
+double startYawFacingFirstLeg(const Scenario& s);
 
 /// Checks start and goal against the obstacles (InputError naming `start`/`goal` and the obstacle).
 void checkStartAndGoal(const Scenario& s, const DistanceField& all_obstacles);
