@@ -130,7 +130,10 @@ class Value {
       : src_(&src), node_(std::move(node)), path_(std::move(path)) {
     const YAML::Mark m = node_.Mark();
     mark_ = m.is_null() ? fallback : m;
-    if (src.positions && line1(mark_) > 0) src.positions->emplace(path_, std::make_pair(line1(mark_), column1(mark_)));
+    // Inline obstacles (up to 10^5 of them, with their points) are not what the checks after
+    // loading blame: only the map key itself is kept.
+    if (src.positions && line1(mark_) > 0 && path_.rfind("map.", 0) != 0)
+      src.positions->emplace(path_, std::make_pair(line1(mark_), column1(mark_)));
   }
 
   const std::string& path() const { return path_; }

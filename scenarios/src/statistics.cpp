@@ -132,10 +132,10 @@ std::uint64_t statsRunSeed(std::uint64_t seed, int run) {
 
 StatsProblem prepareStatistics(const Scenario& s) {
   if (!s.statistics)
-    throw InputError(InputLocation{s.source_file, "statistics", 0, 0},
+    throw InputError(s.where("statistics"),
                      "the scenario has no 'statistics' block (region and sizes of the random obstacles)");
   const StatisticsSpec& spec = *s.statistics;
-  const InputLocation at{s.source_file, "statistics", 0, 0};
+  const InputLocation at = s.where("statistics");
   if (spec.obstacles_per_run < 0) throw InputError(at, "obstacles_per_run must not be negative");
   if ((spec.region_max - spec.region_min).minCoeff() < 0)
     throw InputError(at, "region.min must not exceed region.max");
@@ -157,7 +157,7 @@ StatsProblem prepareStatistics(const Scenario& s) {
   p.straight_line = segmentPoints(s.start.position, s.goal);
   p.maneuvers = maneuverCentres(start, p.initial, p.formation.migration);
   if (p.maneuvers.empty() && std::count(spec.near.begin(), spec.near.end(), StatsNear::Maneuvers) > 0)
-    throw InputError(at, "near: maneuvers, but the initial trajectory has no maneuver");
+    throw InputError(s.where("statistics.near"), "near: maneuvers, but the initial trajectory has no maneuver");
   for (const auto& o : s.obstacles) {
     const Aabb b = bounds(o);
     p.fixed_bounds.emplace_back(b.min, b.max);

@@ -32,6 +32,9 @@ constexpr double kMaxValidateSeconds = 10.0;  // one variant through the loader
 constexpr int kBinarySeconds = 60;            // one `vleader` run (its timeout)
 constexpr std::size_t kValidateThroughBinaryEvery = 25;
 constexpr std::size_t kPlans = 12;
+// The shipped formations have at most 10 followers: one finding a robot at the start and at the
+// goal, one a follower pair.
+constexpr std::size_t kMaxProblemsPerRule = 50;
 
 struct Shipped {
   fs::path path;      // in the source tree
@@ -110,10 +113,19 @@ class FuzzInput : public ::testing::Test {
 };
 fs::path FuzzInput::dir_;
 
-// Exit 2 must name the file, in a message of one short line.
+// Exit 2 must name the file, each problem in a short message: one line, and for a rule of
+// planning a second line with its hint (scenario_checks.hpp). A scenario that loads may break
+// several rules at once: every one is reported, at most one per follower and rule.
 void expectNamedRefusal(const std::string& out, const Written& w) {
   EXPECT_NE(out.find(w.path.string()), std::string::npos) << w.what << "\n" << out.substr(0, kMaxMessage);
-  EXPECT_LT(out.size(), kMaxMessage) << w.what << "\n" << out.substr(0, kMaxMessage);
+  std::size_t problems = 0, at = 0;
+  while (at < out.size()) {
+    const std::size_t end = std::min(out.find('\n', at), out.size());
+    EXPECT_LT(end - at, kMaxMessage) << w.what << "\n" << out.substr(at, kMaxMessage);
+    if (out.compare(at, 2, "  ") != 0) ++problems;
+    at = end + 1;
+  }
+  EXPECT_LE(problems, 3 * kMaxProblemsPerRule) << w.what << "\n" << out.substr(0, kMaxMessage);
 }
 
 TEST_F(FuzzInput, EveryVariantIsAcceptedOrRefusedByTheLoaderNamingTheFile) {
@@ -133,8 +145,12 @@ TEST_F(FuzzInput, EveryVariantIsAcceptedOrRefusedByTheLoaderNamingTheFile) {
     EXPECT_LT(s, kMaxValidateSeconds) << w.what;
     if (problems.empty()) continue;
     ++refused;
-    ASSERT_EQ(problems.size(), 1u) << w.what;
-    expectNamedRefusal(problems[0], w);
+    std::string all;
+    for (const auto& p : problems) {
+      EXPECT_NE(p.find(w.path.string()), std::string::npos) << w.what << "\n" << p.substr(0, kMaxMessage);
+      all += p + "\n";
+    }
+    expectNamedRefusal(all, w);
   }
   // Most variants are broken, but some must pass, or the mutator tests nothing past the parser.
   EXPECT_GT(refused, variants.size() / 2);
@@ -164,11 +180,8 @@ TEST_F(FuzzInput, ASampleThroughTheBinaryEndsInAnExitCodeOfItsOwn) {
     const fs::path result = dir_ / ("plan_" + std::to_string(i));
     const int rc =
         runVleader("plan '" + w.path.string() + "' -o '" + result.string() + "' --no-figures", &out, kBinarySeconds);
-    EXPECT_TRUE(rc == 0 || rc == 1 || rc == 2) << w.what << ": exit " << rc << "\n" << out.substr(0, kMaxMessage);
-    if (rc == 2) {
-      expectNamedRefusal(out, w);
-      EXPECT_FALSE(fs::exists(result)) << w.what;
-    }
+    // validate said ok: plan refuses nothing before planning (the same checks, scenario_checks.hpp).
+    EXPECT_TRUE(rc == 0 || rc == 1) << w.what << ": exit " << rc << "\n" << out.substr(0, kMaxMessage);
   }
   EXPECT_EQ(plans, kPlans);
 }
