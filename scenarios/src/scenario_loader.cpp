@@ -118,6 +118,20 @@ std::string excerpt(const Source& src, const YAML::Mark& mark, const std::string
   return keep < s.size() ? s.substr(0, keep) + "..." : s;
 }
 
+// Names and descriptions go into JSON result files (scene.json, metrics.json), which must be
+// UTF-8: a name with a stray byte such as 0xFF passed the loader, flew, and failed at writing.
+bool validUtf8(const std::string& s) {
+  for (size_t i = 0; i < s.size();) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    const size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    if (n == 0 || i + n > s.size()) return false;
+    for (size_t k = 1; k < n; ++k)
+      if ((static_cast<unsigned char>(s[i + k]) >> 6) != 0x2) return false;
+    i += n;
+  }
+  return true;
+}
+
 bool isBoolWord(const std::string& s) {
   static const std::set<std::string> words = {"true", "false", "yes", "no", "on", "off", "y", "n"};
   return words.count(lower(s)) > 0;
@@ -486,6 +500,7 @@ ReadObstacle readObstacle(const Value& v) {
     o.name = n->string();
     if (o.name.empty()) n->fail("an obstacle name must not be empty");
     if (o.name.find('\n') != std::string::npos) n->fail("an obstacle name must be one line");
+    if (!validUtf8(o.name)) n->fail("an obstacle name must be UTF-8 text");
     r.named = true;
   }
   o.shape = row->shape;
@@ -922,8 +937,10 @@ Scenario readScenario(const YAML::Node& root, const Source& file, const std::str
   s.source_file = src.file;
   top.string("name", s.name);
   if (s.name.empty()) top.failAt("name", "must not be empty");
+  if (!validUtf8(s.name)) top.failAt("name", "must be UTF-8 text");
   top.string("description", s.description);
   if (s.description.find('\n') != std::string::npos) top.failAt("description", "must be one line");
+  if (!validUtf8(s.description)) top.failAt("description", "must be UTF-8 text");
 
   top.number("robot_radius", s.robot_radius).number("safety_distance", s.safety_distance);
   top.number("min_separation", s.min_separation);

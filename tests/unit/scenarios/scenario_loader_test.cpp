@@ -788,3 +788,20 @@ TEST(ShippedScenarios, FormationsMatchThesisTables) {
 
 }  // namespace
 }  // namespace vleader
+
+namespace vleader {
+namespace {
+
+// A name with a stray byte (0xFF) passed the loader, flew, and failed writing scene.json (JSON is
+// UTF-8): the loader refuses it at its key. Multi-byte UTF-8 stays allowed.
+TEST(ScenarioLoaderErrors, NamesMustBeUtf8) {
+  const std::string bad_obstacle = kMinimal + "map:\n  obstacles:\n    - {name: s4_\xff" "_right, type: box, center: [3, 3, 1], size: [1, 1, 1]}\n";
+  expectError(bad_obstacle, "map.obstacles[0].name", "s4_", "UTF-8");
+  expectError("name: \"t\xff\"\n" + kMinimal.substr(kMinimal.find('\n') + 1), "name", "name:", "UTF-8");
+  EXPECT_NO_THROW(loadScenarioFromString(
+      kMinimal + "map:\n  obstacles:\n    - {name: \"Küche\", type: box, center: [3, 3, 1], size: [1, 1, 1]}\n",
+      "test.yaml", "."));
+}
+
+}  // namespace
+}  // namespace vleader
