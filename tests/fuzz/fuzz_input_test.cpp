@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -133,7 +134,9 @@ TEST_F(FuzzInput, EveryVariantIsAcceptedOrRefusedByTheLoaderNamingTheFile) {
   ASSERT_GE(variants.size(), 1000u);
   std::size_t refused = 0;
   for (const auto& w : variants) {
-    const auto t0 = std::chrono::steady_clock::now();
+    // CPU time, not wall time: inside the suite's `ctest -j 2` on a shared machine one variant's
+    // wall time reached 13 s, while all 1116 variants take about 12 s of CPU; a hang still shows.
+    const std::clock_t t0 = std::clock();
     std::vector<std::string> problems;
     try {
       problems = validateFile(w.path.string());
@@ -141,7 +144,7 @@ TEST_F(FuzzInput, EveryVariantIsAcceptedOrRefusedByTheLoaderNamingTheFile) {
       ADD_FAILURE() << w.what << ": not an InputError: " << e.what();
       continue;
     }
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double s = static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
     EXPECT_LT(s, kMaxValidateSeconds) << w.what;
     if (problems.empty()) continue;
     ++refused;

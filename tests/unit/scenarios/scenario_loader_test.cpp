@@ -617,7 +617,11 @@ TEST(ScenarioLoaderIncludes, RelativeToIncludingFileAndInOrder) {
   EXPECT_EQ(map[1].name, "obstacle_1");
   EXPECT_EQ(detectFileKind((dir.path() / "maps/office.yaml").string()), VleaderFileKind::Map);
   EXPECT_EQ(detectFileKind(scen), VleaderFileKind::Scenario);
-  EXPECT_TRUE(validateFile(scen).empty());
+  // The file and its include load; the one finding is a planning rule: kMinimal's followers put
+  // the leader on their migration circle (r_s = 0), not in front of it (thesis 5.1).
+  const auto problems = validateFile(scen);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems[0].find("not in front"), std::string::npos) << problems[0];
 }
 
 TEST(ScenarioLoaderFiles, ValidateReportsOneLinePerBadFile) {
