@@ -179,7 +179,6 @@ std::string ScenarioFinding::message() const {
   return formatInputError(where, problem) + (hint.empty() ? "" : "\n  hint: " + hint);
 }
 
-std::string readableDistance(double m) { return m < 0 ? "inside by " + metres(-m) : metres(m); }
 
 std::vector<ScenarioFinding> formationFindings(const Scenario& s) {
   std::vector<ScenarioFinding> out;

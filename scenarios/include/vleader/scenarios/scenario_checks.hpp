@@ -47,7 +47,4 @@ PlanningStart requirePlannable(const Scenario& s);
 /// formation, the leader in front of it (thesis 5.1).
 std::vector<ScenarioFinding> formationFindings(const Scenario& s);
 
-/// A distance as messages print it: millimetres ("0.185 m"), "inside by 0.020 m" below zero.
-std::string readableDistance(double metres);
-
 }  // namespace vleader
