@@ -18,6 +18,7 @@
 #include "vleader/results/result_directory.hpp"
 #include "vleader/results/scene_file.hpp"
 #include "vleader/results/trajectory_file.hpp"
+#include "vleader/scenarios/scenario_checks.hpp"
 #include "vleader/scenarios/scenario_setup.hpp"
 
 namespace vleader::cli {
@@ -56,16 +57,15 @@ int runPlan(const std::string& scenario_path, const std::string& out_dir, bool f
   // A global plan knows the whole map, including obstacles that a flight discovers later; the
   // initial trajectory (thesis 4.4: feasible) is built and checked as `run` builds it, against the
   // obstacles known at the start — one found later is the optimiser's to avoid (thesis 6.2).
-  const DistanceField field(s.obstacles);
-  checkStartAndGoal(s, field);
-  const FormationGeometry formation = scenarioFormation(s);
-  const DistanceField known_field(obstaclesKnownAtStart(s));
-  int M = 0;
-  AutoPathReport path;
-  const auto initial = scenarioInitialTrajectory(s, formation, known_field, &M, &path);
+  // Every rule `vleader validate` checks (scenario_checks.hpp), as `run` refuses them.
+  const PlanningStart checked = requirePlannable(s);
+  const DistanceField field(obstaclesInFlightVolume(s, s.obstacles));  // as `run` (scenario_flight.hpp)
+  const FormationGeometry& formation = checked.formation;
+  const int M = checked.variable_elements;
+  const auto& initial = checked.initial;
+  const AutoPathReport& path = checked.path;
   const bool automatic = s.initial.kind == InitialKind::Auto;
   if (automatic) info(g, autoPathLine(path));
-  checkInitialTrajectory(s, formation, known_field, initial);
 
   const LeaderProblemSetup setup = scenarioLeaderSetup(s, formation, field, M);
   LeaderPlanner planner;

@@ -2,44 +2,28 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <vector>
 
+#include "vleader/scenarios/scenario_checks.hpp"
 #include "vleader/scenarios/scenario_setup.hpp"
-#include "vleader/scene/distance_field.hpp"
-
-#include <algorithm>
-#include <limits>
 
 namespace vleader {
 
-namespace {
-// The obstacles the planners see: with a flight volume, those whose bounds reach into it.
-std::vector<Obstacle> reachable(const Scenario& s, std::vector<Obstacle> obstacles) {
-  if (!s.flight_volume) return obstacles;
-  const FlightVolume& v = *s.flight_volume;
-  std::vector<Obstacle> kept;
-  for (auto& o : obstacles) {
-    const Aabb b = bounds(o);
-    if ((b.max.array() > v.min.array()).all() && (b.min.array() < v.max.array()).all()) kept.push_back(std::move(o));
-  }
-  return kept;
-}
-}  // namespace
-
 FlightSetup scenarioFlightSetup(const Scenario& s, AutoPathReport* report) {
-  const DistanceField all(s.obstacles);
-  checkStartAndGoal(s, all);
+  // Every rule `vleader validate` checks (scenario_checks.hpp); the initial trajectory avoids the
+  // obstacles known at the start.
+  PlanningStart p = requirePlannable(s);
+  if (report) *report = p.path;
   FlightSetup fs;
-  fs.formation = scenarioFormation(s);
-  // The initial trajectory must avoid the obstacles known at the start.
-  const DistanceField known_field(reachable(s, obstaclesKnownAtStart(s)));
-  fs.initial = scenarioInitialTrajectory(s, fs.formation, known_field, &fs.variable_elements, report);
-  checkInitialTrajectory(s, fs.formation, known_field, fs.initial);
+  fs.formation = std::move(p.formation);
+  fs.initial = std::move(p.initial);
+  fs.variable_elements = p.variable_elements;
   fs.start = Pose{s.start.position, s.start.yaw};
   fs.goal = s.goal;
   fs.goal_tolerance = s.goal_tolerance;
-  fs.obstacles = reachable(s, s.obstacles);
+  fs.obstacles = obstaclesInFlightVolume(s, s.obstacles);
   if (s.flight_volume) fs.flight_volume = *s.flight_volume;
   fs.leader = s.planner;
   fs.follower = s.follower;

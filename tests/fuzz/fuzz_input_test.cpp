@@ -35,6 +35,9 @@ constexpr double kMaxValidateSeconds = 10.0;
 constexpr int kBinarySeconds = 60;            // one `vleader` run (its timeout)
 constexpr std::size_t kValidateThroughBinaryEvery = 25;
 constexpr std::size_t kPlans = 12;
+// The shipped formations have at most 10 followers: one finding a robot at the start and at the
+// goal, one a follower pair.
+constexpr std::size_t kMaxProblemsPerRule = 50;
 
 struct Shipped {
   fs::path path;      // in the source tree
@@ -113,10 +116,19 @@ class FuzzInput : public ::testing::Test {
 };
 fs::path FuzzInput::dir_;
 
-// Exit 2 must name the file, in a message of one short line.
+// Exit 2 must name the file, each problem in a short message: one line, and for a rule of
+// planning a second line with its hint (scenario_checks.hpp). A scenario that loads may break
+// several rules at once: every one is reported, at most one per follower and rule.
 void expectNamedRefusal(const std::string& out, const Written& w) {
   EXPECT_NE(out.find(w.path.string()), std::string::npos) << w.what << "\n" << out.substr(0, kMaxMessage);
-  EXPECT_LT(out.size(), kMaxMessage) << w.what << "\n" << out.substr(0, kMaxMessage);
+  std::size_t problems = 0, at = 0;
+  while (at < out.size()) {
+    const std::size_t end = std::min(out.find('\n', at), out.size());
+    EXPECT_LT(end - at, kMaxMessage) << w.what << "\n" << out.substr(at, kMaxMessage);
+    if (out.compare(at, 2, "  ") != 0) ++problems;
+    at = end + 1;
+  }
+  EXPECT_LE(problems, 3 * kMaxProblemsPerRule) << w.what << "\n" << out.substr(0, kMaxMessage);
 }
 
 TEST_F(FuzzInput, EveryVariantIsAcceptedOrRefusedByTheLoaderNamingTheFile) {
@@ -124,6 +136,8 @@ TEST_F(FuzzInput, EveryVariantIsAcceptedOrRefusedByTheLoaderNamingTheFile) {
   ASSERT_GE(variants.size(), 1000u);
   std::size_t refused = 0;
   for (const auto& w : variants) {
+    // CPU time, not wall time: inside the suite's `ctest -j 2` on a shared machine one variant's
+    // wall time reached 13 s, while all 1116 variants take about 12 s of CPU; a hang still shows.
     const std::clock_t t0 = std::clock();
     std::vector<std::string> problems;
     try {
@@ -132,12 +146,16 @@ TEST_F(FuzzInput, EveryVariantIsAcceptedOrRefusedByTheLoaderNamingTheFile) {
       ADD_FAILURE() << w.what << ": not an InputError: " << e.what();
       continue;
     }
-    const double s = double(std::clock() - t0) / CLOCKS_PER_SEC;
+    const double s = static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
     EXPECT_LT(s, kMaxValidateSeconds) << w.what;
     if (problems.empty()) continue;
     ++refused;
-    ASSERT_EQ(problems.size(), 1u) << w.what;
-    expectNamedRefusal(problems[0], w);
+    std::string all;
+    for (const auto& p : problems) {
+      EXPECT_NE(p.find(w.path.string()), std::string::npos) << w.what << "\n" << p.substr(0, kMaxMessage);
+      all += p + "\n";
+    }
+    expectNamedRefusal(all, w);
   }
   // Most variants are broken, but some must pass, or the mutator tests nothing past the parser.
   EXPECT_GT(refused, variants.size() / 2);
@@ -167,11 +185,8 @@ TEST_F(FuzzInput, ASampleThroughTheBinaryEndsInAnExitCodeOfItsOwn) {
     const fs::path result = dir_ / ("plan_" + std::to_string(i));
     const int rc =
         runVleader("plan '" + w.path.string() + "' -o '" + result.string() + "' --no-figures", &out, kBinarySeconds);
-    EXPECT_TRUE(rc == 0 || rc == 1 || rc == 2) << w.what << ": exit " << rc << "\n" << out.substr(0, kMaxMessage);
-    if (rc == 2) {
-      expectNamedRefusal(out, w);
-      EXPECT_FALSE(fs::exists(result)) << w.what;
-    }
+    // validate said ok: plan refuses nothing before planning (the same checks, scenario_checks.hpp).
+    EXPECT_TRUE(rc == 0 || rc == 1) << w.what << ": exit " << rc << "\n" << out.substr(0, kMaxMessage);
   }
   EXPECT_EQ(plans, kPlans);
 }

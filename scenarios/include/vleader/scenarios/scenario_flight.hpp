@@ -9,13 +9,11 @@
 
 namespace vleader {
 
-/// The closed loop's inputs: start and goal checked against every obstacle, the formation, the
-/// initial trajectory built and checked against the obstacles known at the start (InputError
-/// naming the scenario's key otherwise), the settings copied.
-/// With a flight volume, the planners see only the obstacles that reach into it: one wholly below
-/// its ground or above its ceiling (a floor slab, a roof) is kept away by the volume's rows instead
-/// of pushing the flight off its height through the obstacle term. `report` receives what
-/// `initial: auto` planned for.
+/// The closed loop's inputs: the scenario checked as `vleader validate` checks it
+/// (requirePlannable: InputError naming the scenario's key and line otherwise), the formation and
+/// the initial trajectory built on the way, the settings copied. With a flight volume, the
+/// planners see only the obstacles that reach into it (obstaclesInFlightVolume). `report`
+/// receives what `initial: auto` planned for.
 FlightSetup scenarioFlightSetup(const Scenario& s, AutoPathReport* report = nullptr);
 
 /// metrics.json of a flight (docs/outputs.md). `status` is "success" only when the formation
