@@ -17,11 +17,6 @@ namespace {
 InputError errorAt(const Scenario& s, const std::string& key, const std::string& what) {
   return InputError(s.where(key), what);
 }
-std::string fmtMetres(double v) {
-  char b[48];
-  std::snprintf(b, sizeof b, "%.3f m", v);
-  return b;
-}
 std::string num(double v) {
   std::ostringstream o;
   o.precision(3);

@@ -59,9 +59,10 @@ void flyThroughTheDoor(const DoorCase& c) {
   EXPECT_GE(r.min_inter_robot_distance, s.min_separation - 1e-3);
   // Every follower's body inside the flight volume (1 cm: the metrics' round-off), and the
   // recorded altitudes within it.
-  for (const auto& row : r.rows)
-    if (row.robot != "leader" && row.robot != "initial")
-      EXPECT_TRUE(s.flight_volume->contains(row.position, s.robot_radius, 0.01)) << row.robot << " at t " << row.t;
+  for (const auto& row : r.rows) {
+    if (row.robot == "leader" || row.robot == "initial") continue;
+    EXPECT_TRUE(s.flight_volume->contains(row.position, s.robot_radius, 0.01)) << row.robot << " at t " << row.t;
+  }
   EXPECT_GE(m.min_altitude - s.robot_radius, s.flight_volume->min.z() - 0.01);
   EXPECT_LE(m.max_altitude + s.robot_radius, s.flight_volume->max.z() + 0.01);
   // The leader crosses the door's plane within the door (its middle ± 0.6 m less the robot's
