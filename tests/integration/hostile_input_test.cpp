@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -478,31 +477,17 @@ TEST(HostileOutput, AStatisticsBatchStopsAtAWriteErrorOfItsPartialResults) {
   EXPECT_FALSE(fs::exists(dir / "out" / "runs.csv"));
 }
 
-// The Slurm example of docs/statistics.md put `-q` after the subcommand, where vleader refuses it.
-// Every command line the docs show keeps the global flags (-q, -v) before the subcommand, and the
-// binary refuses them after it, so a documented line that does so would fail for the user.
-TEST(HostileInput, DocumentedCommandsPutGlobalFlagsFirst) {
-  const fs::path root = fs::path(VLEADER_SCENARIOS_DIR).parent_path();
-  std::vector<fs::path> docs{root / "README.md"};
-  for (const auto& e : fs::directory_iterator(root / "docs"))
-    if (e.path().extension() == ".md") docs.push_back(e.path());
-  for (const fs::path& dir : {root / "scripts", root / "scripts" / "slurm"})
-    for (const auto& e : fs::directory_iterator(dir))
-      if (e.is_regular_file()) docs.push_back(e.path());
-  const std::regex command(R"(vleader\s+(run|plan|import|export|compare|validate|stats|stats-merge|render|scenarios)\b([^`\n|]*))");
-  const std::regex global_flag(R"((^|\s)(-q|--quiet|-v|--verbose)(\s|$))");
-  std::size_t commands = 0;
-  for (const auto& d : docs) {
-    const std::string text = readText(d);
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), command); it != std::sregex_iterator(); ++it) {
-      ++commands;
-      EXPECT_FALSE(std::regex_search((*it)[2].str(), global_flag)) << d.filename() << ": " << it->str();
-    }
-  }
-  EXPECT_GT(commands, 20u);
-  std::string out;
-  EXPECT_EQ(runVleader("validate -q " + quoted(fs::path(VLEADER_SCENARIOS_DIR) / "corridor.yaml"), &out), 2) << out;
-  EXPECT_EQ(runVleader("-q validate " + quoted(fs::path(VLEADER_SCENARIOS_DIR) / "corridor.yaml"), &out), 0) << out;
+// The Slurm example of docs/statistics.md put `-q` after the subcommand, where vleader refused it.
+// The global flags (-q, -v) are now accepted on either side of the subcommand, so every command
+// line the docs show works as written: both orders give the same exit code and the same (empty)
+// output.
+TEST(HostileInput, GlobalFlagsWorkOnEitherSideOfTheSubcommand) {
+  const std::string scenario = quoted(fs::path(VLEADER_SCENARIOS_DIR) / "corridor.yaml");
+  std::string after, before;
+  EXPECT_EQ(runVleader("validate -q " + scenario, &after), 0) << after;
+  EXPECT_EQ(runVleader("-q validate " + scenario, &before), 0) << before;
+  EXPECT_EQ(after, before);
+  EXPECT_EQ(after, "");
 }
 
 }  // namespace
