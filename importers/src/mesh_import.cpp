@@ -667,16 +667,44 @@ ImportResult runPipeline(const TriangleSoup& raw, const ImportOptions& opt, cons
   return result;
 }
 
-// A building read with the wrong up axis stands on its side: taller than 10 m and more than three
-// times taller than its narrow side. (The file's metadata can be wrong: a Y_UP header over node
-// transforms that already make it Z up.) Empty when the shape is plausible.
+// Whether extents (x, y, z) look like a building standing on its side: taller than 10 m and more
+// than three times taller than its narrow side.
+bool onItsSide(const Eigen::Vector3d& e) { return e.z() > 10.0 && e.z() > 3.0 * std::min(e.x(), e.y()); }
+
+// The warning for a mesh that still stands on its side after import (an explicit --up, or both
+// readings implausible). Empty when the shape is plausible.
 std::string upAxisDoubt(const ImportResult& r) {
   const Eigen::Vector3d e = r.mesh_bounds.max - r.mesh_bounds.min;
-  if (r.mesh_bounds.empty() || !(e.z() > 10.0 && e.z() > 3.0 * std::min(e.x(), e.y()))) return "";
+  if (r.mesh_bounds.empty() || !onItsSide(e)) return "";
   const char* other = r.up_axis_used == 'y' ? "--up z" : "--up y";
   return "the mesh is " + fmt(e.z()) + " m tall on a footprint of " + fmt(e.x()) + " x " + fmt(e.y()) +
          " m: if it is a building, it was probably read with the wrong up axis (read as " +
          std::string(1, r.up_axis_used) + " up; try " + other + ")";
+}
+
+// `--up auto` decides from the geometry after node transforms, not from the header alone: a file
+// whose header says Y up over node transforms that already make it Z up (or the reverse) stands on
+// its side when read as the header says. When it does and the other axis makes it plausible, the
+// other axis is used, with a warning naming the flag that keeps the header's.
+void settleAutoUpAxis(importers_detail::LoadedMesh& m, const ImportOptions& options, ImportResult& result) {
+  if (options.up_axis != 'a' || m.soup.vertices.empty()) return;
+  Aabb b;
+  for (const auto& v : m.soup.vertices) b.extend(v);
+  const Eigen::Vector3d e = b.max - b.min;
+  const Eigen::Vector3d other(e.x(), e.z(), e.y());  // y and z swap between the two readings
+  if (!onItsSide(e) || onItsSide(other)) return;
+  // Y up became Z up by (x, y, z) -> (x, -z, y); its inverse reads the file as Z up, and the
+  // transform itself reads a file taken as Z up as Y up.
+  const bool was_y = m.up_axis == 'y';
+  for (auto& v : m.soup.vertices)
+    v = was_y ? Eigen::Vector3d(v.x(), v.z(), -v.y()) : Eigen::Vector3d(v.x(), -v.z(), v.y());
+  const char header = m.up_axis;
+  m.up_axis = was_y ? 'z' : 'y';
+  const std::string h(1, header), used(1, m.up_axis);
+  result.warnings.push_back("read as " + h + " up (the file's or its format's up axis) the mesh stands on its side (" + fmt(e.z()) +
+                            " m tall on a footprint of " + fmt(e.x()) + " x " + fmt(e.y()) + " m); it was read as " +
+                            used + " up instead (" + fmt(other.z()) + " m tall); give --up " + h +
+                            " to keep the file's axis");
 }
 
 }  // namespace
@@ -697,6 +725,7 @@ ImportResult importMesh(const std::string& path, const ImportOptions& options) {
   CpuBudget budget(options.time_limit, path);  // from the start: reading the file counts too
   auto loaded = importers_detail::loadMeshFile(path, options);
   ImportResult result;
+  settleAutoUpAxis(loaded, options, result);
   result.source_file = path;
   result.source_format = loaded.format;
   result.source_sha256 = loaded.sha256;

@@ -1,6 +1,9 @@
 // Mesh import: the shipped CAD meshes, the pieces' three paths (hull, Nef decomposition, slabs),
 // the coverage check and every bad-mesh error.
 
+#include <unistd.h>
+#include <fstream>
+#include <filesystem>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -238,6 +241,39 @@ TEST(UpAxisWarning, ABuildingOnItsSideIsReported) {
   EXPECT_FALSE(warned(importMesh(office, o)));
   o.up_axis = 'y';
   EXPECT_TRUE(warned(importMesh(office, o)));
+}
+
+// `--up auto` decides from the geometry, not from the header alone: an OBJ (Y up by its format's
+// convention) whose coordinates are a Z-up building of 20 x 15 x 3 m stands 15 m tall on a 20 x 3 m
+// footprint when read as Y up; auto reads it as Z up instead and says so, naming the flag that
+// keeps the convention; an explicit --up y keeps it (and warns that it stands on its side).
+TEST(UpAxisWarning, AutoReadsABuildingOnItsSideTheOtherWayUp) {
+  const std::string obj = (std::filesystem::temp_directory_path() /
+                           ("vleader_up_axis_" + std::to_string(::getpid()) + ".obj")).string();
+  {
+    std::ofstream f(obj);
+    for (int i = 0; i < 8; ++i) f << "v " << (i & 1 ? 20 : 0) << " " << (i & 2 ? 15 : 0) << " " << (i & 4 ? 3 : 0) << "\n";
+    // The 12 triangles of the box (1-based), outward.
+    f << "f 1 3 2\nf 2 3 4\nf 5 6 7\nf 6 8 7\nf 1 2 5\nf 2 6 5\nf 3 7 4\nf 4 7 8\nf 1 5 3\nf 3 5 7\nf 2 4 6\nf 4 8 6\n";
+  }
+  const auto has = [](const ImportResult& r, const std::string& text) {
+    for (const auto& w : r.warnings)
+      if (w.find(text) != std::string::npos) return true;
+    return false;
+  };
+  ImportOptions o;
+  o.fail_on_uncovered = false;
+  const ImportResult automatic = importMesh(obj, o);
+  EXPECT_EQ(automatic.up_axis_used, 'z');
+  EXPECT_NEAR(extent(automatic).z(), 3.0, 1e-9);
+  EXPECT_NEAR(extent(automatic).y(), 15.0, 1e-9);
+  EXPECT_TRUE(has(automatic, "read as z up instead")) << (automatic.warnings.empty() ? "" : automatic.warnings[0]);
+  EXPECT_TRUE(has(automatic, "--up y"));
+  o.up_axis = 'y';
+  const ImportResult as_y = importMesh(obj, o);
+  EXPECT_NEAR(extent(as_y).z(), 15.0, 1e-9);
+  EXPECT_TRUE(has(as_y, "wrong up axis"));
+  std::filesystem::remove(obj);
 }
 
 }  // namespace
