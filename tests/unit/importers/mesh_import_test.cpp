@@ -1,12 +1,12 @@
 // Mesh import: the shipped CAD meshes, the pieces' three paths (hull, Nef decomposition, slabs),
 // the coverage check and every bad-mesh error.
 
-#include <unistd.h>
-#include <fstream>
-#include <filesystem>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "vleader/common/sha256.hpp"
