@@ -22,6 +22,7 @@ inline SceneFile sceneFile(const Scenario& s, const std::vector<double>& discove
   f.goal_tolerance = s.goal_tolerance;
   f.render = SceneRender{s.render.width, s.render.height, s.render.views, s.render.azimuth_deg,
                          s.render.elevation_deg};
+  if (s.flight_volume) f.flight_volume = SceneVolume{s.flight_volume->min, s.flight_volume->max};
   return f;
 }
 

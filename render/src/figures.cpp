@@ -23,6 +23,7 @@ using namespace detail;
 constexpr Color kCircle{0.30f, 0.30f, 0.62f, 1.f};
 constexpr Color kLink{0.55f, 0.55f, 0.55f, 0.8f};
 constexpr Color kDiscoveryLine{0.55f, 0.05f, 0.05f, 1.f};
+constexpr Color kVolume{0.10f, 0.55f, 0.55f, 1.f};  // the flight volume's box: teal, apart from obstacles and paths
 
 std::string fmt(const char* f, double v) {
   char buf[64];
@@ -146,6 +147,35 @@ void addStartGoal(SceneContent& s, const ResultData& d, const RobotTrack* leader
   }
 }
 
+// The scenario's flight volume as the edges of its box (dashed), with the range in the legend. An
+// unbounded horizontal side is drawn 0.5 m beyond the flight, so the box shows the heights the
+// flight was held between without claiming a wall that is not there (the legend says which sides
+// are bounded).
+void addFlightVolume(SceneContent& s, const ResultData& d) {
+  if (!d.scene.flight_volume) return;
+  const SceneVolume& v = *d.scene.flight_volume;
+  Aabb flight;
+  for (const auto& p : s.paths)
+    for (const auto& q : p.points) flight.extend(q);
+  if (flight.empty() || !std::isfinite(v.min.z()) || !std::isfinite(v.max.z())) return;
+  Eigen::Vector3d lo = v.min, hi = v.max;
+  for (int i = 0; i < 2; ++i) {
+    if (!std::isfinite(lo[i])) lo[i] = flight.min[i] - 0.5;
+    if (!std::isfinite(hi[i])) hi[i] = flight.max[i] + 0.5;
+  }
+  const auto corner = [&](int k) {
+    return Eigen::Vector3d(k & 1 ? hi.x() : lo.x(), k & 2 ? hi.y() : lo.y(), k & 4 ? hi.z() : lo.z());
+  };
+  for (int a = 0; a < 8; ++a)
+    for (int bit : {1, 2, 4})
+      if (!(a & bit)) s.segments.push_back({corner(a), corner(a | bit), kVolume, 1.0, LineStyle::Dashed});
+  const bool horizontal = std::isfinite(v.min.x()) || std::isfinite(v.max.x()) || std::isfinite(v.min.y()) ||
+                          std::isfinite(v.max.y());
+  s.legend.push_back(lineItem("flight volume, z " + fmt("%.2f", v.min.z()) + "\u2013" + fmt("%.2f", v.max.z()) +
+                                  " m" + (horizontal ? "" : " (no x, y bounds)"),
+                              kVolume, 1.0, LineStyle::Dashed));
+}
+
 SceneContent flightContent(const ResultData& d, const FigureOptions& opt) {
   SceneContent s;
   const RobotTrack* leader = d.track("leader");
@@ -204,6 +234,7 @@ SceneContent flightContent(const ResultData& d, const FigureOptions& opt) {
     s.legend.push_back(markerItem("leader before", colors::kLeader, MarkerShape::Circle));
     s.legend.push_back(markerItem("leader after", colors::kLeader, MarkerShape::FilledCircle));
   }
+  addFlightVolume(s, d);
   addStartGoal(s, d, leader);
   return s;
 }

@@ -1,6 +1,7 @@
 #include "vleader/results/scene_file.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "json_reader.hpp"
 #include "provenance_json.hpp"
@@ -99,9 +100,28 @@ void writeSceneJson(const std::string& path, const SceneFile& s, const Provenanc
                    {"views", s.render->views},
                    {"azimuth_deg", s.render->azimuth_deg},
                    {"elevation_deg", s.render->elevation_deg}};
+  if (s.flight_volume) {
+    const auto side = [](const Eigen::Vector3d& v) {
+      json a = json::array();
+      for (int i = 0; i < 3; ++i) a.push_back(std::isfinite(v[i]) ? json(v[i]) : json(nullptr));
+      return a;
+    };
+    j["flight_volume"] = {{"min", side(s.flight_volume->min)}, {"max", side(s.flight_volume->max)}};
+  }
   addProvenance(j, p);
   writeJsonFile(path, j);
 }
+
+namespace {
+// One side of the flight volume: 3 numbers, null where unbounded (-inf for min, +inf for max).
+Eigen::Vector3d volumeSide(const JsonReader& in, const json& v, const std::string& key, double unbounded) {
+  if (!v.is_array() || v.size() != 3) in.fail("expected an array of 3 numbers or nulls", key);
+  Eigen::Vector3d out;
+  for (int i = 0; i < 3; ++i)
+    out[i] = v[i].is_null() ? unbounded : in.number(v[i], key + "[" + std::to_string(i) + "]");
+  return out;
+}
+}  // namespace
 
 SceneFile readSceneJson(const std::string& path) {
   const json j = parseJsonObjectFile(path);
@@ -123,8 +143,8 @@ SceneFile readSceneJson(const std::string& path) {
     SceneRender sr;
     sr.width = int(in.integer(*r, "width", "render"));
     sr.height = int(in.integer(*r, "height", "render"));
-    if (sr.width < 64 || sr.width > 8192 || sr.height < 64 || sr.height > 8192)
-      in.fail("figure sizes must be 64..8192 pixels", "render");
+    if (sr.width < 16 || sr.width > 8192 || sr.height < 16 || sr.height > 8192)  // the scenario's range
+      in.fail("figure sizes must be 16..8192 pixels", "render");
     const json& views = in.member(*r, "views", "render");
     if (!views.is_array()) in.fail("expected an array", "render.views");
     for (std::size_t i = 0; i < views.size(); ++i)
@@ -132,6 +152,11 @@ SceneFile readSceneJson(const std::string& path) {
     sr.azimuth_deg = in.number(*r, "azimuth_deg", "render");
     sr.elevation_deg = in.number(*r, "elevation_deg", "render");
     s.render = sr;
+  }
+  if (const json* v = in.optional(j, "flight_volume")) {
+    const double inf = std::numeric_limits<double>::infinity();
+    s.flight_volume = SceneVolume{volumeSide(in, in.member(*v, "min", "flight_volume"), "flight_volume.min", -inf),
+                                  volumeSide(in, in.member(*v, "max", "flight_volume"), "flight_volume.max", inf)};
   }
   return s;
 }

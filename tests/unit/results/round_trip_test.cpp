@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "vleader/results/events_file.hpp"
 #include "vleader/results/metrics_file.hpp"
@@ -104,6 +105,22 @@ TEST_F(RoundTrip, SceneCylinder) {
   EXPECT_EQ(r.obstacles[0].center, s.obstacles[0].center);
   EXPECT_EQ(r.obstacles[0].radius, 0.25);
   EXPECT_EQ(r.obstacles[0].length, 3.0);
+}
+
+// The flight volume: bounded sides as numbers, unbounded ones (infinite) as null and back; a
+// scene without one has none.
+TEST_F(RoundTrip, SceneFlightVolume) {
+  const double inf = std::numeric_limits<double>::infinity();
+  SceneFile s;
+  s.flight_volume = SceneVolume{Eigen::Vector3d(-inf, -2.5, 0.0), Eigen::Vector3d(inf, 3.0, 2.4)};
+  writeSceneJson(path("scene.json"), s, provenance());
+  EXPECT_NE(readText("scene.json").find("null"), std::string::npos);
+  const SceneFile r = readSceneJson(path("scene.json"));
+  ASSERT_TRUE(r.flight_volume);
+  EXPECT_EQ(r.flight_volume->min, s.flight_volume->min);
+  EXPECT_EQ(r.flight_volume->max, s.flight_volume->max);
+  writeSceneJson(path("scene.json"), SceneFile{}, provenance());
+  EXPECT_FALSE(readSceneJson(path("scene.json")).flight_volume);
 }
 
 TEST_F(RoundTrip, Scene) {

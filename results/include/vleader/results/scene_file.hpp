@@ -20,6 +20,12 @@ struct SceneRender {
   double azimuth_deg = 0.0, elevation_deg = 0.0;
 };
 
+/// The scenario's `flight_volume`: the box the robots' bodies stay in; an unbounded side is
+/// infinite (null in the file).
+struct SceneVolume {
+  Eigen::Vector3d min, max;
+};
+
 struct SceneFile {
   std::string scenario;  ///< the scenario's name
   /// Obstacle::discovered_at is when it became known in the flight (none: known from the start,
@@ -31,6 +37,7 @@ struct SceneFile {
   std::optional<Eigen::Vector3d> start, goal;  ///< always written; optional in files read
   std::optional<double> goal_tolerance;
   std::optional<SceneRender> render;  ///< absent in files written before it was recorded
+  std::optional<SceneVolume> flight_volume;  ///< absent without one
 };
 
 /// The obstacles as scene.json records them: each with discovered_at set to `discovered_at[i]` (its
