@@ -411,6 +411,14 @@ void LeaderProblem::applyPost(const LeaderData& d, int e, const double* u, doubl
 // continuous as entries come within reach (they enter at d ≈ cap). Entries come from element j's
 // samples, so the Jacobian factors through Jpost(j), plus every α up to j (Σα turns the offsets,
 // thesis 5.2.3).
+void LeaderProblem::positionRow(const LeaderData& d, int s, int e, int axis, int cols, double* row) const {
+  std::fill(row, row + cols, 0.0);
+  double u[4] = {0.0, 0.0, 0.0, 0.0}, lam[4] = {0.0, 0.0, 0.0, 0.0};
+  lam[axis] = 1.0;
+  covector(d, s, lam, u, row);
+  applyPost(d, e, u, row);
+}
+
 void LeaderProblem::formationRows(LeaderData& d, NlpEvaluation& out, bool deriv, size_t& jv) const {
   const int F = static_cast<int>(setup_.formation.offsets.size());
   const double cap = setup_.safety_distance + kFormationReach;
@@ -446,12 +454,7 @@ void LeaderProblem::volumeRows(const LeaderData& d, NlpEvaluation& out, bool der
     for (int a = 0; a < 3; ++a) {
       out.g[first_row + 3 * j + a] = d.chain.poses[s].position[a];
       if (!deriv) continue;
-      double* row = out.jac_values.data() + jv;
-      std::fill(row, row + cols, 0.0);
-      double u[4] = {0.0, 0.0, 0.0, 0.0}, lam[4] = {0.0, 0.0, 0.0, 0.0};
-      lam[a] = 1.0;
-      covector(d, s, lam, u, row);
-      applyPost(d, j, u, row);
+      positionRow(d, s, j, a, cols, out.jac_values.data() + jv);
       jv += cols;
     }
   }
@@ -617,12 +620,7 @@ double LeaderProblem::goalRowsAndTerm(LeaderData& d, NlpEvaluation& out, bool de
   for (int r = 0; r < 3; ++r) out.g[num_obstacle_rows_ + r] = eg[r];
   if (!deriv) return eg.squaredNorm();
   for (int r = 0; r < 3; ++r) {
-    double* row = out.jac_values.data() + jv;
-    std::fill(row, row + n, 0.0);
-    double lam[4] = {0.0, 0.0, 0.0, 0.0}, u[4] = {0.0, 0.0, 0.0, 0.0};
-    lam[r] = 1.0;
-    covector(d, s_end, lam, u, row);
-    applyPost(d, e_end, u, row);
+    positionRow(d, s_end, e_end, r, n, out.jac_values.data() + jv);
     jv += n;
   }
   const double lam[4] = {2.0 * eg[0], 2.0 * eg[1], 2.0 * eg[2], 0.0};

@@ -135,6 +135,8 @@ class LeaderProblem : public NlpProblem {
   int elementOfSample(int s) const { return sample_cols_[s] / kElementVars - 1; }
   void covector(const LeaderData& d, int s, const double* lam, double* u, double* row) const;
   void applyPost(const LeaderData& d, int e, const double* u, double* row) const;
+  /// Row `row` (its first `cols` entries) = d(position[axis] of sample s) / dx, sample s in element e.
+  void positionRow(const LeaderData& d, int s, int e, int axis, int cols, double* row) const;
   double penaltyPoint(double clearance, SmoothMax& smooth_max) const;
   void queryLeaderSample(LeaderData& d, int s, bool deriv, SmoothMax& smooth_max) const;
   void queryFollowers(LeaderData& d, int s, bool deriv, SmoothMax& smooth_max) const;
