@@ -45,6 +45,19 @@ class NlpProblem {
     (void)curvature;
     return false;
   }
+  /// Optional exact second derivatives: the Hessian of the Lagrangian
+  ///   σ ∇²f(x) + Σ_i λ_i ∇²g_i(x)
+  /// (Ipopt's sign convention; vleader's SQP, whose Lagrangian is f − yᵀg, passes σ = 1, λ = −y)
+  /// as a dense symmetric n × n matrix, both triangles filled. `lambda` has m entries. false: the
+  /// problem has none, and the backends use quasi-Newton approximations.
+  virtual bool lagrangianHessian(const Eigen::VectorXd& x, double sigma, const Eigen::VectorXd& lambda,
+                                 Eigen::MatrixXd& hessian) const {
+    (void)x;
+    (void)sigma;
+    (void)lambda;
+    (void)hessian;
+    return false;
+  }
 };
 
 enum class SolveStatus {
