@@ -41,15 +41,14 @@ class GoldfarbIdnani {
     res.y.setZero(m);
     res.z.setZero(n_);
     max_iterations_ = max_iterations > 0 ? max_iterations : 10 * (n_ + m) + 100;
-    const Eigen::LLT<Eigen::MatrixXd> llt(qp_.H);
+    const Eigen::LLT<Eigen::MatrixXd, Eigen::Upper> llt(qp_.H);  // U stored: invertUpper reads its columns
     if (llt.info() != Eigen::Success) {
       res.status = DenseQpStatus::NotConvex;
       res.x.setZero(n_);
       return res;
     }
     // J = L⁻ᵀ: then Jᵀ H J = I, and x = −H⁻¹g is the unconstrained minimum.
-    J_.setIdentity(n_, n_);
-    llt.matrixU().solveInPlace(J_);
+    invertUpper(llt.matrixLLT());
     x_ = -llt.solve(qp_.g);
 
     auto finish = [&](DenseQpStatus status) {
@@ -170,6 +169,21 @@ class GoldfarbIdnani {
     }
   }
 
+  // J = U⁻¹ for the Cholesky factor U = Lᵀ (stored as `llt`'s upper triangle), column by column
+  // with the triangle's zeros left out: n³/6 flops, a third of a triangular solve with the
+  // identity as a dense right-hand side.
+  void invertUpper(const Eigen::MatrixXd& llt) {
+    J_.setZero(n_, n_);
+    for (int j = 0; j < n_; ++j) {
+      auto x = J_.col(j);
+      x[j] = 1.0;
+      for (int k = j; k >= 0; --k) {
+        x[k] /= llt(k, k);
+        x.head(k).noalias() -= x[k] * llt.col(k).head(k);
+      }
+    }
+  }
+
   // Makes d's entries beyond q zero but for the first, d[q] = ±|d_tail|, with one Householder
   // reflection P = I − τ v vᵀ of J's columns q..n−1 (J ← J P, orthogonal): the add step's O(n²)
   // work as two matrix–vector products instead of n − q − 1 Givens rotations of two columns each.
@@ -242,9 +256,96 @@ class GoldfarbIdnani {
 
 }  // namespace
 
-DenseQpResult solveDenseQp(const DenseQp& qp, double feasibility_tolerance, int max_iterations) {
-  GoldfarbIdnani solver(qp, feasibility_tolerance);
+namespace {
+
+DenseQpResult solveFull(const DenseQp& qp, double tol, int max_iterations) {
+  GoldfarbIdnani solver(qp, tol);
   return solver.solve(max_iterations);
+}
+
+// The QP with the variables of `held` (−1 / +1: at their lower / upper bound) fixed there: the
+// others' QP, its right-hand sides moved by the held part of the step. `free` lists the others.
+DenseQp heldAtBounds(const DenseQp& qp, const std::vector<signed char>& held, const std::vector<int>& free,
+                     Eigen::VectorXd& d) {
+  const int n = static_cast<int>(qp.g.size()), nf = static_cast<int>(free.size());
+  d.setZero(n);
+  for (int j = 0; j < n; ++j)
+    if (held[j]) d[j] = held[j] < 0 ? qp.x_l[j] : qp.x_u[j];
+  const Eigen::VectorXd Hd = qp.H * d, Cd = qp.C * d;
+  DenseQp r;
+  r.H.resize(nf, nf);
+  r.g.resize(nf);
+  r.C.resize(qp.C.rows(), nf);
+  r.x_l.resize(nf);
+  r.x_u.resize(nf);
+  for (int a = 0; a < nf; ++a) {
+    const int i = free[a];
+    for (int b = 0; b < nf; ++b) r.H(b, a) = qp.H(free[b], i);
+    r.g[a] = qp.g[i] + Hd[i];
+    r.C.col(a) = qp.C.col(i);
+    r.x_l[a] = qp.x_l[i];
+    r.x_u[a] = qp.x_u[i];
+  }
+  r.c_l = qp.c_l - Cd;
+  r.c_u = qp.c_u - Cd;
+  // Infinite sides stay infinite (|bound| ≥ kBoundInfinity) whatever the shift.
+  for (int i = 0; i < r.c_l.size(); ++i) {
+    if (qp.c_l[i] <= -kBoundInfinity) r.c_l[i] = qp.c_l[i];
+    if (qp.c_u[i] >= kBoundInfinity) r.c_u[i] = qp.c_u[i];
+  }
+  return r;
+}
+
+// Solves with the guessed bounds held (DenseQp::bound_guess). false: no guess left, or the smaller
+// QP was not solved (the caller solves the whole QP).
+bool solveWithHeldBounds(const DenseQp& qp, double tol, int max_iterations, DenseQpResult& out) {
+  const int n = static_cast<int>(qp.g.size());
+  std::vector<signed char> held(n, 0);
+  for (int j = 0; j < n; ++j) {
+    const double b = qp.bound_guess[j] < 0 ? qp.x_l[j] : qp.x_u[j];
+    if (qp.bound_guess[j] != 0 && std::abs(b) < kBoundInfinity && qp.x_l[j] < qp.x_u[j]) held[j] = qp.bound_guess[j];
+  }
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    std::vector<int> free;
+    for (int j = 0; j < n; ++j)
+      if (!held[j]) free.push_back(j);
+    if (static_cast<int>(free.size()) == n) return false;
+    Eigen::VectorXd d;
+    const DenseQp reduced = heldAtBounds(qp, held, free, d);
+    const DenseQpResult r = solveFull(reduced, tol, max_iterations);
+    if (r.status != DenseQpStatus::Optimal) return false;
+    for (size_t a = 0; a < free.size(); ++a) d[free[a]] = r.x[a];
+    // The held bounds' multipliers: z = H d + g − Cᵀy over their entries (the others' are r.z).
+    const Eigen::VectorXd z = qp.H * d + qp.g - qp.C.transpose() * r.y;
+    const double scale = 1e-9 * std::max({1.0, qp.g.lpNorm<Eigen::Infinity>(), z.lpNorm<Eigen::Infinity>()});
+    bool released = false;
+    for (int j = 0; j < n; ++j)
+      if (held[j] && held[j] * z[j] > scale) {  // lower bound: z ≥ 0; upper: z ≤ 0
+        held[j] = 0;
+        released = true;
+      }
+    if (released) continue;
+    out.status = DenseQpStatus::Optimal;
+    out.x = d;
+    out.y = r.y;
+    out.z.setZero(n);
+    for (size_t a = 0; a < free.size(); ++a) out.z[free[a]] = r.z[a];
+    for (int j = 0; j < n; ++j)
+      if (held[j]) out.z[j] = held[j] < 0 ? std::max(0.0, z[j]) : std::min(0.0, z[j]);
+    out.iterations = r.iterations;
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+DenseQpResult solveDenseQp(const DenseQp& qp, double feasibility_tolerance, int max_iterations) {
+  DenseQpResult r;
+  if (static_cast<int>(qp.bound_guess.size()) == qp.g.size() &&
+      solveWithHeldBounds(qp, feasibility_tolerance, max_iterations, r))
+    return r;
+  return solveFull(qp, feasibility_tolerance, max_iterations);
 }
 
 }  // namespace vleader

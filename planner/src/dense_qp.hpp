@@ -13,6 +13,7 @@
 // absent; c_l = c_u is an equality.
 
 #include <Eigen/Core>
+#include <vector>
 
 namespace vleader {
 
@@ -22,6 +23,12 @@ struct DenseQp {
   Eigen::MatrixXd C;  ///< m × n
   Eigen::VectorXd c_l, c_u;
   Eigen::VectorXd x_l, x_u;
+  /// Optional guess of the variable bounds active at the solution (n entries: −1 lower, +1 upper,
+  /// 0 neither; empty: none), e.g. the previous SQP iteration's. The guessed variables are held at
+  /// their bounds and the smaller QP of the others is solved; its solution is the QP's when every
+  /// held bound's multiplier has the sign of an active bound (strict convexity: the KKT point is
+  /// unique), else the wrong ones are released and the QP solved again (at worst in full).
+  std::vector<signed char> bound_guess;
 };
 
 enum class DenseQpStatus { Optimal, Infeasible, NotConvex, MaxIterations };

@@ -315,6 +315,15 @@ bool ActiveSetSqp::solveSubproblem(DenseQpResult& r, double& sigma) {
     if (cap > 0.0 && -cap > qp_.x_l[k]) qp_.x_l[k] = -cap, real_lower_[k] = 0;
     if (cap > 0.0 && cap < qp_.x_u[k]) qp_.x_u[k] = cap, real_upper_[k] = 0;
   }
+  // The bounds the last QP step ended on, where this iterate sits on them, are guessed active
+  // again (DenseQp::bound_guess: the QP then factors only the other variables; on the corridor
+  // 19 of 104 variables sit on a bound from the first iterations on).
+  qp_.bound_guess.assign(nf, 0);
+  if (r.z.size() == nf)
+    for (int k = 0; k < nf; ++k) {
+      if (r.z[k] > 0.0 && real_lower_[k] && qp_.x_l[k] == 0.0) qp_.bound_guess[k] = -1;
+      if (r.z[k] < 0.0 && real_upper_[k] && qp_.x_u[k] == 0.0) qp_.bound_guess[k] = 1;
+    }
   sigma = 0.0;
   r = solveDenseQp(qp_);
   if (r.status == DenseQpStatus::Optimal || r.status == DenseQpStatus::NotConvex) return true;

@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <random>
+#include <vector>
 
 namespace {
 
@@ -78,6 +80,40 @@ TEST(DenseQp, RandomFeasibleProblemsMeetTheirKktConditions) {
     active_total += (r.y.array() != 0).count() + (r.z.array() != 0).count();
   }
   EXPECT_GT(active_total, 100);  // the problems do exercise the active set
+}
+
+// A guess of the active bounds (the SQP hands in its last iteration's) is only a hint: right,
+// partly wrong or all wrong, the solution is the QP's. Each random problem is solved without a
+// guess, then with its own active bounds as the guess, with every bound's side flipped, and with
+// random guesses; all must meet the KKT conditions and agree with the unguided solution (the
+// strictly convex QP has one).
+TEST(DenseQp, AGuessOfTheActiveBoundsNeverChangesTheSolution) {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> side(-1, 1);
+  int exact_guesses = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const int n = 3 + trial % 30, m = 1 + (trial * 5) % 60;
+    DenseQp qp = randomQp(rng, n, m, trial % 2 == 0);
+    const DenseQpResult plain = solveDenseQp(qp);
+    ASSERT_EQ(plain.status, DenseQpStatus::Optimal);
+    std::vector<signed char> own(n), flipped(n), random(n);
+    for (int j = 0; j < n; ++j) {
+      own[j] = plain.z[j] > 0 ? -1 : (plain.z[j] < 0 ? 1 : 0);
+      flipped[j] = static_cast<signed char>(-own[j]);
+      random[j] = static_cast<signed char>(side(rng));
+    }
+    exact_guesses += std::count_if(own.begin(), own.end(), [](signed char c) { return c != 0; }) > 0;
+    for (const auto& guess : {own, flipped, random}) {
+      qp.bound_guess = guess;
+      const DenseQpResult r = solveDenseQp(qp);
+      ASSERT_EQ(r.status, DenseQpStatus::Optimal) << "trial " << trial;
+      EXPECT_LE(kktResidual(qp, r), 1e-8) << "trial " << trial;
+      // Two backward-stable solves of a problem with condition ~1e3: agreement to 1e-7.
+      EXPECT_LE((r.x - plain.x).lpNorm<Eigen::Infinity>(), 1e-7) << "trial " << trial;
+    }
+    qp.bound_guess.clear();
+  }
+  EXPECT_GE(exact_guesses, 15);  // about half the problems have active bounds to guess (19 of 40)
 }
 
 // min ½|x|² + gᵀx over two unbounded variables; the tests add their rows.
