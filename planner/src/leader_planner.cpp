@@ -74,7 +74,8 @@ LeaderPlan LeaderPlanner::judge(const LeaderProblemSetup& setup,
   plan.variable_elements = setup.variable_elements;
   const LeaderProblem problem(setup, elements);
   const Eigen::VectorXd x = packElements(elements);
-  plan.terms = problem.terms(x);
+  NlpEvaluation e;
+  plan.terms = problem.terms(x, e);
   // Finer than the planner's samples by 10: element length / (10 K), at least every 2 cm.
   double spacing = 1e9;
   for (const auto& e : elements)
@@ -84,7 +85,7 @@ LeaderPlan LeaderPlanner::judge(const LeaderProblemSetup& setup,
                                   setup.robot_radius, spacing);
   const Pose end = endPose(setup.start, elements, setup.formation.migration);
   plan.reached_goal = (end.position - setup.goal).norm() <= setup.goal_tolerance + 1e-6;
-  const double violation = maxViolation(problem, x);
+  const double violation = maxViolation(problem, x, e);
   // 1 mm of slack: Ipopt's constraint tolerance and the sampled constraints.
   plan.feasible =
       violation < 1e-3 && plan.clearance.min_clearance >= setup.safety_distance - 1e-3 && plan.reached_goal;

@@ -341,9 +341,17 @@ LeaderData& threadData() {
 LeaderTerms LeaderProblem::terms(const Eigen::VectorXd& x) const { return terms(x, threadData()); }
 
 LeaderTerms LeaderProblem::terms(const Eigen::VectorXd& x, LeaderData& data) const {
-  LeaderTerms t;
   NlpEvaluation e;
-  evaluateImpl(x, false, e, &t, data);
+  return terms(x, e, data);
+}
+
+LeaderTerms LeaderProblem::terms(const Eigen::VectorXd& x, NlpEvaluation& out) const {
+  return terms(x, out, threadData());
+}
+
+LeaderTerms LeaderProblem::terms(const Eigen::VectorXd& x, NlpEvaluation& out, LeaderData& data) const {
+  LeaderTerms t;
+  evaluateImpl(x, false, out, &t, data);
   return t;
 }
 

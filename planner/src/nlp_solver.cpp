@@ -52,10 +52,14 @@ Eigen::MatrixXd denseJacobian(const NlpProblem& p, const NlpEvaluation& e) {
 }
 
 double maxViolation(const NlpProblem& p, const Eigen::VectorXd& x) {
-  Eigen::VectorXd xl, xu, gl, gu;
-  p.bounds(xl, xu, gl, gu);
   NlpEvaluation e;
   p.evaluate(x, false, e);
+  return maxViolation(p, x, e);
+}
+
+double maxViolation(const NlpProblem& p, const Eigen::VectorXd& x, const NlpEvaluation& e) {
+  Eigen::VectorXd xl, xu, gl, gu;
+  p.bounds(xl, xu, gl, gu);
   double v = 0.0;
   for (int i = 0; i < x.size(); ++i) v = std::max({v, xl[i] - x[i], x[i] - xu[i]});
   for (int i = 0; i < e.g.size(); ++i) v = std::max({v, gl[i] - e.g[i], e.g[i] - gu[i]});

@@ -593,7 +593,7 @@ SolveSummary ActiveSetSqp::finish(SolveStatus status, const char* stopped_by, in
   p_.evaluate(s.x, false, fin);
   s.evaluations = evaluations_ + 1;
   s.cost = fin.f;
-  s.max_violation = maxViolation(p_, s.x);
+  s.max_violation = maxViolation(p_, s.x, fin);
   if (usable(s.status) && s.max_violation > 10 * best_.tolerance) s.status = SolveStatus::Infeasible;
   s.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0_).count();
   s.message = std::string("active-set sqp: ") + toString(s.status) + " (" + stopped_by + ") after " +

@@ -102,6 +102,10 @@ class LeaderProblem : public NlpProblem {
   const LeaderProblemSetup& setup() const { return setup_; }
   LeaderTerms terms(const Eigen::VectorXd& x) const;
   LeaderTerms terms(const Eigen::VectorXd& x, LeaderData& data) const;
+  /// The terms, and the evaluation they came from in `out` (its rows: maxViolation without
+  /// evaluating again).
+  LeaderTerms terms(const Eigen::VectorXd& x, NlpEvaluation& out) const;
+  LeaderTerms terms(const Eigen::VectorXd& x, NlpEvaluation& out, LeaderData& data) const;
 
   /// Smooth maneuver indicator s(α) = α²/(α² + ε²), ε = 0.05 rad (the counting threshold).
   static double maneuverIndicator(double alpha, double* derivative = nullptr);

@@ -176,6 +176,8 @@ class NlpSolver {
 
 /// Largest violation of bounds and constraints at x (0 when feasible).
 double maxViolation(const NlpProblem& problem, const Eigen::VectorXd& x);
+/// The same from an evaluation `e` at x the caller has already made (no evaluation).
+double maxViolation(const NlpProblem& problem, const Eigen::VectorXd& x, const NlpEvaluation& e);
 
 /// The constraint Jacobian of an evaluation with derivatives as a dense m × n matrix.
 Eigen::MatrixXd denseJacobian(const NlpProblem& problem, const NlpEvaluation& e);
