@@ -16,8 +16,10 @@ namespace {
 
 using namespace vleader;
 
+// Every shipped flight scenario (scenarios/*.yaml but the statistics batch).
 const std::vector<std::string> kScenarios = {"rotation_maneuver", "obstacle_avoidance", "corridor",
-                                             "slalom",            "large_formation",    "office"};
+                                             "slalom",            "large_formation",    "office",
+                                             "office_door",       "small_house",        "small_house_auto"};
 
 void BM_GlobalPlan(benchmark::State& state, const std::string& name, NlpAlgorithm algorithm) {
   const Scenario s = loadScenario(std::string(VLEADER_SCENARIOS_DIR) + "/" + name + ".yaml");
