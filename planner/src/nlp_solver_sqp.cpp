@@ -156,8 +156,16 @@ void ActiveSetSqp::evaluate(Iterate& it, bool derivatives) {
   const int nf = static_cast<int>(free_.size());
   it.gf.resize(nf);
   for (int k = 0; k < nf; ++k) it.gf[k] = it.e.grad[free_[k]];
-  it.J.setZero(m_, nf);
+  // Entries outside the structure are zero in every evaluation: a buffer of the right size (the
+  // iterates swap theirs) needs only its structure's entries cleared, not all m × n (~180 kB on the
+  // corridor, a tenth of an evaluation's time).
   const auto& structure = p_.jacobianStructure();
+  if (it.J.rows() == m_ && it.J.cols() == nf) {
+    for (const auto& [row, col] : structure)
+      if (column_[col] >= 0) it.J(row, column_[col]) = 0.0;
+  } else {
+    it.J.setZero(m_, nf);
+  }
   for (size_t k = 0; k < structure.size(); ++k) {
     const int c = column_[structure[k].second];
     if (c >= 0) it.J(structure[k].first, c) += it.e.jac_values[k];
