@@ -40,6 +40,23 @@ void HockSchittkowskiProblem::evaluate(const Eigen::VectorXd& x, bool derivative
     for (int c = 0; c < n_; ++c) out.jac_values[r * n_ + c] = dg(r, c);
 }
 
+void HockSchittkowskiProblem::secondDerivatives(const Eigen::VectorXd& x, Eigen::MatrixXd& hf,
+                                                std::vector<Eigen::MatrixXd>& hg) const {
+  hf = Eigen::MatrixXd::Zero(n_, n_);
+  hg.assign(static_cast<size_t>(m_), Eigen::MatrixXd::Zero(n_, n_));
+  hessian(x, hf, hg);
+}
+
+bool HockSchittkowskiProblem::lagrangianHessian(const Eigen::VectorXd& x, double sigma,
+                                                const Eigen::VectorXd& lambda, Eigen::MatrixXd& h) const {
+  if (!hessian) return false;
+  std::vector<Eigen::MatrixXd> hg;
+  secondDerivatives(x, h, hg);
+  h *= sigma;
+  for (int i = 0; i < m_; ++i) h += lambda[i] * hg[static_cast<size_t>(i)];
+  return true;
+}
+
 namespace {
 
 using V = Eigen::VectorXd;
@@ -53,12 +70,44 @@ V vec(std::initializer_list<double> v) {
   return out;
 }
 
+// Sets the off-diagonal pair (i, j), (j, i) of a symmetric matrix.
+void sym(M& h, int i, int j, double v) {
+  h(i, j) = v;
+  h(j, i) = v;
+}
+
+// Adds the Hessian of φ(x_i − x_j) with φ'' = c: c (e_i − e_j)(e_i − e_j)ᵀ.
+void addDifference(M& h, int i, int j, double c) {
+  h(i, i) += c;
+  h(j, j) += c;
+  h(i, j) -= c;
+  h(j, i) -= c;
+}
+
+// −scale · Π x_k: ∂²/∂x_i∂x_j = −scale · Π_{k ≠ i, j} x_k (i ≠ j), diagonal 0 (problems 40, 45).
+void negativeProductHessian(const V& x, double scale, M& h) {
+  const int n = static_cast<int>(x.size());
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      double others = 1;
+      for (int k = 0; k < n; ++k)
+        if (k != i && k != j) others *= x[k];
+      sym(h, i, j, -scale * others);
+    }
+}
+
 // Rosenbrock's function 100 (x2 − x1²)² + (1 − x1)², the objective of problems 1, 2, 15–17, 20, 58.
 void rosenbrock(const V& x, double& f, V& df) {
   const double r = x[1] - x[0] * x[0];
   f = 100 * r * r + (1 - x[0]) * (1 - x[0]);
   df[0] = -400 * x[0] * r - 2 * (1 - x[0]);
   df[1] = 200 * r;
+}
+
+void rosenbrockHessian(const V& x, M& h) {
+  h(0, 0) = 1200 * x[0] * x[0] - 400 * x[1] + 2;
+  sym(h, 0, 1, -400 * x[0]);
+  h(1, 1) = 200;
 }
 
 P hs1() {
@@ -68,6 +117,7 @@ P hs1() {
   p.f_star = 0;
   p.x_star = vec({1, 1});
   p.eval = [](const V& x, double& f, V& df, V&, M&) { rosenbrock(x, f, df); };
+  p.hessian = [](const V& x, M& hf, std::vector<M>&) { rosenbrockHessian(x, hf); };
   return p;
 }
 
@@ -80,6 +130,7 @@ P hs2() {
   p.x_star = vec({1.2243707487, 1.5});
   p.star_tolerance = 1e-9;
   p.eval = [](const V& x, double& f, V& df, V&, M&) { rosenbrock(x, f, df); };
+  p.hessian = [](const V& x, M& hf, std::vector<M>&) { rosenbrockHessian(x, hf); };
   return p;
 }
 
@@ -95,6 +146,7 @@ P hs3() {
     df[0] = -2e-5 * d;
     df[1] = 1 + 2e-5 * d;
   };
+  p.hessian = [](const V&, M& hf, std::vector<M>&) { addDifference(hf, 0, 1, 2e-5); };
   return p;
 }
 
@@ -110,6 +162,7 @@ P hs4() {
     df[0] = a * a;
     df[1] = 1;
   };
+  p.hessian = [](const V& x, M& hf, std::vector<M>&) { hf(0, 0) = 2 * (x[0] + 1); };
   return p;
 }
 
@@ -127,6 +180,10 @@ P hs5() {
     df[0] = c + 2 * d - 1.5;
     df[1] = c - 2 * d + 2.5;
   };
+  p.hessian = [](const V& x, M& hf, std::vector<M>&) {
+    hf.setConstant(-std::sin(x[0] + x[1]));
+    addDifference(hf, 0, 1, 2);
+  };
   return p;
 }
 
@@ -142,6 +199,10 @@ P hs6() {
     g[0] = 10 * (x[1] - x[0] * x[0]);
     dg(0, 0) = -20 * x[0];
     dg(0, 1) = 10;
+  };
+  p.hessian = [](const V&, M& hf, std::vector<M>& hg) {
+    hf(0, 0) = 2;
+    hg[0](0, 0) = -20;
   };
   return p;
 }
@@ -160,6 +221,12 @@ P hs7() {
     g[0] = a * a + x[1] * x[1] - 4;
     dg(0, 0) = 4 * x[0] * a;
     dg(0, 1) = 2 * x[1];
+  };
+  p.hessian = [](const V& x, M& hf, std::vector<M>& hg) {
+    const double a = 1 + x[0] * x[0];
+    hf(0, 0) = 2 * (1 - x[0] * x[0]) / (a * a);
+    hg[0](0, 0) = 4 + 12 * x[0] * x[0];
+    hg[0](1, 1) = 2;
   };
   return p;
 }
@@ -182,6 +249,10 @@ P hs8() {
     dg(1, 0) = x[1];
     dg(1, 1) = x[0];
   };
+  p.hessian = [](const V&, M&, std::vector<M>& hg) {
+    hg[0].diagonal() << 2, 2;
+    sym(hg[1], 0, 1, 1);
+  };
   return p;
 }
 
@@ -201,6 +272,12 @@ P hs9() {
     dg(0, 0) = 4;
     dg(0, 1) = -3;
   };
+  p.hessian = [](const V& x, M& hf, std::vector<M>&) {
+    const double a = M_PI * x[0] / 12, b = M_PI * x[1] / 16, ka = M_PI / 12, kb = M_PI / 16;
+    hf(0, 0) = -ka * ka * std::sin(a) * std::cos(b);
+    sym(hf, 0, 1, -ka * kb * std::cos(a) * std::sin(b));
+    hf(1, 1) = -kb * kb * std::sin(a) * std::cos(b);
+  };
   return p;
 }
 
@@ -217,6 +294,7 @@ P hs10() {
     dg(0, 0) = -6 * x[0] + 2 * x[1];
     dg(0, 1) = 2 * x[0] - 2 * x[1];
   };
+  p.hessian = [](const V&, M&, std::vector<M>& hg) { hg[0] << -6, 2, 2, -2; };
   return p;
 }
 
@@ -236,6 +314,10 @@ P hs11() {
     dg(0, 0) = -2 * x[0];
     dg(0, 1) = 1;
   };
+  p.hessian = [](const V&, M& hf, std::vector<M>& hg) {
+    hf.diagonal() << 2, 2;
+    hg[0](0, 0) = -2;
+  };
   return p;
 }
 
@@ -251,6 +333,10 @@ P hs12() {
     g[0] = 25 - 4 * x[0] * x[0] - x[1] * x[1];
     dg(0, 0) = -8 * x[0];
     dg(0, 1) = -2 * x[1];
+  };
+  p.hessian = [](const V&, M& hf, std::vector<M>& hg) {
+    hf << 1, -1, -1, 2;
+    hg[0].diagonal() << -8, -2;
   };
   return p;
 }
@@ -276,6 +362,10 @@ P hs13() {
     dg(0, 0) = -3 * a * a;
     dg(0, 1) = -1;
   };
+  p.hessian = [](const V& x, M& hf, std::vector<M>& hg) {
+    hf.diagonal() << 2, 2;
+    hg[0](0, 0) = 6 * (1 - x[0]);
+  };
   return p;
 }
 
@@ -297,6 +387,10 @@ P hs14() {
     dg(1, 0) = 1;
     dg(1, 1) = -2;
   };
+  p.hessian = [](const V&, M& hf, std::vector<M>& hg) {
+    hf.diagonal() << 2, 2;
+    hg[0].diagonal() << -0.5, -2;
+  };
   return p;
 }
 
@@ -314,6 +408,11 @@ P hs15() {
     g[1] = x[0] + x[1] * x[1];
     dg(1, 0) = 1;
     dg(1, 1) = 2 * x[1];
+  };
+  p.hessian = [](const V& x, M& hf, std::vector<M>& hg) {
+    rosenbrockHessian(x, hf);
+    sym(hg[0], 0, 1, 1);
+    hg[1](1, 1) = 2;
   };
   return p;
 }
@@ -334,6 +433,11 @@ P hs16() {
     dg(1, 0) = 2 * x[0];
     dg(1, 1) = 1;
   };
+  p.hessian = [](const V& x, M& hf, std::vector<M>& hg) {
+    rosenbrockHessian(x, hf);
+    hg[0](1, 1) = 2;
+    hg[1](0, 0) = 2;
+  };
   return p;
 }
 
@@ -352,6 +456,11 @@ P hs17() {
     g[1] = x[0] * x[0] - x[1];
     dg(1, 0) = 2 * x[0];
     dg(1, 1) = -1;
+  };
+  p.hessian = [](const V& x, M& hf, std::vector<M>& hg) {
+    rosenbrockHessian(x, hf);
+    hg[0](1, 1) = 2;
+    hg[1](0, 0) = 2;
   };
   return p;
 }
@@ -373,6 +482,11 @@ P hs18() {
     g[1] = x[0] * x[0] + x[1] * x[1] - 25;
     dg(1, 0) = 2 * x[0];
     dg(1, 1) = 2 * x[1];
+  };
+  p.hessian = [](const V&, M& hf, std::vector<M>& hg) {
+    hf.diagonal() << 0.02, 2;
+    sym(hg[0], 0, 1, 1);
+    hg[1].diagonal() << 2, 2;
   };
   return p;
 }
@@ -398,6 +512,11 @@ P hs19() {
     dg(1, 0) = -2 * (x[0] - 6);
     dg(1, 1) = -2 * (x[1] - 5);
   };
+  p.hessian = [](const V& x, M& hf, std::vector<M>& hg) {
+    hf.diagonal() << 6 * (x[0] - 10), 6 * (x[1] - 20);
+    hg[0].diagonal() << 2, 2;
+    hg[1].diagonal() << -2, -2;
+  };
   return p;
 }
 
@@ -420,6 +539,12 @@ P hs20() {
     dg(2, 0) = 2 * x[0];
     dg(2, 1) = 2 * x[1];
   };
+  p.hessian = [](const V& x, M& hf, std::vector<M>& hg) {
+    rosenbrockHessian(x, hf);
+    hg[0](1, 1) = 2;
+    hg[1](0, 0) = 2;
+    hg[2].diagonal() << 2, 2;
+  };
   return p;
 }
 
@@ -438,6 +563,7 @@ P hs21() {
     dg(0, 0) = 10;
     dg(0, 1) = -1;
   };
+  p.hessian = [](const V&, M& hf, std::vector<M>&) { hf.diagonal() << 0.02, 2; };
   return p;
 }
 
@@ -456,6 +582,10 @@ P hs22() {
     g[1] = -x[0] * x[0] + x[1];
     dg(1, 0) = -2 * x[0];
     dg(1, 1) = 1;
+  };
+  p.hessian = [](const V&, M& hf, std::vector<M>& hg) {
+    hf.diagonal() << 2, 2;
+    hg[1](0, 0) = -2;
   };
   return p;
 }
@@ -481,6 +611,13 @@ P hs23() {
     g[4] = x[1] * x[1] - x[0];
     dg.row(4) << -1, 2 * x[1];
   };
+  p.hessian = [](const V&, M& hf, std::vector<M>& hg) {
+    hf.diagonal() << 2, 2;
+    hg[1].diagonal() << 2, 2;
+    hg[2].diagonal() << 18, 2;
+    hg[3](0, 0) = 2;
+    hg[4](1, 1) = 2;
+  };
   return p;
 }
 
@@ -502,6 +639,13 @@ P hs24() {
     dg.row(1) << 1, s3;
     g[2] = -x[0] - s3 * x[1] + 6;
     dg.row(2) << -1, -s3;
+  };
+  p.hessian = [s3](const V& x, M& hf, std::vector<M>&) {
+    // f = c (a² − 9) x2³ with a = x1 − 3; the rows are linear.
+    const double c = 1 / (27 * s3), a = x[0] - 3;
+    hf(0, 0) = 2 * c * x[1] * x[1] * x[1];
+    sym(hf, 0, 1, 6 * c * a * x[1] * x[1]);
+    hf(1, 1) = 6 * c * (a * a - 9) * x[1];
   };
   return p;
 }
@@ -527,6 +671,26 @@ P hs25() {
       df[2] += -2 * r * e * q * std::log(d) / x[0];
     }
   };
+  p.hessian = [](const V& x, M& hf, std::vector<M>&) {
+    // f = Σ r_i², r_i = −0.01 i + e_i, e_i = exp(φ_i), φ_i = −d^x3 / x1 with d = u_i − x2:
+    // ∇²f = Σ 2 (∇e ∇eᵀ + r ∇²e), ∇e = e ∇φ, ∇²e = e (∇φ ∇φᵀ + ∇²φ).
+    for (int i = 1; i <= 99; ++i) {
+      const double u = 25 + std::pow(-50 * std::log(0.01 * i), 2.0 / 3.0);
+      const double d = u - x[1], q = std::pow(d, x[2]), q1 = std::pow(d, x[2] - 1), ld = std::log(d);
+      const double e = std::exp(-q / x[0]), r = -0.01 * i + e;
+      V dphi(3);
+      dphi << q / (x[0] * x[0]), x[2] * q1 / x[0], -q * ld / x[0];
+      M hphi(3, 3);
+      hphi(0, 0) = -2 * q / (x[0] * x[0] * x[0]);
+      hphi(0, 1) = hphi(1, 0) = -x[2] * q1 / (x[0] * x[0]);
+      hphi(0, 2) = hphi(2, 0) = q * ld / (x[0] * x[0]);
+      hphi(1, 1) = -x[2] * (x[2] - 1) * std::pow(d, x[2] - 2) / x[0];
+      hphi(1, 2) = hphi(2, 1) = q1 * (1 + x[2] * ld) / x[0];
+      hphi(2, 2) = -q * ld * ld / x[0];
+      const M ddt = dphi * dphi.transpose();
+      hf += 2 * (e * e * ddt + r * e * (ddt + hphi));
+    }
+  };
   return p;
 }
 
@@ -542,6 +706,14 @@ P hs26() {
     df << 2 * a, -2 * a + 4 * b * b * b, -4 * b * b * b;
     g[0] = (1 + x[1] * x[1]) * x[0] + std::pow(x[2], 4) - 3;
     dg.row(0) << 1 + x[1] * x[1], 2 * x[1] * x[0], 4 * std::pow(x[2], 3);
+  };
+  p.hessian = [](const V& x, M& hf, std::vector<M>& hg) {
+    const double b = x[1] - x[2];
+    addDifference(hf, 0, 1, 2);
+    addDifference(hf, 1, 2, 12 * b * b);
+    sym(hg[0], 0, 1, 2 * x[1]);
+    hg[0](1, 1) = 2 * x[0];
+    hg[0](2, 2) = 12 * x[2] * x[2];
   };
   return p;
 }
@@ -559,6 +731,12 @@ P hs27() {
     g[0] = x[0] + x[2] * x[2] + 1;
     dg.row(0) << 1, 0, 2 * x[2];
   };
+  p.hessian = [](const V& x, M& hf, std::vector<M>& hg) {
+    hf(0, 0) = 0.02 - 4 * x[1] + 12 * x[0] * x[0];
+    sym(hf, 0, 1, -4 * x[0]);
+    hf(1, 1) = 2;
+    hg[0](2, 2) = 2;
+  };
   return p;
 }
 
@@ -575,6 +753,7 @@ P hs28() {
     g[0] = x[0] + 2 * x[1] + 3 * x[2] - 1;
     dg.row(0) << 1, 2, 3;
   };
+  p.hessian = [](const V&, M& hf, std::vector<M>&) { hf << 2, 2, 0, 2, 4, 2, 0, 2, 2; };
   return p;
 }
 
@@ -582,6 +761,13 @@ P hs28() {
 void negativeProduct3(const V& x, double& f, V& df) {
   f = -x[0] * x[1] * x[2];
   df << -x[1] * x[2], -x[0] * x[2], -x[0] * x[1];
+}
+
+// Its Hessian in the first three variables (the rest of h untouched).
+void negativeProduct3Hessian(const V& x, M& h) {
+  sym(h, 0, 1, -x[2]);
+  sym(h, 0, 2, -x[1]);
+  sym(h, 1, 2, -x[0]);
 }
 
 P hs29() {
@@ -594,6 +780,10 @@ P hs29() {
     negativeProduct3(x, f, df);
     g[0] = -x[0] * x[0] - 2 * x[1] * x[1] - 4 * x[2] * x[2] + 48;
     dg.row(0) << -2 * x[0], -4 * x[1], -8 * x[2];
+  };
+  p.hessian = [](const V& x, M& hf, std::vector<M>& hg) {
+    negativeProduct3Hessian(x, hf);
+    hg[0].diagonal() << -2, -4, -8;
   };
   return p;
 }
@@ -611,6 +801,10 @@ P hs30() {
     g[0] = x[0] * x[0] + x[1] * x[1] - 1;
     dg.row(0) << 2 * x[0], 2 * x[1], 0;
   };
+  p.hessian = [](const V&, M& hf, std::vector<M>& hg) {
+    hf.diagonal().setConstant(2);
+    hg[0].diagonal() << 2, 2, 0;
+  };
   return p;
 }
 
@@ -626,6 +820,10 @@ P hs31() {
     df << 18 * x[0], 2 * x[1], 18 * x[2];
     g[0] = x[0] * x[1] - 1;
     dg.row(0) << x[1], x[0], 0;
+  };
+  p.hessian = [](const V&, M& hf, std::vector<M>& hg) {
+    hf.diagonal() << 18, 2, 18;
+    sym(hg[0], 0, 1, 1);
   };
   return p;
 }
@@ -646,6 +844,10 @@ P hs32() {
     g[1] = 1 - x[0] - x[1] - x[2];
     dg.row(1) << -1, -1, -1;
   };
+  p.hessian = [](const V& x, M& hf, std::vector<M>& hg) {
+    hf << 10, -2, 2, -2, 26, 6, 2, 6, 2;
+    hg[0](0, 0) = -6 * x[0];
+  };
   return p;
 }
 
@@ -663,6 +865,11 @@ P hs33() {
     dg.row(0) << -2 * x[0], -2 * x[1], 2 * x[2];
     g[1] = x.squaredNorm() - 4;
     dg.row(1) = 2 * x.transpose();
+  };
+  p.hessian = [](const V& x, M& hf, std::vector<M>& hg) {
+    hf(0, 0) = 6 * x[0] - 12;
+    hg[0].diagonal() << -2, -2, 2;
+    hg[1].diagonal().setConstant(2);
   };
   return p;
 }
@@ -683,6 +890,10 @@ P hs34() {
     g[1] = x[2] - std::exp(x[1]);
     dg.row(1) << 0, -std::exp(x[1]), 1;
   };
+  p.hessian = [](const V& x, M&, std::vector<M>& hg) {
+    hg[0](0, 0) = -std::exp(x[0]);
+    hg[1](1, 1) = -std::exp(x[1]);
+  };
   return p;
 }
 
@@ -699,6 +910,7 @@ P hs35() {
     g[0] = 3 - x[0] - x[1] - 2 * x[2];
     dg.row(0) << -1, -1, -2;
   };
+  p.hessian = [](const V&, M& hf, std::vector<M>&) { hf << 4, 2, 2, 2, 4, 0, 2, 0, 2; };
   return p;
 }
 
@@ -714,6 +926,7 @@ P hs36() {
     g[0] = 72 - x[0] - 2 * x[1] - 2 * x[2];
     dg.row(0) << -1, -2, -2;
   };
+  p.hessian = [](const V& x, M& hf, std::vector<M>&) { negativeProduct3Hessian(x, hf); };
   return p;
 }
 
@@ -731,6 +944,7 @@ P hs37() {
     g[1] = x[0] + 2 * x[1] + 2 * x[2];
     dg.row(1) << 1, 2, 2;
   };
+  p.hessian = [](const V& x, M& hf, std::vector<M>&) { negativeProduct3Hessian(x, hf); };
   return p;
 }
 
@@ -751,6 +965,15 @@ P hs38() {
     df[2] = -360 * x[2] * s - 2 * (1 - x[2]);
     df[3] = 180 * s + 20.2 * b + 19.8 * a;
   };
+  p.hessian = [](const V& x, M& hf, std::vector<M>&) {
+    hf(0, 0) = 1200 * x[0] * x[0] - 400 * x[1] + 2;
+    sym(hf, 0, 1, -400 * x[0]);
+    hf(1, 1) = 220.2;
+    sym(hf, 1, 3, 19.8);
+    hf(2, 2) = 1080 * x[2] * x[2] - 360 * x[3] + 2;
+    sym(hf, 2, 3, -360 * x[2]);
+    hf(3, 3) = 200.2;
+  };
   return p;
 }
 
@@ -768,6 +991,12 @@ P hs39() {
     dg.row(0) << -3 * x[0] * x[0], 1, -2 * x[2], 0;
     g[1] = x[0] * x[0] - x[1] - x[3] * x[3];
     dg.row(1) << 2 * x[0], -1, 0, -2 * x[3];
+  };
+  p.hessian = [](const V& x, M&, std::vector<M>& hg) {
+    hg[0](0, 0) = -6 * x[0];
+    hg[0](2, 2) = -2;
+    hg[1](0, 0) = 2;
+    hg[1](3, 3) = -2;
   };
   return p;
 }
@@ -790,6 +1019,14 @@ P hs40() {
     g[2] = x[3] * x[3] - x[1];
     dg.row(2) << 0, -1, 0, 2 * x[3];
   };
+  p.hessian = [](const V& x, M& hf, std::vector<M>& hg) {
+    negativeProductHessian(x, 1.0, hf);
+    hg[0](0, 0) = 6 * x[0];
+    hg[0](1, 1) = 2;
+    hg[1](0, 0) = 2 * x[3];
+    sym(hg[1], 0, 3, 2 * x[0]);
+    hg[2](3, 3) = 2;
+  };
   return p;
 }
 
@@ -807,6 +1044,7 @@ P hs41() {
     g[0] = x[0] + 2 * x[1] + 2 * x[2] - x[3];
     dg.row(0) << 1, 2, 2, -1;
   };
+  p.hessian = [](const V& x, M& hf, std::vector<M>&) { negativeProduct3Hessian(x.head(3), hf); };
   return p;
 }
 
@@ -827,6 +1065,11 @@ P hs42() {
     g[1] = x[2] * x[2] + x[3] * x[3] - 2;
     dg.row(1) << 0, 0, 2 * x[2], 2 * x[3];
   };
+  p.hessian = [](const V&, M& hf, std::vector<M>& hg) {
+    hf.diagonal().setConstant(2);
+    hg[1](2, 2) = 2;
+    hg[1](3, 3) = 2;
+  };
   return p;
 }
 
@@ -846,6 +1089,12 @@ P hs43() {
     g[2] = 5 - 2 * a * a - b * b - c * c - 2 * a + b + d;
     dg.row(2) << -4 * a - 2, -2 * b + 1, -2 * c, 1;
   };
+  p.hessian = [](const V&, M& hf, std::vector<M>& hg) {
+    hf.diagonal() << 2, 2, 4, 2;
+    hg[0].diagonal() << -2, -2, -2, -2;
+    hg[1].diagonal() << -2, -4, -2, -4;
+    hg[2].diagonal() << -4, -2, -2, 0;
+  };
   return p;
 }
 
@@ -863,6 +1112,12 @@ P hs44() {
     // Linear rows 8 − x1 − 2x2, 12 − 4x1 − x2, 12 − 3x1 − 4x2, 8 − 2x3 − x4, 8 − x3 − 2x4, 5 − x3 − x4.
     dg << -1, -2, 0, 0, -4, -1, 0, 0, -3, -4, 0, 0, 0, 0, -2, -1, 0, 0, -1, -2, 0, 0, -1, -1;
     g = vec({8, 12, 12, 8, 8, 5}) + dg * x;
+  };
+  p.hessian = [](const V&, M& hf, std::vector<M>&) {
+    sym(hf, 0, 2, -1);
+    sym(hf, 0, 3, 1);
+    sym(hf, 1, 2, 1);
+    sym(hf, 1, 3, -1);
   };
   return p;
 }
@@ -883,7 +1138,16 @@ P hs45() {
       df[i] = -others / 120;
     }
   };
+  p.hessian = [](const V& x, M& hf, std::vector<M>&) { negativeProductHessian(x, 1.0 / 120, hf); };
   return p;
+}
+
+// ∇² of (x1 − x2)² + (x3 − 1)² + (x4 − 1)⁴ + (x5 − 1)⁶, the objective of problems 46 and 49.
+void objective46Hessian(const V& x, M& h) {
+  addDifference(h, 0, 1, 2);
+  h(2, 2) = 2;
+  h(3, 3) = 12 * std::pow(x[3] - 1, 2);
+  h(4, 4) = 30 * std::pow(x[4] - 1, 4);
 }
 
 P hs46() {
@@ -903,6 +1167,18 @@ P hs46() {
     const double x3_4 = std::pow(x[2], 4);
     g[1] = x[1] + x3_4 * x[3] * x[3] - 2;
     dg.row(1) << 0, 1, 4 * std::pow(x[2], 3) * x[3] * x[3], 2 * x3_4 * x[3], 0;
+  };
+  p.hessian = [](const V& x, M& hf, std::vector<M>& hg) {
+    objective46Hessian(x, hf);
+    const double s = std::sin(x[3] - x[4]);
+    hg[0](0, 0) = 2 * x[3];
+    sym(hg[0], 0, 3, 2 * x[0]);
+    hg[0](3, 3) = -s;
+    sym(hg[0], 3, 4, s);
+    hg[0](4, 4) = -s;
+    hg[1](2, 2) = 12 * x[2] * x[2] * x[3] * x[3];
+    sym(hg[1], 2, 3, 8 * std::pow(x[2], 3) * x[3]);
+    hg[1](3, 3) = 2 * std::pow(x[2], 4);
   };
   return p;
 }
@@ -930,6 +1206,17 @@ P hs47() {
     g[2] = x[0] * x[4] - 1;
     dg.row(2) << x[4], 0, 0, 0, x[0];
   };
+  p.hessian = [](const V& x, M& hf, std::vector<M>& hg) {
+    const double b = x[1] - x[2], c = x[2] - x[3], d = x[3] - x[4];
+    addDifference(hf, 0, 1, 2);
+    addDifference(hf, 1, 2, 6 * b);
+    addDifference(hf, 2, 3, 12 * c * c);
+    addDifference(hf, 3, 4, 12 * d * d);
+    hg[0](1, 1) = 2;
+    hg[0](2, 2) = 6 * x[2];
+    hg[1](2, 2) = -2;
+    sym(hg[2], 0, 4, 1);
+  };
   return p;
 }
 
@@ -954,6 +1241,11 @@ P hs48() {
     dg = A;
     g = A * x;
   };
+  p.hessian = [](const V&, M& hf, std::vector<M>&) {
+    hf(0, 0) = 2;
+    addDifference(hf, 1, 2, 2);
+    addDifference(hf, 3, 4, 2);
+  };
   return p;
 }
 
@@ -971,6 +1263,7 @@ P hs49() {
     dg = A;
     g = A * x;
   };
+  p.hessian = [](const V& x, M& hf, std::vector<M>&) { objective46Hessian(x, hf); };
   return p;
 }
 
@@ -988,6 +1281,13 @@ P hs50() {
     dg = A;
     g = A * x;
   };
+  p.hessian = [](const V& x, M& hf, std::vector<M>&) {
+    const double c = x[2] - x[3];
+    addDifference(hf, 0, 1, 2);
+    addDifference(hf, 1, 2, 2);
+    addDifference(hf, 2, 3, 12 * c * c);
+    addDifference(hf, 3, 4, 2);
+  };
   return p;
 }
 
@@ -996,6 +1296,17 @@ void squares51(double s, const V& x, double& f, V& df) {
   const double a = s * x[0] - x[1], b = x[1] + x[2] - 2, c = x[3] - 1, d = x[4] - 1;
   f = a * a + b * b + c * c + d * d;
   df << 2 * s * a, -2 * a + 2 * b, 2 * b, 2 * c, 2 * d;
+}
+
+// Its (constant) Hessian.
+void squares51Hessian(double s, M& h) {
+  h(0, 0) = 2 * s * s;
+  sym(h, 0, 1, -2 * s);
+  h(1, 1) = 4;
+  sym(h, 1, 2, 2);
+  h(2, 2) = 2;
+  h(3, 3) = 2;
+  h(4, 4) = 2;
 }
 
 // The rows of problems 51–53: x1 + 3 x2 (= 4 in 51, 0 in 52 and 53), x3 + x4 − 2 x5, x2 − x5.
@@ -1015,6 +1326,7 @@ P hs51() {
     dg = rows51();
     g = rows51() * x;
   };
+  p.hessian = [](const V&, M& hf, std::vector<M>&) { squares51Hessian(1, hf); };
   return p;
 }
 
@@ -1029,6 +1341,7 @@ P hs52() {
     dg = rows51();
     g = rows51() * x;
   };
+  p.hessian = [](const V&, M& hf, std::vector<M>&) { squares51Hessian(4, hf); };
   return p;
 }
 
@@ -1045,6 +1358,7 @@ P hs53() {
     dg = rows51();
     g = rows51() * x;
   };
+  p.hessian = [](const V&, M& hf, std::vector<M>&) { squares51Hessian(1, hf); };
   return p;
 }
 
@@ -1069,6 +1383,23 @@ P hs54() {
     df = -0.5 * f * dh;
     g[0] = x[0] + 4e3 * x[1] - 1.76e4;
     dg.row(0) << 1, 4e3, 0, 0, 0, 0;
+  };
+  p.hessian = [](const V& x, M& hf, std::vector<M>&) {
+    // f = −exp(−h/2): ∇²f = f (∇h ∇hᵀ / 4 − ∇²h / 2), ∇²h constant.
+    const double y1 = x[0] - 1e4, y2 = x[1] - 1;
+    const double h = (y1 * y1 / 6.4e7 + y1 * y2 / 2e4 + y2 * y2) / 0.96 + std::pow(x[2] - 2e6, 2) / 4.9e13 +
+                     std::pow(x[3] - 10, 2) / 2.5e3 + std::pow(x[4] - 1e-3, 2) / 2.5e-3 +
+                     std::pow(x[5] - 1e8, 2) / 2.5e17;
+    const double f = -std::exp(-h / 2);
+    V dh(6);
+    dh << (2 * y1 / 6.4e7 + y2 / 2e4) / 0.96, (y1 / 2e4 + 2 * y2) / 0.96, 2 * (x[2] - 2e6) / 4.9e13,
+        2 * (x[3] - 10) / 2.5e3, 2 * (x[4] - 1e-3) / 2.5e-3, 2 * (x[5] - 1e8) / 2.5e17;
+    M hh = M::Zero(6, 6);
+    hh(0, 0) = 2 / 6.4e7 / 0.96;
+    sym(hh, 0, 1, 1 / 2e4 / 0.96);
+    hh(1, 1) = 2 / 0.96;
+    hh.diagonal().tail(4) << 2 / 4.9e13, 2 / 2.5e3, 2 / 2.5e-3, 2 / 2.5e17;
+    hf = f * (0.25 * dh * dh.transpose() - 0.5 * hh);
   };
   return p;
 }
@@ -1097,6 +1428,12 @@ P hs55() {
     dg = A;
     g = A * x;
   };
+  p.hessian = [](const V& x, M& hf, std::vector<M>&) {
+    const double e = std::exp(x[0] * x[3]);
+    hf(0, 0) = x[3] * x[3] * e;
+    sym(hf, 0, 3, (1 + x[0] * x[3]) * e);
+    hf(3, 3) = x[0] * x[0] * e;
+  };
   return p;
 }
 
@@ -1123,8 +1460,22 @@ P hs56() {
     g[3] = x[0] + 2 * x[1] + 2 * x[2] - 7.2 * s7 * s7;
     dg.row(3) << 1, 2, 2, 0, 0, 0, -7.2 * std::sin(2 * x[6]);
   };
+  p.hessian = [](const V& x, M& hf, std::vector<M>& hg) {
+    negativeProduct3Hessian(x.head(3), hf);
+    for (int i = 0; i < 3; ++i) hg[i](3 + i, 3 + i) = -8.4 * std::cos(2 * x[3 + i]);
+    hg[3](6, 6) = -14.4 * std::cos(2 * x[6]);
+  };
   return p;
 }
+
+// The data of problem 57: a_i and b_i of the residuals r_i = b_i − x1 − (0.49 − x1) exp(−x2 (a_i − 8)).
+const double kHs57a[44] = {8,  8,  10, 10, 10, 10, 12, 12, 12, 12, 14, 14, 14, 16, 16,
+                           16, 18, 18, 20, 20, 20, 22, 22, 22, 24, 24, 24, 26, 26, 26,
+                           28, 28, 30, 30, 30, 32, 32, 34, 36, 36, 38, 38, 40, 42};
+const double kHs57b[44] = {0.49, 0.49, 0.48, 0.47, 0.48, 0.47, 0.46, 0.46, 0.45, 0.43, 0.45,
+                           0.43, 0.43, 0.44, 0.43, 0.43, 0.46, 0.45, 0.42, 0.42, 0.43, 0.41,
+                           0.41, 0.40, 0.42, 0.40, 0.40, 0.41, 0.40, 0.41, 0.41, 0.40, 0.40,
+                           0.40, 0.38, 0.41, 0.40, 0.40, 0.41, 0.38, 0.40, 0.40, 0.39, 0.39};
 
 P hs57() {
   P p(57, 2, 1);
@@ -1135,23 +1486,29 @@ P hs57() {
   p.x_star = vec({0.419952675, 1.284845629});
   p.star_tolerance = 1e-8;
   p.eval = [](const V& x, double& f, V& df, V& g, M& dg) {
-    static const double a[44] = {8,  8,  10, 10, 10, 10, 12, 12, 12, 12, 14, 14, 14, 16, 16,
-                                 16, 18, 18, 20, 20, 20, 22, 22, 22, 24, 24, 24, 26, 26, 26,
-                                 28, 28, 30, 30, 30, 32, 32, 34, 36, 36, 38, 38, 40, 42};
-    static const double b[44] = {0.49, 0.49, 0.48, 0.47, 0.48, 0.47, 0.46, 0.46, 0.45, 0.43, 0.45,
-                                 0.43, 0.43, 0.44, 0.43, 0.43, 0.46, 0.45, 0.42, 0.42, 0.43, 0.41,
-                                 0.41, 0.40, 0.42, 0.40, 0.40, 0.41, 0.40, 0.41, 0.41, 0.40, 0.40,
-                                 0.40, 0.38, 0.41, 0.40, 0.40, 0.41, 0.38, 0.40, 0.40, 0.39, 0.39};
     f = 0;
     for (int i = 0; i < 44; ++i) {
-      const double e = std::exp(-x[1] * (a[i] - 8));
-      const double r = b[i] - x[0] - (0.49 - x[0]) * e;
+      const double e = std::exp(-x[1] * (kHs57a[i] - 8));
+      const double r = kHs57b[i] - x[0] - (0.49 - x[0]) * e;
       f += r * r;
       df[0] += 2 * r * (-1 + e);
-      df[1] += 2 * r * (0.49 - x[0]) * (a[i] - 8) * e;
+      df[1] += 2 * r * (0.49 - x[0]) * (kHs57a[i] - 8) * e;
     }
     g[0] = 0.49 * x[1] - x[0] * x[1] - 0.09;
     dg.row(0) << -x[1], 0.49 - x[0];
+  };
+  p.hessian = [](const V& x, M& hf, std::vector<M>& hg) {
+    // f = Σ r_i², r_i = b_i − x1 − (0.49 − x1) e_i, e_i = exp(−x2 (a_i − 8)): ∇²f = Σ 2 (∇r ∇rᵀ + r ∇²r).
+    for (int i = 0; i < 44; ++i) {
+      const double t = kHs57a[i] - 8, e = std::exp(-x[1] * t);
+      const double r = kHs57b[i] - x[0] - (0.49 - x[0]) * e;
+      V dr(2);
+      dr << -1 + e, (0.49 - x[0]) * t * e;
+      M hr(2, 2);
+      hr << 0, -t * e, -t * e, -(0.49 - x[0]) * t * t * e;
+      hf += 2 * (dr * dr.transpose() + r * hr);
+    }
+    sym(hg[0], 0, 1, -1);
   };
   return p;
 }
@@ -1178,6 +1535,12 @@ P hs58() {
     g[2] = x[0] * x[0] + x[1] * x[1] - 1;
     dg.row(2) << 2 * x[0], 2 * x[1];
   };
+  p.hessian = [](const V& x, M& hf, std::vector<M>& hg) {
+    rosenbrockHessian(x, hf);
+    hg[0](1, 1) = 2;
+    hg[1](0, 0) = 2;
+    hg[2].diagonal() << 2, 2;
+  };
   return p;
 }
 
@@ -1196,6 +1559,22 @@ void objective59(const V& x, double& f, V& df) {
           4 * 1.3514e-5 * b3 - 28.106 / ((b + 1) * (b + 1)) + 2 * 5.2375e-6 * a2 * b + 2 * 6.3e-8 * a3 * b -
           3 * 7e-10 * a3 * b2 - 2 * 3.4054e-4 * a * b + 3 * 1.6638e-6 * a * b2 + 0.0005 * a * e -
           3.5256e-5 * a3;
+}
+
+// Its Hessian (the terms of f differentiated twice; e = 2.8673 exp(0.0005 x1 x2)).
+void objective59Hessian(const V& x, M& h) {
+  const double a = x[0], b = x[1], a2 = a * a, a3 = a2 * a, b2 = b * b, b3 = b2 * b;
+  const double e = 2.8673 * std::exp(0.0005 * a * b);
+  h(0, 0) = 6 * 0.0020567 * a - 12 * 1.0345e-5 * a2 + 2 * 1.28134e-3 * b + 12 * 2.266e-7 * a2 * b +
+            2 * 5.2375e-6 * b2 + 6 * 6.3e-8 * a * b2 - 6 * 7e-10 * a * b3 + 0.0005 * 0.0005 * b2 * e -
+            6 * 3.5256e-5 * a * b - 2 * 0.12694;
+  sym(h, 0, 1,
+      -0.030234 + 2 * 1.28134e-3 * a + 4 * 2.266e-7 * a3 + 4 * 5.2375e-6 * a * b + 6 * 6.3e-8 * a2 * b -
+          9 * 7e-10 * a2 * b2 - 2 * 3.4054e-4 * b + 3 * 1.6638e-6 * b2 + 0.0005 * e * (1 + 0.0005 * a * b) -
+          3 * 3.5256e-5 * a2);
+  h(1, 1) = -2 * 0.25645 + 6 * 0.0034604 * b - 12 * 1.3514e-5 * b2 + 2 * 28.106 / std::pow(b + 1, 3) +
+            2 * 5.2375e-6 * a2 + 2 * 6.3e-8 * a3 - 6 * 7e-10 * a3 * b - 2 * 3.4054e-4 * a +
+            6 * 1.6638e-6 * a * b + 0.0005 * 0.0005 * a2 * e;
 }
 
 P hs59() {
@@ -1221,6 +1600,12 @@ P hs59() {
     g[2] = (x[1] - 50) * (x[1] - 50) - 5 * (x[0] - 55);
     dg.row(2) << -5, 2 * (x[1] - 50);
   };
+  p.hessian = [](const V& x, M& hf, std::vector<M>& hg) {
+    objective59Hessian(x, hf);
+    sym(hg[0], 0, 1, 1);
+    hg[1](0, 0) = -2.0 / 125;
+    hg[2](1, 1) = 2;
+  };
   return p;
 }
 
@@ -1240,6 +1625,15 @@ P hs60() {
     df << 2 * a + 2 * b, -2 * b + 4 * std::pow(c, 3), -4 * std::pow(c, 3);
     g[0] = x[0] * (1 + x[1] * x[1]) + std::pow(x[2], 4) - 4 - 3 * std::sqrt(2.0);
     dg.row(0) << 1 + x[1] * x[1], 2 * x[0] * x[1], 4 * std::pow(x[2], 3);
+  };
+  p.hessian = [](const V& x, M& hf, std::vector<M>& hg) {
+    const double c = x[1] - x[2];
+    hf(0, 0) = 2;
+    addDifference(hf, 0, 1, 2);
+    addDifference(hf, 1, 2, 12 * c * c);
+    sym(hg[0], 0, 1, 2 * x[1]);
+    hg[0](1, 1) = 2 * x[0];
+    hg[0](2, 2) = 12 * x[2] * x[2];
   };
   return p;
 }

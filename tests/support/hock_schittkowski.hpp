@@ -23,6 +23,12 @@ inline constexpr double kHsInfinity = 1e20;
 using HsEvaluator = std::function<void(const Eigen::VectorXd& x, double& f, Eigen::VectorXd& df,
                                        Eigen::VectorXd& g, Eigen::MatrixXd& dg)>;
 
+/// Fills ∇²f (hf, n × n) and each row's ∇²g_i (hg[i], n × n) at x: the exact second
+/// derivatives, derived from the book's formulas. The outputs come in zeroed and sized, so a
+/// problem sets only its non-zero entries (both triangles).
+using HsHessian =
+    std::function<void(const Eigen::VectorXd& x, Eigen::MatrixXd& hf, std::vector<Eigen::MatrixXd>& hg)>;
+
 /// One problem of the collection. Its Jacobian structure is dense (row-major, all m × n entries):
 /// the problems are tiny and a dense structure leaves no sparsity pattern to get wrong.
 class HockSchittkowskiProblem : public NlpProblem {
@@ -37,6 +43,12 @@ class HockSchittkowskiProblem : public NlpProblem {
               Eigen::VectorXd& g_u) const override;
   const std::vector<std::pair<int, int>>& jacobianStructure() const override { return structure_; }
   void evaluate(const Eigen::VectorXd& x, bool derivatives, NlpEvaluation& out) const override;
+  /// σ ∇²f + Σ λ_i ∇²g_i from `hessian`; false when it is not set.
+  bool lagrangianHessian(const Eigen::VectorXd& x, double sigma, const Eigen::VectorXd& lambda,
+                         Eigen::MatrixXd& h) const override;
+  /// ∇²f and every ∇²g_i at x (`hessian` set), for the tests of the second derivatives.
+  void secondDerivatives(const Eigen::VectorXd& x, Eigen::MatrixXd& hf,
+                         std::vector<Eigen::MatrixXd>& hg) const;
 
   /// Makes row i an equality h_i(x) = 0.
   void equality(int i) { gu[i] = 0.0; }
@@ -58,6 +70,7 @@ class HockSchittkowskiProblem : public NlpProblem {
   bool lower_values_possible = false;
   std::string note;  ///< why a problem is special, for the result tables
   HsEvaluator eval;
+  HsHessian hessian;  ///< every problem of the collection has one
 
  private:
   int n_, m_;

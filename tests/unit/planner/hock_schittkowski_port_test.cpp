@@ -1,11 +1,14 @@
 // Hock & Schittkowski (1981), problems 1–60 (tests/support/hock_schittkowski.hpp): checks of the
-// port itself — derivatives against central differences, the published optimum — and of the KKT
+// port itself — first and second derivatives against central differences, the published
+// optimum — and of the KKT
 // check the solver tests rely on (hock_schittkowski_solve_test.cpp).
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <random>
+#include <vector>
 
 #include "hock_schittkowski.hpp"
 #include "kkt_check.hpp"
@@ -94,6 +97,83 @@ TEST(HockSchittkowski, PortDerivativesMatchCentralDifferences) {
   for (const HockSchittkowskiProblem& p : hockSchittkowskiProblems()) {
     expectDerivativesMatch(p, p.x0, "x0");
     expectDerivativesMatch(p, secondPoint(p), "a second point");
+  }
+}
+
+// ∇f and the Jacobian at x (dense).
+void firstDerivatives(const HockSchittkowskiProblem& p, const Eigen::VectorXd& x, Eigen::VectorXd& grad,
+                      Eigen::MatrixXd& jac) {
+  NlpEvaluation e;
+  p.evaluate(x, true, e);
+  grad = e.grad;
+  jac = denseJacobian(p, e);
+}
+
+// Expects the Hessian of the Lagrangian σ f + λᵀg at x (lagrangianHessian, and each row's part
+// of it) to match central differences of the exact gradient and Jacobian, column by column.
+// Compared in the variables scaled by s_j = max(1, |x_j|), the scale the steps h_j = ε^(1/3) s_j
+// are taken in: entry (i, j) counts s_i s_j times (HS54 has x up to 1e8, where unscaled entries
+// of 1e-14 would pass any absolute test). The error bound is the first derivatives' (1e-6
+// relative to max(1, |entry|), see kDerivativeTolerance: central differences err by about
+// ε^(2/3) ≈ 4e-11 of the scale of the derivatives), with "entry" the sum of the magnitudes of
+// the terms σ ∇²f + Σ λ_i ∇²g_i, so that a cancellation of terms tightens nothing.
+void expectSecondDerivativesMatch(const HockSchittkowskiProblem& p, const Eigen::VectorXd& x, double sigma,
+                                  const Eigen::VectorXd& lambda, const char* where) {
+  const int n = p.numVariables(), m = p.numConstraints();
+  Eigen::MatrixXd hl;
+  ASSERT_TRUE(p.lagrangianHessian(x, sigma, lambda, hl)) << "HS" << p.number;
+  ASSERT_EQ(hl.rows(), n);
+  ASSERT_EQ(hl.cols(), n);
+  EXPECT_EQ((hl - hl.transpose()).norm(), 0.0) << "HS" << p.number << ": not symmetric at " << where;
+  Eigen::MatrixXd hf;
+  std::vector<Eigen::MatrixXd> hg;
+  p.secondDerivatives(x, hf, hg);
+  Eigen::MatrixXd magnitude = sigma * hf.cwiseAbs();
+  for (int r = 0; r < m; ++r) magnitude += std::abs(lambda[r]) * hg[r].cwiseAbs();
+  const Eigen::VectorXd s = x.cwiseAbs().cwiseMax(1.0);
+  for (int j = 0; j < n; ++j) {
+    const double h = std::cbrt(2.2e-16) * s[j];
+    Eigen::VectorXd xp = x, xm = x, gp, gm;
+    xp[j] += h;
+    xm[j] -= h;
+    Eigen::MatrixXd jp, jm;
+    firstDerivatives(p, xp, gp, jp);
+    firstDerivatives(p, xm, gm, jm);
+    const Eigen::VectorXd fd_f = (gp - gm) / (2 * h);
+    const Eigen::MatrixXd fd_g = (jp - jm) / (2 * h);  // column i of row r: ∂²g_r/∂x_i∂x_j
+    const Eigen::VectorXd fd_l = sigma * fd_f + fd_g.transpose() * lambda;
+    for (int i = 0; i < n; ++i) {
+      const double sij = s[i] * s[j];
+      const auto tol = [&](double entry) { return kDerivativeTolerance * std::max(1.0, sij * entry); };
+      EXPECT_LE(sij * std::abs(hl(i, j) - fd_l[i]), tol(magnitude(i, j)))
+          << "HS" << p.number << " Lagrangian d2/dx" << i + 1 << "dx" << j + 1 << " at " << where << ": "
+          << hl(i, j) << " vs " << fd_l[i];
+      EXPECT_LE(sij * std::abs(hf(i, j) - fd_f[i]), tol(std::abs(hf(i, j))))
+          << "HS" << p.number << " d2f/dx" << i + 1 << "dx" << j + 1 << " at " << where << ": " << hf(i, j)
+          << " vs " << fd_f[i];
+      for (int r = 0; r < m; ++r)
+        EXPECT_LE(sij * std::abs(hg[r](i, j) - fd_g(r, i)), tol(std::abs(hg[r](i, j))))
+            << "HS" << p.number << " d2g" << r + 1 << "/dx" << i + 1 << "dx" << j + 1 << " at " << where
+            << ": " << hg[r](i, j) << " vs " << fd_g(r, i);
+    }
+  }
+}
+
+// Every problem's exact Hessian of the Lagrangian, with random multipliers (either sign, as in an
+// interior-point iteration) and objective factor, at x0 and at x* (and the second point: off the
+// published points, where a term that vanishes at x* or x0 shows).
+TEST(HockSchittkowski, PortSecondDerivativesMatchCentralDifferences) {
+  std::mt19937 rng(20261216);
+  std::uniform_real_distribution<double> multiplier(-2.0, 2.0), factor(0.1, 2.0);
+  for (const HockSchittkowskiProblem& p : hockSchittkowskiProblems()) {
+    ASSERT_TRUE(static_cast<bool>(p.hessian)) << "HS" << p.number << " has no exact Hessian";
+    const std::pair<Eigen::VectorXd, const char*> points[] = {
+        {p.x0, "x0"}, {p.x_star, "x*"}, {secondPoint(p), "a second point"}};
+    for (const auto& [x, where] : points) {
+      Eigen::VectorXd lambda(p.numConstraints());
+      for (int r = 0; r < lambda.size(); ++r) lambda[r] = multiplier(rng);
+      expectSecondDerivativesMatch(p, x, factor(rng), lambda, where);
+    }
   }
 }
 
