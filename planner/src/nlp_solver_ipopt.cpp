@@ -20,9 +20,11 @@ namespace {
 using Ipopt::Index;
 using Ipopt::Number;
 
+// `exact`: the problem gives lagrangianHessian, and eval_h passes it on as the dense lower
+// triangle (rows i, columns j ≤ i, row by row); otherwise Ipopt approximates it (no eval_h).
 class TnlpAdapter : public Ipopt::TNLP {
  public:
-  TnlpAdapter(const NlpProblem& p, const Eigen::VectorXd& x0) : p_(p), x0_(x0) {
+  TnlpAdapter(const NlpProblem& p, const Eigen::VectorXd& x0, bool exact) : p_(p), x0_(x0), exact_(exact) {
     p_.bounds(xl_, xu_, gl_, gu_);
     best_ = x0;
   }
@@ -31,7 +33,7 @@ class TnlpAdapter : public Ipopt::TNLP {
     n = p_.numVariables();
     m = p_.numConstraints();
     nnz_jac = static_cast<Index>(p_.jacobianStructure().size());
-    nnz_h = 0;
+    nnz_h = exact_ ? n * (n + 1) / 2 : 0;
     style = C_STYLE;
     return true;
   }
@@ -82,9 +84,28 @@ class TnlpAdapter : public Ipopt::TNLP {
     for (Index k = 0; k < nele; ++k) values[k] = eval_.jac_values[k];
     return true;
   }
-  bool eval_h(Index, const Number*, bool, Number, Index, const Number*, bool, Index, Index*, Index*,
-              Number*) override {
-    return false;  // limited-memory Hessian
+  bool eval_h(Index n, const Number* x, bool new_x, Number obj_factor, Index m, const Number* lambda, bool,
+              Index nele, Index* irow, Index* jcol, Number* values) override {
+    if (!exact_ || nele != n * (n + 1) / 2) return false;
+    if (values == nullptr) {
+      Index k = 0;
+      for (Index i = 0; i < n; ++i)
+        for (Index j = 0; j <= i; ++j, ++k) {
+          irow[k] = i;
+          jcol[k] = j;
+        }
+      return true;
+    }
+    // A new x without f or g evaluated there first: evaluate, so the cache (and the best
+    // feasible point) stays in step with the iterate.
+    if (!update(n, x, new_x)) return false;
+    const Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(lambda, m);
+    if (!p_.lagrangianHessian(x_, obj_factor, y, hessian_) || hessian_.rows() != n || hessian_.cols() != n)
+      return false;
+    Index k = 0;
+    for (Index i = 0; i < n; ++i)
+      for (Index j = 0; j <= i; ++j) values[k++] = hessian_(i, j);
+    return hessian_.allFinite();
   }
   bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number inf_pr, Number, Number, Number,
                              Number, Number, Number, Index, const Ipopt::IpoptData*,
@@ -121,6 +142,8 @@ class TnlpAdapter : public Ipopt::TNLP {
   Eigen::VectorXd x0_, xl_, xu_, gl_, gu_, x_;
   NlpEvaluation eval_;
   bool have_ = false;
+  const bool exact_;
+  Eigen::MatrixXd hessian_;
 };
 
 SolveStatus mapStatus(Ipopt::ApplicationReturnStatus s) {
@@ -159,7 +182,18 @@ std::mutex& ipoptLock() {
   return m;
 }
 
-// Limited-memory Hessian (the problems give first derivatives only), adaptive barrier.
+// Ipopt's options, in two modes chosen per solve (docs/performance.md, "Ipopt's options"):
+// - exact: the problem gives lagrangianHessian (probed once per solve at x0 with σ = 1, λ = 0)
+//   and options.exact_hessian allows it. Ipopt's Newton steps use the true curvature; where the
+//   Lagrangian is not convex, its inertia correction (a multiple of the identity added to the
+//   Hessian block until the KKT matrix has n positive and m negative eigenvalues) keeps the steps
+//   descent directions, so nothing is convexified here.
+// - limited-memory: an L-BFGS approximation from the first derivatives (20 pairs).
+// Both: the adaptive barrier update (mu_strategy adaptive, which suits both modes on the
+// Hock–Schittkowski set), print_level 0 and no banner (the library stays quiet; timing
+// statistics are off by Ipopt's default). Warm starts push the initial point little off its
+// bounds and start with a small barrier; Ipopt's own warm_start_init_point stays off, since it
+// needs the multipliers of a previous solve, which NlpSolver does not keep.
 class IpoptBackend final : public NlpBackend {
  public:
   IpoptBackend() {
@@ -168,7 +202,6 @@ class IpoptBackend final : public NlpBackend {
     auto o = app_->Options();
     o->SetIntegerValue("print_level", 0);  // the library stays quiet
     o->SetStringValue("sb", "yes");        // no banner
-    o->SetStringValue("hessian_approximation", "limited-memory");
     o->SetIntegerValue("limited_memory_max_history", 20);
     o->SetStringValue("mu_strategy", "adaptive");
     // MUMPS' default workspace (mumps_mem_percent 1000 %) is allocated and freed at every
@@ -186,9 +219,10 @@ class IpoptBackend final : public NlpBackend {
   SolveSummary solve(const NlpProblem& problem, const WarmStart& start, const NlpSolverOptions& options) override {
     const std::lock_guard<std::mutex> lock(ipoptLock());
     const auto t0 = std::chrono::steady_clock::now();
-    applyOptions(options);
     const Eigen::VectorXd& x0 = start.x;
-    Ipopt::SmartPtr<TnlpAdapter> tnlp = new TnlpAdapter(problem, x0);
+    const bool exact = options.exact_hessian && hasHessian(problem, x0);
+    applyOptions(options, exact);
+    Ipopt::SmartPtr<TnlpAdapter> tnlp = new TnlpAdapter(problem, x0, exact);
     const Ipopt::ApplicationReturnStatus rs = app_->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
     SolveSummary s;
     s.status = mapStatus(rs);
@@ -202,15 +236,24 @@ class IpoptBackend final : public NlpBackend {
     s.cost = e.f;
     s.max_violation = maxViolation(problem, s.x);
     s.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    s.message = std::string("ipopt: ") + toString(s.status) + " after " + std::to_string(s.iterations) +
-                " iterations, max violation " + std::to_string(s.max_violation);
+    s.message = std::string(exact ? "ipopt (exact Hessian): " : "ipopt: ") + toString(s.status) + " after " +
+                std::to_string(s.iterations) + " iterations, max violation " + std::to_string(s.max_violation);
     s.stopped_by = "ipopt";
     return s;
   }
 
  private:
-  void applyOptions(const NlpSolverOptions& options) {
+  // The probe: does the problem give second derivatives (and finite ones at x0)?
+  static bool hasHessian(const NlpProblem& problem, const Eigen::VectorXd& x0) {
+    const int n = problem.numVariables();
+    Eigen::MatrixXd h;
+    if (!problem.lagrangianHessian(x0, 1.0, Eigen::VectorXd::Zero(problem.numConstraints()), h)) return false;
+    return h.rows() == n && h.cols() == n;
+  }
+
+  void applyOptions(const NlpSolverOptions& options, bool exact) {
     auto o = app_->Options();
+    o->SetStringValue("hessian_approximation", exact ? "exact" : "limited-memory");
     o->SetIntegerValue("max_iter", options.max_iterations);
     o->SetNumericValue("tol", options.tolerance);
     // `acceptable` is a KKT level (Ipopt's scaled NLP error), never mere stagnation.
@@ -220,7 +263,9 @@ class IpoptBackend final : public NlpBackend {
     o->SetNumericValue("acceptable_constr_viol_tol", options.constraint_tolerance);
     o->SetNumericValue("max_cpu_time", options.max_cpu_time);
     o->SetNumericValue("bound_relax_factor", options.bound_relax);
-    o->SetStringValue("derivative_test", options.check_derivatives ? "first-order" : "none");
+    // With an exact Hessian the derivative test checks the second derivatives too.
+    o->SetStringValue("derivative_test",
+                      !options.check_derivatives ? "none" : (exact ? "second-order" : "first-order"));
     // A warm start is near the optimum: little push off the bounds, a small initial barrier.
     const bool warm = options.warm_start;
     o->SetNumericValue("bound_push", warm ? 1e-6 : 1e-2);

@@ -1,14 +1,16 @@
 // Hock & Schittkowski (1981), problems 1–60, as an outside test set for the solver backends:
 // every backend on all 60 from the published starting points, with default options — how many
-// it solves to 1e-4, and that it never calls a non-stationary point a success. Each Solve test
-// prints its table and writes it as markdown (hs_table_<backend>.md in the working directory)
-// for the docs.
+// it solves to 1e-4, and that it never calls a non-stationary point a success. Ipopt runs twice:
+// with the problems' exact second derivatives (its default when a problem has them) and, on the
+// same problems with their Hessian hidden, limited-memory. Each Solve test prints its table and
+// writes it as markdown (hs_table_<backend>.md in the working directory) for the docs.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -41,8 +43,33 @@ struct RunRow {
   bool lower = false;  ///< feasible with f below f* by more than the tolerance
 };
 
-RunRow runOne(NlpSolver& solver, const HockSchittkowskiProblem& p) {
-  const SolveSummary s = solver.solve(p, p.x0);
+// A problem of the collection without its second derivatives: everything but lagrangianHessian
+// (NlpProblem's default, "none") forwarded.
+class WithoutHessian : public NlpProblem {
+ public:
+  explicit WithoutHessian(const NlpProblem& p) : p_(p) {}
+  int numVariables() const override { return p_.numVariables(); }
+  int numConstraints() const override { return p_.numConstraints(); }
+  void bounds(Eigen::VectorXd& xl, Eigen::VectorXd& xu, Eigen::VectorXd& gl,
+              Eigen::VectorXd& gu) const override {
+    p_.bounds(xl, xu, gl, gu);
+  }
+  const std::vector<std::pair<int, int>>& jacobianStructure() const override {
+    return p_.jacobianStructure();
+  }
+  void evaluate(const Eigen::VectorXd& x, bool derivatives, NlpEvaluation& out) const override {
+    p_.evaluate(x, derivatives, out);
+  }
+
+ private:
+  const NlpProblem& p_;
+};
+
+bool saysExact(const SolveSummary& s) { return s.message.find("ipopt (exact Hessian)") != std::string::npos; }
+
+// `as`: the problem the solver sees (p itself, or p without its Hessian).
+RunRow runOne(NlpSolver& solver, const HockSchittkowskiProblem& p, const NlpProblem& as, SolveSummary& s) {
+  s = solver.solve(as, p.x0);
   RunRow r;
   r.number = p.number;
   r.status = s.status;
@@ -65,9 +92,12 @@ struct BackendRun {
   double ms = 0;
 };
 
-// Every problem `include` accepts, with the backend's default options (its Ipopt retry off).
+// Every problem `include` accepts, with the backend's default options (its Ipopt retry off);
+// `hide_hessian`: each problem without its second derivatives. `check` sees every summary.
 template <class Include>
-BackendRun solveAll(NlpAlgorithm algorithm, const std::string& name, Include include) {
+BackendRun solveAll(
+    NlpAlgorithm algorithm, const std::string& name, Include include, bool hide_hessian = false,
+    const std::function<void(const HockSchittkowskiProblem&, const SolveSummary&)>& check = {}) {
   NlpSolverOptions o;
   o.algorithm = algorithm;
   o.sqp_retry = false;
@@ -78,7 +108,11 @@ BackendRun solveAll(NlpAlgorithm algorithm, const std::string& name, Include inc
     if (!include(p)) continue;
     RunRow r;
     r.number = p.number;  // kept if the solve throws
-    EXPECT_NO_THROW(r = runOne(solver, p)) << name << " HS" << p.number;
+    const WithoutHessian hidden(p);
+    SolveSummary s;
+    EXPECT_NO_THROW(r = runOne(solver, p, hide_hessian ? static_cast<const NlpProblem&>(hidden) : p, s))
+        << name << " HS" << p.number;
+    if (check) check(p, s);
     run.rows.push_back(r);
     run.solved += r.solved;
     run.iterations += r.iterations;
@@ -145,11 +179,57 @@ void expectMostSolved(const BackendRun& run, double share = 0.9) {
 
 bool anyProblem(const HockSchittkowskiProblem&) { return true; }
 
-TEST(HockSchittkowski, SolveIpopt) {
-  const BackendRun run = solveAll(NlpAlgorithm::InteriorPoint, "ipopt", anyProblem);
+// Ipopt with the exact Hessian of the Lagrangian (every problem has one; the default mode then):
+// never a usable status at a non-stationary point, and 51 of 60 solved (85 %, asserted; the
+// 90 % of the SQP and of limited-memory Ipopt is not reached). Its nine misses: HS2, 16 and 20
+// end at another local minimum (as the SQP's), HS57 at a stationary point on the plateau
+// x2 → ∞ (f 0.0306); HS13's optimum is no KKT point (Ipopt goes below f* within the violation
+// tolerance); HS55 (linearly dependent rows) stops after one step, and HS59 at a worse local
+// minimum whose best feasible iterate is returned instead: neither is stationary, so the
+// backend's own KKT check reports them `stalled`. HS17 and HS58 are solved (f within 6.4e-7
+// and 7.2e-6) with a weakly active row 4e-5 and 1.8e-5 away (an interior point's slack is about
+// μ / multiplier), which the backend's own check, taking rows within 1e-5 as active, calls
+// `stalled` too (limited-memory Ipopt stalls on HS17 the same way).
+TEST(HockSchittkowski, SolveIpoptExact) {
+  const BackendRun run = solveAll(NlpAlgorithm::InteriorPoint, "ipopt_exact", anyProblem, false,
+                                  [](const HockSchittkowskiProblem& p, const SolveSummary& s) {
+                                    EXPECT_TRUE(saysExact(s)) << "HS" << p.number << ": " << s.message;
+                                  });
+  report(run);
+  expectHonest(run);
+  expectMostSolved(run, 0.85);
+}
+
+// A problem without second derivatives still solves with Ipopt, limited-memory (with default
+// options, which would take an exact Hessian if there were one): all 60 with the Hessian hidden.
+TEST(HockSchittkowski, SolveIpoptLimitedMemory) {
+  const BackendRun run = solveAll(NlpAlgorithm::InteriorPoint, "ipopt_limited_memory", anyProblem, true,
+                                  [](const HockSchittkowskiProblem& p, const SolveSummary& s) {
+                                    EXPECT_FALSE(saysExact(s)) << "HS" << p.number << ": " << s.message;
+                                  });
   report(run);
   expectHonest(run);
   expectMostSolved(run);
+}
+
+// NlpSolverOptions::exact_hessian false forces limited-memory on a problem that has second
+// derivatives: the same solve, iterate for iterate, as with the Hessian hidden (HS1–HS15).
+TEST(HockSchittkowski, IpoptExactHessianOffIsLimitedMemory) {
+  NlpSolverOptions o;
+  o.algorithm = NlpAlgorithm::InteriorPoint;
+  o.sqp_retry = false;
+  o.exact_hessian = false;
+  NlpSolver forced(o);
+  o.exact_hessian = true;
+  NlpSolver by_default(o);
+  for (int k = 0; k < 15; ++k) {
+    const HockSchittkowskiProblem& p = hockSchittkowskiProblems()[k];
+    const SolveSummary off = forced.solve(p, p.x0);
+    const SolveSummary hidden = by_default.solve(WithoutHessian(p), p.x0);
+    EXPECT_FALSE(saysExact(off)) << "HS" << p.number << ": " << off.message;
+    EXPECT_EQ(off.iterations, hidden.iterations) << "HS" << p.number;
+    EXPECT_EQ(off.x, hidden.x) << "HS" << p.number;  // deterministic: bit for bit
+  }
 }
 
 // vleader's SQP solves 55 of 60 (92 %; Ipopt 54): of the five it misses, four end at another

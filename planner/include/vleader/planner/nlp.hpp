@@ -106,7 +106,9 @@ struct SolveSummary {
 
 /// Which method solves the problem (all real solvers; docs/performance.md says when which).
 enum class NlpAlgorithm {
-  InteriorPoint,  ///< Ipopt with a limited-memory Hessian (sparse; any size)
+  /// Ipopt (sparse; any size): with the problem's exact Hessian of the Lagrangian when it gives
+  /// one (NlpProblem::lagrangianHessian, NlpSolverOptions::exact_hessian), else limited-memory.
+  InteriorPoint,
   /// NLopt's SLSQP: dense SQP with a full BFGS Hessian; for small problems (≲ 200 variables).
   Slsqp,
   /// vleader's own line-search SQP (dense, ≲ 300 variables): damped BFGS, Goldfarb–Idnani QP,
@@ -126,7 +128,10 @@ struct NlpSolverOptions {
   double constraint_tolerance = 1e-6;
   double max_cpu_time = 10.0;
   bool warm_start = false;         ///< initial point taken as is (warm start bound push is small)
-  bool check_derivatives = false;  ///< Ipopt's first-order derivative test (debugging)
+  bool check_derivatives = false;  ///< Ipopt's derivative test (debugging; second-order with exact_hessian)
+  /// Ipopt: use the problem's lagrangianHessian when it has one (false: always limited-memory).
+  /// The Hessian goes to Ipopt as a dense lower triangle, n(n+1)/2 entries.
+  bool exact_hessian = true;
   /// Ipopt's bound_relax_factor (its default 1e-8 lets bounds be exceeded by that).
   double bound_relax = 1e-10;
   /// Sqp only (thesis 4.2, CFSQP's property): every accepted iterate keeps the inequality rows
@@ -152,7 +157,7 @@ struct WarmStart {
   Eigen::MatrixXd hessian;  ///< n × n, symmetric positive definite; empty: a cold start
 };
 
-/// Ipopt with a limited-memory Hessian, vleader's SQP or SLSQP (options.algorithm). Each
+/// Ipopt, vleader's SQP or SLSQP (options.algorithm). Each
 /// backend is made on first use and kept: the Ipopt application only when Ipopt runs (first
 /// choice or retry), then reused across solves (docs/dependencies.md: ~5 ms fixed overhead
 /// otherwise). Not thread-safe: one solver per thread.
