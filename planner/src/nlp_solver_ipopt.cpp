@@ -243,7 +243,7 @@ class IpoptBackend final : public NlpBackend {
   }
 
  private:
-  // The probe: does the problem give second derivatives (and finite ones at x0)?
+  // The probe: does the problem give second derivatives (an n × n matrix at x0)?
   static bool hasHessian(const NlpProblem& problem, const Eigen::VectorXd& x0) {
     const int n = problem.numVariables();
     Eigen::MatrixXd h;

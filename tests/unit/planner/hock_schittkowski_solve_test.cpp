@@ -213,7 +213,9 @@ TEST(HockSchittkowski, SolveIpoptLimitedMemory) {
 }
 
 // NlpSolverOptions::exact_hessian false forces limited-memory on a problem that has second
-// derivatives: the same solve, iterate for iterate, as with the Hessian hidden (HS1–HS15).
+// derivatives: the same solve, iterate for iterate, as with the Hessian hidden. And one solver
+// (one Ipopt application, as a planner keeps it) switches modes from solve to solve: exact and
+// limited-memory solves alternating give what solvers of one mode give (HS1–HS15).
 TEST(HockSchittkowski, IpoptExactHessianOffIsLimitedMemory) {
   NlpSolverOptions o;
   o.algorithm = NlpAlgorithm::InteriorPoint;
@@ -221,14 +223,60 @@ TEST(HockSchittkowski, IpoptExactHessianOffIsLimitedMemory) {
   o.exact_hessian = false;
   NlpSolver forced(o);
   o.exact_hessian = true;
-  NlpSolver by_default(o);
+  NlpSolver hidden_only(o), exact_only(o), alternating(o);
   for (int k = 0; k < 15; ++k) {
     const HockSchittkowskiProblem& p = hockSchittkowskiProblems()[k];
+    const WithoutHessian hidden(p);
     const SolveSummary off = forced.solve(p, p.x0);
-    const SolveSummary hidden = by_default.solve(WithoutHessian(p), p.x0);
+    const SolveSummary lm = hidden_only.solve(hidden, p.x0);
+    const SolveSummary exact = exact_only.solve(p, p.x0);
+    const SolveSummary exact_then = alternating.solve(p, p.x0);
+    const SolveSummary lm_then = alternating.solve(hidden, p.x0);
     EXPECT_FALSE(saysExact(off)) << "HS" << p.number << ": " << off.message;
-    EXPECT_EQ(off.iterations, hidden.iterations) << "HS" << p.number;
-    EXPECT_EQ(off.x, hidden.x) << "HS" << p.number;  // deterministic: bit for bit
+    EXPECT_TRUE(saysExact(exact_then)) << "HS" << p.number << ": " << exact_then.message;
+    EXPECT_FALSE(saysExact(lm_then)) << "HS" << p.number << ": " << lm_then.message;
+    // Deterministic: bit for bit.
+    EXPECT_EQ(off.iterations, lm.iterations) << "HS" << p.number;
+    EXPECT_EQ(off.x, lm.x) << "HS" << p.number;
+    EXPECT_EQ(exact_then.iterations, exact.iterations) << "HS" << p.number;
+    EXPECT_EQ(exact_then.x, exact.x) << "HS" << p.number;
+    EXPECT_EQ(lm_then.iterations, lm.iterations) << "HS" << p.number;
+    EXPECT_EQ(lm_then.x, lm.x) << "HS" << p.number;
+  }
+}
+
+// A problem whose second derivatives fail after the probe (lagrangianHessian false away from
+// x0, as a problem that cannot evaluate a point would): Ipopt's solve ends, without an exception
+// and without a usable status (Ipopt 3.11 stops with a numerical failure), on a point no worse
+// than a feasible start.
+class HessianOnlyAtStart : public WithoutHessian {
+ public:
+  explicit HessianOnlyAtStart(const HockSchittkowskiProblem& p) : WithoutHessian(p), p_(p) {}
+  bool lagrangianHessian(const Eigen::VectorXd& x, double sigma, const Eigen::VectorXd& lambda,
+                         Eigen::MatrixXd& h) const override {
+    return x == p_.x0 && p_.lagrangianHessian(x, sigma, lambda, h);
+  }
+
+ private:
+  const HockSchittkowskiProblem& p_;
+};
+
+TEST(HockSchittkowski, IpoptSurvivesSecondDerivativesThatFail) {
+  NlpSolverOptions o;
+  o.algorithm = NlpAlgorithm::InteriorPoint;
+  o.sqp_retry = false;
+  NlpSolver solver(o);
+  for (int number : {1, 6, 38}) {  // no rows, an equality row, bounds only
+    const HockSchittkowskiProblem& p = hockSchittkowskiProblems()[number - 1];
+    SolveSummary s;
+    ASSERT_NO_THROW(s = solver.solve(HessianOnlyAtStart(p), p.x0)) << "HS" << number;
+    EXPECT_TRUE(saysExact(s)) << "HS" << number << ": " << s.message;
+    EXPECT_FALSE(usable(s.status)) << "HS" << number << ": " << s.message;
+    NlpEvaluation start;
+    p.evaluate(p.x0, false, start);
+    if (maxViolation(p, p.x0) == 0.0) {
+      EXPECT_LE(s.cost, start.f) << "HS" << number;
+    }
   }
 }
 
