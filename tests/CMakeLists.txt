@@ -51,6 +51,8 @@ target_include_directories(vleader_test_hs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/su
 target_link_libraries(vleader_test_hs PUBLIC vleader::planner Eigen3::Eigen)
 vleader_warnings(vleader_test_hs)
 target_link_libraries(test_planner PRIVATE vleader_test_hs)
+# The leader Hessian's test sets its problems up from the shipped scenarios as `vleader plan` does.
+target_link_libraries(test_planner PRIVATE vleader::scenarios)
 vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/unit/scenarios test_scenarios vleader::scenarios)
 vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/unit/render test_render vleader::render)
 vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/unit/importers test_importers vleader::importers)

@@ -31,6 +31,7 @@ struct LeaderData {
     double distance;
     double weight;  ///< e^{−k(d − d_min)}, written by the row's soft minimum
     int sample;
+    int obstacle;  ///< the obstacle queried (the exact Hessian queries it again, leader_hessian.cpp)
   };
 
   TrajectoryChain chain;              ///< the leader's samples (sample 0: the start)

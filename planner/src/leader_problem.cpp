@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "leader_constants.hpp"
 #include "leader_data.hpp"
 #include "smooth_terms.hpp"
 #include "trajectory_chain.hpp"
@@ -16,15 +17,6 @@ namespace vleader {
 
 namespace {
 
-constexpr double kManeuverEps = kManeuverThreshold;  // the indicator's width: the counting threshold
-constexpr double kSmoothMaxK = 3.0;     // sharpness of the smooth maximum of obstacle penalties
-constexpr double kSampleMargin = 0.03;  // [m] between samples a path may pass closer than at them
-constexpr double kSoftMinK = 40.0;      // soft-min of distances: conservative by at most ln(K+1)/40 m
-constexpr double kPenaltyCap = 4.0;     // u = (D−c)/(D−s) capped: deep inside, the constraint rules
-constexpr double kSpeedEps = 1e-3;  // smoothing of the speed norm [m/s]
-// Formation rows: entries farther than this beyond the safety distance leave the soft-min, which
-// always holds this value too (so a row without near obstacles is a constant, inactive row).
-constexpr double kFormationReach = 1.0;  // [m]
 // A formation row already violated on the reference in the fixed horizon (the formation deformed
 // now, near an obstacle) is bounded by its reference value less this: no worse than now.
 constexpr double kFormationSlack = 0.02;  // [m]
@@ -540,7 +532,7 @@ void LeaderProblem::queryFollowers(LeaderData& d, int s, bool deriv, SmoothMax& 
       const Eigen::Vector2d g2 = fr.gradient.head<2>();
       if (rows_f && s > 0 && fr.distance < fcap)  // sample 0 is the current state: no row
         d.formation_entries[j * F + fi].push_back(
-            {{fr.gradient[0], fr.gradient[1], fr.gradient[2], g2.dot(dth)}, g2.dot(dA), fr.distance, 0.0, s});
+            {{fr.gradient[0], fr.gradient[1], fr.gradient[2], g2.dot(dth)}, g2.dot(dA), fr.distance, 0.0, s, oi});
       if (!S.include_followers || fr.distance >= D) continue;
       const double f = penaltyPoint(fr.distance, smooth_max);
       if (!deriv || f == 0.0) continue;

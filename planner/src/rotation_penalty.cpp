@@ -26,6 +26,18 @@ double rotationPenaltySmooth(double alpha, const RotationPenaltyParams& p, doubl
   return 0.5 * std::log1p(b2 * p.alpha_min * p.alpha_min) + u / p.c + (s0 - 1.0 / p.c) * kDecay * (1.0 - e);
 }
 
+// Inside: b²(1 − b²α²)/(1 + b²α²)²; outside, the slope's decay: −(s0 − 1/c) e^{−u/0.05}/0.05.
+double rotationPenaltySmoothSecond(double alpha, const RotationPenaltyParams& p) {
+  const double a = std::abs(alpha), b2 = p.b * p.b;
+  if (a < p.alpha_min) {
+    const double u = b2 * alpha * alpha;
+    return b2 * (1.0 - u) / ((1.0 + u) * (1.0 + u));
+  }
+  constexpr double kDecay = 0.05;  // [rad], rotationPenaltySmooth's
+  const double s0 = b2 * p.alpha_min / (1.0 + b2 * p.alpha_min * p.alpha_min);
+  return -(s0 - 1.0 / p.c) * std::exp(-(a - p.alpha_min) / kDecay) / kDecay;
+}
+
 double rotationPenaltyConvexCurvature(double alpha, const RotationPenaltyParams& p) {
   if (std::abs(alpha) >= p.alpha_min) return 0.0;
   const double b2 = p.b * p.b, u = b2 * alpha * alpha;

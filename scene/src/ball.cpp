@@ -15,4 +15,10 @@ SurfaceDistance Ball::signedDistance(const Eigen::Vector3d& p) const {
   return r;
 }
 
+Eigen::Matrix3d Ball::distanceHessian(const Eigen::Vector3d& p, const SurfaceDistance& at) const {
+  const double n = (p - center_).norm();
+  if (n == 0.0) return Eigen::Matrix3d::Zero();
+  return (Eigen::Matrix3d::Identity() - at.gradient * at.gradient.transpose()) / n;
+}
+
 }  // namespace vleader

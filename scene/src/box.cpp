@@ -61,4 +61,17 @@ SurfaceDistance OrientedBox::signedDistance(const Eigen::Vector3d& p) const {
   return r;
 }
 
+// Outside, w = R clamp(q) with q = Rᵀ(p − c): W = R diag(free) Rᵀ, free the axes where q is within
+// the box's slab, so the Hessian is R (A − n nᵀ) Rᵀ / d in the box frame with A = diag(clamped
+// axes): 0 at a face, an edge's (I − n nᵀ − t tᵀ)/d, a corner's (I − n nᵀ)/d. Inside, the nearest
+// face's plane: 0.
+Eigen::Matrix3d OrientedBox::distanceHessian(const Eigen::Vector3d& p, const SurfaceDistance& at) const {
+  if (!(at.distance > 0.0)) return Eigen::Matrix3d::Zero();
+  const Eigen::Vector3d q = rotation_.transpose() * (p - center_);
+  Eigen::Matrix3d W = Eigen::Matrix3d::Zero();
+  for (int i = 0; i < 3; ++i)
+    if (q[i] > -half_[i] && q[i] < half_[i]) W(i, i) = 1.0;
+  return outsideDistanceHessian(at.gradient, rotation_ * W * rotation_.transpose(), at.distance);
+}
+
 }  // namespace vleader

@@ -45,4 +45,27 @@ SurfaceDistance UprightCylinder::signedDistance(const Eigen::Vector3d& p) const 
   return r;
 }
 
+// By the region signedDistance took (the same tests): u the radial direction, ρ the radial
+// distance. The side, inside or out: d = ρ − r, whose Hessian is the horizontal (I − u uᵀ)/ρ. A
+// cap, inside or out: 0. The rim (beyond side and cap): the nearest point c + r u + h ẑ moves with
+// p as r ∂u/∂p = r (I − u uᵀ)/ρ horizontally (outsideDistanceHessian).
+Eigen::Matrix3d UprightCylinder::distanceHessian(const Eigen::Vector3d& p, const SurfaceDistance& at) const {
+  const Eigen::Vector3d q = p - center_;
+  const double rho = std::hypot(q.x(), q.y());
+  const double side = rho - radius_, cap = std::abs(q.z()) - half_length_;
+  Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+  if (rho == 0.0) return H;  // on the axis: no radial direction is the nearest
+  const Eigen::Vector2d u(q.x() / rho, q.y() / rho);
+  const Eigen::Matrix2d radial = Eigen::Matrix2d::Identity() - u * u.transpose();
+  const bool outside = side > 0.0 || cap > 0.0;
+  if (outside && side > 0.0 && cap > 0.0) {
+    Eigen::Matrix3d W = Eigen::Matrix3d::Zero();
+    W.topLeftCorner<2, 2>() = radius_ / rho * radial;
+    return outsideDistanceHessian(at.gradient, W, at.distance);
+  }
+  const bool on_side = outside ? side > 0.0 : side >= cap;
+  if (on_side) H.topLeftCorner<2, 2>() = radial / rho;
+  return H;
+}
+
 }  // namespace vleader

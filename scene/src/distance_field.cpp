@@ -297,6 +297,17 @@ DistanceResult DistanceField::queryOne(int obstacle, const Eigen::Vector3d& cent
   return toResult(pointDistance(impl_->bodies[obstacle], center), radius, obstacle);
 }
 
+DistanceResult DistanceField::queryOne(int obstacle, const Eigen::Vector3d& center, double radius,
+                                      Eigen::Matrix3d& hessian) const {
+  const DistanceResult r = queryOne(obstacle, center, radius);
+  SurfaceDistance at;
+  at.distance = r.distance + radius;
+  at.witness = r.witness;
+  at.gradient = r.gradient;
+  hessian = impl_->bodies[obstacle].geometry.distanceHessian(center, at);
+  return r;
+}
+
 const std::vector<Obstacle>& DistanceField::obstacles() const { return impl_->obstacles; }
 
 bool DistanceField::empty() const { return impl_->bodies.empty(); }

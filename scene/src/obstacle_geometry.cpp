@@ -31,4 +31,8 @@ SurfaceDistance ObstacleGeometry::signedDistance(const Eigen::Vector3d& p) const
   return std::visit([&p](const auto& solid) { return solid.signedDistance(p); }, solid_);
 }
 
+Eigen::Matrix3d ObstacleGeometry::distanceHessian(const Eigen::Vector3d& p, const SurfaceDistance& at) const {
+  return std::visit([&](const auto& solid) { return solid.distanceHessian(p, at); }, solid_);
+}
+
 }  // namespace vleader

@@ -83,6 +83,35 @@ SurfaceDistance Polytope::signedDistance(const Eigen::Vector3d& p) const {
   return r;
 }
 
+// The feature the witness lies on, from the distinct face planes through it (coplanar triangles
+// of one face count once): 1 a face, 2 an edge along n1 × n2, 3 or more a vertex.
+Eigen::Matrix3d Polytope::distanceHessian(const Eigen::Vector3d& p, const SurfaceDistance& at) const {
+  (void)p;
+  if (!(at.distance > kDirectionFloor)) return Eigen::Matrix3d::Zero();
+  constexpr double kParallel = 1e-9;  // 1 − cos(angle) below which two normals are one plane
+  const Eigen::Vector3d* n1 = nullptr;
+  const Eigen::Vector3d* n2 = nullptr;
+  bool vertex = false;
+  for (std::size_t i = 0; i < normals.size() && !vertex; ++i) {
+    const Eigen::Vector3d& n = normals[i];
+    if (std::abs(n.dot(at.witness) - offsets[i]) > kOnFeature) continue;
+    if (!n1 || 1.0 - n.dot(*n1) < kParallel) {
+      if (!n1) n1 = &n;
+    } else if (!n2 || 1.0 - n.dot(*n2) < kParallel) {
+      if (!n2) n2 = &n;
+    } else {
+      vertex = true;
+    }
+  }
+  Eigen::Matrix3d W = Eigen::Matrix3d::Zero();
+  if (!vertex && n1 && !n2) return W;  // a face: the distance is its plane's, linear
+  if (!vertex && n1 && n2) {
+    const Eigen::Vector3d t = n1->cross(*n2).normalized();
+    W = t * t.transpose();
+  }
+  return outsideDistanceHessian(at.gradient, W, at.distance);
+}
+
 double Polytope::distance(const Eigen::Vector3d& p) const {
   return std::max(0.0, signedDistance(p).distance);
 }

@@ -97,6 +97,11 @@ class LeaderProblem : public NlpProblem {
   /// The α entries: the rotation penalty's and the hover time's gradient and convex curvature
   /// (thesis 5.3).
   bool separableTerms(const Eigen::VectorXd& x, Eigen::VectorXd& gradient, Eigen::VectorXd& curvature) const override;
+  /// The exact Hessian of σ f + λᵀg (planner/src/leader_hessian.cpp says how, and where a term's
+  /// kink gives a one-sided second derivative). Evaluates with derivatives first (this thread's
+  /// Hessian workspace), so one call costs about one evaluation plus the second-order sweep.
+  bool lagrangianHessian(const Eigen::VectorXd& x, double sigma, const Eigen::VectorXd& lambda,
+                         Eigen::MatrixXd& hessian) const override;
 
   int numElements() const { return setup_.fixed_elements + setup_.variable_elements; }
   const LeaderProblemSetup& setup() const { return setup_; }
@@ -121,6 +126,7 @@ class LeaderProblem : public NlpProblem {
   int numSamples() const { return num_samples_; }
 
  private:
+  friend struct LeaderHessianSweep;  // the second-order sweep reads the row layout (leader_hessian.cpp)
   void evaluateImpl(const Eigen::VectorXd& x, bool derivatives, NlpEvaluation& out, LeaderTerms* terms,
                     LeaderData& data) const;
   // The constructor's parts: candidate obstacles, the rows' widening, the row layout.

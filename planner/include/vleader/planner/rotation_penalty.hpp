@@ -15,6 +15,10 @@ double rotationPenalty(double alpha, const RotationPenaltyParams& params);
 /// value, `derivative` gets dpen/dα.
 double rotationPenaltySmooth(double alpha, const RotationPenaltyParams& params, double* derivative = nullptr);
 
+/// d²pen/dα² of rotationPenaltySmooth (the leader's exact Hessian). At |α| = α_min the
+/// penalty is C¹, not C²: there the outer branch's value (the one rotationPenaltySmooth takes).
+double rotationPenaltySmoothSecond(double alpha, const RotationPenaltyParams& params);
+
 /// The convex part of rotationPenaltySmooth's curvature: max(0, d²pen/dα²) — b² at α = 0, falling
 /// to 0 at |bα| = 1 (the logarithm is concave beyond), 0 outside (−α_min, α_min).
 double rotationPenaltyConvexCurvature(double alpha, const RotationPenaltyParams& params);

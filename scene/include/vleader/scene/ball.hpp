@@ -13,6 +13,9 @@ class Ball {
 
   /// Exact signed distance: |p - centre| - radius.
   SurfaceDistance signedDistance(const Eigen::Vector3d& p) const;
+  /// d²(signed distance)/dp² at p, `at` = signedDistance(p): (I − n nᵀ)/|p − centre| inside and
+  /// out (0 at the centre, where no direction is the nearest).
+  Eigen::Matrix3d distanceHessian(const Eigen::Vector3d& p, const SurfaceDistance& at) const;
 
  private:
   Eigen::Vector3d center_;

@@ -23,6 +23,9 @@ class OrientedBox {
   /// Exact signed distance: outside, the point clamped to the box in its local frame; inside,
   /// the nearest face.
   SurfaceDistance signedDistance(const Eigen::Vector3d& p) const;
+  /// d²(signed distance)/dp² at p, `at` = signedDistance(p): outside by the clamped axes (a face
+  /// 0, an edge (I − n nᵀ − t tᵀ)/d, a corner (I − n nᵀ)/d); inside 0 (the nearest face's plane).
+  Eigen::Matrix3d distanceHessian(const Eigen::Vector3d& p, const SurfaceDistance& at) const;
 
  private:
   Eigen::Vector3d center_;

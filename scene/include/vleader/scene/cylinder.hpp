@@ -16,6 +16,11 @@ class UprightCylinder {
   /// Exact signed distance, in the axis' (radial, axial) half-plane: outside, the point clamped
   /// to the rectangle [0, r] x [-l/2, l/2]; inside, the nearer of the side and the caps.
   SurfaceDistance signedDistance(const Eigen::Vector3d& p) const;
+  /// d²(signed distance)/dp² at p, `at` = signedDistance(p), by the nearest feature: 0 at a cap
+  /// (and inside, where a cap is the nearer), the radial curvature (I − u uᵀ)/ρ in the horizontal
+  /// plane at the side (inside too), the rim circle's (outsideDistanceHessian) beyond both. On a
+  /// boundary between regions (a kink of the distance) the branch signedDistance took.
+  Eigen::Matrix3d distanceHessian(const Eigen::Vector3d& p, const SurfaceDistance& at) const;
 
  private:
   Eigen::Vector3d center_;

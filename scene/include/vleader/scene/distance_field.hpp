@@ -39,6 +39,11 @@ class DistanceField {
 
   /// Distance to one obstacle (index into obstacles()).
   DistanceResult queryOne(int obstacle, const Eigen::Vector3d& center, double radius = 0.0) const;
+  /// Same, and `hessian` = d² distance / d center² (3 × 3, symmetric; the sphere's radius does not
+  /// change it): the second derivatives of the obstacle terms (the leader's exact Hessian). It
+  /// depends on the nearest feature (each solid's distanceHessian: a face 0, an edge or a vertex
+  /// the curvature of the distance to it, inside the nearest face's 0).
+  DistanceResult queryOne(int obstacle, const Eigen::Vector3d& center, double radius, Eigen::Matrix3d& hessian) const;
 
   const std::vector<Obstacle>& obstacles() const;
   bool empty() const;

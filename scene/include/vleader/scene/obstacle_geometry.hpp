@@ -24,6 +24,8 @@ class ObstacleGeometry {
   explicit ObstacleGeometry(Polytope hull) : solid_(std::move(hull)) {}
 
   SurfaceDistance signedDistance(const Eigen::Vector3d& p) const;
+  /// The signed distance's Hessian at p given its result `at` there (each solid's distanceHessian).
+  Eigen::Matrix3d distanceHessian(const Eigen::Vector3d& p, const SurfaceDistance& at) const;
 
   /// The hull of a convex obstacle; nullptr for the other shapes.
   const Polytope* polytope() const { return std::get_if<Polytope>(&solid_); }

@@ -44,6 +44,14 @@ struct Polytope {
   /// solid lies on one of them). Cost: one pass over the planes, one over the visible triangles.
   SurfaceDistance signedDistance(const Eigen::Vector3d& p) const;
 
+  /// d²(signed distance)/dp² at p, `at` = signedDistance(p) (or any exact nearest point): inside 0
+  /// (the least penetrated plane); outside by the feature the witness lies on, from the face planes
+  /// through it (within kOnFeature): one plane 0, two an edge, three or more a vertex
+  /// (outsideDistanceHessian). A witness within kOnFeature of an edge counts as on it: there the
+  /// distance is C¹ but not C² (the face's 0 meets the edge's curvature), either side is one-sided.
+  static constexpr double kOnFeature = 1e-9;  // [m]
+  Eigen::Matrix3d distanceHessian(const Eigen::Vector3d& p, const SurfaceDistance& at) const;
+
   /// Euclidean distance to the solid (0 inside).
   double distance(const Eigen::Vector3d& p) const;
 
