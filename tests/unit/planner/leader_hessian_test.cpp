@@ -2,15 +2,19 @@
 // σ∇f + Jᵀλ (evaluate with derivatives), with random multipliers, on the shipped scenarios set up
 // the way `vleader plan` does (bench/bench_leader.cpp's corridor) and on the test fixture.
 //
-// Step and tolerance: column k of the reference is (∇L(x + h e_k) − ∇L(x − h e_k))/2h. Its error
-// is h²/6 · ∂³L (truncation) plus ~ε|∇L|/h (round-off). The sharpest terms are the rotation
-// penalty near α = 0 (∂²pen ~ b² = 1e6, ∂³ ~ b³ ≈ 1e9 at |bα| ~ 1) and the soft minima (k = 40:
-// ∂³ ~ k² |∇d|³ ≈ 2e3): with h = 1e-6 the truncation is ≤ 2e-4 against entries of ~1e6 there
-// (relative 2e-10) and ~1e-9 elsewhere, the round-off ~1e-16·1e3/1e-6 = 1e-7. Entries are
-// compared per column relative to the column's largest entry plus 1 (the Hessian's scale there):
-// 1e-5 is then ~100× the expected error and far below any missing term (a dropped term is
-// O(1) relative). The points are the initial guesses moved by a small random step (a point of
-// general position: no control exactly 0, no sample on a feature boundary of a distance).
+// Step and tolerance: column k of the reference is (∇L(x + h e_k) − ∇L(x − h e_k))/2h, h = 1e-6.
+// Its error is h²/6 · ∂³L (truncation) plus δ/h for noise δ in the evaluated gradient.
+//  - Truncation: the sharpest term is the rotation penalty's funnel at α = 0 (scale 1/b = 1e-3 rad,
+//    pen'' = b² − 3b⁴α² + …): relative error (bh)² = 1e-6 on entries of ~1e8, seen exactly so;
+//    elsewhere (soft minima with k = 40, the smooth maximum) below 1e-8 relative.
+//  - Noise: the evaluation's own first derivatives use sincTerms' closed forms above |φ| = 1e-3,
+//    where (φ cos φ − sin φ)/φ² cancels to ε/φ² ≈ 3e-11 relative; a sample with φ = ωτ just
+//    above 1e-3 (rotation_maneuver's element 16) gives 1.4e-5 relative in its (ω, Δt) entries at
+//    h = 1e-6, growing as 1/h (4.5e-5 at h = 3e-7): noise of the reference, not of the Hessian.
+// Entries are compared per column relative to 1 + the column's largest entry (the Hessian's scale
+// there): 5e-5 is 3.5× the worst noise seen and far below a dropped or wrong term (O(1) relative).
+// The points are the initial guesses moved by a small random step (general position: no control
+// exactly 0, no sample on a feature boundary of a distance).
 
 #include <gtest/gtest.h>
 
@@ -31,7 +35,7 @@ namespace vleader {
 namespace {
 
 constexpr double kStep = 1e-6;
-constexpr double kTolerance = 1e-5;
+constexpr double kTolerance = 5e-5;
 
 // A scenario as `vleader plan` sets its leader problem up (bench/bench_leader.cpp's Corridor).
 struct ScenarioProblem {
