@@ -105,6 +105,29 @@ void BM_LeaderEvaluateCorridor(benchmark::State& state) {
 }
 BENCHMARK(BM_LeaderEvaluateCorridor)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
 
+// The exact Hessian of the Lagrangian at the same point (σ = 1, multipliers 0.5 on every row, so
+// every row's second derivatives are computed): one evaluation with derivatives inside, then the
+// second-order sweep; compare with BM_LeaderEvaluateCorridor/1.
+void BM_LeaderHessianCorridor(benchmark::State& state) {
+  const Corridor c;
+  LeaderProblemSetup setup = c.setup;
+  setup.alpha_free.resize(c.initial.size());
+  setup.alpha_fixed.assign(c.initial.size(), 0.0);
+  for (size_t j = 0; j < c.initial.size(); ++j) setup.alpha_free[j] = std::abs(c.initial[j].alpha) > 0.05;
+  const LeaderProblem problem(setup, c.initial);
+  const Eigen::VectorXd x = packElements(c.initial);
+  const Eigen::VectorXd lambda = Eigen::VectorXd::Constant(problem.numConstraints(), 0.5);
+  Eigen::MatrixXd H;
+  for (auto _ : state) {
+    problem.lagrangianHessian(x, 1.0, lambda, H);
+    benchmark::DoNotOptimize(H.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["variables"] = problem.numVariables();
+  state.counters["rows"] = problem.numConstraints();
+}
+BENCHMARK(BM_LeaderHessianCorridor)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -112,9 +112,13 @@ struct LeaderHessianWork {
   std::vector<Eigen::Vector4d> nu;       ///< per element: covector on that start pose
   std::vector<Eigen::Matrix3d> entry_hessian;  ///< per obstacle-row entry: its distance's Hessian
   std::vector<int> row_fill;
-  Eigen::MatrixXd V;                     ///< a row's entries' full gradients (columns)
-  Eigen::VectorXd vbar, weights;
-  Eigen::Matrix<double, 9, Eigen::Dynamic> G, T;
+  std::vector<Mat9> M;                   ///< per element: its local 9 × 9 (the sweep adds the rest)
+  std::vector<Mat9> X;                   ///< per element j > 0: coupling of y_{j−1} (rows) and y_j
+  Eigen::Matrix<double, 9, Eigen::Dynamic> a;  ///< a row's entries' local gradients (columns)
+  std::vector<int> a_element;            ///< per entry: 0 in y_{j−1}, 1 in y_j
+  Eigen::VectorXd vbar, v, weights;
+  Eigen::Matrix<double, 9, Eigen::Dynamic> G, G2, T;
+  Eigen::MatrixXd C;
   double penalty_sum = 0.0;              ///< the smooth maximum's Σ (e^{kp} − 1)
 };
 
@@ -138,7 +142,11 @@ struct LeaderHessianSweep {
   void reset();
   void addPoint(int s, const PointDerivatives& pd, double first, double second);
   void fullGradient(int s, const Vec5& gamma, double* out) const;
-  void coupling(int cols, int count, double factor);
+  Eigen::Matrix<double, 5, 9> localJacobian(int s) const;
+  void addEntry(int q, int j, int s, const Vec5& gamma);
+  void coupling(int j, int count, double factor);
+  void crossBlock(int j);
+  void buildG(int j, Eigen::Matrix<double, 9, Eigen::Dynamic>& G) const;
   void leaderQueries();
   void obstacleRows();
   void followerPenalties(int s);
@@ -161,7 +169,10 @@ void LeaderHessianSweep::reset() {
   w.nu.assign(E, Eigen::Vector4d::Zero());
   w.entry_hessian.resize(p.row_entry_begin_.back());
   w.row_fill.assign(p.num_obstacle_rows_, 0);
+  w.M.assign(E, Mat9::Zero());
+  w.X.assign(E, Mat9::Zero());
   w.G.resize(9, n);
+  w.G2.resize(9, n);
   w.T.resize(9, n);
   w.penalty_sum = 0.0;
   H.setZero(n, n);
@@ -185,17 +196,49 @@ void LeaderHessianSweep::fullGradient(int s, const Vec5& gamma, double* out) con
   for (int i = 0; i <= j; ++i) out[kElementVars * i + kAlpha] += gamma[4];
 }
 
+// Sample s's ζ_s = Λ_s · y_e to first order, e its element, y_e = (P_e, v_t, v_n, ω, Δt, A_e):
+// propagate's Jacobian at the sample (its τ column times the sample's fraction of Δt), A_e itself.
+Eigen::Matrix<double, 5, 9> LeaderHessianSweep::localJacobian(int s) const {
+  Eigen::Matrix<double, 5, 9> L = Eigen::Matrix<double, 5, 9>::Zero();
+  L.topLeftCorner<4, 8>() = Eigen::Map<const Eigen::Matrix<double, 4, 8>>(d.chain.jpOf(s));
+  L.col(7) *= s == 0 ? 0.0 : d.chain.fractionOf(s);
+  L(4, 8) = 1.0;
+  return L;
+}
+
+// Entry q of a row of element j: its local gradient Λ_sᵀγ in y_e, e = element of sample s ∈ {j − 1, j}
+// (s < 0: the start of element j after its migration, whose position is y_j's first three).
+void LeaderHessianSweep::addEntry(int q, int j, int s, const Vec5& gamma) {
+  if (w.a.cols() <= q) w.a.conservativeResize(9, 2 * q + 8);
+  if (static_cast<int>(w.a_element.size()) <= q) w.a_element.resize(2 * q + 8);
+  if (s < 0) {
+    w.a.col(q).setZero();
+    w.a.col(q).head<3>() = gamma.head<3>();
+    w.a_element[q] = 1;
+    return;
+  }
+  w.a.col(q).noalias() = localJacobian(s).transpose() * gamma;
+  w.a_element[q] = p.elementOfSample(s) - j + 1;
+}
+
 // A soft minimum's coupling (thesis 4.4): S = −(1/k) ln Σ e^{−k d_q} has ∇²S = Σ w_q ∇²d_q
 // − k Σ w_q v_q v_qᵀ + k v̄ v̄ᵀ (w_q normalised, v_q = ∇d_q, v̄ = ∇S). The first sum is pose-level
-// (addPoint); this adds factor · (the rest) from w.V's first `count` columns and w.weights.
-void LeaderHessianSweep::coupling(int cols, int count, double factor) {
-  auto lower = H.topLeftCorner(cols, cols).selfadjointView<Eigen::Lower>();
-  w.vbar.setZero(cols);
+// (addPoint). The rest, times `factor`, in local coordinates: v_q = G_eᵀ a_q, so it is
+// −k (Σ w a aᵀ − ā āᵀ) over (y_{j−1}, y_j), split into M_{j−1}, M_j and the cross block X_j.
+void LeaderHessianSweep::coupling(int j, int count, double factor) {
+  Eigen::Matrix<double, 18, 1> abar = Eigen::Matrix<double, 18, 1>::Zero();
+  Eigen::Matrix<double, 18, 18> C = Eigen::Matrix<double, 18, 18>::Zero();
   for (int q = 0; q < count; ++q) {
-    lower.rankUpdate(w.V.col(q).head(cols), -kSoftMinK * factor * w.weights[q]);
-    w.vbar += w.weights[q] * w.V.col(q).head(cols);
+    const int o = 9 * w.a_element[q];
+    C.block<9, 9>(o, o).noalias() += w.weights[q] * w.a.col(q) * w.a.col(q).transpose();
+    abar.segment<9>(o) += w.weights[q] * w.a.col(q);
   }
-  lower.rankUpdate(w.vbar, kSoftMinK * factor);
+  C.noalias() -= abar * abar.transpose();
+  C *= -kSoftMinK * factor;
+  w.M[j] += C.bottomRightCorner<9, 9>();
+  if (j == 0) return;  // element 0's entries are all in y_0
+  w.M[j - 1] += C.topLeftCorner<9, 9>();
+  w.X[j] += C.topRightCorner<9, 9>();
 }
 
 // The leader's samples as queryLeaderSample walks them (leader_problem.cpp), each query again with
@@ -276,8 +319,8 @@ void LeaderHessianSweep::penaltyTerm() {
   if (scale == 0.0 || w.penalty_sum == 0.0) return;
   const int n = p.numVariables();
   w.vbar.setZero(n);
-  w.V.resize(n, std::max<Eigen::Index>(w.V.cols(), 1));
-  double* v = w.V.col(0).data();
+  w.v.resize(n);
+  double* v = w.v.data();
   for (int s = 0; s < p.num_samples_; ++s) {
     if (w.gpen[s].isZero(0.0)) continue;
     w.Hs[s] += scale * w.Hpen[s];
@@ -297,33 +340,27 @@ void LeaderHessianSweep::obstacleRows() {
   for (int j = 0; j < p.numElements(); ++j)
     for (size_t ec = 0; ec < p.element_candidates_[j].size(); ++ec, ++r) {
       const double lr = lam[r];
-      const int count = d.row_count[r], cols = kElementVars * (j + 1);
+      const int count = d.row_count[r];
       if (lr == 0.0 || count == 0) continue;
       const LeaderData::SoftMinEntry* en = d.entries.data() + p.row_entry_begin_[r];
       double sum = 0.0;  // the evaluation's soft-min Σ (no cap: its term is e^{−∞} = 0)
       for (int q = 0; q < count; ++q) sum += en[q].weight;
-      w.V.resize(p.numVariables(), std::max<Eigen::Index>(w.V.cols(), count));
       w.weights.resize(std::max<Eigen::Index>(w.weights.size(), count));
       for (int q = 0; q < count; ++q) {
         const double wq = en[q].weight / sum;
         w.weights[q] = wq;
         const Eigen::Matrix3d& Hd = w.entry_hessian[p.row_entry_begin_[r] + q];
-        double* v = w.V.col(q).data();
-        if (en[q].sample < 0) {  // element j's start after its migration: Jpost(j)
-          w.HQ[j] += lr * wq * Hd;
-          w.nu[j].head<3>() += lr * wq * en[q].gradient;
-          std::fill(v, v + cols, 0.0);
-          const double u[4] = {en[q].gradient[0], en[q].gradient[1], en[q].gradient[2], 0.0};
-          p.applyPost(d, j, u, v);
-          continue;
-        }
-        addPoint(en[q].sample, leaderPoint(en[q].gradient, Hd), lr * wq, 0.0);
         Vec5 g = Vec5::Zero();
         g.head<3>() = en[q].gradient;
-        fullGradient(en[q].sample, g, v);
-        std::fill(v + kElementVars * (p.elementOfSample(en[q].sample) + 1), v + cols, 0.0);
+        addEntry(q, j, en[q].sample, g);
+        if (en[q].sample < 0) {  // element j's start after its migration: y_j's position
+          w.HQ[j] += lr * wq * Hd;
+          w.nu[j].head<3>() += lr * wq * en[q].gradient;
+        } else {
+          addPoint(en[q].sample, leaderPoint(en[q].gradient, Hd), lr * wq, 0.0);
+        }
       }
-      coupling(cols, count, lr);
+      coupling(j, count, lr);
     }
 }
 
@@ -338,7 +375,7 @@ void LeaderHessianSweep::formationRows() {
   for (int r = 0; r < p.num_formation_rows_; ++r) {
     const double lr = lam[first + r];
     const auto& en = d.formation_entries[r];
-    const int j = r / F, cols = kElementVars * (j + 1), count = static_cast<int>(en.size());
+    const int j = r / F, count = static_cast<int>(en.size());
     if (lr == 0.0 || count == 0) continue;
     double dmin = cap;
     for (const auto& e : en) dmin = std::min(dmin, e.distance);
@@ -346,7 +383,6 @@ void LeaderHessianSweep::formationRows() {
     for (const auto& e : en) sum += e.weight;
     const CurvilinearOffset& o = st.formation.offsets[r % F];
     const Eigen::Vector2d ev = Eigen::Vector2d(-o.p, o.q) - c;
-    w.V.resize(p.numVariables(), std::max<Eigen::Index>(w.V.cols(), count));
     w.weights.resize(std::max<Eigen::Index>(w.weights.size(), count));
     for (int q = 0; q < count; ++q) {
       const Pose& P = d.chain.poses[en[q].sample];
@@ -358,9 +394,9 @@ void LeaderHessianSweep::formationRows() {
       const PointDerivatives pd = followerPoint(fr.gradient, Hd, th, A, ev, c);
       w.weights[q] = en[q].weight / sum;
       addPoint(en[q].sample, pd, lr * w.weights[q], 0.0);
-      fullGradient(en[q].sample, pd.gamma, w.V.col(q).data());
+      addEntry(q, j, en[q].sample, pd.gamma);
     }
-    coupling(cols, count, lr);
+    coupling(j, count, lr);
   }
 }
 
@@ -382,18 +418,15 @@ void LeaderHessianSweep::positionRows() {
 // (τ = Δt·k/K: the Δt row and column scale by k/K), then H += G_jᵀ M_j G_j and the migration.
 void LeaderHessianSweep::sweepElement(int j) {
   const int K = p.setup_.settings.samples_per_element;
-  Mat9 M = Mat9::Zero();
-  M.topLeftCorner<3, 3>() = w.HQ[j];
+  Mat9 M = w.M[j];
+  M.topLeftCorner<3, 3>() += w.HQ[j];
   Eigen::Vector4d cQ = w.nu[j];
   Eigen::Matrix<double, 5, 9> L;
   for (int s = (j == 0 ? 0 : j * K + 1); s <= (j + 1) * K; ++s) {
     const bool start = s == 0;
     const double f = start ? 0.0 : d.chain.fractionOf(s);
     const Eigen::Map<const Eigen::Matrix<double, 4, 8>> jp(d.chain.jpOf(s));
-    L.setZero();
-    L.topLeftCorner<4, 8>() = jp;
-    L.col(7) *= f;
-    L(4, 8) = 1.0;
+    L = localJacobian(s);
     M.noalias() += L.transpose() * w.Hs[s] * L;
     cQ.noalias() += jp.leftCols<4>().transpose() * w.mu[s];
     if (start || w.mu[s].isZero(0.0)) continue;
@@ -406,14 +439,32 @@ void LeaderHessianSweep::sweepElement(int j) {
     M.topLeftCorner<8, 8>() += Hl;
   }
   const int cols = kElementVars * (j + 1);
-  w.G.leftCols(cols).setZero();
-  w.G.topLeftCorner(4, kElementVars * j + 1) =
-      Eigen::Map<const Eigen::MatrixXd>(d.chain.postOf(j), 4, kElementVars * j + 1);
-  for (int v = 0; v < 4; ++v) w.G(4 + v, kElementVars * j + 1 + v) = 1.0;
-  for (int i = 0; i <= j; ++i) w.G(8, kElementVars * i + kAlpha) = 1.0;
+  buildG(j, w.G);
   w.T.leftCols(cols).noalias() = M * w.G.leftCols(cols);
   H.topLeftCorner(cols, cols).noalias() += w.G.leftCols(cols).transpose() * w.T.leftCols(cols);
+  if (j > 0 && !w.X[j].isZero(0.0)) crossBlock(j);
   migrationStep(j, cQ);
+}
+
+// G_j = ∂y_j/∂x (9 × 5(j + 1)): Jpost(j), the selectors of (v_t, v_n, ω, Δt)_j, A_j's α_0..α_j.
+void LeaderHessianSweep::buildG(int j, Eigen::Matrix<double, 9, Eigen::Dynamic>& G) const {
+  const int cols = kElementVars * (j + 1);
+  G.leftCols(cols).setZero();
+  G.topLeftCorner(4, kElementVars * j + 1) =
+      Eigen::Map<const Eigen::MatrixXd>(d.chain.postOf(j), 4, kElementVars * j + 1);
+  for (int v = 0; v < 4; ++v) G(4 + v, kElementVars * j + 1 + v) = 1.0;
+  for (int i = 0; i <= j; ++i) G(8, kElementVars * i + kAlpha) = 1.0;
+}
+
+// The soft minima's coupling of y_{j−1} and y_j (rows whose entries straddle the element
+// boundary): H += G_{j−1}ᵀ X_j G_j and its transpose (w.G holds G_j).
+void LeaderHessianSweep::crossBlock(int j) {
+  const int cols = kElementVars * (j + 1), prev = kElementVars * j;
+  buildG(j - 1, w.G2);
+  w.T.leftCols(cols).noalias() = w.X[j] * w.G.leftCols(cols);
+  w.C.noalias() = w.G2.leftCols(prev).transpose() * w.T.leftCols(cols);
+  H.topLeftCorner(prev, cols) += w.C;
+  H.topLeftCorner(cols, prev) += w.C.transpose();
 }
 
 // P_j = migrate(end of j − 1, α_j) (thesis 5.2.2): the covector cQ on P_j gives the migration's
