@@ -134,10 +134,28 @@ void checkGroups(const LeaderProblem& p, const Eigen::VectorXd& x, unsigned seed
   EXPECT_LT(hessianError(p, x, 0.7, all, &where), kTolerance) << "the whole Lagrangian: " << where;
 }
 
-void checkScenario(const std::string& file, unsigned seed) {
+// What a scenario's test point must exercise, or the comparison would not test those parts.
+struct Expect {
+  bool obstacle_rows = true, formation_rows = false, volume_rows = false, maneuvers = false;
+};
+
+// `margin`: the candidate margin of the rows (LeaderProblem's; the planner's is 1 m). The office's
+// initial path keeps more than that from every wall, so its test widens it: its rows then see the
+// imported hulls' faces, edges and corners.
+void checkScenario(const std::string& file, unsigned seed, Expect expect, double margin = 1.0) {
   const ScenarioProblem sp(file);
-  const LeaderProblem p(sp.setup, sp.initial);
-  checkGroups(p, generalPoint(p, packElements(sp.initial), seed), seed);
+  const LeaderProblem p(sp.setup, sp.initial, margin);
+  const Eigen::VectorXd x = generalPoint(p, packElements(sp.initial), seed);
+  EXPECT_GT(p.terms(x).obstacle, 0.0) << file << ": the obstacle term must be active";
+  if (expect.obstacle_rows) EXPECT_GT(p.numObstacleConstraints(), 0) << file;
+  if (expect.formation_rows) EXPECT_GT(p.numFormationConstraints(), 0) << file;
+  if (expect.volume_rows) EXPECT_GT(p.numVolumeConstraints(), 0) << file;
+  if (expect.maneuvers) {
+    int maneuvers = 0;
+    for (int j = 0; j < p.numElements(); ++j) maneuvers += std::abs(x[kElementVars * j + kAlpha]) > 0.05;
+    EXPECT_GT(maneuvers, 0) << file;
+  }
+  checkGroups(p, x, seed);
 }
 
 TEST(LeaderHessian, FixtureWithManeuversAndFormationRows) {
@@ -147,11 +165,11 @@ TEST(LeaderHessian, FixtureWithManeuversAndFormationRows) {
   checkGroups(p, test::someX(), 3);
 }
 
-TEST(LeaderHessian, Corridor) { checkScenario("corridor.yaml", 1); }
-TEST(LeaderHessian, RotationManeuver) { checkScenario("rotation_maneuver.yaml", 2); }
-TEST(LeaderHessian, LargeFormationRows) { checkScenario("large_formation.yaml", 4); }
-TEST(LeaderHessian, OfficeHulls) { checkScenario("office.yaml", 5); }
-TEST(LeaderHessian, OfficeDoorFlightVolume) { checkScenario("office_door.yaml", 6); }
+TEST(LeaderHessian, Corridor) { checkScenario("corridor.yaml", 1, {}); }
+TEST(LeaderHessian, RotationManeuver) { checkScenario("rotation_maneuver.yaml", 2, {true, true, false, true}); }
+TEST(LeaderHessian, LargeFormationRows) { checkScenario("large_formation.yaml", 4, {true, true, false, true}); }
+TEST(LeaderHessian, OfficeHulls) { checkScenario("office.yaml", 5, {}, 3.0); }
+TEST(LeaderHessian, OfficeDoorFlightVolume) { checkScenario("office_door.yaml", 6, {true, false, true, false}); }
 
 }  // namespace
 }  // namespace vleader
