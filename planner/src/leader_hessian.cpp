@@ -14,9 +14,10 @@
 //     propagate(P_j, u_j, τ = Δt·k/K) (thesis 4.3), whose second derivatives go into M_j
 //     (kinematics_hessian.hpp), and P_j = migrate(end of j − 1, α_j), whose second derivatives in
 //     (yaw, α_j) are added directly while the covector on P_j moves on to the end of element j − 1;
-//  3. couplings across samples: the soft minimum of a row (thesis 4.4) and the smooth maximum of
-//     the obstacle penalties give rank-one terms in the entries' full gradients (−k Σ w v vᵀ +
-//     k v̄ v̄ᵀ, −k ∇M ∇Mᵀ).
+//  3. couplings across samples: the soft minimum of a row (thesis 4.4) gives −k Σ w v vᵀ + k v̄ v̄ᵀ
+//     in its entries' gradients v = G_eᵀ a, kept in local coordinates (into M_{j−1}, M_j and a
+//     cross block of the two elements a row's entries span); the smooth maximum of the obstacle
+//     penalties gives −k ∇M ∇Mᵀ, one rank-one update over x.
 // The element-wise terms (curvature, length, time with the hover, rotation penalty, smoothness)
 // and the acceleration rows' s(α) are second derivatives in the element variables themselves.
 //
