@@ -65,23 +65,31 @@ PointDerivatives leaderPoint(const Eigen::Vector3d& g, const Eigen::Matrix3d& Hd
   return p;
 }
 
-// A follower's desired position D = P + R(θ − A)e + R(θ)c + r ẑ (thesis 5.2.3), e = (−p, q) − c:
-// B = ∂D/∂ζ, Γ = Bᵀ H_d B + Σ_a g_a ∇²D_a with R'' = −R.
-PointDerivatives followerPoint(const Eigen::Vector3d& g, const Eigen::Matrix3d& Hd, double th, double A,
-                               const Eigen::Vector2d& e, const Eigen::Vector2d& c) {
+// A follower's desired position D = P + R(θ − A)e + R(θ)c + r ẑ (thesis 5.2.3), e = (−p, q) − c,
+// at one sample: B = ∂D/∂ζ and the vectors of its second derivatives (R'' = −R), the same for every
+// obstacle the follower's position is measured against.
+struct FollowerMap {
+  FollowerMap(double th, double A, const Eigen::Vector2d& e, const Eigen::Vector2d& c) {
+    B.topLeftCorner<3, 3>().setIdentity();
+    rel = rot2(th - A) * e;
+    cen = rot2(th) * c;
+    B.block<2, 1>(0, 3) = drot2(th - A) * e + drot2(th) * c;
+    B.block<2, 1>(0, 4) = -drot2(th - A) * e;
+  }
   Eigen::Matrix<double, 3, 5> B = Eigen::Matrix<double, 3, 5>::Zero();
-  B.topLeftCorner<3, 3>().setIdentity();
-  const Eigen::Vector2d rel = rot2(th - A) * e, cen = rot2(th) * c;
-  B.block<2, 1>(0, 3) = drot2(th - A) * e + drot2(th) * c;
-  B.block<2, 1>(0, 4) = -drot2(th - A) * e;
+  Eigen::Vector2d rel, cen;  ///< R(θ − A)e, R(θ)c
+};
+
+// The clearance at a follower's position: γ = Bᵀg, Γ = Bᵀ H_d B + Σ_a g_a ∇²D_a.
+PointDerivatives followerPoint(const Eigen::Vector3d& g, const Eigen::Matrix3d& Hd, const FollowerMap& m) {
   PointDerivatives p;
-  p.gamma = B.transpose() * g;
-  p.Gamma = B.transpose() * Hd * B;
+  p.gamma.noalias() = m.B.transpose() * g;
+  p.Gamma.noalias() = m.B.transpose() * (Hd * m.B);
   const Eigen::Vector2d g2 = g.head<2>();
-  p.Gamma(3, 3) += g2.dot(-rel - cen);
-  p.Gamma(3, 4) += g2.dot(rel);
-  p.Gamma(4, 3) += g2.dot(rel);
-  p.Gamma(4, 4) += g2.dot(-rel);
+  p.Gamma(3, 3) += g2.dot(-m.rel - m.cen);
+  p.Gamma(3, 4) += g2.dot(m.rel);
+  p.Gamma(4, 3) += g2.dot(m.rel);
+  p.Gamma(4, 4) += g2.dot(-m.rel);
   return p;
 }
 
@@ -174,6 +182,7 @@ void LeaderHessianSweep::reset() {
   w.X.assign(E, Mat9::Zero());
   w.G.resize(9, n);
   w.G2.resize(9, n);
+  w.C.resize(n, n);
   w.T.resize(9, n);
   w.penalty_sum = 0.0;
   H.setZero(n, n);
@@ -296,6 +305,7 @@ void LeaderHessianSweep::followerPenalties(int s) {
     Eigen::Vector3d Dp;
     Dp.head<2>() = P.position.head<2>() + rot2(th - A) * e + rot2(th) * c;
     Dp.z() = P.position.z() + o.r;
+    const FollowerMap map(th, A, e, c);
     for (int oi : p.follower_candidates_[s]) {
       const Eigen::Vector3d out = (p.box_min_[oi] - Dp).cwiseMax(Dp - p.box_max_[oi]).cwiseMax(0.0);
       if (out.squaredNorm() >= reach2) continue;
@@ -306,7 +316,7 @@ void LeaderHessianSweep::followerPenalties(int s) {
       if (pen <= 0.0) continue;
       const double ek = std::exp(k * pen), d2p = penaltySecond(fr.distance, D, st.safety_distance);
       w.penalty_sum += ek - 1.0;
-      const PointDerivatives pd = followerPoint(fr.gradient, Hd, th, A, e, c);
+      const PointDerivatives pd = followerPoint(fr.gradient, Hd, map);
       w.Hpen[s] += ek * ((k * dp * dp + d2p) * pd.gamma * pd.gamma.transpose() + dp * pd.Gamma);
       w.gpen[s] += ek * dp * pd.gamma;
     }
@@ -392,7 +402,7 @@ void LeaderHessianSweep::formationRows() {
       Dp.head<2>() = P.position.head<2>() + rot2(th - A) * ev + rot2(th) * c;
       Dp.z() = P.position.z() + o.r;
       const DistanceResult fr = st.field->queryOne(en[q].obstacle, Dp, st.robot_radius, Hd);
-      const PointDerivatives pd = followerPoint(fr.gradient, Hd, th, A, ev, c);
+      const PointDerivatives pd = followerPoint(fr.gradient, Hd, FollowerMap(th, A, ev, c));
       w.weights[q] = en[q].weight / sum;
       addPoint(en[q].sample, pd, lr * w.weights[q], 0.0);
       addEntry(q, j, en[q].sample, pd.gamma);
@@ -463,9 +473,10 @@ void LeaderHessianSweep::crossBlock(int j) {
   const int cols = kElementVars * (j + 1), prev = kElementVars * j;
   buildG(j - 1, w.G2);
   w.T.leftCols(cols).noalias() = w.X[j] * w.G.leftCols(cols);
-  w.C.noalias() = w.G2.leftCols(prev).transpose() * w.T.leftCols(cols);
-  H.topLeftCorner(prev, cols) += w.C;
-  H.topLeftCorner(cols, prev) += w.C.transpose();
+  auto Z = w.C.topLeftCorner(prev, cols);  // a block of a buffer sized once: no allocation
+  Z.noalias() = w.G2.leftCols(prev).transpose() * w.T.leftCols(cols);
+  H.topLeftCorner(prev, cols) += Z;
+  H.topLeftCorner(cols, prev) += Z.transpose();
 }
 
 // P_j = migrate(end of j − 1, α_j) (thesis 5.2.2): the covector cQ on P_j gives the migration's
