@@ -597,11 +597,14 @@ SolveSummary ActiveSetSqp::finish(SolveStatus status, const char* stopped_by, in
   s.iterations = iterations;
   // A KKT stop returns the point it measured; otherwise the best feasible point wins.
   s.x = usable(status) ? cur_.x : best_.choose(p_, cur_.x);
+  // The current iterate's evaluation serves when the result is that point (a KKT stop always).
   NlpEvaluation fin;
-  p_.evaluate(s.x, false, fin);
-  s.evaluations = evaluations_ + 1;
-  s.cost = fin.f;
-  s.max_violation = maxViolation(p_, s.x, fin);
+  const bool at_current = s.x == cur_.x;
+  if (!at_current) p_.evaluate(s.x, false, fin);
+  const NlpEvaluation& at = at_current ? cur_.e : fin;
+  s.evaluations = evaluations_ + (at_current ? 0 : 1);
+  s.cost = at.f;
+  s.max_violation = maxViolation(p_, s.x, at);
   if (usable(s.status) && s.max_violation > 10 * best_.tolerance) s.status = SolveStatus::Infeasible;
   s.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0_).count();
   s.message = std::string("active-set sqp: ") + toString(s.status) + " (" + stopped_by + ") after " +
