@@ -83,15 +83,20 @@ void BM_LeaderMpcStepCorridor(benchmark::State& state) {
 }
 BENCHMARK(BM_LeaderMpcStepCorridor)->Unit(benchmark::kMillisecond)->Iterations(1);
 
-// One evaluation of the corridor problem at the initial trajectory. Arg: 1 with derivatives.
-void BM_LeaderEvaluateCorridor(benchmark::State& state) {
-  const Corridor c;
+// The corridor's setup with α free / fixed from the guess, as LeaderPlanner::solve sets them
+// (0.05 rad threshold): the problem the evaluation and Hessian benchmarks measure.
+LeaderProblemSetup alphaFromGuess(const Corridor& c) {
   LeaderProblemSetup setup = c.setup;
-  // α free / fixed from the guess, as LeaderPlanner::solve sets them (0.05 rad threshold).
   setup.alpha_free.resize(c.initial.size());
   setup.alpha_fixed.assign(c.initial.size(), 0.0);
   for (size_t j = 0; j < c.initial.size(); ++j) setup.alpha_free[j] = std::abs(c.initial[j].alpha) > 0.05;
-  const LeaderProblem problem(setup, c.initial);
+  return setup;
+}
+
+// One evaluation of the corridor problem at the initial trajectory. Arg: 1 with derivatives.
+void BM_LeaderEvaluateCorridor(benchmark::State& state) {
+  const Corridor c;
+  const LeaderProblem problem(alphaFromGuess(c), c.initial);
   const Eigen::VectorXd x = packElements(c.initial);
   const bool derivatives = state.range(0) != 0;
   NlpEvaluation eval;
@@ -110,11 +115,7 @@ BENCHMARK(BM_LeaderEvaluateCorridor)->Arg(1)->Arg(0)->Unit(benchmark::kMicroseco
 // second-order sweep; compare with BM_LeaderEvaluateCorridor/1.
 void BM_LeaderHessianCorridor(benchmark::State& state) {
   const Corridor c;
-  LeaderProblemSetup setup = c.setup;
-  setup.alpha_free.resize(c.initial.size());
-  setup.alpha_fixed.assign(c.initial.size(), 0.0);
-  for (size_t j = 0; j < c.initial.size(); ++j) setup.alpha_free[j] = std::abs(c.initial[j].alpha) > 0.05;
-  const LeaderProblem problem(setup, c.initial);
+  const LeaderProblem problem(alphaFromGuess(c), c.initial);
   const Eigen::VectorXd x = packElements(c.initial);
   const Eigen::VectorXd lambda = Eigen::VectorXd::Constant(problem.numConstraints(), 0.5);
   Eigen::MatrixXd H;
