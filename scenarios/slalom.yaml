@@ -1,12 +1,19 @@
 name: slalom
-description: "Thesis 6.4 (table 4): weaving between three pillars, then a sharp 90° turn between a wall and a block, flown as a rotation maneuver"
+description: "Thesis 6.4 (table 4): weaving between three pillars, then a 90° turn between a wall and a block, where the SQP keeps the initial trajectory's maneuver"
 
 # Pillars 0.5 m square alternate 0.5 m either side of y = 0, so flying straight leaves too little
 # room; the waypoints pass each pillar 1.2 m from its centre. After the last pillar the course
-# turns north 1.3 m before a wall, with a block on the inside of the turn (from y = 1.8): the
-# formation cannot swing wide, and the optimiser keeps the initial trajectory's maneuver there
-# (thesis 6.4: "a highly curved trajectory combined with the rotation maneuver"). The start yaw
-# points along the first leg, so the initial trajectory has no maneuver at rest.
+# turns north between a wall and a block on the inside of the turn (from y = 1.8). The initial
+# trajectory flies its corners as maneuvers; the SQP removes those of the weave and keeps a 61°
+# one after the last pillar (thesis 6.4: "a highly curved trajectory combined with the rotation
+# maneuver"). That maneuver is a local minimum around the guess, not what the course demands: a
+# plan that flies the turn as a curve is feasible and cheaper (Ipopt from this guess: 3793.4
+# against the SQP's 4403.4; `planner.try_arc_for_maneuver: true` gives the SQP the same), and it
+# flies (`vleader run --solver ipopt`: success). Narrower corners do not change that: wherever the
+# leader's migration circle fits, a curve pivoting just behind the leader fits too and costs less
+# than the maneuver's penalty and hover (docs/thesis-experiments.md, "Maneuvers and curves
+# measured"). The start yaw points along the first leg, so the initial trajectory has no
+# maneuver at rest.
 map:
   obstacles:
     - {name: pillar_1, type: box, center: [2.5, 0.5, 1.5], size: [0.5, 0.5, 3.0]}

@@ -368,8 +368,10 @@ TEST(ScenarioFlight, SlalomFliesAHighlyCurvedPathWithAManeuver) {
   EXPECT_TRUE(m["reached_goal"].get<bool>());
   EXPECT_GE(m["min_obstacle_distance"].get<double>(), 0.2);
   EXPECT_GE(m["min_inter_robot_distance"].get<double>(), 0.3);
-  // Thesis 6.4: the maneuver is where the course is constrained, at the final turn between the
-  // wall and the block (past the last pillar, x > 8), never a heading correction at rest.
+  // Thesis 6.4 combines the curved path with a maneuver. Ours is the initial trajectory's, kept by
+  // the SQP after the last pillar (x > 8): a local minimum, not a demand of the course (a curve is
+  // cheaper: SlalomsTurnAsACurveIsTheCheaperPlan). What is asserted is what a user sees: a real
+  // maneuver (|α| ≥ α_min), never a heading correction at rest or in the weave.
   const auto flown = flownManeuvers(dir);
   ASSERT_GE(flown.size(), 1u);
   for (const auto& f : flown) {
@@ -377,8 +379,36 @@ TEST(ScenarioFlight, SlalomFliesAHighlyCurvedPathWithAManeuver) {
     EXPECT_GE(std::abs(f.alpha), kAlphaMin) << f.t;
   }
   // Thesis 6.4: highly curved. The net heading change start → goal is ~1.6 rad; weaving round the
-  // three pillars adds more (2.33 rad measured), a straight-through path would add none.
+  // three pillars adds more (2.31 rad measured), a straight-through path would add none.
   EXPECT_GT(m["curvature"].get<double>(), 2.0);
+}
+
+TEST(ScenarioFlight, SlalomsTurnAsACurveIsTheCheaperPlan) {
+  // The maneuver the slalom's SQP keeps is a local minimum: with planner.try_arc_for_maneuver the
+  // global plan re-solves it as an arc and keeps the arc, feasible and cheaper (3793.4 against
+  // 4403.4, docs/thesis-experiments.md "Maneuvers and curves measured"; Ipopt from the shipped
+  // guess ends on the same plan). If this fails because the arc no longer wins, the course has
+  // become one where the maneuver is real: update that section and this test.
+  const std::string kept = outDir("plan_slalom");
+  std::string out;
+  ASSERT_EQ(runVleader("plan " + scenario("slalom") + " -o " + kept + " --no-figures", &out), 0) << out;
+  std::ifstream in(scenario("slalom"));
+  std::ostringstream arcs;
+  for (std::string line; std::getline(in, line);) {
+    arcs << line << "\n";
+    if (line == "planner:") arcs << "  try_arc_for_maneuver: true\n";
+  }
+  const std::string tried = outDir("plan_slalom_arc");
+  std::ofstream(tried + ".yaml") << arcs.str();
+  ASSERT_EQ(runVleader("plan " + tried + ".yaml -o " + tried + " --no-figures", &out), 0) << out;
+  const auto a = readJson(kept + "/metrics.json"), b = readJson(tried + "/metrics.json");
+  EXPECT_GE(a["rotation_maneuvers"].get<int>(), 1);
+  EXPECT_EQ(b["rotation_maneuvers"].get<int>(), 0);
+  EXPECT_TRUE(b["feasible"].get<bool>());
+  EXPECT_GE(b["min_obstacle_distance"].get<double>(), 0.2);
+  // 14 % cheaper measured; 5 % leaves room for round-off and solver changes while still saying
+  // the curve wins by far more than a tie.
+  EXPECT_LT(b["objective"]["total"].get<double>(), 0.95 * a["objective"]["total"].get<double>());
 }
 
 TEST(ScenarioFlight, LargeFormationKeepsOneOfTwoManeuversAndAllTenFollowersSeparated) {
