@@ -304,7 +304,9 @@ bool ActiveSetSqp::solveSubproblem(DenseQpResult& r, double& sigma) {
   const int nf = static_cast<int>(free_.size());
   qp_.H = model();
   qp_.g = cur_.gf;
-  qp_.C = cur_.J;
+  // The QP borrows the Jacobian for its solve instead of copying it (m × n: 216 × 85 doubles,
+  // ~150 kB, on the corridor).
+  qp_.C.swap(cur_.J);
   qp_.c_l.resize(m_);
   qp_.c_u.resize(m_);
   for (int i = 0; i < m_; ++i) {
@@ -334,6 +336,7 @@ bool ActiveSetSqp::solveSubproblem(DenseQpResult& r, double& sigma) {
     }
   sigma = 0.0;
   r = solveDenseQp(qp_);
+  qp_.C.swap(cur_.J);
   if (r.status == DenseQpStatus::Optimal || r.status == DenseQpStatus::NotConvex) return true;
   const double price = 1e3 * std::max(1.0, cur_.gf.lpNorm<Eigen::Infinity>());
   DenseQp el;
