@@ -10,20 +10,41 @@
 namespace vleader {
 
 namespace {
-constexpr double kRegularisation = 1e-12;  // AAᵀ is only semidefinite (dependent active rows)
+constexpr double kRegularisation = 1e-12;  // AAᵀ is only semidefinite (dependent rows)
 
-// One active constraint: its gradient and the sign its multiplier must have (+1: λ ≥ 0 at a lower
-// bound, −1: λ ≤ 0 at an upper bound, 0: an equality, free).
-struct Active {
+// One row or bound that may carry a multiplier: its gradient, the sign the multiplier must have
+// (+1: λ ≥ 0 at a lower bound, −1: λ ≤ 0 at an upper bound, 0: an equality, free) and its slack
+// (how far the point is inside that bound; 0 for an equality).
+struct Candidate {
   Eigen::VectorXd gradient;
   int sign;
+  double slack;
 };
 
-int activeSign(double v, double lo, double hi, double tol) {
-  const bool at_lo = std::abs(lo) < kBoundInfinity && v - lo <= tol * std::max(1.0, std::abs(lo));
-  const bool at_hi = std::abs(hi) < kBoundInfinity && hi - v <= tol * std::max(1.0, std::abs(hi));
-  if (at_lo && at_hi) return 0;
-  return at_lo ? 1 : (at_hi ? -1 : 2);  // 2: inactive
+// The bounds of one row (value v, gradient ‖·‖∞ `size`) that may carry a multiplier. A bound
+// within `active` (· max(1, |bound|)) always may; one further away only when a multiplier that
+// keeps |λ| · slack within the complementarity limit could still move the scaled stationarity
+// residual by its limit: |λ| ≤ kComplementarityLimit · C / slack and
+// |λ| · size / S ≥ kStationarityLimit, i.e. slack ≤ reach · size with
+// reach = (kComplementarityLimit / kStationarityLimit) · C / S (C, S: the scales of
+// complementarity and stationarity). Leaving out the others only makes the check stricter: their
+// multipliers are 0.
+void addCandidates(double v, double lo, double hi, const Eigen::VectorXd& gradient, double active, double reach,
+                   std::vector<Candidate>& out) {
+  const bool has_lo = std::abs(lo) < kBoundInfinity, has_hi = std::abs(hi) < kBoundInfinity;
+  if (has_lo && has_hi && lo == hi) {
+    out.push_back({gradient, 0, 0.0});
+    return;
+  }
+  const double size = gradient.lpNorm<Eigen::Infinity>();
+  if (has_lo) {
+    const double slack = std::max(0.0, v - lo);
+    if (slack <= active * std::max(1.0, std::abs(lo)) || slack <= reach * size) out.push_back({gradient, 1, slack});
+  }
+  if (has_hi) {
+    const double slack = std::max(0.0, hi - v);
+    if (slack <= active * std::max(1.0, std::abs(hi)) || slack <= reach * size) out.push_back({gradient, -1, slack});
+  }
 }
 
 }  // namespace
@@ -36,24 +57,29 @@ KktResidual estimateKkt(const NlpProblem& problem, const Eigen::VectorXd& x, dou
   problem.evaluate(x, true, e);
   const Eigen::MatrixXd J = denseJacobian(problem, e);
   KktResidual r;
-  r.feasibility = maxViolation(problem, x);
-  r.complementarity = 0.0;
-  std::vector<Active> active;
-  for (int i = 0; i < m; ++i) {
-    const int s = activeSign(e.g[i], gl[i], gu[i], active_tolerance);
-    if (s != 2) active.push_back({J.row(i).transpose(), s});
-  }
-  for (int i = 0; i < n; ++i) {
-    const int s = activeSign(x[i], xl[i], xu[i], active_tolerance);
-    if (s != 2) active.push_back({Eigen::VectorXd::Unit(n, i), s});
-  }
-  const int q = static_cast<int>(active.size());
+  r.feasibility = maxViolation(problem, x, e);
+  const double S = std::max(1.0, e.grad.lpNorm<Eigen::Infinity>());  // stationarity's scale
+  const double C = std::max(1.0, std::abs(e.f));                    // complementarity's
+  const double ratio = kComplementarityLimit / kStationarityLimit;
+  const double reach = ratio * C / S;
+  std::vector<Candidate> cand;
+  for (int i = 0; i < m; ++i) addCandidates(e.g[i], gl[i], gu[i], J.row(i).transpose(), active_tolerance, reach, cand);
+  for (int i = 0; i < n; ++i) addCandidates(x[i], xl[i], xu[i], Eigen::VectorXd::Unit(n, i), active_tolerance, reach, cand);
+  const int q = static_cast<int>(cand.size());
   Eigen::MatrixXd A(q, n);
-  for (int k = 0; k < q; ++k) A.row(k) = active[k].gradient.transpose();
+  Eigen::VectorXd slack(q);
+  for (int k = 0; k < q; ++k) {
+    A.row(k) = cand[k].gradient.transpose();
+    slack[k] = cand[k].slack;
+  }
+  // The multipliers that best meet stationarity and complementarity together, each measured
+  // against its limit: min ‖∇f − Aᵀλ‖² / (S L_s)² + Σ (slack_k λ_k)² / (C L_c)², sign-correct
+  // (a least-squares QP; times (S L_s)²).
   Eigen::VectorXd lambda = Eigen::VectorXd::Zero(q);
   if (q > 0) {
     DenseQp qp;
-    qp.H = A * A.transpose() + kRegularisation * Eigen::MatrixXd::Identity(q, q);
+    qp.H = A * A.transpose();
+    qp.H.diagonal() += ((S / (ratio * C)) * slack).cwiseAbs2() + Eigen::VectorXd::Constant(q, kRegularisation);
     qp.g = -(A * e.grad);
     qp.C.resize(0, q);
     qp.c_l.resize(0);
@@ -61,8 +87,8 @@ KktResidual estimateKkt(const NlpProblem& problem, const Eigen::VectorXd& x, dou
     qp.x_l.resize(q);
     qp.x_u.resize(q);
     for (int k = 0; k < q; ++k) {
-      qp.x_l[k] = active[k].sign > 0 ? 0.0 : -2 * kBoundInfinity;
-      qp.x_u[k] = active[k].sign < 0 ? 0.0 : 2 * kBoundInfinity;
+      qp.x_l[k] = cand[k].sign > 0 ? 0.0 : -2 * kBoundInfinity;
+      qp.x_u[k] = cand[k].sign < 0 ? 0.0 : 2 * kBoundInfinity;
     }
     const DenseQpResult res = solveDenseQp(qp);
     if (res.status == DenseQpStatus::Optimal) lambda = res.x;
@@ -70,6 +96,7 @@ KktResidual estimateKkt(const NlpProblem& problem, const Eigen::VectorXd& x, dou
   const Eigen::VectorXd balance = A.transpose() * lambda;
   const double scale = std::max({1.0, e.grad.lpNorm<Eigen::Infinity>(), balance.lpNorm<Eigen::Infinity>()});
   r.stationarity = (e.grad - balance).lpNorm<Eigen::Infinity>() / scale;
+  r.complementarity = q > 0 ? lambda.cwiseProduct(slack).lpNorm<Eigen::Infinity>() / C : 0.0;
   return r;
 }
 

@@ -88,17 +88,19 @@ class SlsqpBackend final : public NlpBackend {
 };
 
 // SLSQP stops on small steps and Ipopt on its scaled error: a `usable` status from either is
-// checked against an own multiplier estimate (kkt_estimate.hpp), and one far from stationarity
-// becomes `stalled` (a feasible result, not a solution) or a numerical failure. vleader's SQP
-// stops on its own KKT test and needs no second opinion.
-void verifyStationarity(const NlpProblem& problem, const NlpSolverOptions& options, SolveSummary& s) {
-  if (!usable(s.status)) return;
+// checked against an own multiplier estimate (kkt_estimate.hpp), and one far from stationarity or
+// complementarity becomes `stalled` (a feasible result, not a solution) or a numerical failure.
+// vleader's SQP stops on its own KKT test and needs no second opinion. true: overruled.
+bool verifyStationarity(const NlpProblem& problem, const NlpSolverOptions& options, SolveSummary& s) {
+  if (!usable(s.status)) return false;
   s.kkt = estimateKkt(problem, s.x, std::max(1e-6, 10 * options.constraint_tolerance));
-  if (s.kkt.stationarity <= kStationarityLimit) return;
+  if (s.kkt.stationarity <= kStationarityLimit && s.kkt.complementarity <= kComplementarityLimit) return false;
   s.status = s.max_violation <= 10 * options.constraint_tolerance ? SolveStatus::Stalled
                                                                     : SolveStatus::NumericalFailure;
   s.stopped_by = "not stationary (own KKT check)";
-  s.message += "; own KKT check: stationarity " + std::to_string(s.kkt.stationarity) + ", so " + toString(s.status);
+  s.message += "; own KKT check: stationarity " + std::to_string(s.kkt.stationarity) + ", complementarity " +
+               std::to_string(s.kkt.complementarity) + ", so " + toString(s.status);
+  return true;
 }
 
 }  // namespace
@@ -124,7 +126,32 @@ struct NlpSolver::Impl {
     if (!b) b = makeNlpBackend(a);
     return *b;
   }
+  SolveSummary solveIpopt(const NlpProblem& problem, const WarmStart& start, const NlpSolverOptions& options);
 };
+
+// Ipopt, its usable result checked. One the check overrules is resumed once from the point it
+// returned, with fresh multipliers: Ipopt's scaled optimality error divides the dual
+// infeasibility by the size of its multipliers (s_d, Ipopt's paper, eq. 6), so multipliers that
+// blew up (dependent equality rows make the Newton system singular in their direction) let it
+// stop anywhere; and a solve that ended at a stationary point worse than an iterate it passed
+// returns that iterate (BestFeasible), from which the descent goes on. The resumed result
+// replaces the first when it is usable, or feasible and cheaper; the time and iterations of
+// both count.
+SolveSummary NlpSolver::Impl::solveIpopt(const NlpProblem& problem, const WarmStart& start,
+                                         const NlpSolverOptions& options) {
+  NlpBackend& ipopt = backend(NlpAlgorithm::InteriorPoint);
+  SolveSummary s = ipopt.solve(problem, start, options);
+  if (!verifyStationarity(problem, options, s)) return s;
+  SolveSummary r = ipopt.solve(problem, WarmStart{s.x, {}}, options);
+  verifyStationarity(problem, options, r);
+  const double feasible = 10 * options.constraint_tolerance;
+  const bool better = usable(r.status) || (r.max_violation <= feasible && r.cost < s.cost);
+  SolveSummary& kept = better ? r : s;
+  kept.solve_ms = s.solve_ms + r.solve_ms;
+  kept.iterations = s.iterations + r.iterations;
+  kept.message = s.message + "; resumed from there: " + r.message + (better ? "" : "; the first result kept");
+  return std::move(kept);
+}
 
 NlpSolver::NlpSolver(NlpSolverOptions options) : impl_(std::make_unique<Impl>()) { setOptions(options); }
 
@@ -142,6 +169,7 @@ SolveSummary NlpSolver::solve(const NlpProblem& problem, const Eigen::VectorXd& 
 
 SolveSummary NlpSolver::solve(const NlpProblem& problem, const WarmStart& start) {
   const NlpAlgorithm algorithm = options_.algorithm;
+  if (algorithm == NlpAlgorithm::InteriorPoint) return impl_->solveIpopt(problem, start, options_);
   SolveSummary s = impl_->backend(algorithm).solve(problem, start, options_);
   if (algorithm != NlpAlgorithm::Sqp) verifyStationarity(problem, options_, s);
   // An iteration cap or a stall on a feasible point is a result (the best feasible iterate),
@@ -150,11 +178,9 @@ SolveSummary NlpSolver::solve(const NlpProblem& problem, const WarmStart& start)
   const bool capped_feasible =
       (s.status == SolveStatus::MaxIterations || s.status == SolveStatus::Stalled) &&
       s.max_violation <= 10 * options_.constraint_tolerance;
-  if (algorithm == NlpAlgorithm::InteriorPoint || usable(s.status) || capped_feasible || !options_.sqp_retry)
-    return s;
+  if (usable(s.status) || capped_feasible || !options_.sqp_retry) return s;
   const Eigen::VectorXd& from = s.max_violation <= 1e-6 ? s.x : start.x;
-  SolveSummary ip = impl_->backend(NlpAlgorithm::InteriorPoint).solve(problem, WarmStart{from, {}}, options_);
-  verifyStationarity(problem, options_, ip);
+  SolveSummary ip = impl_->solveIpopt(problem, WarmStart{from, {}}, options_);
   ip.solve_ms += s.solve_ms;
   ip.message = s.message + "; then " + ip.message;
   ip.hessian = std::move(s.hessian);  // the SQP's matrix still describes the problem

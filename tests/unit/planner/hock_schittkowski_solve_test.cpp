@@ -180,16 +180,16 @@ void expectMostSolved(const BackendRun& run, double share = 0.9) {
 bool anyProblem(const HockSchittkowskiProblem&) { return true; }
 
 // Ipopt with the exact Hessian of the Lagrangian (every problem has one; the default mode then):
-// never a usable status at a non-stationary point, and 51 of 60 solved (85 %, asserted; the
-// 90 % of the SQP and of limited-memory Ipopt is not reached). Its nine misses: HS2, 16 and 20
-// end at another local minimum (as the SQP's), HS57 at a stationary point on the plateau
-// x2 → ∞ (f 0.0306); HS13's optimum is no KKT point (Ipopt goes below f* within the violation
-// tolerance); HS55 (linearly dependent rows) stops after one step, and HS59 at a worse local
-// minimum whose best feasible iterate is returned instead: neither is stationary, so the
-// backend's own KKT check reports them `stalled`. HS17 and HS58 are solved (f within 6.4e-7
-// and 7.2e-6) with a weakly active row 4e-5 and 1.8e-5 away (an interior point's slack is about
-// μ / multiplier), which the backend's own check, taking rows within 1e-5 as active, calls
-// `stalled` too (limited-memory Ipopt stalls on HS17 the same way).
+// never a usable status at a non-stationary point, and 54 of 60 solved (90 %, asserted). Its six
+// misses: HS2, 16 and 20 end at another local minimum (as the SQP's), HS57 at a stationary point
+// on the plateau x2 → ∞ (f 0.0306, the gradient exponentially small there); HS13's optimum is no
+// KKT point (Ipopt goes below f* within the violation tolerance); HS55 has six equality rows in
+// six variables, so Ipopt takes it for a square system and solves only the feasibility problem
+// (the rows are linearly dependent: one degree of freedom is left, and f is ignored), which the
+// backend's own KKT check reports `stalled`. HS17 and HS58 count since that check judges
+// complementarity by |λ| · slack instead of calling rows within 1e-5 active (an interior point
+// leaves a weakly active row 2–4e-5 away); HS59 since a result the check overrules is resumed once
+// (Ipopt had returned its best feasible iterate, f −7.0003, from a worse stationary point).
 TEST(HockSchittkowski, SolveIpoptExact) {
   const BackendRun run = solveAll(NlpAlgorithm::InteriorPoint, "ipopt_exact", anyProblem, false,
                                   [](const HockSchittkowskiProblem& p, const SolveSummary& s) {
@@ -197,7 +197,7 @@ TEST(HockSchittkowski, SolveIpoptExact) {
                                   });
   report(run);
   expectHonest(run);
-  expectMostSolved(run, 0.85);
+  expectMostSolved(run, 0.9);
 }
 
 // A problem without second derivatives still solves with Ipopt, limited-memory (with default
@@ -280,7 +280,7 @@ TEST(HockSchittkowski, IpoptSurvivesSecondDerivativesThatFail) {
   }
 }
 
-// vleader's SQP solves 55 of 60 (92 %; Ipopt 54): of the five it misses, four end at another
+// vleader's SQP solves 55 of 60 (92 %; Ipopt 54 with exact Hessians, 55 limited-memory): of the five it misses, four end at another
 // local minimum from the published start (HS2, 16, 20, where SLSQP ends too, and HS55 at the vertex
 // x1 = 1, x4 = 0), and HS25 starts where f is flat to machine precision (every backend stops
 // there). 90 % is asserted (docs/performance.md keeps the table).
@@ -291,8 +291,7 @@ TEST(HockSchittkowski, SolveSqp) {
   expectMostSolved(run, 0.9);
 }
 
-// SLSQP's count is reported; 90 % is not asserted for it (it solved 49 of 60 when this was
-// written), only that it never calls a non-stationary point a success.
+// SLSQP's count is reported; 90 % is not asserted for it (it solves 48 of 60), only that it never calls a non-stationary point a success.
 TEST(HockSchittkowski, SolveSlsqp) {
   const BackendRun run = solveAll(NlpAlgorithm::Slsqp, "slsqp", anyProblem);
   report(run);
