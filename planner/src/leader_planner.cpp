@@ -49,9 +49,16 @@ SolveSummary solveAround(NlpSolver& solver, const LeaderProblemSetup& st, NlpSol
     if (total.max_violation <= own + 1e-4) break;
     o.warm_start = true;
     // A result that went through an obstacle the problem did not know is hard to repair from
-    // inside (the SQP's elastic steps stalled at 0.5 m of penetration in a Table 6 run): when the
-    // round's start point is clear of the new rows as well, the next round starts there instead.
-    if (total.max_violation > kRestartViolation && maxViolation(*around, packElements(round_start)) <= 1e-6) {
+    // inside for the SQP and SLSQP (the SQP's elastic steps stalled at 0.5 m of penetration in a
+    // Table 6 run): when the round's start point is clear of the new rows as well, the next round
+    // starts there instead. Not Ipopt: an infeasible start is its ordinary case (its filter and
+    // restoration phase repair it), while from the round's start its Newton steps take the same
+    // long way again, into the next obstacle the problem does not know (large_formation: four
+    // rounds, each through another block, the last ending 1 cm inside a new row, so the plan was
+    // rejected and the guess kept).
+    const bool repairs_from_inside = o.algorithm == NlpAlgorithm::InteriorPoint;
+    if (!repairs_from_inside && total.max_violation > kRestartViolation &&
+        maxViolation(*around, packElements(round_start)) <= 1e-6) {
       elements = round_start;
       hessian.resize(0, 0);
     }
