@@ -20,7 +20,12 @@ constexpr int kMaxManeuverTries = 4;
 // Candidate obstacles come from a reference trajectory (leader_problem.hpp): first the guess, then
 // the result, until the result meets the constraints of the problem built around itself (a result
 // that strayed near an obstacle the guess was far from gets that obstacle's rows and is re-solved).
-constexpr int kCandidateRounds = 4;
+// Each round keeps every earlier round's rows, so the rounds end once no result strays; the cap
+// is a safeguard. (At 4, large_formation's plan with Ipopt, whose Newton steps from the guess went
+// through a different block in each of four rounds, was rejected after the fourth, 1 cm inside a
+// row it had not had; the fifth meets all. The SQP's plans of the shipped scenarios end within the
+// old cap.)
+constexpr int kCandidateRounds = 8;
 constexpr double kCandidateMargin = 1.0;    // [m] LeaderProblem's default
 constexpr double kRestartViolation = 0.05;  // [m] of penetration of a row the round did not have
 
@@ -49,16 +54,9 @@ SolveSummary solveAround(NlpSolver& solver, const LeaderProblemSetup& st, NlpSol
     if (total.max_violation <= own + 1e-4) break;
     o.warm_start = true;
     // A result that went through an obstacle the problem did not know is hard to repair from
-    // inside for the SQP and SLSQP (the SQP's elastic steps stalled at 0.5 m of penetration in a
-    // Table 6 run): when the round's start point is clear of the new rows as well, the next round
-    // starts there instead. Not Ipopt: an infeasible start is its ordinary case (its filter and
-    // restoration phase repair it), while from the round's start its Newton steps take the same
-    // long way again, into the next obstacle the problem does not know (large_formation: four
-    // rounds, each through another block, the last ending 1 cm inside a new row, so the plan was
-    // rejected and the guess kept).
-    const bool repairs_from_inside = o.algorithm == NlpAlgorithm::InteriorPoint;
-    if (!repairs_from_inside && total.max_violation > kRestartViolation &&
-        maxViolation(*around, packElements(round_start)) <= 1e-6) {
+    // inside (the SQP's elastic steps stalled at 0.5 m of penetration in a Table 6 run): when the
+    // round's start point is clear of the new rows as well, the next round starts there instead.
+    if (total.max_violation > kRestartViolation && maxViolation(*around, packElements(round_start)) <= 1e-6) {
       elements = round_start;
       hessian.resize(0, 0);
     }
