@@ -18,6 +18,7 @@
 
 #include "hock_schittkowski.hpp"
 #include "kkt_check.hpp"
+#include "kkt_estimate.hpp"
 #include "vleader/planner/nlp.hpp"
 
 namespace {
@@ -278,6 +279,52 @@ TEST(HockSchittkowski, IpoptSurvivesSecondDerivativesThatFail) {
       EXPECT_LE(s.cost, start.f) << "HS" << number;
     }
   }
+}
+
+// min x1 + x2²  s.t.  x1 ≥ 0 (one row): the optimum is (0, 0) with multiplier 1. An interior
+// point's result sits a little inside the row, slack ≈ μ / multiplier.
+class LinearOnARow : public NlpProblem {
+ public:
+  int numVariables() const override { return 2; }
+  int numConstraints() const override { return 1; }
+  void bounds(Eigen::VectorXd& xl, Eigen::VectorXd& xu, Eigen::VectorXd& gl, Eigen::VectorXd& gu) const override {
+    xl = Eigen::Vector2d::Constant(-1e20);
+    xu = Eigen::Vector2d::Constant(1e20);
+    gl = Eigen::VectorXd::Zero(1);
+    gu = Eigen::VectorXd::Constant(1, 1e20);
+  }
+  const std::vector<std::pair<int, int>>& jacobianStructure() const override { return structure_; }
+  void evaluate(const Eigen::VectorXd& x, bool, NlpEvaluation& out) const override {
+    out.f = x[0] + x[1] * x[1];
+    out.grad = Eigen::Vector2d(1.0, 2.0 * x[1]);
+    out.g = Eigen::VectorXd::Constant(1, x[0]);
+    out.jac_values = Eigen::Vector2d(1.0, 0.0);
+  }
+
+ private:
+  std::vector<std::pair<int, int>> structure_{{0, 0}, {0, 1}};
+};
+
+// The backends' own KKT check (planner/src/kkt_estimate.hpp) judges a row a little inside its
+// bound by complementarity, not by a fixed activity distance: 4e-5 inside (as Ipopt leaves HS17's
+// and HS58's weak rows; the old check took rows within 1e-5 as active and called these
+// non-stationary) with multiplier 1 is a KKT point to |λ| · slack = 4e-5 (within the 1e-4 limit);
+// 1e-2 inside is not one, whichever multiplier the row is given (the fit settles at λ ≈ 0.99:
+// stationarity and complementarity both ≈ 1e-2, each ten times its limit or more).
+TEST(OwnKktCheck, JudgesARowInsideItsBoundByComplementarity) {
+  const LinearOnARow p;
+  const KktResidual near = estimateKkt(p, Eigen::Vector2d(4e-5, 0.0), 1e-5);
+  // The fit shrinks λ by the complementarity it costs: 1 − λ ≈ (slack · S / (0.1 C))² = 1.6e-7.
+  EXPECT_LE(near.stationarity, 1e-6);
+  EXPECT_NEAR(near.complementarity, 4e-5, 1e-6);
+  EXPECT_LE(near.complementarity, kComplementarityLimit);
+  const KktResidual far = estimateKkt(p, Eigen::Vector2d(1e-2, 0.0), 1e-5);
+  EXPECT_GT(far.stationarity, 5 * kStationarityLimit);
+  EXPECT_GT(far.complementarity, 50 * kComplementarityLimit);
+  // On the row exactly: stationary, nothing to pay.
+  const KktResidual on = estimateKkt(p, Eigen::Vector2d(0.0, 0.0), 1e-5);
+  EXPECT_LE(on.stationarity, 1e-9);
+  EXPECT_EQ(on.complementarity, 0.0);
 }
 
 // vleader's SQP solves 55 of 60 (92 %; Ipopt 54 with exact Hessians, 55 limited-memory): of the five it misses, four end at another
