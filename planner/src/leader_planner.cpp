@@ -20,7 +20,12 @@ constexpr int kMaxManeuverTries = 4;
 // Candidate obstacles come from a reference trajectory (leader_problem.hpp): first the guess, then
 // the result, until the result meets the constraints of the problem built around itself (a result
 // that strayed near an obstacle the guess was far from gets that obstacle's rows and is re-solved).
-constexpr int kCandidateRounds = 4;
+// Each round keeps every earlier round's rows, so the rounds end once no result strays; the cap
+// is a safeguard. (At 4, large_formation's plan with Ipopt, whose Newton steps from the guess went
+// through a different block in each of four rounds, was rejected after the fourth, 1 cm inside a
+// row it had not had; the fifth meets all. The SQP's plans of the shipped scenarios end within the
+// old cap.)
+constexpr int kCandidateRounds = 8;
 constexpr double kCandidateMargin = 1.0;    // [m] LeaderProblem's default
 constexpr double kRestartViolation = 0.05;  // [m] of penetration of a row the round did not have
 

@@ -18,6 +18,7 @@
 
 #include "hock_schittkowski.hpp"
 #include "kkt_check.hpp"
+#include "kkt_estimate.hpp"
 #include "vleader/planner/nlp.hpp"
 
 namespace {
@@ -180,16 +181,16 @@ void expectMostSolved(const BackendRun& run, double share = 0.9) {
 bool anyProblem(const HockSchittkowskiProblem&) { return true; }
 
 // Ipopt with the exact Hessian of the Lagrangian (every problem has one; the default mode then):
-// never a usable status at a non-stationary point, and 51 of 60 solved (85 %, asserted; the
-// 90 % of the SQP and of limited-memory Ipopt is not reached). Its nine misses: HS2, 16 and 20
-// end at another local minimum (as the SQP's), HS57 at a stationary point on the plateau
-// x2 → ∞ (f 0.0306); HS13's optimum is no KKT point (Ipopt goes below f* within the violation
-// tolerance); HS55 (linearly dependent rows) stops after one step, and HS59 at a worse local
-// minimum whose best feasible iterate is returned instead: neither is stationary, so the
-// backend's own KKT check reports them `stalled`. HS17 and HS58 are solved (f within 6.4e-7
-// and 7.2e-6) with a weakly active row 4e-5 and 1.8e-5 away (an interior point's slack is about
-// μ / multiplier), which the backend's own check, taking rows within 1e-5 as active, calls
-// `stalled` too (limited-memory Ipopt stalls on HS17 the same way).
+// never a usable status at a non-stationary point, and 54 of 60 solved (90 %, asserted). Its six
+// misses: HS2, 16 and 20 end at another local minimum (as the SQP's), HS57 at a stationary point
+// on the plateau x2 → ∞ (f 0.0306, the gradient exponentially small there); HS13's optimum is no
+// KKT point (Ipopt goes below f* within the violation tolerance); HS55 has six equality rows in
+// six variables, so Ipopt takes it for a square system and solves only the feasibility problem
+// (the rows are linearly dependent: one degree of freedom is left, and f is ignored), which the
+// backend's own KKT check reports `stalled`. HS17 and HS58 count since that check judges
+// complementarity by |λ| · slack instead of calling rows within 1e-5 active (an interior point
+// leaves a weakly active row 2–4e-5 away); HS59 since a result the check overrules is resumed once
+// (Ipopt had returned its best feasible iterate, f −7.0003, from a worse stationary point).
 TEST(HockSchittkowski, SolveIpoptExact) {
   const BackendRun run = solveAll(NlpAlgorithm::InteriorPoint, "ipopt_exact", anyProblem, false,
                                   [](const HockSchittkowskiProblem& p, const SolveSummary& s) {
@@ -197,7 +198,7 @@ TEST(HockSchittkowski, SolveIpoptExact) {
                                   });
   report(run);
   expectHonest(run);
-  expectMostSolved(run, 0.85);
+  expectMostSolved(run, 0.9);
 }
 
 // A problem without second derivatives still solves with Ipopt, limited-memory (with default
@@ -280,7 +281,53 @@ TEST(HockSchittkowski, IpoptSurvivesSecondDerivativesThatFail) {
   }
 }
 
-// vleader's SQP solves 55 of 60 (92 %; Ipopt 54): of the five it misses, four end at another
+// min x1 + x2²  s.t.  x1 ≥ 0 (one row): the optimum is (0, 0) with multiplier 1. An interior
+// point's result sits a little inside the row, slack ≈ μ / multiplier.
+class LinearOnARow : public NlpProblem {
+ public:
+  int numVariables() const override { return 2; }
+  int numConstraints() const override { return 1; }
+  void bounds(Eigen::VectorXd& xl, Eigen::VectorXd& xu, Eigen::VectorXd& gl, Eigen::VectorXd& gu) const override {
+    xl = Eigen::Vector2d::Constant(-1e20);
+    xu = Eigen::Vector2d::Constant(1e20);
+    gl = Eigen::VectorXd::Zero(1);
+    gu = Eigen::VectorXd::Constant(1, 1e20);
+  }
+  const std::vector<std::pair<int, int>>& jacobianStructure() const override { return structure_; }
+  void evaluate(const Eigen::VectorXd& x, bool, NlpEvaluation& out) const override {
+    out.f = x[0] + x[1] * x[1];
+    out.grad = Eigen::Vector2d(1.0, 2.0 * x[1]);
+    out.g = Eigen::VectorXd::Constant(1, x[0]);
+    out.jac_values = Eigen::Vector2d(1.0, 0.0);
+  }
+
+ private:
+  std::vector<std::pair<int, int>> structure_{{0, 0}, {0, 1}};
+};
+
+// The backends' own KKT check (planner/src/kkt_estimate.hpp) judges a row a little inside its
+// bound by complementarity, not by a fixed activity distance: 4e-5 inside (as Ipopt leaves HS17's
+// and HS58's weak rows; the old check took rows within 1e-5 as active and called these
+// non-stationary) with multiplier 1 is a KKT point to |λ| · slack = 4e-5 (within the 1e-4 limit);
+// 1e-2 inside is not one, whichever multiplier the row is given (the fit settles at λ ≈ 0.99:
+// stationarity and complementarity both ≈ 1e-2, each ten times its limit or more).
+TEST(OwnKktCheck, JudgesARowInsideItsBoundByComplementarity) {
+  const LinearOnARow p;
+  const KktResidual near = estimateKkt(p, Eigen::Vector2d(4e-5, 0.0), 1e-5);
+  // The fit shrinks λ by the complementarity it costs: 1 − λ ≈ (slack · S / (0.1 C))² = 1.6e-7.
+  EXPECT_LE(near.stationarity, 1e-6);
+  EXPECT_NEAR(near.complementarity, 4e-5, 1e-6);
+  EXPECT_LE(near.complementarity, kComplementarityLimit);
+  const KktResidual far = estimateKkt(p, Eigen::Vector2d(1e-2, 0.0), 1e-5);
+  EXPECT_GT(far.stationarity, 5 * kStationarityLimit);
+  EXPECT_GT(far.complementarity, 50 * kComplementarityLimit);
+  // On the row exactly: stationary, nothing to pay.
+  const KktResidual on = estimateKkt(p, Eigen::Vector2d(0.0, 0.0), 1e-5);
+  EXPECT_LE(on.stationarity, 1e-9);
+  EXPECT_EQ(on.complementarity, 0.0);
+}
+
+// vleader's SQP solves 55 of 60 (92 %; Ipopt 54 with exact Hessians, 55 limited-memory): of the five it misses, four end at another
 // local minimum from the published start (HS2, 16, 20, where SLSQP ends too, and HS55 at the vertex
 // x1 = 1, x4 = 0), and HS25 starts where f is flat to machine precision (every backend stops
 // there). 90 % is asserted (docs/performance.md keeps the table).
@@ -291,8 +338,7 @@ TEST(HockSchittkowski, SolveSqp) {
   expectMostSolved(run, 0.9);
 }
 
-// SLSQP's count is reported; 90 % is not asserted for it (it solved 49 of 60 when this was
-// written), only that it never calls a non-stationary point a success.
+// SLSQP's count is reported; 90 % is not asserted for it (it solves 48 of 60), only that it never calls a non-stationary point a success.
 TEST(HockSchittkowski, SolveSlsqp) {
   const BackendRun run = solveAll(NlpAlgorithm::Slsqp, "slsqp", anyProblem);
   report(run);
