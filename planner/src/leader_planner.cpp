@@ -1,6 +1,7 @@
 #include "vleader/planner/leader_planner.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "hessian_shift.hpp"
@@ -29,8 +30,37 @@ constexpr int kCandidateRounds = 8;
 constexpr double kCandidateMargin = 1.0;    // [m] LeaderProblem's default
 constexpr double kRestartViolation = 0.05;  // [m] of penetration of a row the round did not have
 
+using Clock = std::chrono::steady_clock;
+
+// Seconds left of a plan's planner.max_cpu_time.
+double secondsLeft(Clock::time_point deadline) {
+  return std::chrono::duration<double>(deadline - Clock::now()).count();
+}
+
+// What a plan whose planner.max_cpu_time ran out says: the status max_time (not success, not
+// usable: `plan` writes not_converged or failed) and what was not done.
+void markTimeSpent(SolveSummary& s, const std::string& what) {
+  s.status = SolveStatus::MaxTime;
+  s.stopped_by = "planner.max_cpu_time";
+  s.message += "; planner.max_cpu_time spent: " + what;
+}
+
+// A solve the plan had no time left for: the elements as they are, judged against the problem.
+SolveSummary notSolved(const LeaderProblem& problem, const std::vector<ControlElement>& elements) {
+  SolveSummary s;
+  s.x = packElements(elements);
+  NlpEvaluation e;
+  problem.evaluate(s.x, false, e);
+  s.cost = e.f;
+  s.max_violation = maxViolation(problem, s.x, e);
+  s.status = SolveStatus::MaxTime;
+  s.stopped_by = "planner.max_cpu_time";
+  s.message = "not solved: planner.max_cpu_time spent";
+  return s;
+}
+
 SolveSummary solveAround(NlpSolver& solver, const LeaderProblemSetup& st, NlpSolverOptions o,
-                         std::vector<ControlElement>& elements, Eigen::MatrixXd& hessian) {
+                         std::vector<ControlElement>& elements, Eigen::MatrixXd& hessian, Clock::time_point deadline) {
   SolveSummary total;
   double ms = 0.0;
   int iterations = 0;
@@ -39,6 +69,18 @@ SolveSummary solveAround(NlpSolver& solver, const LeaderProblemSetup& st, NlpSol
   auto problem = std::make_unique<const LeaderProblem>(st, elements, kCandidateMargin);
   for (int round = 0; round < kCandidateRounds; ++round) {
     const std::vector<ControlElement> round_start = elements;
+    // Every round's solve gets what is left of the plan's time (the backends stop at it).
+    const double left = secondsLeft(deadline);
+    if (left <= 0.0) {
+      if (round == 0) return notSolved(*problem, elements);
+      // The last result (not a restart point) strays into rows it was not solved with; its
+      // max_violation says how far.
+      elements = unpackElements(total.x);
+      markTimeSpent(total, "candidate round " + std::to_string(round + 1) +
+                               " not started, the result strays into rows it was not solved with");
+      break;
+    }
+    o.max_cpu_time = left;
     solver.setOptions(o);
     total = solver.solve(*problem, WarmStart{packElements(elements), hessian});
     hessian = std::move(total.hessian);
@@ -156,7 +198,7 @@ void limitAlphaSteps(const LeaderProblemSetup& st, NlpSolverOptions& o) {
 SolveSummary LeaderPlanner::solveAndSnap(LeaderProblemSetup& st, NlpSolverOptions o,
                                          std::vector<ControlElement>& result, Eigen::MatrixXd& hessian) {
   limitAlphaSteps(st, o);
-  SolveSummary summary = solveAround(*solver_, st, o, result, hessian);
+  SolveSummary summary = solveAround(*solver_, st, o, result, hessian, deadline_);
   // A maneuver the solver shrank below the counting threshold is removed: α = 0 exactly, and a
   // short warm re-solve repairs what the snap changed. (An α of at most kNegligibleAlpha moves
   // the leader by r·α ≤ 0.5 mm: set to 0 without a re-solve; the funnel keeps most α at 0 to
@@ -169,10 +211,15 @@ SolveSummary LeaderPlanner::solveAndSnap(LeaderProblemSetup& st, NlpSolverOption
       st.alpha_free[j] = false;
     }
   if (!snapped) return summary;
+  if (secondsLeft(deadline_) <= 0.0) {  // judged as snapped, not repaired
+    summary.x = packElements(result);
+    markTimeSpent(summary, "maneuvers below the counting threshold removed, not re-solved");
+    return summary;
+  }
   o.warm_start = true;
   const double ms = summary.solve_ms;
   const int its = summary.iterations;
-  summary = solveAround(*solver_, st, o, result, hessian);
+  summary = solveAround(*solver_, st, o, result, hessian, deadline_);
   summary.solve_ms += ms;
   summary.iterations += its;
   return summary;
@@ -182,6 +229,9 @@ LeaderPlan LeaderPlanner::solve(const LeaderProblemSetup& setup, const std::vect
                                 bool search_maneuvers) {
   LeaderProblemSetup st = withAlphaVariables(setup, guess);
   const NlpSolverOptions o = solverOptions(setup.settings, warm);
+  // planner.max_cpu_time bounds the whole plan (docs/scenario-format.md), not each of its solves.
+  deadline_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                 std::chrono::duration<double>(setup.settings.max_cpu_time));
   std::vector<ControlElement> result = guess;
   Eigen::MatrixXd hessian;
   if (warm)
@@ -237,9 +287,12 @@ void LeaderPlanner::tryManeuvers(const LeaderProblemSetup& st, NlpSolverOptions 
   o.stop_on_stall = true;
   o.max_iterations = std::max(1, o.max_iterations / 2);
   int tried = 0, inserted = 0;
+  bool out_of_time = false;
   for (const auto& source : sources)
     for (const Turn& turn : findTurns(source, kTurnRate, amin)) {
       if (tried == kMaxManeuverTries) break;
+      out_of_time = secondsLeft(deadline_) <= 0.0;
+      if (out_of_time) break;
       ++tried;
       std::vector<ControlElement> candidate = turnAsManeuver(source, turn);
       LeaderProblemSetup sc = st;
@@ -262,6 +315,7 @@ void LeaderPlanner::tryManeuvers(const LeaderProblemSetup& st, NlpSolverOptions 
   if (tried > 0)
     plan.summary.message += "; insert_maneuvers: " + std::to_string(inserted) + " of " + std::to_string(tried) +
                             " turns kept as maneuvers";
+  if (out_of_time) markTimeSpent(plan.summary, "insert_maneuvers stopped after " + std::to_string(tried) + " turns");
 }
 
 // A candidate that won stopped on a feasible plateau: solved on from there with the plan's own
@@ -288,8 +342,11 @@ void LeaderPlanner::tryArcs(LeaderProblemSetup st, NlpSolverOptions o, LeaderPla
   // feasible plan wins. Off by default: keeping the guess' maneuvers is the thesis' behaviour.
   o.warm_start = true;
   int tried = 0, replaced = 0;
+  bool out_of_time = false;
   for (size_t j = 0; j < plan.elements.size(); ++j) {
     if (std::abs(plan.elements[j].alpha) <= kManeuverThreshold) continue;
+    out_of_time = secondsLeft(deadline_) <= 0.0;
+    if (out_of_time) break;
     ++tried;
     std::vector<ControlElement> arc = plan.elements;
     // The turn flown by this element and, where ω_max does not allow it in one, the next ones.
@@ -305,7 +362,7 @@ void LeaderPlanner::tryArcs(LeaderProblemSetup st, NlpSolverOptions o, LeaderPla
     sa.alpha_free[j] = false;
     sa.alpha_fixed[j] = 0.0;
     Eigen::MatrixXd hessian;
-    const SolveSummary s = solveAround(*solver_, sa, o, arc, hessian);
+    const SolveSummary s = solveAround(*solver_, sa, o, arc, hessian, deadline_);
     plan.summary.solve_ms += s.solve_ms;
     plan.summary.iterations += s.iterations;
     LeaderPlan candidate = judge(sa, arc);
@@ -319,6 +376,7 @@ void LeaderPlanner::tryArcs(LeaderProblemSetup st, NlpSolverOptions o, LeaderPla
   }
   plan.summary.message += "; try_arc_for_maneuver: " + std::to_string(replaced) + " of " +
                           std::to_string(tried) + " maneuvers replaced by arcs";
+  if (out_of_time) markTimeSpent(plan.summary, "try_arc_for_maneuver stopped after " + std::to_string(tried) + " maneuvers");
 }
 
 }  // namespace vleader

@@ -70,6 +70,13 @@ double maxViolation(const NlpProblem& p, const Eigen::VectorXd& x, const NlpEval
 
 namespace {
 
+// options.max_cpu_time bounds an NlpSolver::solve as a whole: a second solve (the Ipopt retry,
+// the resumed Ipopt solve) gets what the first left, and none when nothing is left (false).
+bool withTimeLeft(NlpSolverOptions& options, double spent_ms) {
+  options.max_cpu_time -= spent_ms / 1000.0;
+  return options.max_cpu_time > 0.0;
+}
+
 class SqpBackend final : public NlpBackend {
  public:
   SolveSummary solve(const NlpProblem& problem, const WarmStart& start, const NlpSolverOptions& options) override {
@@ -142,7 +149,13 @@ SolveSummary NlpSolver::Impl::solveIpopt(const NlpProblem& problem, const WarmSt
   NlpBackend& ipopt = backend(NlpAlgorithm::InteriorPoint);
   SolveSummary s = ipopt.solve(problem, start, options);
   if (!verifyStationarity(problem, options, s)) return s;
-  SolveSummary r = ipopt.solve(problem, WarmStart{s.x, {}}, options);
+  NlpSolverOptions rest = options;
+  if (!withTimeLeft(rest, s.solve_ms)) {
+    s.status = SolveStatus::MaxTime;
+    s.message += "; not resumed: max_cpu_time spent";
+    return s;
+  }
+  SolveSummary r = ipopt.solve(problem, WarmStart{s.x, {}}, rest);
   verifyStationarity(problem, options, r);
   const double feasible = 10 * options.constraint_tolerance;
   const bool better = usable(r.status) || (r.max_violation <= feasible && r.cost < s.cost);
@@ -179,8 +192,13 @@ SolveSummary NlpSolver::solve(const NlpProblem& problem, const WarmStart& start)
       (s.status == SolveStatus::MaxIterations || s.status == SolveStatus::Stalled) &&
       s.max_violation <= 10 * options_.constraint_tolerance;
   if (usable(s.status) || capped_feasible || !options_.sqp_retry) return s;
+  NlpSolverOptions rest = options_;
+  if (!withTimeLeft(rest, s.solve_ms)) {
+    s.message += "; no Ipopt retry: max_cpu_time spent";
+    return s;
+  }
   const Eigen::VectorXd& from = s.max_violation <= 1e-6 ? s.x : start.x;
-  SolveSummary ip = impl_->solveIpopt(problem, WarmStart{from, {}}, options_);
+  SolveSummary ip = impl_->solveIpopt(problem, WarmStart{from, {}}, rest);
   ip.solve_ms += s.solve_ms;
   ip.message = s.message + "; then " + ip.message;
   ip.hessian = std::move(s.hessian);  // the SQP's matrix still describes the problem

@@ -24,7 +24,8 @@ using Ipopt::Number;
 // triangle (rows i, columns j ≤ i, row by row); otherwise Ipopt approximates it (no eval_h).
 class TnlpAdapter : public Ipopt::TNLP {
  public:
-  TnlpAdapter(const NlpProblem& p, const Eigen::VectorXd& x0, bool exact) : p_(p), x0_(x0), exact_(exact) {
+  TnlpAdapter(const NlpProblem& p, const Eigen::VectorXd& x0, bool exact, std::chrono::steady_clock::time_point deadline)
+      : p_(p), x0_(x0), exact_(exact), deadline_(deadline) {
     p_.bounds(xl_, xu_, gl_, gu_);
     best_ = x0;
   }
@@ -111,7 +112,10 @@ class TnlpAdapter : public Ipopt::TNLP {
                              Number, Number, Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     (void)inf_pr;
-    return true;
+    // Ipopt's own max_cpu_time counts the process' CPU time, which on a busy machine runs
+    // slower than the clock: options.max_cpu_time is also a wall-clock bound, as the SQP's.
+    timed_out_ = std::chrono::steady_clock::now() > deadline_;
+    return !timed_out_;
   }
   void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index,
                          const Number*, const Number*, Number obj, const Ipopt::IpoptData*,
@@ -122,6 +126,7 @@ class TnlpAdapter : public Ipopt::TNLP {
 
   Eigen::VectorXd best_;
   double final_obj_ = 0.0;
+  bool timed_out_ = false;  ///< stopped by the wall-clock bound
 
  private:
   bool update(Index n, const Number* x, bool new_x) {
@@ -143,6 +148,7 @@ class TnlpAdapter : public Ipopt::TNLP {
   NlpEvaluation eval_;
   bool have_ = false;
   const bool exact_;
+  const std::chrono::steady_clock::time_point deadline_;
   Eigen::MatrixXd hessian_;
 };
 
@@ -222,10 +228,13 @@ class IpoptBackend final : public NlpBackend {
     const Eigen::VectorXd& x0 = start.x;
     const bool exact = options.exact_hessian && hasHessian(problem, x0);
     applyOptions(options, exact);
-    Ipopt::SmartPtr<TnlpAdapter> tnlp = new TnlpAdapter(problem, x0, exact);
+    const auto deadline =
+        t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                 std::chrono::duration<double>(std::min(options.max_cpu_time, 1e9)));
+    Ipopt::SmartPtr<TnlpAdapter> tnlp = new TnlpAdapter(problem, x0, exact, deadline);
     const Ipopt::ApplicationReturnStatus rs = app_->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
     SolveSummary s;
-    s.status = mapStatus(rs);
+    s.status = rs == Ipopt::User_Requested_Stop && tnlp->timed_out_ ? SolveStatus::MaxTime : mapStatus(rs);
     s.x = tnlp->best_;
     if (s.x.size() != x0.size()) s.x = x0;
     // Not converged, or converged to a worse or infeasible point: the best feasible iterate wins.

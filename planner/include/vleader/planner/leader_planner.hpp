@@ -2,6 +2,7 @@
 // Runs the leader problem through the solver and judges the result (a summary, never
 // an exception, for a solve that did not converge).
 
+#include <chrono>
 #include <memory>
 #include <vector>
 
@@ -47,6 +48,9 @@ class LeaderPlanner {
   /// planner.try_arc_for_maneuver: each maneuver of a global plan also tried as an arc.
   void tryArcs(LeaderProblemSetup setup, NlpSolverOptions options, LeaderPlan& plan);
 
+  /// planner.max_cpu_time from the start of `solve`: every solve of one plan (candidate rounds,
+  /// the snap's re-solve, maneuver and arc candidates, a polish) shares it.
+  std::chrono::steady_clock::time_point deadline_;
   std::unique_ptr<NlpSolver> solver_;
   Eigen::MatrixXd hessian_;  ///< the last solve's quasi-Newton matrix (SQP backend), its elements:
   int hessian_fixed_ = 0;    ///< N of that solve
