@@ -125,8 +125,8 @@ LeaderPlan LeaderPlanner::judge(const LeaderProblemSetup& setup,
   plan.terms = problem.terms(x, e);
   // Finer than the planner's samples by 10: element length / (10 K), at least every 2 cm.
   double spacing = 1e9;
-  for (const auto& e : elements)
-    spacing = std::min(spacing, std::hypot(e.vt, e.vn) * e.dt / (10.0 * setup.settings.samples_per_element));
+  for (const auto& el : elements)
+    spacing = std::min(spacing, std::hypot(el.vt, el.vn) * el.dt / (10.0 * setup.settings.samples_per_element));
   spacing = std::clamp(spacing, 0.02, 0.1);
   plan.clearance = checkClearance(setup.start, elements, setup.formation.migration, *setup.field,
                                   setup.robot_radius, spacing);

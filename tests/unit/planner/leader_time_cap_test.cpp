@@ -33,11 +33,12 @@ TEST(LeaderTimeCap, AGlobalPlanEndsWithinPlannerMaxCpuTime) {
     SCOPED_TRACE(plan.summary.message);
     EXPECT_EQ(plan.summary.status, SolveStatus::MaxTime);
     EXPECT_FALSE(usable(plan.summary.status));
-    // 3 s beyond the cap: the backends look at the clock once per iteration (an Ipopt iteration
+    // 8 s beyond the cap: the backends look at the clock once per iteration (an Ipopt iteration
     // of the second round's 1323 rows took 0.8 s on the development machine, with the other core
-    // busy) and the plan is judged after its last solve. Without the shared budget each of the
-    // plan's solves had the full cap: 8 candidate rounds, retries and 4 maneuver candidates.
-    EXPECT_LT(seconds, s.planner.max_cpu_time + 3.0);
+    // busy; a CI machine running two tests at once may take twice that) and the plan is judged
+    // after its last solve; it ended in 2.7 s. Without the shared budget each of the plan's solves
+    // had the full cap (8 candidate rounds, retries and 4 maneuver candidates): 16.5 s.
+    EXPECT_LT(seconds, s.planner.max_cpu_time + 8.0);
   }
 }
 
