@@ -14,6 +14,7 @@ namespace vleader {
 struct BestFeasible {
   Eigen::VectorXd x;
   double f = INFINITY;
+  Eigen::VectorXd g;  ///< the constraints at x (the caller need not evaluate x again)
   double tolerance = 1e-6;
   /// Offers the evaluated point (x, e) within the bounds (xl, xu, gl, gu).
   void offer(const Eigen::VectorXd& xv, const NlpEvaluation& e, const Eigen::VectorXd& xl,
@@ -25,14 +26,19 @@ struct BestFeasible {
     if (v <= tolerance) {
       f = e.f;
       x = xv;
+      g = e.g;
     }
   }
-  /// The solver's final point, or the best feasible iterate when that one is infeasible or worse.
+  /// The solver's final point, or the best feasible iterate when that one is infeasible or worse;
+  /// `last` is the final point's evaluation.
+  bool bestWins(const NlpProblem& problem, const Eigen::VectorXd& final_x, const NlpEvaluation& last) const {
+    return x.size() == final_x.size() && (maxViolation(problem, final_x, last) > tolerance || !(last.f <= f));
+  }
   Eigen::VectorXd choose(const NlpProblem& problem, const Eigen::VectorXd& final_x) const {
     if (x.size() != final_x.size()) return final_x;
     NlpEvaluation last;
     problem.evaluate(final_x, false, last);
-    return maxViolation(problem, final_x) > tolerance || !(last.f <= f) ? x : final_x;
+    return bestWins(problem, final_x, last) ? x : final_x;
   }
 };
 

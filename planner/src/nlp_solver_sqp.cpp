@@ -598,14 +598,17 @@ SolveSummary ActiveSetSqp::finish(SolveStatus status, const char* stopped_by, in
   s.stopped_by = stopped_by;
   s.kkt = last_kkt_;
   s.iterations = iterations;
-  // A KKT stop returns the point it measured; otherwise the best feasible point wins.
-  s.x = usable(status) ? cur_.x : best_.choose(p_, cur_.x);
-  // The current iterate's evaluation serves when the result is that point (a KKT stop always).
-  NlpEvaluation fin;
-  const bool at_current = s.x == cur_.x;
-  if (!at_current) p_.evaluate(s.x, false, fin);
-  const NlpEvaluation& at = at_current ? cur_.e : fin;
-  s.evaluations = evaluations_ + (at_current ? 0 : 1);
+  // A KKT stop returns the point it measured; otherwise the best feasible point wins. Both have
+  // been evaluated already (the best feasible point's value and rows are kept with it).
+  const bool best = !usable(status) && best_.bestWins(p_, cur_.x, cur_.e);
+  s.x = best ? best_.x : cur_.x;
+  NlpEvaluation kept;
+  if (best) {
+    kept.f = best_.f;
+    kept.g = best_.g;
+  }
+  const NlpEvaluation& at = best ? kept : cur_.e;
+  s.evaluations = evaluations_;
   s.cost = at.f;
   s.max_violation = maxViolation(p_, s.x, at);
   if (usable(s.status) && s.max_violation > 10 * best_.tolerance) s.status = SolveStatus::Infeasible;
