@@ -9,6 +9,7 @@
 
 #include "vleader/planner/leader_planner.hpp"
 #include "vleader/planner/leader_problem.hpp"
+#include "vleader/scenarios/scenario_checks.hpp"
 #include "vleader/scenarios/scenario_loader.hpp"
 #include "vleader/scenarios/scenario_setup.hpp"
 
@@ -23,11 +24,13 @@ const std::vector<std::string> kScenarios = {"rotation_maneuver", "obstacle_avoi
 
 void BM_GlobalPlan(benchmark::State& state, const std::string& name, NlpAlgorithm algorithm) {
   const Scenario s = loadScenario(std::string(VLEADER_SCENARIOS_DIR) + "/" + name + ".yaml");
-  const DistanceField field(s.obstacles);
-  const FormationGeometry formation = scenarioFormation(s);
-  int M = 0;
-  const std::vector<ControlElement> initial = scenarioInitialTrajectory(s, formation, field, &M);
-  LeaderProblemSetup setup = scenarioLeaderSetup(s, formation, field, M);
+  // The problem `vleader plan` solves (cmd_plan.cpp): the initial trajectory as checked against the
+  // obstacles known at the start, the map cut to the flight volume. (From the whole map the
+  // automatic path of small_house_auto had 23 elements instead of the CLI's 59.)
+  const PlanningStart checked = requirePlannable(s);
+  const DistanceField field(obstaclesInFlightVolume(s, s.obstacles));
+  const std::vector<ControlElement>& initial = checked.initial;
+  LeaderProblemSetup setup = scenarioLeaderSetup(s, checked.formation, field, checked.variable_elements);
   setup.settings.algorithm = algorithm;
   LeaderPlanner planner;
   for (auto _ : state) {
