@@ -35,13 +35,14 @@ class GoldfarbIdnani {
     active_hi_.assign(qp.C.rows() + n_, 0);
   }
 
-  DenseQpResult solve(int max_iterations) {
+  using Factor = Eigen::LLT<Eigen::MatrixXd, Eigen::Upper>;  // U stored: invertUpper reads its columns
+
+  DenseQpResult solve(const Factor& llt, int max_iterations) {
     DenseQpResult res;
     const int m = static_cast<int>(qp_.C.rows());
     res.y.setZero(m);
     res.z.setZero(n_);
     max_iterations_ = max_iterations > 0 ? max_iterations : 10 * (n_ + m) + 100;
-    const Eigen::LLT<Eigen::MatrixXd, Eigen::Upper> llt(qp_.H);  // U stored: invertUpper reads its columns
     if (llt.info() != Eigen::Success) {
       res.status = DenseQpStatus::NotConvex;
       res.x.setZero(n_);
@@ -258,9 +259,105 @@ class GoldfarbIdnani {
 
 namespace {
 
+using Factor = Eigen::LLT<Eigen::MatrixXd, Eigen::Upper>;
+
+// The rows held as equalities: every equality, and the guessed rows on their guessed side (+1: at
+// c_l, multiplier ≥ 0; −1: at c_u, ≤ 0; 0: an equality).
+struct HeldRows {
+  std::vector<int> rows;
+  std::vector<double> side;
+};
+
+HeldRows guessedRows(const DenseQp& qp) {
+  HeldRows h;
+  for (int i = 0; i < static_cast<int>(qp.C.rows()); ++i) {
+    const bool lo = qp.c_l[i] > -kBoundInfinity, hi = qp.c_u[i] < kBoundInfinity;
+    if (lo && hi && qp.c_u[i] - qp.c_l[i] <= 0.0) {
+      h.rows.push_back(i), h.side.push_back(0.0);
+    } else if ((qp.row_guess[i] < 0 && lo) || (qp.row_guess[i] > 0 && hi)) {
+      h.rows.push_back(i), h.side.push_back(qp.row_guess[i] < 0 ? 1.0 : -1.0);
+    }
+  }
+  return h;
+}
+
+// min ½xᵀHx + gᵀx with the held rows as equalities, by the range-space method: with H = LLᵀ,
+// V = L⁻¹Aᵀ and w = L⁻¹g the multipliers solve (VᵀV) λ = b + Vᵀw and x = L⁻ᵀ(Vλ − w) (Nocedal &
+// Wright 16.2): a few triangular solves instead of one dual step per active row. false: the held
+// rows are dependent (VᵀV singular).
+bool solveHeld(const DenseQp& qp, const Factor& llt, const HeldRows& h, Eigen::VectorXd& x, Eigen::VectorXd& lambda) {
+  const int n = static_cast<int>(qp.g.size()), q = static_cast<int>(h.rows.size());
+  Eigen::MatrixXd V(n, q);
+  Eigen::VectorXd b(q);
+  for (int k = 0; k < q; ++k) {
+    V.col(k) = qp.C.row(h.rows[k]).transpose();
+    b[k] = h.side[k] < 0.0 ? qp.c_u[h.rows[k]] : qp.c_l[h.rows[k]];
+  }
+  llt.matrixL().solveInPlace(V);
+  const Eigen::VectorXd w = llt.matrixL().solve(qp.g);
+  const Eigen::LLT<Eigen::MatrixXd> normal(V.transpose() * V);
+  if (normal.info() != Eigen::Success || !(normal.rcond() > 1e-12)) return false;
+  lambda = normal.solve(b + V.transpose() * w);
+  x = V * lambda - w;
+  llt.matrixU().solveInPlace(x);
+  return x.allFinite() && lambda.allFinite();
+}
+
+// Solves with the guessed active rows (DenseQp::row_guess) and corrects the guess a few times, a
+// primal-dual active-set step each (Hintermüller, Ito & Kunisch 2002): a held row whose
+// multiplier has the wrong sign is released, the most violated other row is held. true: x is the
+// QP's solution (every row and bound met to the dual method's tolerance, every held inequality's
+// multiplier of its side's sign: the KKT point of a strictly convex QP, unique). Bounds are not
+// held here (DenseQp::bound_guess does that): a violated bound ends the attempt.
+constexpr int kGuessRounds = 3;
+
+bool solveGuessedActiveSet(const DenseQp& qp, const Factor& llt, double tol, DenseQpResult& out) {
+  const int n = static_cast<int>(qp.g.size()), m = static_cast<int>(qp.C.rows());
+  HeldRows h = guessedRows(qp);
+  if (h.rows.empty()) return false;
+  Eigen::VectorXd x, lambda;
+  for (int round = 0; round < kGuessRounds; ++round) {
+    if (static_cast<int>(h.rows.size()) > n || !solveHeld(qp, llt, h, x, lambda)) return false;
+    for (int j = 0; j < n; ++j)
+      if (x[j] - qp.x_l[j] < -tol || qp.x_u[j] - x[j] < -tol) return false;
+    const double dual_tol = 1e-12 * std::max(1.0, lambda.lpNorm<Eigen::Infinity>());
+    HeldRows kept;
+    for (size_t k = 0; k < h.rows.size(); ++k)
+      if (!(h.side[k] * lambda[k] < -dual_tol)) kept.rows.push_back(h.rows[k]), kept.side.push_back(h.side[k]);
+    const Eigen::VectorXd cx = qp.C * x;
+    int worst = -1;
+    double worst_side = 0.0, worst_slack = -tol;
+    for (int i = 0; i < m; ++i) {
+      const double norm = std::max(1.0, qp.C.row(i).norm());
+      const double lo = (cx[i] - qp.c_l[i]) / norm, hi = (qp.c_u[i] - cx[i]) / norm;
+      if (lo < worst_slack) worst = i, worst_side = 1.0, worst_slack = lo;
+      if (hi < worst_slack) worst = i, worst_side = -1.0, worst_slack = hi;
+    }
+    if (worst < 0 && kept.rows.size() == h.rows.size()) {
+      out.y.setZero(m);
+      for (size_t k = 0; k < h.rows.size(); ++k) out.y[h.rows[k]] = h.side[k] * lambda[k] < 0.0 ? 0.0 : lambda[k];
+      out.status = DenseQpStatus::Optimal;
+      out.x = std::move(x);
+      out.z.setZero(n);
+      out.iterations = round;
+      return true;
+    }
+    if (worst >= 0 && std::find(kept.rows.begin(), kept.rows.end(), worst) == kept.rows.end())
+      kept.rows.push_back(worst), kept.side.push_back(worst_side);
+    h = std::move(kept);
+    if (h.rows.empty()) return false;
+  }
+  return false;
+}
+
 DenseQpResult solveFull(const DenseQp& qp, double tol, int max_iterations) {
+  const Factor llt(qp.H);
+  DenseQpResult r;
+  if (llt.info() == Eigen::Success && static_cast<int>(qp.row_guess.size()) == qp.C.rows() &&
+      solveGuessedActiveSet(qp, llt, tol, r))
+    return r;
   GoldfarbIdnani solver(qp, tol);
-  return solver.solve(max_iterations);
+  return solver.solve(llt, max_iterations);
 }
 
 // The QP with the variables of `held` (−1 / +1: at their lower / upper bound) fixed there: the
@@ -288,6 +385,7 @@ DenseQp heldAtBounds(const DenseQp& qp, const std::vector<signed char>& held, co
   }
   r.c_l = qp.c_l - Cd;
   r.c_u = qp.c_u - Cd;
+  r.row_guess = qp.row_guess;
   // Infinite sides stay infinite (|bound| ≥ kBoundInfinity) whatever the shift.
   for (int i = 0; i < r.c_l.size(); ++i) {
     if (qp.c_l[i] <= -kBoundInfinity) r.c_l[i] = qp.c_l[i];

@@ -29,6 +29,12 @@ struct DenseQp {
   /// held bound's multiplier has the sign of an active bound (strict convexity: the KKT point is
   /// unique), else the wrong ones are released and the QP solved again (at worst in full).
   std::vector<signed char> bound_guess;
+  /// Optional guess of the rows active at the solution (m entries: −1 at c_l, +1 at c_u, 0
+  /// neither; empty: none), e.g. the previous SQP iteration's. The QP whose guessed rows (and
+  /// equalities) hold as equalities is solved directly; its solution is the QP's when every other
+  /// row and bound is met and every guessed row's multiplier has its side's sign (strict
+  /// convexity: the KKT point is unique), else the dual method solves the QP from its start.
+  std::vector<signed char> row_guess;
 };
 
 enum class DenseQpStatus { Optimal, Infeasible, NotConvex, MaxIterations };

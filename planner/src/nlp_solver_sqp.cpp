@@ -334,6 +334,11 @@ bool ActiveSetSqp::solveSubproblem(DenseQpResult& r, double& sigma) {
       if (r.z[k] > 0.0 && real_lower_[k] && qp_.x_l[k] == 0.0) qp_.bound_guess[k] = -1;
       if (r.z[k] < 0.0 && real_upper_[k] && qp_.x_u[k] == 0.0) qp_.bound_guess[k] = 1;
     }
+  // Likewise the rows the last QP step ended on (DenseQp::row_guess: when the guess is right, as
+  // it mostly is once the active set has settled, the QP is solved without one dual step per row).
+  qp_.row_guess.assign(m_, 0);
+  if (r.y.size() == m_)
+    for (int i = 0; i < m_; ++i) qp_.row_guess[i] = r.y[i] > 0.0 ? -1 : (r.y[i] < 0.0 ? 1 : 0);
   sigma = 0.0;
   r = solveDenseQp(qp_);
   qp_.C.swap(cur_.J);

@@ -116,6 +116,50 @@ TEST(DenseQp, AGuessOfTheActiveBoundsNeverChangesTheSolution) {
   EXPECT_GE(exact_guesses, 15);  // about half the problems have active bounds to guess (19 of 40)
 }
 
+// The same for a guess of the active rows, alone and with a guess of the bounds: the guessed
+// rows' QP is solved directly and corrected a few times, and the dual method takes over when the
+// guess stays wrong. The exact guess must be taken (the direct solve is what the guess is for):
+// the result then says 0 dual steps.
+TEST(DenseQp, AGuessOfTheActiveRowsNeverChangesTheSolution) {
+  std::mt19937 rng(13);
+  std::uniform_int_distribution<int> side(-1, 1);
+  int direct = 0, guessed = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const int n = 3 + trial % 30, m = 1 + (trial * 5) % 60;
+    DenseQp qp = randomQp(rng, n, m, trial % 2 == 0);
+    const DenseQpResult plain = solveDenseQp(qp);
+    ASSERT_EQ(plain.status, DenseQpStatus::Optimal);
+    std::vector<signed char> own(m), flipped(m), random(m), none(m, 0), bounds(n);
+    for (int i = 0; i < m; ++i) {
+      own[i] = plain.y[i] > 0 ? -1 : (plain.y[i] < 0 ? 1 : 0);
+      flipped[i] = static_cast<signed char>(-own[i]);
+      random[i] = static_cast<signed char>(side(rng));
+    }
+    for (int j = 0; j < n; ++j) bounds[j] = plain.z[j] > 0 ? -1 : (plain.z[j] < 0 ? 1 : 0);
+    const bool rows_active = std::count_if(own.begin(), own.end(), [](signed char c) { return c != 0; }) > 0;
+    const std::vector<std::vector<signed char>> guesses = {own, flipped, random, none};
+    for (size_t gi = 0; gi < guesses.size(); ++gi) {
+      for (bool with_bounds : {false, true}) {
+        qp.row_guess = guesses[gi];
+        qp.bound_guess = with_bounds ? bounds : std::vector<signed char>{};
+        const DenseQpResult r = solveDenseQp(qp);
+        ASSERT_EQ(r.status, DenseQpStatus::Optimal) << "trial " << trial;
+        EXPECT_LE(kktResidual(qp, r), 1e-8) << "trial " << trial;
+        EXPECT_LE((r.x - plain.x).lpNorm<Eigen::Infinity>(), 1e-7) << "trial " << trial;
+        // The exact guess of rows and bounds: solved directly. (Without the bounds' guess a
+        // problem with active bounds is the dual method's.)
+        if (gi == 0 && with_bounds && rows_active) {
+          ++guessed;
+          direct += r.iterations == 0;
+        }
+      }
+    }
+  }
+  EXPECT_GE(guessed, 15);
+  // Dependent active rows (more than n, or a singular VᵀV) leave a few to the dual method.
+  EXPECT_GE(direct, guessed * 9 / 10);
+}
+
 // min ½|x|² + gᵀx over two unbounded variables; the tests add their rows.
 DenseQp twoVariables(const Eigen::Vector2d& g) {
   DenseQp qp;
