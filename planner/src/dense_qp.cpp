@@ -316,6 +316,7 @@ bool solveGuessedActiveSet(const DenseQp& qp, const Factor& llt, double tol, Den
   HeldRows h = guessedRows(qp);
   if (h.rows.empty()) return false;
   Eigen::VectorXd x, lambda;
+  const Eigen::VectorXd norm = qp.C.rowwise().norm().cwiseMax(1.0);
   for (int round = 0; round < kGuessRounds; ++round) {
     if (static_cast<int>(h.rows.size()) > n || !solveHeld(qp, llt, h, x, lambda)) return false;
     for (int j = 0; j < n; ++j)
@@ -328,8 +329,7 @@ bool solveGuessedActiveSet(const DenseQp& qp, const Factor& llt, double tol, Den
     int worst = -1;
     double worst_side = 0.0, worst_slack = -tol;
     for (int i = 0; i < m; ++i) {
-      const double norm = std::max(1.0, qp.C.row(i).norm());
-      const double lo = (cx[i] - qp.c_l[i]) / norm, hi = (qp.c_u[i] - cx[i]) / norm;
+      const double lo = (cx[i] - qp.c_l[i]) / norm[i], hi = (qp.c_u[i] - cx[i]) / norm[i];
       if (lo < worst_slack) worst = i, worst_side = 1.0, worst_slack = lo;
       if (hi < worst_slack) worst = i, worst_side = -1.0, worst_slack = hi;
     }

@@ -483,7 +483,7 @@ bool ActiveSetSqp::secondOrderCorrection(const Eigen::VectorXd& d, double phi0, 
   }
   const Eigen::VectorXd dc = -JA.completeOrthogonalDecomposition().solve(rA);
   if (!dc.allFinite()) return false;
-  setTrial(d + dc, true);
+  setTrial(d + dc, false);  // derivatives only once accepted (solve()): most corrections are not
   const double phit = trial_.e.f + mu_.dot(trial_.viol);
   if (!(std::isfinite(phit) && trial_.e.g.allFinite() && phit <= phi0 + kArmijo * D && keepsRows(trial_)))
     return false;
