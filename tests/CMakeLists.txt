@@ -44,9 +44,10 @@ vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/unit/results test_results vleade
 vleader_test_folder(${CMAKE_CURRENT_SOURCE_DIR}/unit/planner test_planner vleader::planner)
 # The QP solver of the SQP backend is private to planner/ and tested on its own.
 target_include_directories(test_planner PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
-# Hock & Schittkowski's problems 1–60 and an independent KKT check: the outside test set of
+# Hock & Schittkowski's problems 1–119 and an independent KKT check: the outside test set of
 # the solver backends.
-add_library(vleader_test_hs STATIC support/hock_schittkowski.cpp support/kkt_check.cpp)
+add_library(vleader_test_hs STATIC support/hock_schittkowski.cpp support/hock_schittkowski_61_119.cpp
+            support/kkt_check.cpp)
 target_include_directories(vleader_test_hs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(vleader_test_hs PUBLIC vleader::planner Eigen3::Eigen)
 vleader_warnings(vleader_test_hs)

@@ -1,5 +1,5 @@
 #pragma once
-// Problems 1–60 of Hock & Schittkowski (1981), "Test Examples for Nonlinear Programming Codes",
+// Problems 1–119 of Hock & Schittkowski (1981), "Test Examples for Nonlinear Programming Codes",
 // as vleader::NlpProblem: an outside test set for the solver backends with published starting
 // points, bounds, optimal values and optimal points.
 //
@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "vleader/planner/nlp.hpp"
@@ -60,8 +61,9 @@ class HockSchittkowskiProblem : public NlpProblem {
   /// Relative accuracy of the published f* and x*: 1e-12 where they are exact expressions,
   /// else set from the number of digits the book gives.
   double star_tolerance = 1e-12;
-  /// Where the published x* sits off an active row by more than its digits suggest: how far
-  /// (absolute). Rows that near count as active when x* is checked for a KKT point.
+  /// Where the published x* sits off an active row by more than its digits suggest (rows of
+  /// order 1e3 and more, x* to 6–7 digits): how far (absolute), on either side. Rows that near
+  /// count as active when x* is checked for a KKT point, and a violation that small is allowed.
   double x_star_slack = 0.0;
   /// False where the optimum is no KKT point (a constraint qualification fails there).
   bool kkt_at_star = true;
@@ -79,5 +81,13 @@ class HockSchittkowskiProblem : public NlpProblem {
 
 /// Problems 1 to 60, in order (built once).
 const std::vector<HockSchittkowskiProblem>& hockSchittkowskiProblems();
+
+/// Problems 61 to 119, in order, without those hockSchittkowskiSkipped61To119() lists (built
+/// once; hock_schittkowski_61_119.cpp). Their derivatives come from a forward-mode evaluation of
+/// the book's formulas (exact, no differencing).
+const std::vector<HockSchittkowskiProblem>& hockSchittkowskiProblems61To119();
+
+/// The numbers between 61 and 119 not ported, each with the reason.
+const std::vector<std::pair<int, std::string>>& hockSchittkowskiSkipped61To119();
 
 }  // namespace vleader::test

@@ -1,4 +1,4 @@
-// Hock & Schittkowski (1981), problems 1–60 (tests/support/hock_schittkowski.hpp): checks of the
+// Hock & Schittkowski (1981), problems 1–119 (tests/support/hock_schittkowski.hpp): checks of the
 // port itself — first and second derivatives against central differences, the published
 // optimum — and of the KKT
 // check the solver tests rely on (hock_schittkowski_solve_test.cpp).
@@ -20,6 +20,16 @@ using namespace vleader;
 using vleader::test::checkKkt;
 using vleader::test::HockSchittkowskiProblem;
 using vleader::test::hockSchittkowskiProblems;
+using vleader::test::hockSchittkowskiProblems61To119;
+using vleader::test::hockSchittkowskiSkipped61To119;
+
+// Both sets, 1–60 and the ported ones of 61–119, in order.
+std::vector<const HockSchittkowskiProblem*> everyProblem() {
+  std::vector<const HockSchittkowskiProblem*> all;
+  for (const auto* set : {&hockSchittkowskiProblems(), &hockSchittkowskiProblems61To119()})
+    for (const HockSchittkowskiProblem& p : *set) all.push_back(&p);
+  return all;
+}
 
 // Central differences with h = ε^(1/3) · max(1, |x_j|) err by about ε^(2/3) ≈ 4e-11 times the
 // scale of f and its third derivatives. 1e-6 (relative to max(1, |derivative|)) leaves room for
@@ -65,23 +75,49 @@ void expectDerivativesMatch(const HockSchittkowskiProblem& p, const Eigen::Vecto
   }
 }
 
+// Every problem's sizes agree with its data.
+void expectConsistentSizes(const HockSchittkowskiProblem& p) {
+  const int n = p.numVariables(), m = p.numConstraints();
+  EXPECT_EQ(p.x0.size(), n) << "HS" << p.number;
+  EXPECT_EQ(p.x_star.size(), n) << "HS" << p.number;
+  EXPECT_EQ(p.xl.size(), n) << "HS" << p.number;
+  EXPECT_EQ(p.xu.size(), n) << "HS" << p.number;
+  EXPECT_EQ(p.gl.size(), m) << "HS" << p.number;
+  EXPECT_EQ(p.gu.size(), m) << "HS" << p.number;
+  EXPECT_EQ(p.jacobianStructure().size(), static_cast<size_t>(n * m)) << "HS" << p.number;
+  EXPECT_TRUE((p.xl.array() <= p.xu.array()).all()) << "HS" << p.number;
+  EXPECT_TRUE((p.gl.array() <= p.gu.array()).all()) << "HS" << p.number;
+}
+
 TEST(HockSchittkowski, PortHasProblemsOneToSixtyWithConsistentSizes) {
   const auto& all = hockSchittkowskiProblems();
   ASSERT_EQ(all.size(), 60u);
   for (size_t i = 0; i < all.size(); ++i) {
-    const HockSchittkowskiProblem& p = all[i];
-    EXPECT_EQ(p.number, static_cast<int>(i) + 1);
-    const int n = p.numVariables(), m = p.numConstraints();
-    EXPECT_EQ(p.x0.size(), n) << "HS" << p.number;
-    EXPECT_EQ(p.x_star.size(), n) << "HS" << p.number;
-    EXPECT_EQ(p.xl.size(), n) << "HS" << p.number;
-    EXPECT_EQ(p.xu.size(), n) << "HS" << p.number;
-    EXPECT_EQ(p.gl.size(), m) << "HS" << p.number;
-    EXPECT_EQ(p.gu.size(), m) << "HS" << p.number;
-    EXPECT_EQ(p.jacobianStructure().size(), static_cast<size_t>(n * m)) << "HS" << p.number;
-    EXPECT_TRUE((p.xl.array() <= p.xu.array()).all()) << "HS" << p.number;
-    EXPECT_TRUE((p.gl.array() <= p.gu.array()).all()) << "HS" << p.number;
+    EXPECT_EQ(all[i].number, static_cast<int>(i) + 1);
+    expectConsistentSizes(all[i]);
   }
+}
+
+// 61–119: every number is either ported (in order) or listed as skipped with a reason, not both.
+TEST(HockSchittkowski, PortHasProblemsSixtyOneToOneHundredNineteenOrSaysWhyNot) {
+  std::vector<int> seen;
+  int last = 60;
+  for (const HockSchittkowskiProblem& p : hockSchittkowskiProblems61To119()) {
+    EXPECT_GT(p.number, last) << "out of order";
+    last = p.number;
+    seen.push_back(p.number);
+    expectConsistentSizes(p);
+  }
+  EXPECT_LE(last, 119);
+  for (const auto& [number, why] : hockSchittkowskiSkipped61To119()) {
+    EXPECT_FALSE(why.empty()) << "HS" << number;
+    EXPECT_EQ(std::count(seen.begin(), seen.end(), number), 0)
+        << "HS" << number << " both ported and skipped";
+    seen.push_back(number);
+  }
+  std::sort(seen.begin(), seen.end());
+  ASSERT_EQ(seen.size(), 59u);
+  for (int k = 0; k < 59; ++k) EXPECT_EQ(seen[static_cast<size_t>(k)], 61 + k);
 }
 
 // A second point away from x0 and x*, irregular in every coordinate so that a derivative
@@ -94,7 +130,8 @@ Eigen::VectorXd secondPoint(const HockSchittkowskiProblem& p) {
 }
 
 TEST(HockSchittkowski, PortDerivativesMatchCentralDifferences) {
-  for (const HockSchittkowskiProblem& p : hockSchittkowskiProblems()) {
+  for (const HockSchittkowskiProblem* q : everyProblem()) {
+    const HockSchittkowskiProblem& p = *q;
     expectDerivativesMatch(p, p.x0, "x0");
     expectDerivativesMatch(p, secondPoint(p), "a second point");
   }
@@ -132,15 +169,27 @@ void expectSecondDerivativesMatch(const HockSchittkowskiProblem& p, const Eigen:
   for (int r = 0; r < m; ++r) magnitude += std::abs(lambda[r]) * hg[r].cwiseAbs();
   const Eigen::VectorXd s = x.cwiseAbs().cwiseMax(1.0);
   for (int j = 0; j < n; ++j) {
+    // Central differences with steps h and h/2, extrapolated (4 D(h/2) − D(h)) / 3: the h² term of
+    // the error cancels, which matters where a variable is far below the scale of its step
+    // (HS112's x4*, x6* ≈ 1e-3 inside log terms: D(h) alone errs by 3e-5 relative there); the
+    // round-off grows threefold, to about 1e-10.
     const double h = std::cbrt(2.2e-16) * s[j];
-    Eigen::VectorXd xp = x, xm = x, gp, gm;
-    xp[j] += h;
-    xm[j] -= h;
-    Eigen::MatrixXd jp, jm;
-    firstDerivatives(p, xp, gp, jp);
-    firstDerivatives(p, xm, gm, jm);
-    const Eigen::VectorXd fd_f = (gp - gm) / (2 * h);
-    const Eigen::MatrixXd fd_g = (jp - jm) / (2 * h);  // column i of row r: ∂²g_r/∂x_i∂x_j
+    const auto differences = [&](double step, Eigen::VectorXd& d_f, Eigen::MatrixXd& d_g) {
+      Eigen::VectorXd xp = x, xm = x, gp, gm;
+      xp[j] += step;
+      xm[j] -= step;
+      Eigen::MatrixXd jp, jm;
+      firstDerivatives(p, xp, gp, jp);
+      firstDerivatives(p, xm, gm, jm);
+      d_f = (gp - gm) / (2 * step);
+      d_g = (jp - jm) / (2 * step);
+    };
+    Eigen::VectorXd f_h, f_half;
+    Eigen::MatrixXd g_h, g_half;
+    differences(h, f_h, g_h);
+    differences(h / 2, f_half, g_half);
+    const Eigen::VectorXd fd_f = (4 * f_half - f_h) / 3;
+    const Eigen::MatrixXd fd_g = (4 * g_half - g_h) / 3;  // column i of row r: ∂²g_r/∂x_i∂x_j
     const Eigen::VectorXd fd_l = sigma * fd_f + fd_g.transpose() * lambda;
     for (int i = 0; i < n; ++i) {
       const double sij = s[i] * s[j];
@@ -165,7 +214,8 @@ void expectSecondDerivativesMatch(const HockSchittkowskiProblem& p, const Eigen:
 TEST(HockSchittkowski, PortSecondDerivativesMatchCentralDifferences) {
   std::mt19937 rng(20261216);
   std::uniform_real_distribution<double> multiplier(-2.0, 2.0), factor(0.1, 2.0);
-  for (const HockSchittkowskiProblem& p : hockSchittkowskiProblems()) {
+  for (const HockSchittkowskiProblem* q : everyProblem()) {
+    const HockSchittkowskiProblem& p = *q;
     ASSERT_TRUE(static_cast<bool>(p.hessian)) << "HS" << p.number << " has no exact Hessian";
     const std::pair<Eigen::VectorXd, const char*> points[] = {
         {p.x0, "x0"}, {p.x_star, "x*"}, {secondPoint(p), "a second point"}};
@@ -181,12 +231,15 @@ TEST(HockSchittkowski, PortSecondDerivativesMatchCentralDifferences) {
 // a KKT point. The KKT residual of a point given to d digits is about the Hessian's scale times
 // 10^-d, hence 1e3 · star_tolerance (at least 1e-9 for the exact ones, for round-off).
 TEST(HockSchittkowski, PortOptimalPointsGiveThePublishedValuesAndAreFeasibleKktPoints) {
-  for (const HockSchittkowskiProblem& p : hockSchittkowskiProblems()) {
+  for (const HockSchittkowskiProblem* q : everyProblem()) {
+    const HockSchittkowskiProblem& p = *q;
     const double tol = p.star_tolerance;
     const Values v = valuesAt(p, p.x_star);
     EXPECT_LE(std::abs(v.f - p.f_star), tol * std::max(1.0, std::abs(p.f_star)))
         << "HS" << p.number << ": f(x*) = " << v.f << ", published f* = " << p.f_star;
-    EXPECT_LE(maxViolation(p, p.x_star), tol * std::max(1.0, p.x_star.lpNorm<Eigen::Infinity>()))
+    // x_star_slack: how far the rounded x* may sit off an active row, on either side.
+    EXPECT_LE(maxViolation(p, p.x_star),
+              std::max(tol * std::max(1.0, p.x_star.lpNorm<Eigen::Infinity>()), p.x_star_slack))
         << "HS" << p.number;
     // Activity within the digits of x* (an active row is off its bound by up to that much).
     const double kkt = checkKkt(p, p.x_star, std::max({1e-9, 10 * tol, p.x_star_slack})).stationarity;

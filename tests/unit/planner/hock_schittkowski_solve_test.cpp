@@ -13,6 +13,7 @@
 #include <functional>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,7 @@ using namespace vleader;
 using vleader::test::checkKkt;
 using vleader::test::HockSchittkowskiProblem;
 using vleader::test::hockSchittkowskiProblems;
+using vleader::test::hockSchittkowskiProblems61To119;
 
 constexpr double kSolvedTolerance = 1e-4;
 // "Non-stationary": a KKT residual above 1e-3 relative to max(1, |∇f|). Ten times the loosest
@@ -86,6 +88,14 @@ RunRow runOne(NlpSolver& solver, const HockSchittkowskiProblem& p, const NlpProb
   return r;
 }
 
+// The problem of that number, from either set.
+const HockSchittkowskiProblem& problemNumbered(int number) {
+  if (number <= 60) return hockSchittkowskiProblems()[static_cast<size_t>(number - 1)];
+  for (const HockSchittkowskiProblem& p : hockSchittkowskiProblems61To119())
+    if (p.number == number) return p;
+  throw std::out_of_range("no ported problem HS" + std::to_string(number));
+}
+
 struct BackendRun {
   std::string backend;
   std::vector<RunRow> rows;
@@ -93,11 +103,13 @@ struct BackendRun {
   double ms = 0;
 };
 
-// Every problem `include` accepts, with the backend's default options (its Ipopt retry off);
-// `hide_hessian`: each problem without its second derivatives. `check` sees every summary.
+// Every problem of `set` that `include` accepts, with the backend's default options (its Ipopt
+// retry off); `hide_hessian`: each problem without its second derivatives. `check` sees every
+// summary.
 template <class Include>
 BackendRun solveAll(
-    NlpAlgorithm algorithm, const std::string& name, Include include, bool hide_hessian = false,
+    const std::vector<HockSchittkowskiProblem>& set, NlpAlgorithm algorithm, const std::string& name,
+    Include include, bool hide_hessian = false,
     const std::function<void(const HockSchittkowskiProblem&, const SolveSummary&)>& check = {}) {
   NlpSolverOptions o;
   o.algorithm = algorithm;
@@ -105,7 +117,7 @@ BackendRun solveAll(
   NlpSolver solver(o);
   BackendRun run;
   run.backend = name;
-  for (const HockSchittkowskiProblem& p : hockSchittkowskiProblems()) {
+  for (const HockSchittkowskiProblem& p : set) {
     if (!include(p)) continue;
     RunRow r;
     r.number = p.number;  // kept if the solve throws
@@ -130,7 +142,7 @@ std::string markdown(const BackendRun& run) {
   s << line << "| HS | status | iter | f | f* | rel. error | violation | KKT | solved |\n"
     << "|---:|---|---:|---:|---:|---:|---:|---:|---|\n";
   for (const RunRow& r : run.rows) {
-    const double f_star = hockSchittkowskiProblems()[r.number - 1].f_star;
+    const double f_star = problemNumbered(r.number).f_star;
     std::snprintf(line, sizeof line, "| %d | %s | %d | %.10g | %.10g | %.1e | %.1e | %.1e | %s |\n", r.number,
                   toString(r.status), r.iterations, r.f, f_star, r.error, r.violation, r.stationarity,
                   r.solved ? "yes" : (r.lower ? "no (lower f)" : "no"));
@@ -139,15 +151,15 @@ std::string markdown(const BackendRun& run) {
   return s.str();
 }
 
-// Prints the table, records the totals and writes hs_table_<backend>.md.
-void report(const BackendRun& run) {
+// Prints the table, records the totals and writes <prefix>_<backend>.md.
+void report(const BackendRun& run, const std::string& prefix = "hs_table") {
   const std::string table = markdown(run);
   std::cout << table << std::flush;
   ::testing::Test::RecordProperty("solved", run.solved);
   ::testing::Test::RecordProperty("problems", static_cast<int>(run.rows.size()));
   ::testing::Test::RecordProperty("iterations", run.iterations);
   ::testing::Test::RecordProperty("milliseconds", static_cast<int>(std::lround(run.ms)));
-  std::ofstream("hs_table_" + run.backend + ".md") << table;
+  std::ofstream(prefix + "_" + run.backend + ".md") << table;
 }
 
 // The assertions for every backend: a usable status only at a stationary point (HS13 excepted:
@@ -156,7 +168,7 @@ void report(const BackendRun& run) {
 // unless the problem allows one (lower_values_possible: 13 and 47).
 void expectHonest(const BackendRun& run) {
   for (const RunRow& r : run.rows) {
-    const HockSchittkowskiProblem& p = hockSchittkowskiProblems()[r.number - 1];
+    const HockSchittkowskiProblem& p = problemNumbered(r.number);
     if (usable(r.status) && p.kkt_at_star) {
       EXPECT_LE(r.stationarity, kStationarityTolerance)
           << run.backend << " HS" << r.number << ": " << toString(r.status)
@@ -192,10 +204,11 @@ bool anyProblem(const HockSchittkowskiProblem&) { return true; }
 // leaves a weakly active row 2–4e-5 away); HS59 since a result the check overrules is resumed once
 // (Ipopt had returned its best feasible iterate, f −7.0003, from a worse stationary point).
 TEST(HockSchittkowski, SolveIpoptExact) {
-  const BackendRun run = solveAll(NlpAlgorithm::InteriorPoint, "ipopt_exact", anyProblem, false,
-                                  [](const HockSchittkowskiProblem& p, const SolveSummary& s) {
-                                    EXPECT_TRUE(saysExact(s)) << "HS" << p.number << ": " << s.message;
-                                  });
+  const BackendRun run =
+      solveAll(hockSchittkowskiProblems(), NlpAlgorithm::InteriorPoint, "ipopt_exact", anyProblem, false,
+               [](const HockSchittkowskiProblem& p, const SolveSummary& s) {
+                 EXPECT_TRUE(saysExact(s)) << "HS" << p.number << ": " << s.message;
+               });
   report(run);
   expectHonest(run);
   expectMostSolved(run, 0.9);
@@ -204,10 +217,11 @@ TEST(HockSchittkowski, SolveIpoptExact) {
 // A problem without second derivatives still solves with Ipopt, limited-memory (with default
 // options, which would take an exact Hessian if there were one): all 60 with the Hessian hidden.
 TEST(HockSchittkowski, SolveIpoptLimitedMemory) {
-  const BackendRun run = solveAll(NlpAlgorithm::InteriorPoint, "ipopt_limited_memory", anyProblem, true,
-                                  [](const HockSchittkowskiProblem& p, const SolveSummary& s) {
-                                    EXPECT_FALSE(saysExact(s)) << "HS" << p.number << ": " << s.message;
-                                  });
+  const BackendRun run =
+      solveAll(hockSchittkowskiProblems(), NlpAlgorithm::InteriorPoint, "ipopt_limited_memory", anyProblem,
+               true, [](const HockSchittkowskiProblem& p, const SolveSummary& s) {
+                 EXPECT_FALSE(saysExact(s)) << "HS" << p.number << ": " << s.message;
+               });
   report(run);
   expectHonest(run);
   expectMostSolved(run);
@@ -287,7 +301,8 @@ class LinearOnARow : public NlpProblem {
  public:
   int numVariables() const override { return 2; }
   int numConstraints() const override { return 1; }
-  void bounds(Eigen::VectorXd& xl, Eigen::VectorXd& xu, Eigen::VectorXd& gl, Eigen::VectorXd& gu) const override {
+  void bounds(Eigen::VectorXd& xl, Eigen::VectorXd& xu, Eigen::VectorXd& gl,
+              Eigen::VectorXd& gu) const override {
     xl = Eigen::Vector2d::Constant(-1e20);
     xu = Eigen::Vector2d::Constant(1e20);
     gl = Eigen::VectorXd::Zero(1);
@@ -327,22 +342,52 @@ TEST(OwnKktCheck, JudgesARowInsideItsBoundByComplementarity) {
   EXPECT_EQ(on.complementarity, 0.0);
 }
 
-// vleader's SQP solves 55 of 60 (92 %; Ipopt 54 with exact Hessians, 55 limited-memory): of the five it misses, four end at another
-// local minimum from the published start (HS2, 16, 20, where SLSQP ends too, and HS55 at the vertex
-// x1 = 1, x4 = 0), and HS25 starts where f is flat to machine precision (every backend stops
-// there). 90 % is asserted (docs/performance.md keeps the table).
+// vleader's SQP solves 55 of 60 (92 %; Ipopt 54 with exact Hessians, 55 limited-memory): of the five it
+// misses, four end at another local minimum from the published start (HS2, 16, 20, where SLSQP ends too, and
+// HS55 at the vertex x1 = 1, x4 = 0), and HS25 starts where f is flat to machine precision (every backend
+// stops there). 90 % is asserted (docs/performance.md keeps the table).
 TEST(HockSchittkowski, SolveSqp) {
-  const BackendRun run = solveAll(NlpAlgorithm::Sqp, "sqp", anyProblem);
+  const BackendRun run = solveAll(hockSchittkowskiProblems(), NlpAlgorithm::Sqp, "sqp", anyProblem);
   report(run);
   expectHonest(run);
   expectMostSolved(run, 0.9);
 }
 
-// SLSQP's count is reported; 90 % is not asserted for it (it solves 48 of 60), only that it never calls a non-stationary point a success.
+// SLSQP's count is reported; 90 % is not asserted for it (it solves 48 of 60), only that it never calls a
+// non-stationary point a success.
 TEST(HockSchittkowski, SolveSlsqp) {
-  const BackendRun run = solveAll(NlpAlgorithm::Slsqp, "slsqp", anyProblem);
+  const BackendRun run = solveAll(hockSchittkowskiProblems(), NlpAlgorithm::Slsqp, "slsqp", anyProblem);
   report(run);
   expectHonest(run);
 }
 
 }  // namespace
+
+// Problems 61–119 (those ported, hockSchittkowskiSkipped61To119() lists the rest), every backend
+// with default options: no exception, and never a usable status at a non-stationary point (the
+// assertions of 1–60). The solved counts are recorded and printed (hs61_table_<backend>.md), not
+// asserted: docs/performance.md keeps them and the reasons of the misses.
+namespace {
+
+void solveSixtyOneOn(NlpAlgorithm algorithm, const std::string& name, bool hide_hessian = false) {
+  const bool ipopt = algorithm == NlpAlgorithm::InteriorPoint;
+  const BackendRun run = solveAll(hockSchittkowskiProblems61To119(), algorithm, name, anyProblem,
+                                  hide_hessian, [&](const HockSchittkowskiProblem& p, const SolveSummary& s) {
+                                    if (ipopt) {
+                                      EXPECT_EQ(saysExact(s), !hide_hessian) << "HS" << p.number;
+                                    }
+                                  });
+  report(run, "hs61_table");
+  expectHonest(run);
+}
+
+}  // namespace
+
+TEST(HockSchittkowski61To119, SolveSqp) { solveSixtyOneOn(NlpAlgorithm::Sqp, "sqp"); }
+TEST(HockSchittkowski61To119, SolveIpoptExact) {
+  solveSixtyOneOn(NlpAlgorithm::InteriorPoint, "ipopt_exact");
+}
+TEST(HockSchittkowski61To119, SolveIpoptLimitedMemory) {
+  solveSixtyOneOn(NlpAlgorithm::InteriorPoint, "ipopt_limited_memory", true);
+}
+TEST(HockSchittkowski61To119, SolveSlsqp) { solveSixtyOneOn(NlpAlgorithm::Slsqp, "slsqp"); }
