@@ -18,8 +18,9 @@
 // iteration, not a closed form), 82, 94 and 115 (the book has no such problems), 85 (a chain of
 // 20 tabulated auxiliary formulas whose data could not be checked against the book here) and 87
 // (a piecewise, non-smooth objective), 105 (the published x* is no stationary point of the
-// formula as it could be found, and f(x*) = 1136.67 differs from f* = 1138.42); 88–92 (each row is a series
-// over the roots of μ tan μ = 1, which would have to be computed and checked first).
+// formula as it could be found, and f(x*) = 1136.67 differs from f* = 1138.42), 89–92 (88's family
+// in 3–6 variables: the bounds and x* of the public ports differ and could not be checked against
+// the book).
 
 #include <cmath>
 #include <functional>
@@ -623,6 +624,64 @@ P hs86() {
   return p;
 }
 
+// The roots μ_1 < μ_2 < … of μ tan μ = 1 (Newton's method on μ sin μ − cos μ from (j − 1)π +
+// 1/((j − 1)π + 1)), the 30 that problems 88–92 sum over.
+const std::vector<double>& tanRoots() {
+  static const std::vector<double> roots = [] {
+    std::vector<double> mu;
+    for (int j = 0; j < 30; ++j) {
+      double m = j * M_PI + 1.0 / (j * M_PI + 1.0);
+      for (int k = 0; k < 50; ++k) {
+        const double step = (m * std::sin(m) - std::cos(m)) / (2 * std::sin(m) + m * std::cos(m));
+        m -= step;
+        if (std::abs(step) <= 1e-15 * m) break;
+      }
+      mu.push_back(m);
+    }
+    return mu;
+  }();
+  return roots;
+}
+
+// Problems 88–92 (n = 2 … 6): min Σ x_i² subject to one row, a series over the roots μ_j of
+// μ tan μ = 1 (the book's formulation of a parabolic control problem):
+//   g(x) = 1e-4 − 2/15 − Σ_j [A_j² ρ_j(x)² μ_j⁴ (sin μ_j cos μ_j / (2μ_j) + 1/2)
+//                              + A_j ρ_j(x) (2 cos μ_j − 2 sin μ_j / μ_j)],
+//   A_j = 2 sin μ_j / (μ_j + sin μ_j cos μ_j),
+//   ρ_j(x) = −μ_j⁻² [e^(−μ_j² Σ_{i≥1} x_i²) − 2 e^(−μ_j² Σ_{i≥2} x_i²) + … + (−1)^(n−1) 2 e^(−μ_j² x_n²) +
+//   (−1)^n].
+P hs88to92(int number, int n) {
+  P p(number, n, 1);
+  for (int i = 0; i < n; ++i) p.x0[i] = i % 2 == 0 ? 0.5 : -0.5;
+  p.f_star = 1.36265681;
+  setModel(p, [n](const X& x, Ad& f, X& g) {
+    f = Ad();
+    for (const Ad& xi : x) f += sq(xi);
+    // tail[k] = Σ_{i ≥ k} x_i²
+    X tail(static_cast<size_t>(n + 1));
+    for (int k = n - 1; k >= 0; --k) tail[k] = tail[k + 1] + sq(x[k]);
+    Ad sum;
+    for (double mu : tanRoots()) {
+      const double sn = std::sin(mu), cs = std::cos(mu), m2 = mu * mu;
+      const double a = 2 * sn / (mu + sn * cs);
+      Ad bracket = exp(-m2 * tail[0]);
+      for (int k = 1; k < n; ++k) bracket += (k % 2 == 1 ? -2.0 : 2.0) * exp(-m2 * tail[k]);
+      bracket += n % 2 == 0 ? 1.0 : -1.0;
+      const Ad rho = -bracket / m2;
+      sum += a * a * sq(bracket) * (sn * cs / (2 * mu) + 0.5) + a * rho * (2 * cs - 2 * sn / mu);
+    }
+    g[0] = 1e-4 - 2.0 / 15 - sum;
+  });
+  return p;
+}
+
+P hs88() {
+  P p = hs88to92(88, 2);
+  p.x_star = vec({1.074319, -0.4566137});
+  p.star_tolerance = 1e-5;
+  return p;
+}
+
 P hs93() {
   P p(93, 6, 2);
   p.x0 = vec({5.54, 4.4, 12.02, 11.82, 0.702, 0.852});
@@ -1185,9 +1244,9 @@ const std::vector<HockSchittkowskiProblem>& hockSchittkowskiProblems61To119() {
     using Make = P (*)();
     static const Make make[] = {hs61,  hs62,  hs63,  hs64,  hs65,  hs66,  hs68,  hs69,  hs70,  hs71,
                                 hs72,  hs73,  hs74,  hs75,  hs76,  hs77,  hs78,  hs79,  hs80,  hs81,
-                                hs83,  hs84,  hs86,  hs93,  hs95,  hs96,  hs97,  hs98,  hs99,  hs100,
-                                hs101, hs102, hs103, hs104, hs106, hs107, hs108, hs109, hs110, hs111,
-                                hs112, hs113, hs114, hs116, hs117, hs118, hs119};
+                                hs83,  hs84,  hs86,  hs88,  hs93,  hs95,  hs96,  hs97,  hs98,  hs99,
+                                hs100, hs101, hs102, hs103, hs104, hs106, hs107, hs108, hs109, hs110,
+                                hs111, hs112, hs113, hs114, hs116, hs117, hs118, hs119};
     std::vector<HockSchittkowskiProblem> v;
     for (Make m : make) v.push_back(m());
     return v;
@@ -1201,11 +1260,10 @@ const std::vector<std::pair<int, std::string>>& hockSchittkowskiSkipped61To119()
       {82, "no such problem in the book"},
       {85, "20 tabulated auxiliary formulas, data not verified against the book"},
       {87, "piecewise, non-smooth objective"},
-      {88, "rows are series over the roots of mu tan mu = 1 (not ported yet)"},
-      {89, "rows are series over the roots of mu tan mu = 1 (not ported yet)"},
-      {90, "rows are series over the roots of mu tan mu = 1 (not ported yet)"},
-      {91, "rows are series over the roots of mu tan mu = 1 (not ported yet)"},
-      {92, "rows are series over the roots of mu tan mu = 1 (not ported yet)"},
+      {89, "bounds and x* differ between the public ports, not checked against the book"},
+      {90, "bounds and x* differ between the public ports, not checked against the book"},
+      {91, "bounds and x* differ between the public ports, not checked against the book"},
+      {92, "bounds and x* differ between the public ports, not checked against the book"},
       {94, "no such problem in the book"},
       {105, "the published x* is not stationary for the formula as found (f(x*) 1136.67 vs f* 1138.42)"},
       {115, "no such problem in the book"}};
