@@ -64,17 +64,6 @@ constexpr double kRestartStep = 0.5;  // [variable units: rad, m/s, rad/s, s]
 constexpr double kUnitRange = 10.0;
 // A cold start not at a KKT point moves this far inside its bounds (moveStartInside()).
 constexpr double kBoundPush = 1e-2;
-// The elastic QP's price per unit of σ is raised (× kElasticRaise, at most kElasticRaises times,
-// within the iteration) while its step leaves the linearised violation as it is (σ ≥
-// kElasticStuck: the step reduces it by less than a millionth): a quasi-Newton matrix whose scale
-// knows the gradient (restart()) makes a step that meets rows far from their bounds cost more
-// than the base price, and the iterates then never moved. HS109 from its start (rows violated by
-// 4e4, x1 needing ~700): σ = 1 − 1e-13 every iteration, 200 iterations at the start point. A
-// looser trigger (σ ≥ 0.99) also raised the price in steps of two shipped scenarios that made
-// progress (their outputs changed).
-constexpr double kElasticStuck = 1.0 - 1e-6;
-constexpr double kElasticRaise = 100.0;
-constexpr int kElasticRaises = 3;
 constexpr double kProbe = 1e-2;  // retakeFirstStep(): the curvature probe's share of the first step
 
 double maxOf(const Eigen::VectorXd& v) { return v.size() > 0 ? v.maxCoeff() : 0.0; }
@@ -104,7 +93,6 @@ class ActiveSetSqp {
   Eigen::MatrixXd model() const;
   void raiseDiagonal();
   bool solveSubproblem(DenseQpResult& r, double& sigma);
-  bool solveElastic(DenseQpResult& r, double& sigma, double price);
   KktResidual kkt(const DenseQpResult& r) const;
   bool kktMet(const KktResidual& k, double tol) const {
     return k.stationarity <= tol && k.complementarity <= tol && k.feasibility <= o_.constraint_tolerance;
@@ -350,16 +338,7 @@ bool ActiveSetSqp::solveSubproblem(DenseQpResult& r, double& sigma) {
   r = solveDenseQp(qp_);
   qp_.C.swap(cur_.J);
   if (r.status == DenseQpStatus::Optimal || r.status == DenseQpStatus::NotConvex) return true;
-  double price = 1e3 * std::max(1.0, cur_.gf.lpNorm<Eigen::Infinity>());
-  for (int raise = 0;; ++raise) {
-    if (!solveElastic(r, sigma, price)) return false;
-    if (sigma < kElasticStuck || raise == kElasticRaises) return true;
-    price *= kElasticRaise;
-  }
-}
-
-bool ActiveSetSqp::solveElastic(DenseQpResult& r, double& sigma, double price) {
-  const int nf = static_cast<int>(free_.size());
+  const double price = 1e3 * std::max(1.0, cur_.gf.lpNorm<Eigen::Infinity>());
   DenseQp el;
   el.H.setZero(nf + 1, nf + 1);
   el.H.topLeftCorner(nf, nf) = qp_.H;
