@@ -679,6 +679,11 @@ P hs88() {
   P p = hs88to92(88, 2);
   p.x_star = vec({1.074319, -0.4566137});
   p.star_tolerance = 1e-5;
+  // The row's terms cancel to 1e-4 and its gradient at x* is of order 1e-3: a violation within
+  // the backends' 1e-6 moves x by ~1e-3 along it and f by as much (limited-memory Ipopt ends at
+  // f 1.36169 with violation 9e-7).
+  p.lower_values_possible = true;
+  p.note = "ill-conditioned row: a violation under 1e-6 buys f 1e-3 below f*";
   return p;
 }
 
