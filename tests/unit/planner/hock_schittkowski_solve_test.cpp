@@ -165,7 +165,7 @@ void report(const BackendRun& run, const std::string& prefix = "hs_table") {
 // The assertions for every backend: a usable status only at a stationary point (HS13 excepted:
 // its optimum has no multipliers, so a solver that finds it cannot pass the KKT test), and no
 // feasible point below the published optimum (that would mean the port differs from the book)
-// unless the problem allows one (lower_values_possible: 13 and 47).
+// unless the problem allows one (lower_values_possible: 13 and 47, and 88 of 61–119).
 void expectHonest(const BackendRun& run) {
   for (const RunRow& r : run.rows) {
     const HockSchittkowskiProblem& p = problemNumbered(r.number);
