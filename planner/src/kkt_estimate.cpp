@@ -10,7 +10,12 @@
 namespace vleader {
 
 namespace {
-constexpr double kRegularisation = 1e-12;  // AAᵀ is only semidefinite (dependent rows)
+// AAᵀ is only semidefinite (dependent rows): each diagonal entry is raised by this share of
+// itself, so a row's regularisation is on its own scale. (An absolute 1e-12 shrank the multipliers
+// of rows with gradients ~1e-4 by 1e-4 relative: HS72's rows 0.0401 − Σ a_i/x_i ≥ 0 at x ~ 200
+// carry λ ~ 1e4, and Ipopt's and SLSQP's optimal points there failed the check at stationarity
+// ~1e-4.)
+constexpr double kRegularisation = 1e-12;
 
 // One row or bound that may carry a multiplier: its gradient, the sign the multiplier must have
 // (+1: λ ≥ 0 at a lower bound, −1: λ ≤ 0 at an upper bound, 0: an equality, free) and its slack
@@ -79,7 +84,8 @@ KktResidual estimateKkt(const NlpProblem& problem, const Eigen::VectorXd& x, dou
   if (q > 0) {
     DenseQp qp;
     qp.H = A * A.transpose();
-    qp.H.diagonal() += ((S / (ratio * C)) * slack).cwiseAbs2() + Eigen::VectorXd::Constant(q, kRegularisation);
+    const Eigen::VectorXd own = qp.H.diagonal().unaryExpr([](double h) { return h > 0.0 ? h : 1.0; });
+    qp.H.diagonal() += ((S / (ratio * C)) * slack).cwiseAbs2() + kRegularisation * own;
     qp.g = -(A * e.grad);
     qp.C.resize(0, q);
     qp.c_l.resize(0);

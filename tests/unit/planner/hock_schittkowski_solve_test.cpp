@@ -342,6 +342,22 @@ TEST(OwnKktCheck, JudgesARowInsideItsBoundByComplementarity) {
   EXPECT_EQ(on.complementarity, 0.0);
 }
 
+// The check is on each row's own scale: HS72's rows 0.0401 − Σ a_i / x_i ≥ 0 have gradients ~1e-4
+// at x* (x ~ 200), so their multipliers are ~1e4; the published optimum is a KKT point to the
+// digits it is given. (The multiplier fit's regularisation was absolute, 1e-12, and shrank those
+// multipliers by ~1e-4 relative: stationarity ~1e-4 at x*, and Ipopt's optimal points there became
+// `stalled`.)
+TEST(OwnKktCheck, JudgesRowsWithTinyGradientsOnTheirOwnScale) {
+  const auto& set = hockSchittkowskiProblems61To119();
+  const auto it = std::find_if(set.begin(), set.end(), [](const auto& p) { return p.number == 72; });
+  ASSERT_NE(it, set.end());
+  const KktResidual k = estimateKkt(*it, it->x_star, 1e-5);
+  // x* has 7 digits, which leaves a stationarity residual of ~1e-5 (6.5e-6); the absolute
+  // regularisation gave 1.1e-3, above the check's limit kStationarityLimit (1e-3).
+  EXPECT_LE(k.stationarity, 0.1 * kStationarityLimit);
+  EXPECT_LE(k.complementarity, kComplementarityLimit);
+}
+
 // vleader's SQP solves 55 of 60 (92 %; Ipopt 54 with exact Hessians, 55 limited-memory): of the five it
 // misses, four end at another local minimum from the published start (HS2, 16, 20, where SLSQP ends too, and
 // HS55 at the vertex x1 = 1, x4 = 0), and HS25 starts where f is flat to machine precision (every backend
