@@ -283,9 +283,10 @@ HeldRows guessedRows(const DenseQp& qp) {
 
 // min ½xᵀHx + gᵀx with the held rows as equalities, by the range-space method: with H = LLᵀ,
 // V = L⁻¹Aᵀ and w = L⁻¹g the multipliers solve (VᵀV) λ = b + Vᵀw and x = L⁻ᵀ(Vλ − w) (Nocedal &
-// Wright 16.2): a few triangular solves instead of one dual step per active row. false: the held
-// rows are dependent (VᵀV singular).
-bool solveHeld(const DenseQp& qp, const Factor& llt, const HeldRows& h, Eigen::VectorXd& x, Eigen::VectorXd& lambda) {
+// Wright 16.2): a few triangular solves instead of one dual step per active row. `w` is L⁻¹g (the
+// same for every correction of a guess). false: the held rows are dependent (VᵀV singular).
+bool solveHeld(const DenseQp& qp, const Factor& llt, const Eigen::VectorXd& w, const HeldRows& h, Eigen::VectorXd& x,
+               Eigen::VectorXd& lambda) {
   const int n = static_cast<int>(qp.g.size()), q = static_cast<int>(h.rows.size());
   Eigen::MatrixXd V(n, q);
   Eigen::VectorXd b(q);
@@ -294,7 +295,6 @@ bool solveHeld(const DenseQp& qp, const Factor& llt, const HeldRows& h, Eigen::V
     b[k] = h.side[k] < 0.0 ? qp.c_u[h.rows[k]] : qp.c_l[h.rows[k]];
   }
   llt.matrixL().solveInPlace(V);
-  const Eigen::VectorXd w = llt.matrixL().solve(qp.g);
   const Eigen::LLT<Eigen::MatrixXd> normal(V.transpose() * V);
   if (normal.info() != Eigen::Success || !(normal.rcond() > 1e-12)) return false;
   lambda = normal.solve(b + V.transpose() * w);
@@ -317,8 +317,9 @@ bool solveGuessedActiveSet(const DenseQp& qp, const Factor& llt, double tol, Den
   if (h.rows.empty()) return false;
   Eigen::VectorXd x, lambda;
   const Eigen::VectorXd norm = qp.C.rowwise().norm().cwiseMax(1.0);
+  const Eigen::VectorXd w = llt.matrixL().solve(qp.g);
   for (int round = 0; round < kGuessRounds; ++round) {
-    if (static_cast<int>(h.rows.size()) > n || !solveHeld(qp, llt, h, x, lambda)) return false;
+    if (static_cast<int>(h.rows.size()) > n || !solveHeld(qp, llt, w, h, x, lambda)) return false;
     for (int j = 0; j < n; ++j)
       if (x[j] - qp.x_l[j] < -tol || qp.x_u[j] - x[j] < -tol) return false;
     const double dual_tol = 1e-12 * std::max(1.0, lambda.lpNorm<Eigen::Infinity>());

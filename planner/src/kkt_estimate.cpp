@@ -13,8 +13,8 @@ namespace {
 // AAᵀ is only semidefinite (dependent rows): each diagonal entry is raised by this share of
 // itself, so a row's regularisation is on its own scale. (An absolute 1e-12 shrank the multipliers
 // of rows with gradients ~1e-4 by 1e-4 relative: HS72's rows 0.0401 − Σ a_i/x_i ≥ 0 at x ~ 200
-// carry λ ~ 1e4, and Ipopt's and SLSQP's optimal points there failed the check at stationarity
-// ~1e-4.)
+// carry λ ~ 1e4: stationarity 1.1e-3 at the published x*, over kStationarityLimit, and Ipopt's
+// optimal points there were called `stalled`.)
 constexpr double kRegularisation = 1e-12;
 
 // One row or bound that may carry a multiplier: its gradient, the sign the multiplier must have

@@ -29,11 +29,12 @@ struct BestFeasible {
       g = e.g;
     }
   }
-  /// The solver's final point, or the best feasible iterate when that one is infeasible or worse;
-  /// `last` is the final point's evaluation.
+  /// true: the best feasible iterate is the result, not the solver's final point (that one is
+  /// infeasible or worse); `last` is the final point's evaluation.
   bool bestWins(const NlpProblem& problem, const Eigen::VectorXd& final_x, const NlpEvaluation& last) const {
     return x.size() == final_x.size() && (maxViolation(problem, final_x, last) > tolerance || !(last.f <= f));
   }
+  /// The solver's final point or the best feasible iterate (bestWins), evaluating the final one.
   Eigen::VectorXd choose(const NlpProblem& problem, const Eigen::VectorXd& final_x) const {
     if (x.size() != final_x.size()) return final_x;
     NlpEvaluation last;
