@@ -438,7 +438,10 @@ bool ActiveSetSqp::lineSearch(const Eigen::VectorXd& d, double sigma) {
   double step = dmax > kStepLimit * (1.0 + xmax) ? kStepLimit * (1.0 + xmax) / dmax : 1.0;
   const bool full = step == 1.0;
   for (int ls = 0; ls <= kMaxBacktracks; ++ls) {
-    setTrial(step * d, ls == 0);
+    // Every step length's trial is evaluated with derivatives: four in five are accepted (the
+    // corridor's plan: 95 of 120 full steps, 25 of 31 backtracks), and an accepted trial without
+    // them had to be evaluated again in full (one evaluation with derivatives ~1.3× one without).
+    setTrial(step * d, true);
     const double phit = trial_.e.f + mu_.dot(trial_.viol);
     const bool finite = std::isfinite(phit) && trial_.e.g.allFinite();
     if (finite && phit <= phi0 + kArmijo * step * D && keepsRows(trial_)) {
