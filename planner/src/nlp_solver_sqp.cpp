@@ -486,6 +486,16 @@ bool ActiveSetSqp::secondOrderCorrection(const Eigen::VectorXd& d, double phi0, 
   }
   const Eigen::VectorXd dc = -JA.completeOrthogonalDecomposition().solve(rA);
   if (!dc.allFinite()) return false;
+  // The merit at x + d + dc, predicted from x + d's own value and derivatives (to O(|dc|²); dc is
+  // O(|d|²) where the correction is what it is for): a correction predicted to fail the decrease
+  // test is not evaluated. On the shipped scenarios' plans and flights that skips 549 of 882
+  // corrections; 6 of them would have passed (their line searches backtrack instead).
+  if (trial_derivatives_) {
+    const Eigen::VectorXd g = trial_.e.g + trial_.J * dc;
+    double phi = trial_.e.f + trial_.gf.dot(dc);
+    for (int i = 0; i < m_; ++i) phi += mu_[i] * rowViolation(g[i], gl_[i], gu_[i]);
+    if (!(phi <= phi0 + kArmijo * D)) return false;
+  }
   setTrial(d + dc, false);  // derivatives only once accepted (solve()): most corrections are not
   const double phit = trial_.e.f + mu_.dot(trial_.viol);
   if (!(std::isfinite(phit) && trial_.e.g.allFinite() && phit <= phi0 + kArmijo * D && keepsRows(trial_)))

@@ -171,6 +171,53 @@ TEST(SqpKktTest, SuccessMeansTheResidualsAreWithinTolerance) {
   EXPECT_NEAR(s.cost, 17.0140173, 1e-6);
 }
 
+// The Maratos effect (Nocedal & Wright, example 15.4): min 2(x1² + x2² − 1) − x1 on the unit
+// circle x1² + x2² = 1; x* = (1, 0), λ* = 3/2, and the Lagrangian's Hessian is I everywhere. From
+// a point of the circle the exact Newton step (B = I) heads for x* but leaves the circle by |d|²,
+// which raises the L1 merit: without a second-order correction every full step is rejected and the
+// line search crawls along the circle (each backtrack halves the step); with it, steps are full
+// and convergence is fast.
+class CircleMaratos : public NlpProblem {
+ public:
+  int numVariables() const override { return 2; }
+  int numConstraints() const override { return 1; }
+  void bounds(Eigen::VectorXd& xl, Eigen::VectorXd& xu, Eigen::VectorXd& gl,
+              Eigen::VectorXd& gu) const override {
+    xl.setConstant(2, -2e19);
+    xu.setConstant(2, 2e19);
+    gl.setZero(1);
+    gu.setZero(1);
+  }
+  const std::vector<std::pair<int, int>>& jacobianStructure() const override { return structure_; }
+  void evaluate(const Eigen::VectorXd& x, bool deriv, NlpEvaluation& o) const override {
+    const double c = x.squaredNorm() - 1.0;
+    o.f = 2.0 * c - x[0];
+    o.g.setConstant(1, c);
+    if (!deriv) return;
+    o.grad = Eigen::Vector2d(4.0 * x[0] - 1.0, 4.0 * x[1]);
+    o.jac_values = Eigen::Vector2d(2.0 * x[0], 2.0 * x[1]);
+  }
+
+ private:
+  std::vector<std::pair<int, int>> structure_{{0, 0}, {0, 1}};
+};
+
+TEST(SqpSecondOrderCorrection, TakesFullStepsAlongACurvedConstraint) {
+  NlpSolverOptions o;
+  o.algorithm = NlpAlgorithm::Sqp;
+  o.tolerance = 1e-10;
+  o.sqp_retry = false;
+  NlpSolver solver(o);
+  const CircleMaratos p;
+  const double theta = 1.0;  // 57° round the circle from x*
+  const SolveSummary s =
+      solver.solve(p, WarmStart{Eigen::Vector2d(std::cos(theta), std::sin(theta)), Eigen::Matrix2d::Identity()});
+  ASSERT_EQ(s.status, SolveStatus::Success) << s.message;
+  EXPECT_NEAR(s.x[0], 1.0, 1e-8);
+  EXPECT_NEAR(s.x[1], 0.0, 1e-8);
+  EXPECT_LE(s.iterations, 8) << s.message;
+}
+
 class EverySolver : public ::testing::TestWithParam<NlpAlgorithm> {};
 
 TEST_P(EverySolver, SolveHockSchittkowski71ToItsKnownOptimum) {
