@@ -258,7 +258,6 @@ LeaderPlan LeaderPlanner::solve(const LeaderProblemSetup& setup, const std::vect
   const auto& S = st.settings;
   if ((!warm || search_maneuvers) && S.insert_maneuvers && S.optimize_maneuvers) tryManeuvers(st, o, guess, plan);
   // (Not with optimize_maneuvers false: the user asked for the guess' maneuvers as given.)
-  // (Not with optimize_maneuvers false: the user asked for the guess' maneuvers as given.)
   if (!warm && S.try_arc_for_maneuver && S.optimize_maneuvers && plan.feasible) tryArcs(st, o, plan);
   return plan;
 }
