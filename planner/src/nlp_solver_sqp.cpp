@@ -64,6 +64,16 @@ constexpr double kRestartStep = 0.5;  // [variable units: rad, m/s, rad/s, s]
 constexpr double kUnitRange = 10.0;
 // A cold start not at a KKT point moves this far inside its bounds (moveStartInside()).
 constexpr double kBoundPush = 1e-2;
+// The elastic QP's price per unit of σ rises kElasticRaise-fold (up to kElasticRaiseMax times its
+// base) after each step that leaves the linearised violation as it is (σ ≥ kElasticStuck: less
+// than a millionth of it removed), for the rest of the solve, as SNOPT raises its elastic weight.
+// Meeting rows far from their bounds can cost the QP more than the base price: HS109 from its start
+// (rows 4e4 off) took σ = 1 − 1e-13 at every step and never moved; it now converges in 34
+// iterations. Raising the price three times within one iteration instead (×100 each) had turned a
+// maneuver-search plan from an infeasible arc guess unusable.
+constexpr double kElasticStuck = 1.0 - 1e-6;
+constexpr double kElasticRaise = 10.0;
+constexpr double kElasticRaiseMax = 1e6;
 constexpr double kProbe = 1e-2;  // retakeFirstStep(): the curvature probe's share of the first step
 
 double maxOf(const Eigen::VectorXd& v) { return v.size() > 0 ? v.maxCoeff() : 0.0; }
@@ -143,6 +153,7 @@ class ActiveSetSqp {
   double last_decrease_ = INFINITY;  // of the merit, in the last accepted step
   bool accelerating_ = false;        // that decrease was kAcceleration times the one before
   KktResidual last_kkt_;
+  double elastic_raise_ = 1.0;  // the elastic QP's price, in units of its base (solveSubproblem)
   bool trial_derivatives_ = false;  // trial_ was evaluated with derivatives
 };
 
@@ -343,7 +354,7 @@ bool ActiveSetSqp::solveSubproblem(DenseQpResult& r, double& sigma) {
   r = solveDenseQp(qp_);
   qp_.C.swap(cur_.J);
   if (r.status == DenseQpStatus::Optimal || r.status == DenseQpStatus::NotConvex) return true;
-  const double price = 1e3 * std::max(1.0, cur_.gf.lpNorm<Eigen::Infinity>());
+  const double price = elastic_raise_ * 1e3 * std::max(1.0, cur_.gf.lpNorm<Eigen::Infinity>());
   DenseQp el;
   el.H.setZero(nf + 1, nf + 1);
   el.H.topLeftCorner(nf, nf) = qp_.H;
@@ -363,6 +374,7 @@ bool ActiveSetSqp::solveSubproblem(DenseQpResult& r, double& sigma) {
   r = solveDenseQp(el);
   if (r.status != DenseQpStatus::Optimal || !r.x.allFinite()) return false;
   sigma = r.x[nf];
+  if (sigma >= kElasticStuck) elastic_raise_ = std::min(kElasticRaiseMax, kElasticRaise * elastic_raise_);
   r.x.conservativeResize(nf);
   r.z.conservativeResize(nf);
   return true;

@@ -358,6 +358,23 @@ TEST(OwnKktCheck, JudgesRowsWithTinyGradientsOnTheirOwnScale) {
   EXPECT_LE(k.complementarity, kComplementarityLimit);
 }
 
+// HS109 from its published start: the linearised rows cannot all be met (the QP is infeasible),
+// and meeting rows 4e4 off their bounds costs the elastic QP more than its base price for σ. With
+// a fixed price every step was σ = 1 − 1e-13 and the iterates never left x0 in 200 iterations; the
+// price now rises tenfold after each such step (as SNOPT's elastic weight does) and the solve
+// reaches the published optimum.
+TEST(HockSchittkowski61To119, SqpElasticModeLeavesAnInfeasibleStart) {
+  const HockSchittkowskiProblem& p = problemNumbered(109);
+  NlpSolverOptions o;
+  o.algorithm = NlpAlgorithm::Sqp;
+  o.sqp_retry = false;
+  NlpSolver solver(o);
+  const SolveSummary s = solver.solve(p, p.x0);
+  ASSERT_TRUE(usable(s.status)) << s.message;
+  EXPECT_LE(s.max_violation, 1e-6) << s.message;
+  EXPECT_NEAR(s.cost, p.f_star, kSolvedTolerance * std::abs(p.f_star)) << s.message;
+}
+
 // vleader's SQP solves 55 of 60 (92 %; Ipopt 54 with exact Hessians, 55 limited-memory): of the five it
 // misses, four end at another local minimum from the published start (HS2, 16, 20, where SLSQP ends too, and
 // HS55 at the vertex x1 = 1, x4 = 0), and HS25 starts where f is flat to machine precision (every backend
