@@ -471,6 +471,8 @@ void FormationFlight::tryWithoutSmallManeuver() {
 void FormationFlight::restartPlanFromHere() {
   WaypointOptions o;
   o.speed = kFreshLegSpeedShare * S.limits.vt_max;
+  o.limits = S.limits;
+  o.dt_min = S.leader.dt_min;
   const auto legs = legsThroughWaypoints(leader, {plannedGoal()}, formation.migration, o);
   if (legs.empty()) return;
   int variable = 0;

@@ -32,13 +32,35 @@ double maneuverTowards(const Pose& pose, const Eigen::Vector3d& target, const Mi
   return alpha;
 }
 
-ControlElement straightTo(const Pose& pose, const Eigen::Vector3d& target, double speed) {
-  const double len = (target - pose.position).head<2>().norm();
+// The fastest element within the bounds that flies horizontal length `len`, turning by `turn` and
+// climbing `dz`: at `speed` unless the turn rate or the vertical speed bound asks for longer (then
+// slower, over the same path). With vn_max = 0 a climb cannot keep its bound: it is flown at
+// `speed` along z, and the check of the initial trajectory reports it.
+ControlElement fitted(double len, double turn, double dz, double speed, const MotionLimits& lim) {
+  const double base = std::max(len / speed, 1e-6);
+  double dt = base;
+  if (lim.omega_max > 0) dt = std::max(dt, std::abs(turn) / lim.omega_max);
+  dt = std::max(dt, std::abs(dz) / (lim.vn_max > 0 ? lim.vn_max : speed));
   ControlElement e;
-  e.vt = speed;
-  e.dt = std::max(len / speed, 1e-6);
-  e.vn = (target.z() - pose.position.z()) / e.dt;
+  e.dt = dt;
+  e.vt = dt > base ? len / dt : speed;
+  e.vn = dz / dt;
+  e.omega = turn / dt;
   return e;
+}
+
+ControlElement straightTo(const Pose& pose, const Eigen::Vector3d& target, double speed, const MotionLimits& lim) {
+  return fitted((target - pose.position).head<2>().norm(), 0.0, target.z() - pose.position.z(), speed, lim);
+}
+
+// Constant curvature from `pose` through `target`: the arc tangent to the heading through it turns
+// by twice the bearing error δ and is c·δ/sin δ long (c the horizontal chord); δ = 0: straight.
+ControlElement arcThrough(const Pose& pose, const Eigen::Vector3d& target, double speed, const MotionLimits& lim) {
+  const Eigen::Vector2d d = (target - pose.position).head<2>();
+  const double c = d.norm();
+  const double delta = c > 0 ? wrapAngle(std::atan2(d.y(), d.x()) - pose.yaw) : 0.0;
+  const double len = std::abs(delta) < 1e-9 ? c : c * delta / std::sin(delta);
+  return fitted(len, 2 * delta, target.z() - pose.position.z(), speed, lim);
 }
 
 }  // namespace
@@ -70,7 +92,7 @@ std::vector<ControlElement> legsWithManeuvers(const Pose& start, const std::vect
       target.head<2>() = w.head<2>() - rotate2(heading, m.center_offset);
     }
     if (alpha != 0.0) pose = migrate(pose, alpha, m);
-    ControlElement leg = straightTo(pose, target, o.speed);
+    ControlElement leg = straightTo(pose, target, o.speed, o.limits);
     leg.alpha = alpha;
     pose.yaw = std::atan2(target.y() - pose.position.y(), target.x() - pose.position.x());
     pose = propagate(pose, leg.vt, leg.vn, 0.0, leg.dt);
@@ -80,59 +102,120 @@ std::vector<ControlElement> legsWithManeuvers(const Pose& start, const std::vect
   return legs;
 }
 
-// Corners as arcs of o.arc_radius (cut back where the legs are short); the formation starts at
-// rest, so a first heading change is still a maneuver.
+// With arcs: the waypoints a leg shorter than `shortest` (3D) ends at are dropped, as is the one
+// before the last waypoint when the last leg is short (the last one is the goal: it stays). Such
+// a leg takes less than Δt_min at the cruise speed; dropping it moves the path by less than that.
+std::vector<Eigen::Vector3d> mergedWaypoints(const Eigen::Vector3d& start, const std::vector<Eigen::Vector3d>& wps,
+                                             double shortest) {
+  std::vector<Eigen::Vector3d> pts;
+  for (size_t i = 0; i < wps.size(); ++i) {
+    const Eigen::Vector3d& w = wps[i];
+    if (i + 1 == wps.size()) {
+      while (!pts.empty() && (w - pts.back()).norm() < shortest) pts.pop_back();
+      if ((w - start).norm() > 1e-9) pts.push_back(w);
+    } else if ((w - (pts.empty() ? start : pts.back())).norm() >= shortest) {
+      pts.push_back(w);
+    }
+  }
+  return pts;
+}
+
+// One corner of the rounded polyline: the turn there, how far before and after it the arc starts
+// and ends (the cut, along the legs), or a rotation maneuver in its place.
+struct Corner {
+  double turn = 0.0;  ///< [rad], 0: flown straight through (below min_turn)
+  double cut = 0.0;   ///< [m] horizontal; 0 with a turn: turning in place (a leg without length)
+  bool maneuver = false;
+};
+
+// Corners at pts[1..n-2] (pts[0] the leader after its first maneuver, heading `yaw`). A leg without
+// horizontal length keeps the heading before it. The cut is arc_radius·tan(|turn|/2), at most 0.45
+// of either leg (short legs: a tighter arc, flown slower, the turn rate bounded); at a leg without
+// length the formation turns in place. With vt_min > 0 an arc that cannot be flown at vt_min (even
+// after the layout stretches it to Δt_min) becomes a rotation maneuver at the waypoint.
+std::vector<Corner> cornersOf(const std::vector<Eigen::Vector3d>& pts, double yaw, const WaypointOptions& o) {
+  const size_t n = pts.size();
+  std::vector<double> heading(n, yaw), length(n, 0.0);  // of the leg ending at pts[i]
+  for (size_t i = 1; i < n; ++i) {
+    const Eigen::Vector2d d = (pts[i] - pts[i - 1]).head<2>();
+    length[i] = d.norm();
+    heading[i] = length[i] > 1e-9 ? std::atan2(d.y(), d.x()) : heading[i - 1];
+  }
+  std::vector<Corner> corners(n);
+  for (size_t i = 1; i + 1 < n; ++i) {
+    Corner& c = corners[i];
+    c.turn = wrapAngle(heading[i + 1] - heading[i]);
+    if (std::abs(c.turn) <= o.min_turn) {
+      c.turn = 0.0;
+      continue;
+    }
+    const double half = std::tan(std::abs(c.turn) / 2);
+    if (length[i] > 1e-9 && length[i + 1] > 1e-9)
+      c.cut = std::min({o.arc_radius * half, 0.45 * length[i], 0.45 * length[i + 1]});
+    if (o.limits.vt_min > 0) {
+      // Judged level: a climb only slows the arc further (the check of the guess reports that).
+      const ControlElement arc = fitted(c.cut / half * std::abs(c.turn), c.turn, 0.0, o.speed, o.limits);
+      if (arc.vt * std::min(1.0, arc.dt / o.dt_min) < o.limits.vt_min) c = Corner{c.turn, 0.0, true};
+    }
+  }
+  return corners;
+}
+
+// The point `cut` (horizontal) from `from` along the 3D segment from → to.
+Eigen::Vector3d alongLeg(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double cut) {
+  const double h = (to - from).head<2>().norm();
+  return h > 1e-12 ? Eigen::Vector3d(from + (to - from) * (cut / h)) : from;
+}
+
+// Corners as arcs of o.arc_radius; the formation starts at rest, so a first heading change is
+// still a maneuver. Every leg aims from the pose the elements so far really end in (propagated,
+// not assumed) at the start of the next arc, turning slightly if the heading is off (a corner below
+// min_turn, the start's heading), so errors do not add up and the last leg ends at the last
+// waypoint. Heights change linearly along each leg and across each arc.
 std::vector<ControlElement> legsWithArcs(const Pose& start, const std::vector<Eigen::Vector3d>& wps,
                                          const MigrationModel& m, const WaypointOptions& o) {
   std::vector<ControlElement> legs;
-  Pose pose = start;
-  std::vector<Eigen::Vector3d> pts;
-  for (const auto& w : wps)
-    if ((w - (pts.empty() ? start.position : pts.back())).head<2>().norm() > 1e-6) pts.push_back(w);
+  std::vector<Eigen::Vector3d> pts = mergedWaypoints(start.position, wps, o.speed * o.dt_min);
   if (pts.empty()) return legs;
-  double alpha0 = 0.0;
-  const double h0 = std::atan2(pts[0].y() - pose.position.y(), pts[0].x() - pose.position.x());
-  if (std::abs(wrapAngle(h0 - pose.yaw)) > o.min_turn) {
-    alpha0 = maneuverTowards(pose, pts[0], m);
-    pose = migrate(pose, alpha0, m);
+  Pose pose = start;
+  double alpha = 0.0;  // the maneuver at the start of the next element
+  const auto aim = std::find_if(pts.begin(), pts.end(),
+                                [&](const Eigen::Vector3d& p) { return (p - start.position).head<2>().norm() > 1e-9; });
+  if (aim != pts.end()) {
+    const double h0 = std::atan2(aim->y() - pose.position.y(), aim->x() - pose.position.x());
+    if (std::abs(wrapAngle(h0 - pose.yaw)) > o.min_turn) {
+      alpha = maneuverTowards(pose, *aim, m);
+      pose = migrate(pose, alpha, m);
+    }
   }
   pts.insert(pts.begin(), pose.position);
-  const size_t n = pts.size();
-  std::vector<double> cut(n, 0.0), turn(n, 0.0);
-  for (size_t i = 1; i + 1 < n; ++i) {
-    const Eigen::Vector2d a = (pts[i] - pts[i - 1]).head<2>(), b = (pts[i + 1] - pts[i]).head<2>();
-    turn[i] = wrapAngle(std::atan2(b.y(), b.x()) - std::atan2(a.y(), a.x()));
-    if (std::abs(turn[i]) <= o.min_turn) {
-      turn[i] = 0.0;
+  const std::vector<Corner> corners = cornersOf(pts, pose.yaw, o);
+  auto fly = [&](ControlElement e) {
+    e.alpha = alpha;
+    alpha = 0.0;
+    pose = propagate(pose, e.vt, e.vn, e.omega, e.dt);
+    legs.push_back(e);
+  };
+  for (size_t i = 1; i < pts.size(); ++i) {
+    const Corner& c = corners[i];
+    const Eigen::Vector3d arc_start = alongLeg(pts[i], pts[i - 1], c.cut);
+    if ((arc_start - pose.position).norm() > 1e-9 || alpha != 0.0) fly(arcThrough(pose, arc_start, o.speed, o.limits));
+    if (i + 1 == pts.size() || c.turn == 0.0) continue;
+    if (c.maneuver) {
+      alpha = maneuverTowards(pose, alongLeg(pts[i + 1], pts[i], corners[i + 1].cut), m);
+      pose = migrate(pose, alpha, m);
       continue;
     }
-    cut[i] = std::min({o.arc_radius * std::tan(std::abs(turn[i]) / 2), 0.45 * a.norm(), 0.45 * b.norm()});
-  }
-  pose.yaw = std::atan2(pts[1].y() - pts[0].y(), pts[1].x() - pts[0].x());
-  for (size_t i = 1; i < n; ++i) {
-    const Eigen::Vector3d dir = (pts[i] - pts[i - 1]).normalized();
-    const Eigen::Vector3d from = pts[i - 1] + dir * cut[i - 1] / dir.head<2>().norm();
-    const Eigen::Vector3d to = pts[i] - dir * cut[i] / dir.head<2>().norm();
-    Pose at = pose;
-    at.position = from;
-    ControlElement leg = straightTo(at, to, o.speed);
-    if (i == 1) leg.alpha = alpha0;
-    legs.push_back(leg);
-    pose.position = to;
-    if (i + 1 < n && turn[i] != 0.0) {
-      const double R = cut[i] / std::tan(std::abs(turn[i]) / 2);
-      ControlElement arc;
-      arc.vt = o.speed;
-      arc.dt = R * std::abs(turn[i]) / o.speed;
-      arc.omega = turn[i] / arc.dt;
-      legs.push_back(arc);
-      pose = propagate(pose, arc.vt, 0.0, arc.omega, arc.dt);
-    }
-    if (i + 1 < n) pose.yaw = std::atan2(pts[i + 1].y() - pts[i].y(), pts[i + 1].x() - pts[i].x());
+    // The arc turns to the next leg's heading from the heading it really starts with (the turn
+    // nearest the corner's, so that a turn near ±π keeps its side).
+    const Eigen::Vector3d arc_end = alongLeg(pts[i], pts[i + 1], c.cut);
+    const double next = std::atan2(pts[i + 1].y() - pts[i].y(), pts[i + 1].x() - pts[i].x());
+    const double turn = c.turn + wrapAngle(next - pose.yaw - c.turn);
+    const double radius = c.cut / std::tan(std::abs(c.turn) / 2);
+    fly(fitted(radius * std::abs(turn), turn, arc_end.z() - pose.position.z(), o.speed, o.limits));
   }
   return legs;
 }
-
 
 }  // namespace
 
@@ -153,11 +236,14 @@ std::vector<ControlElement> layOutExtendedVector(const std::vector<ControlElemen
   ControlElement first = legs.front();
   // The fixed part flies the start of the first leg, accelerating from rest within the limit
   // (so the guess is feasible, thesis 4.4); the rest of the leg becomes variable elements.
+  // The ramp follows the faster of v_t and |v_n| (a climb straight up has no v_t).
   const double accel = std::max(lim.accel_max, 1e-6);
-  const double len0 = first.vt * first.dt;
+  const bool by_vt = first.vt >= std::abs(first.vn);
+  const double lead = by_vt ? first.vt : std::abs(first.vn);
+  const double len0 = lead * first.dt;
   double v = 0.0, covered = 0.0;
   for (int k = 0; k < N; ++k) {
-    const double vmax_here = std::min(first.vt, v + accel * s.dt);
+    const double vmax_here = std::min(lead, v + accel * s.dt);
     // Do not fly past the leg: leave at least Δt_min of it, or end it exactly at the fixed part.
     double vk = vmax_here;
     const double left = len0 - covered;
@@ -166,9 +252,9 @@ std::vector<ControlElement> layOutExtendedVector(const std::vector<ControlElemen
     else if (vk * s.dt > left)
       vk = left / s.dt;
     ControlElement e = first;
-    e.vt = vk;
-    e.vn = first.dt > 0 ? first.vn * vk / std::max(first.vt, 1e-9) : 0.0;
-    e.omega = first.omega * vk / std::max(first.vt, 1e-9);
+    e.vt = by_vt ? vk : first.vt * vk / lead;
+    e.vn = first.dt > 0 ? first.vn * vk / std::max(lead, 1e-9) : 0.0;
+    e.omega = first.omega * vk / std::max(lead, 1e-9);
     e.dt = s.dt;
     e.alpha = k == 0 ? first.alpha : 0.0;
     out.push_back(e);
@@ -180,7 +266,7 @@ std::vector<ControlElement> layOutExtendedVector(const std::vector<ControlElemen
     if (left > 1e-9) {
       ControlElement remainder = first;
       remainder.alpha = 0.0;
-      remainder.dt = left / first.vt;
+      remainder.dt = left / lead;
       rest.insert(rest.begin(), remainder);
     }
   }

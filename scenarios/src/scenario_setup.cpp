@@ -192,6 +192,8 @@ std::vector<ControlElement> scenarioInitialTrajectory(const Scenario& s, const F
       o.corners = s.initial.corners == CornerMode::Arc ? CornerStyle::Arc : CornerStyle::Maneuver;
       o.speed = s.initial.speed;
       o.arc_radius = s.initial.arc_radius;
+      o.limits = s.limits;
+      o.dt_min = s.planner.dt_min;
       legs = legsThroughWaypoints(start, wps, formation.migration, o);
       break;
     }

@@ -23,7 +23,13 @@ struct WaypointOptions {
   CornerStyle corners = CornerStyle::Maneuver;
   double speed = 0.8;       ///< [m/s]
   double arc_radius = 0.6;  ///< [m]
-  double min_turn = 0.05;   ///< corners below this angle [rad] are flown straight through
+  double min_turn = 0.05;   ///< corners below this angle [rad] get no maneuver or arc of their own
+  /// The leader problem's element bounds (thesis 4.4: the initial trajectory is feasible): a leg
+  /// or arc that would turn faster than omega_max or climb faster than vn_max is flown slower.
+  MotionLimits limits;
+  /// planner.dt_min [s]: with arcs, a leg shorter than speed · dt_min (3D) is merged with the
+  /// next (its end waypoint dropped; the last waypoint is kept and the one before it dropped).
+  double dt_min = 0.1;
 };
 
 /// Legs through the waypoints (the last one is the leader's goal), one element per leg or arc;
@@ -31,7 +37,10 @@ struct WaypointOptions {
 /// intermediate waypoints are corners of the formation centre's path: the formation turns in
 /// place about its centre there (the migration rotates about it, 5.2.2), so the leader flies
 /// parallel to the polyline, the circle radius ahead of it. With arcs the leader's own path
-/// follows the polyline with rounded corners.
+/// follows the polyline with rounded corners (docs/scenario-format.md, "Arc corners"): each
+/// leg aims at its end from where the elements so far really lead, so the legs end at the last
+/// waypoint, and every element keeps `options.limits` (with limits.vt_min > 0 a corner too
+/// tight for an arc at vt_min is a rotation maneuver instead).
 std::vector<ControlElement> legsThroughWaypoints(const Pose& start,
                                                  const std::vector<Eigen::Vector3d>& waypoints,
                                                  const MigrationModel& migration,
