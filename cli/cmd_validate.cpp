@@ -18,12 +18,17 @@ std::function<int()> setupValidate(CLI::App& sub, const GlobalOptions& g) {
   return [files, &g]() {
     int bad = 0;
     for (const auto& f : *files) {
-      const auto problems = validateFile(f);
+      std::vector<std::string> warnings;
+      const auto problems = validateFile(f, &warnings);
+      // A warning (a weaker initial trajectory) is said, and does not fail the file.
+      if (g.verbosity > 0)
+        for (const auto& w : warnings) std::cerr << w << "\n";
       for (const auto& p : problems) std::cerr << p << "\n";
       if (!problems.empty()) {
         ++bad;
       } else if (g.verbosity > 0) {
-        std::cout << f << ": ok\n";
+        std::cout << f << ": ok" << (warnings.empty() ? "" : " (" + std::to_string(warnings.size()) + " warning(s))")
+                  << "\n";
       }
     }
     return bad == 0 ? kSuccess : kBadInput;

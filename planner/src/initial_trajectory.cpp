@@ -123,14 +123,28 @@ std::vector<Eigen::Vector3d> mergedWaypoints(const Eigen::Vector3d& start, const
 // One corner of the rounded polyline: the turn there, how far before and after it the arc starts
 // and ends (the cut, along the legs), or a rotation maneuver in its place.
 struct Corner {
-  double turn = 0.0;  ///< [rad], 0: flown straight through (below min_turn)
+  double turn = 0.0;  ///< [rad], 0: none
   double cut = 0.0;   ///< [m] horizontal; 0 with a turn: turning in place (a leg without length)
   bool maneuver = false;
 };
 
-// Corners at pts[1..n-2] (pts[0] the leader after its first maneuver, heading `yaw`). A leg without
-// horizontal length keeps the heading before it. The cut is arc_radius·tan(|turn|/2), at most 0.45
-// of either leg (short legs: a tighter arc, flown slower, the turn rate bounded); at a leg without
+// The radius a corner's arc is given (before short legs cut it back): arc_radius, or larger where
+// the arc flown at the cruise speed would turn faster than ω_max, or faster than its own length
+// lets ω be reached from a straight leg and left again (Δω = ω within ω_accel over the mean of the
+// two elements' durations, at least half the arc's |turn|/ω: ω ≤ √(ω_accel·|turn|/2)), or last
+// less than Δt_min (a small turn: the arc is v·Δt_min long, not slowed down to last Δt_min).
+double arcRadius(double turn, const WaypointOptions& o) {
+  const double a = std::abs(turn);
+  double omega = std::sqrt(o.limits.omega_accel_max * a / 2);
+  if (o.limits.omega_max > 0) omega = std::min(omega, o.limits.omega_max);
+  double r = std::max(o.arc_radius, o.speed * o.dt_min / a);
+  return omega > 0 ? std::max(r, o.speed / omega) : r;
+}
+
+// Corners at pts[1..n-2] (pts[0] the leader after its first maneuver, heading `yaw`), every turn
+// an arc (one of min_turn or less too: left to the next leg, such turns added up). A leg without
+// horizontal length keeps the heading before it. The cut is radius·tan(|turn|/2), at most 0.45 of
+// either leg (short legs: a tighter arc, flown slower, its turn rate bounded); at a leg without
 // length the formation turns in place. With vt_min > 0 an arc that cannot be flown at vt_min (even
 // after the layout stretches it to Δt_min) becomes a rotation maneuver at the waypoint.
 std::vector<Corner> cornersOf(const std::vector<Eigen::Vector3d>& pts, double yaw, const WaypointOptions& o) {
@@ -145,13 +159,13 @@ std::vector<Corner> cornersOf(const std::vector<Eigen::Vector3d>& pts, double ya
   for (size_t i = 1; i + 1 < n; ++i) {
     Corner& c = corners[i];
     c.turn = wrapAngle(heading[i + 1] - heading[i]);
-    if (std::abs(c.turn) <= o.min_turn) {
+    if (std::abs(c.turn) <= 1e-9) {
       c.turn = 0.0;
       continue;
     }
     const double half = std::tan(std::abs(c.turn) / 2);
     if (length[i] > 1e-9 && length[i + 1] > 1e-9)
-      c.cut = std::min({o.arc_radius * half, 0.45 * length[i], 0.45 * length[i + 1]});
+      c.cut = std::min({arcRadius(c.turn, o) * half, 0.45 * length[i], 0.45 * length[i + 1]});
     if (o.limits.vt_min > 0) {
       // Judged level: a climb only slows the arc further (the check of the guess reports that).
       const ControlElement arc = fitted(c.cut / half * std::abs(c.turn), c.turn, 0.0, o.speed, o.limits);
@@ -167,11 +181,13 @@ Eigen::Vector3d alongLeg(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
   return h > 1e-12 ? Eigen::Vector3d(from + (to - from) * (cut / h)) : from;
 }
 
-// Corners as arcs of o.arc_radius; the formation starts at rest, so a first heading change is
-// still a maneuver. Every leg aims from the pose the elements so far really end in (propagated,
-// not assumed) at the start of the next arc, turning slightly if the heading is off (a corner below
-// min_turn, the start's heading), so errors do not add up and the last leg ends at the last
-// waypoint. Heights change linearly along each leg and across each arc.
+// Corners as arcs (arcRadius); the formation starts at rest, so a first heading change above
+// min_turn is still a maneuver. Every leg and arc aims from the pose the elements so far really
+// end in (propagated, not assumed) at its end point: an arc is the one tangent to the heading
+// through the next leg's cut point, a leg curves slightly if the heading is off (the start's
+// heading below min_turn; an arc's end heading is off by as much, the other way), so errors do not
+// add up and the last leg ends at the last waypoint. Heights change linearly along each leg and
+// across each arc.
 std::vector<ControlElement> legsWithArcs(const Pose& start, const std::vector<Eigen::Vector3d>& wps,
                                          const MigrationModel& m, const WaypointOptions& o) {
   std::vector<ControlElement> legs;
@@ -206,13 +222,12 @@ std::vector<ControlElement> legsWithArcs(const Pose& start, const std::vector<Ei
       pose = migrate(pose, alpha, m);
       continue;
     }
-    // The arc turns to the next leg's heading from the heading it really starts with (the turn
-    // nearest the corner's, so that a turn near ±π keeps its side).
-    const Eigen::Vector3d arc_end = alongLeg(pts[i], pts[i + 1], c.cut);
-    const double next = std::atan2(pts[i + 1].y() - pts[i].y(), pts[i + 1].x() - pts[i].x());
-    const double turn = c.turn + wrapAngle(next - pose.yaw - c.turn);
-    const double radius = c.cut / std::tan(std::abs(c.turn) / 2);
-    fly(fitted(radius * std::abs(turn), turn, arc_end.z() - pose.position.z(), o.speed, o.limits));
+    if (c.cut > 0) {  // the arc tangent to the heading through the next leg's cut point
+      fly(arcThrough(pose, alongLeg(pts[i], pts[i + 1], c.cut), o.speed, o.limits));
+    } else {  // in place, to the next leg's heading (the turn nearest the corner's: its side kept)
+      const double next = std::atan2(pts[i + 1].y() - pts[i].y(), pts[i + 1].x() - pts[i].x());
+      fly(fitted(0.0, c.turn + wrapAngle(next - pose.yaw - c.turn), 0.0, o.speed, o.limits));
+    }
   }
   return legs;
 }

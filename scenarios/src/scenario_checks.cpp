@@ -173,10 +173,60 @@ std::optional<ScenarioFinding> initialClearanceFinding(const Scenario& s, const 
                  r.min_clearance, s.safety_distance);
 }
 
+// The initial trajectory the planner starts from (thesis 4.4: feasible): it must end in the
+// leader problem's goal box (each axis within goal.tolerance/√3, leader_problem.cpp) and every
+// element keep the problem's bounds (LeaderProblem::bounds). A warning when it does not: the
+// optimiser still plans from it, as from any infeasible guess. The worst element bound is named.
+void guessFindings(const Scenario& s, const FormationGeometry& formation, const std::vector<ControlElement>& e,
+                   int fixed, std::vector<ScenarioFinding>& out) {
+  const Pose end = endPose(Pose{s.start.position, s.start.yaw}, e, formation.migration);
+  const double box = s.goal_tolerance / std::sqrt(3.0), off = (end.position - s.goal).cwiseAbs().maxCoeff();
+  const std::string key = s.initial.kind == InitialKind::Controls ? "initial.controls" : "initial";
+  if (off > box) {
+    ScenarioFinding f = finding(s, key,
+                                "the initial trajectory ends at " + point(end.position) + ", " +
+                                    metres((end.position - s.goal).norm()) + " from the goal, outside the goal box " +
+                                    "the planner needs (each axis within goal.tolerance/√3 = " + metres(box) + ")",
+                                s.initial.kind == InitialKind::Controls
+                                    ? "change initial.controls so that they end at goal.position"
+                                    : "check limits.vn_max (a climb needs it) and the initial waypoints",
+                                off, box);
+    f.warning = true;
+    out.push_back(f);
+  }
+  const MotionLimits& L = s.limits;
+  const LeaderSettings& P = s.planner;
+  const double slack = 1e-6;  // a division's rounding (Δt = L/v), far below any bound that matters
+  double worst = slack;
+  std::string what, hint;
+  auto judge = [&](double excess, const std::string& w, const std::string& h) {
+    if (excess > worst) worst = excess, what = w, hint = h;
+  };
+  char b[160];
+  for (size_t j = 0; j < e.size(); ++j) {
+    const std::string el = "element " + std::to_string(j) + " ";
+    std::snprintf(b, sizeof b, "v_t %.3f m/s, outside limits.vt_min .. vt_max (%.3f .. %.3f)", e[j].vt, L.vt_min, L.vt_max);
+    judge(std::max(L.vt_min - e[j].vt, e[j].vt - L.vt_max), el + b, "raise limits.vt_max or lower limits.vt_min");
+    std::snprintf(b, sizeof b, "|v_n| %.3f m/s, above limits.vn_max %.3f", std::abs(e[j].vn), L.vn_max);
+    judge(std::abs(e[j].vn) - L.vn_max, el + b, "raise limits.vn_max or flatten the initial trajectory's climbs");
+    std::snprintf(b, sizeof b, "|omega| %.3f rad/s, above limits.omega_max %.3f", std::abs(e[j].omega), L.omega_max);
+    judge(std::abs(e[j].omega) - L.omega_max, el + b, "raise limits.omega_max or turn the initial trajectory less sharply");
+    const bool is_fixed = static_cast<int>(j) < fixed;
+    const double lo = is_fixed ? P.dt : P.dt_min, hi = is_fixed ? P.dt : P.dt_max;
+    std::snprintf(b, sizeof b, "dt %.3f s, outside %.3f .. %.3f s (planner.%s)", e[j].dt, lo, hi,
+                  is_fixed ? "dt" : "dt_min .. dt_max");
+    judge(std::max(lo - e[j].dt, e[j].dt - hi), el + b, "check planner.dt, dt_min and dt_max");
+  }
+  if (what.empty()) return;
+  ScenarioFinding f = finding(s, key, "the initial trajectory breaks the leader's element bounds: " + what, hint);
+  f.warning = true;
+  out.push_back(f);
+}
+
 }  // namespace
 
 std::string ScenarioFinding::message() const {
-  return formatInputError(where, problem) + (hint.empty() ? "" : "\n  hint: " + hint);
+  return formatInputError(where, (warning ? "warning: " : "") + problem) + (hint.empty() ? "" : "\n  hint: " + hint);
 }
 
 
@@ -210,6 +260,7 @@ std::vector<ScenarioFinding> checkScenario(const Scenario& s, PlanningStart* res
       AutoPathReport path;
       auto initial = scenarioInitialTrajectory(s, *g, known, &M, &path);
       if (auto f = initialClearanceFinding(s, *g, known, initial)) out.push_back(*f);
+      guessFindings(s, *g, initial, s.planner.horizon_fixed, out);
       const auto samples =
           timedSamples(start, initial, g->migration, 0.5, 0.0, s.limits.accel_max, s.planner.migration_time);
       if (!samples.empty()) arrival.yaw = samples.back().pose.yaw;
@@ -225,7 +276,9 @@ std::vector<ScenarioFinding> checkScenario(const Scenario& s, PlanningStart* res
 
 PlanningStart requirePlannable(const Scenario& s) {
   PlanningStart p;
-  const auto findings = checkScenario(s, &p);
+  std::vector<ScenarioFinding> findings = checkScenario(s, &p);
+  findings.erase(std::remove_if(findings.begin(), findings.end(), [](const auto& f) { return f.warning; }),
+                 findings.end());
   if (findings.empty()) return p;
   std::string problem = errorOf(findings.front()).problem();
   for (size_t i = 1; i < findings.size(); ++i) problem += "\n" + findings[i].message();

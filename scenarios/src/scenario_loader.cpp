@@ -1147,12 +1147,17 @@ VleaderFileKind detectFileKind(const std::string& path) {
   fail(src, "", YAML::Mark(), "neither a scenario (no key 'start') nor a map (no key 'obstacles')");
 }
 
-std::vector<std::string> validateFile(const std::string& path) {
+std::vector<std::string> validateFile(const std::string& path, std::vector<std::string>* warnings) {
   try {
     if (detectFileKind(path) == VleaderFileKind::Scenario) {
       // What `run` and `plan` would refuse before planning, every finding (scenario_checks.hpp).
       std::vector<std::string> problems;
-      for (const auto& f : checkScenario(loadScenario(path))) problems.push_back(f.message());
+      for (const auto& f : checkScenario(loadScenario(path))) {
+        if (!f.warning)
+          problems.push_back(f.message());
+        else if (warnings)
+          warnings->push_back(f.message());
+      }
       return problems;
     } else {
       loadMap(path);

@@ -143,6 +143,40 @@ TEST(ValidateChecks, RunAndPlanRefuseTheSameWithFileAndLine) {
   }
 }
 
+// An initial trajectory the optimiser starts from outside its bounds or its goal box is a warning
+// (docs/scenario-format.md): validate names the file, the line of `initial` and the quantity, and
+// succeeds; plan plans from it (no refusal, exit code 0 or 1).
+TEST(ValidateChecks, AnInitialTrajectoryOutsideTheBoundsOrTheGoalBoxIsAWarning) {
+  struct Case {
+    std::string name, initial, needle, line;  // `line`: where the named key's value starts
+  };
+  const std::vector<Case> cases{
+      // A climb of 0.5 m with no vertical speed allowed.
+      {"vn_bound", "limits: {vn_max: 0.0}\ninitial:\n  type: waypoints\n  waypoints:\n    - [3, -0.5, 2.0]\n",
+       "above limits.vn_max 0.000", "type: waypoints"},
+      // 2 m of the 6 to the goal.
+      {"short_controls", "initial:\n  type: controls\n  controls:\n    - {vt: 0.5, dt: 4}\n", "outside the goal box",
+       "- {vt: 0.5"}};
+  for (const auto& c : cases) {
+    const fs::path dir = scratchDir("validate_" + c.name);
+    const fs::path file = dir / (c.name + ".yaml");
+    const std::string yaml = kHead + kStartGoal + kFormation + c.initial;
+    writeText(file, yaml);
+    std::string out;
+    EXPECT_EQ(runVleader("validate " + quoted(file), &out, 120), 0) << out;
+    const std::string at = file.string() + ":" + std::to_string(lineOf(yaml, c.line)) + ":";
+    EXPECT_NE(out.find(at), std::string::npos) << "expected " << at << " in:\n" << out;
+    EXPECT_NE(out.find("warning: "), std::string::npos) << out;
+    EXPECT_NE(out.find(c.needle), std::string::npos) << "no '" << c.needle << "' in:\n" << out;
+    std::string quiet;
+    EXPECT_EQ(runVleader("-q validate " + quoted(file), &quiet, 120), 0) << quiet;
+    EXPECT_EQ(quiet.find("warning"), std::string::npos) << quiet;
+    std::string text;
+    const int rc = runVleader("plan " + quoted(file) + " -o " + quoted(dir / "plan") + " --no-figures", &text, 300);
+    EXPECT_TRUE(rc == 0 || rc == 1) << rc << ": " << text;
+  }
+}
+
 TEST(ValidateChecks, EveryShippedScenarioPasses) {
   std::string files;
   for (const auto& e : fs::directory_iterator(VLEADER_SCENARIOS_DIR))

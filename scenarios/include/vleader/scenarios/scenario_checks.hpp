@@ -25,7 +25,11 @@ struct ScenarioFinding {
   std::string hint;
   double found = -1.0;   ///< [m] the distance found; < 0 when the rule is no distance
   double needed = -1.0;  ///< [m] the distance the rule needs
-  /// "file:line:column: key: problem" and, on a second line, "  hint: ...".
+  /// A weaker initial trajectory, not a scenario that cannot be planned: `validate` says so and
+  /// succeeds, `run` and `plan` plan from it (the optimiser starts from an infeasible guess).
+  bool warning = false;
+  /// "file:line:column: key: problem" (a warning's problem begins "warning: ") and, on a second
+  /// line, "  hint: ...".
   std::string message() const;
 };
 
@@ -37,12 +41,12 @@ struct PlanningStart {
   AutoPathReport path;  ///< what `initial: auto` planned for (zero otherwise)
 };
 
-/// Every finding, in file order of the rules (formation, start, initial trajectory, goal). Fills
-/// `start` when the formation and the initial trajectory could be built.
+/// Every finding, in file order of the rules (formation, start, initial trajectory, goal), the
+/// warnings among them. Fills `start` when the formation and the initial trajectory could be built.
 std::vector<ScenarioFinding> checkScenario(const Scenario& s, PlanningStart* start = nullptr);
 
-/// The inputs of `run` and `plan`; InputError at the first finding when there is any (the message
-/// lists the others on lines of their own).
+/// The inputs of `run` and `plan`; InputError at the first finding that is no warning when there
+/// is any (the message lists the other such findings on lines of their own).
 PlanningStart requirePlannable(const Scenario& s);
 
 /// The formation's rules only: followers distinct and min_separation apart in the nominal

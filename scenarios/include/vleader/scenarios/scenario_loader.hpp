@@ -39,7 +39,8 @@ VleaderFileKind detectFileKind(const std::string& path);
 /// problem" with, for a scenario's planning rules, a second line "  hint: ..." (InputError only:
 /// any other exception is a bug and propagates). The loader stops at its first problem; a
 /// scenario that loads is then checked by every rule `run` and `plan` refuse before planning
-/// (scenario_checks.hpp), all findings reported.
-std::vector<std::string> validateFile(const std::string& path);
+/// (scenario_checks.hpp), all findings reported. The warnings among them (a weaker initial
+/// trajectory, which `run` and `plan` plan from) go to `warnings`, not into the problems.
+std::vector<std::string> validateFile(const std::string& path, std::vector<std::string>* warnings = nullptr);
 
 }  // namespace vleader
