@@ -142,7 +142,7 @@ double arcRadius(double turn, const WaypointOptions& o) {
 }
 
 // Corners at pts[1..n-2] (pts[0] the leader after its first maneuver, heading `yaw`), every turn
-// an arc (one of min_turn or less too: left to the next leg, such turns added up). A leg without
+// an arc, one of min_turn or less too (left to the legs, such turns would add up). A leg without
 // horizontal length keeps the heading before it. The cut is radius·tan(|turn|/2), at most 0.45 of
 // either leg (short legs: a tighter arc, flown slower, its turn rate bounded); at a leg without
 // length the formation turns in place. With vt_min > 0 an arc that cannot be flown at vt_min (even
