@@ -38,6 +38,9 @@ planner:
   horizon_variable: 16
   dt: 0.25
   dt_max: 2.5
+  # A global plan runs to its KKT test (vleader plan: `not_converged` otherwise); this path of ~60
+  # elements needs ~350 iterations.
+  max_iterations: 600
 
 initial:
   type: auto
