@@ -500,8 +500,9 @@ bool ActiveSetSqp::secondOrderCorrection(const Eigen::VectorXd& d, double phi0, 
   if (!dc.allFinite()) return false;
   // The merit at x + d + dc, predicted from x + d's own value and derivatives (to O(|dc|²); dc is
   // O(|d|²) where the correction is what it is for): a correction predicted to fail the decrease
-  // test is not evaluated. On the shipped scenarios' plans and flights that skips 549 of 882
-  // corrections; 6 of them would have passed (their line searches backtrack instead).
+  // test is not evaluated. On the plans and flights of the thesis courses, the corridor and
+  // office_door that skips 549 of 882 corrections; 6 of them would have passed (their line
+  // searches backtrack instead).
   if (trial_derivatives_) {
     const Eigen::VectorXd g = trial_.e.g + trial_.J * dc;
     double phi = trial_.e.f + trial_.gf.dot(dc);
