@@ -307,8 +307,7 @@ void LeaderProblem::bounds(Eigen::VectorXd& xl, Eigen::VectorXd& xu, Eigen::Vect
     gl[volumeConstraintIndex() + r] = volume_lower_[r];
     gu[volumeConstraintIndex() + r] = volume_upper_[r];
   }
-  // Per axis within tol/√3: the box lies inside the tolerance ball.
-  const double h = setup_.goal_tolerance / std::sqrt(3.0);
+  const double h = goalBoxHalfWidth(setup_.goal_tolerance);
   for (int r = 0; r < 3; ++r) {
     gl[num_obstacle_rows_ + r] = -h;
     gu[num_obstacle_rows_ + r] = h;

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "vleader/planner/initial_trajectory.hpp"
+#include "vleader/planner/leader_problem.hpp"
 #include "vleader/scenarios/scenario_setup.hpp"
 #include "vleader/scene/distance_field.hpp"
 
@@ -174,13 +175,13 @@ std::optional<ScenarioFinding> initialClearanceFinding(const Scenario& s, const 
 }
 
 // The initial trajectory the planner starts from (thesis 4.4: feasible): it must end in the
-// leader problem's goal box (each axis within goal.tolerance/√3, leader_problem.cpp) and every
+// leader problem's goal box (goalBoxHalfWidth: each axis within goal.tolerance/√3) and every
 // element keep the problem's bounds (LeaderProblem::bounds). A warning when it does not: the
 // optimiser still plans from it, as from any infeasible guess. The worst element bound is named.
 void guessFindings(const Scenario& s, const FormationGeometry& formation, const std::vector<ControlElement>& e,
                    int fixed, std::vector<ScenarioFinding>& out) {
   const Pose end = endPose(Pose{s.start.position, s.start.yaw}, e, formation.migration);
-  const double box = s.goal_tolerance / std::sqrt(3.0), off = (end.position - s.goal).cwiseAbs().maxCoeff();
+  const double box = goalBoxHalfWidth(s.goal_tolerance), off = (end.position - s.goal).cwiseAbs().maxCoeff();
   const std::string key = s.initial.kind == InitialKind::Controls ? "initial.controls" : "initial";
   if (off > box) {
     ScenarioFinding f = finding(s, key,

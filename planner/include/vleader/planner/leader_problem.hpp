@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -25,6 +26,10 @@ struct LeaderDataDeleter {
   void operator()(LeaderData* data) const;
 };
 using LeaderDataPtr = std::unique_ptr<LeaderData, LeaderDataDeleter>;
+
+/// Half the edge of the goal box the leader's end must reach (thesis 4.4's goal rows): each axis
+/// within tolerance/√3, so the box lies inside the tolerance ball.
+inline double goalBoxHalfWidth(double goal_tolerance) { return goal_tolerance / std::sqrt(3.0); }
 
 struct LeaderProblemSetup {
   Pose start;
