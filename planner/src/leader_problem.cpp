@@ -10,6 +10,7 @@
 #include "smooth_terms.hpp"
 #include "trajectory_chain.hpp"
 #include "vleader/planner/rotation_penalty.hpp"
+#include "vleader/scene/box.hpp"
 #include "vleader/scene/distance_field.hpp"
 #include "vleader/common/constants.hpp"
 
@@ -97,10 +98,11 @@ void LeaderProblem::findCandidates(const std::vector<Pose>& ref_poses, double ma
   const double creach = setup_.safety_distance + margin;
   const double freach = reach + setup_.formation.bounding_radius;
   constexpr size_t kPenaltyNearest = 4;
-  for (const auto& o : obstacles) {
-    const Aabb b = vleader::bounds(o);
+  for (int i = 0; i < n_obs; ++i) {
+    const Aabb b = vleader::bounds(obstacles[i]);
     box_min_.push_back(b.min);
     box_max_.push_back(b.max);
+    boxes_.push_back(setup_.field->box(i));
   }
   std::vector<std::pair<double, int>> near, fnear;
   for (int s = 0; s < num_samples_; ++s) {
@@ -459,6 +461,17 @@ void LeaderProblem::volumeRows(const LeaderData& d, NlpEvaluation& out, bool der
   }
 }
 
+// A box in closed form, inline (most maps' obstacles; the follower loop alone queries ~2000 per
+// evaluation, and queryOne's checks, witness and calls cost more than the box's distance):
+// DistanceField::box says it is queryOne's distance bit for bit. The evaluation has checked that
+// every point it queries is finite (evaluateImpl), which is all queryOne would check.
+inline double LeaderProblem::clearance(int oi, const Eigen::Vector3d& p, Eigen::Vector3d& gradient) const {
+  if (const OrientedBox* b = boxes_[oi]) return b->distance(p, gradient) - setup_.robot_radius;
+  const DistanceResult r = setup_.field->queryOne(oi, p, setup_.robot_radius);
+  gradient = r.gradient;
+  return r.distance;
+}
+
 // One point of the obstacle term, the smooth maximum of the penalties (thesis 4.4,
 // smooth_terms.hpp): returns its e^{k p} dp/dc, accumulated per sample and divided by 1 + Σ at
 // the end (obstacleGradient).
@@ -483,21 +496,22 @@ void LeaderProblem::queryLeaderSample(LeaderData& d, int s, bool deriv, SmoothMa
   const bool moved = starts >= 0 && d.chain.migrates[starts];
   for (size_t ci = 0; ci < candidates_[s].size(); ++ci) {
     const int oi = candidates_[s][ci];
-    const DistanceResult dr = setup_.field->queryOne(oi, P.position, setup_.robot_radius);
+    Eigen::Vector3d grad;
+    const double dist = clearance(oi, P.position, grad);
     if (penalized_[s][ci]) {
-      const double f = penaltyPoint(dr.distance, smooth_max);
+      const double f = penaltyPoint(dist, smooth_max);
       if (deriv)
-        for (int a = 0; a < 3; ++a) ws[a] += f * dr.gradient[a];
+        for (int a = 0; a < 3; ++a) ws[a] += f * grad[a];
     }
     for (int r : slot_rows_[slot0 + ci]) {
       if (r < 0) break;
       const bool after = row_element_[r] == starts;
-      const DistanceResult q =
-          after && moved ? setup_.field->queryOne(oi, d.chain.post_poses[starts].position, setup_.robot_radius) : dr;
+      Eigen::Vector3d qg = grad;
+      const double qd = after && moved ? clearance(oi, d.chain.post_poses[starts].position, qg) : dist;
       LeaderData::SoftMinEntry& en = d.entries[row_entry_begin_[r] + d.row_count[r]++];
-      en.distance = q.distance;
+      en.distance = qd;
       en.sample = after ? -1 - starts : s;
-      if (deriv) en.gradient = q.gradient;
+      if (deriv) en.gradient = qg;
     }
   }
 }
@@ -535,15 +549,16 @@ void LeaderProblem::queryFollowers(LeaderData& d, int s, bool deriv, SmoothMax& 
       // needs no query (saves many of the followers' queries).
       const Eigen::Vector3d outside = (box_min_[oi] - Dp).cwiseMax(Dp - box_max_[oi]).cwiseMax(0.0);
       if (outside.squaredNorm() >= reach2) continue;
-      const DistanceResult fr = setup_.field->queryOne(oi, Dp, setup_.robot_radius);
-      const Eigen::Vector2d g2 = fr.gradient.head<2>();
-      if (rows_f && s > 0 && fr.distance < fcap)  // sample 0 is the current state: no row
+      Eigen::Vector3d grad;
+      const double dist = clearance(oi, Dp, grad);
+      const Eigen::Vector2d g2 = grad.head<2>();
+      if (rows_f && s > 0 && dist < fcap)  // sample 0 is the current state: no row
         d.formation_entries[j * F + fi].push_back(
-            {{fr.gradient[0], fr.gradient[1], fr.gradient[2], g2.dot(dth)}, g2.dot(dA), fr.distance, 0.0, s, oi});
-      if (!S.include_followers || fr.distance >= D) continue;
-      const double f = penaltyPoint(fr.distance, smooth_max);
+            {{grad[0], grad[1], grad[2], g2.dot(dth)}, g2.dot(dA), dist, 0.0, s, oi});
+      if (!S.include_followers || dist >= D) continue;
+      const double f = penaltyPoint(dist, smooth_max);
       if (!deriv || f == 0.0) continue;
-      for (int a = 0; a < 3; ++a) ws[a] += f * fr.gradient[a];
+      for (int a = 0; a < 3; ++a) ws[a] += f * grad[a];
       ws[3] += f * g2.dot(dth);
       d.alpha_weight[j] += f * g2.dot(dA);  // D depends on every α up to element j
     }

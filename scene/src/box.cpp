@@ -30,42 +30,9 @@ std::vector<Eigen::Vector3d> OrientedBox::corners() const {
   return out;
 }
 
-// The rotation is about +Z only: its products written out (c = R(0,0), s = R(1,0)), a third of a
-// general 3 × 3 product's work on the hottest distance of the leader's problem (boxes are most
-// maps' obstacles; every follower position of every sample queries them).
 SurfaceDistance OrientedBox::signedDistance(const Eigen::Vector3d& p) const {
-  const double c = rotation_(0, 0), s = rotation_(1, 0);
-  const Eigen::Vector3d v = p - center_;
-  const Eigen::Vector3d q(c * v.x() + s * v.y(), c * v.y() - s * v.x(), v.z());  // Rᵀ v
-  auto turn = [c, s](const Eigen::Vector3d& a) {  // R a
-    return Eigen::Vector3d(c * a.x() - s * a.y(), s * a.x() + c * a.y(), a.z());
-  };
-  const Eigen::Vector3d clamped = q.cwiseMax(-half_).cwiseMin(half_);
   SurfaceDistance r;
-  const Eigen::Vector3d out = q - clamped;
-  const double d = out.norm();
-  if (d > 0.0) {
-    r.distance = d;
-    r.witness = center_ + turn(clamped);
-    r.gradient = turn(out / d);
-    return r;
-  }
-  // Inside or on the surface: the nearest face is the one with the largest (|q_i| - h_i).
-  int axis = 0;
-  double best = -std::numeric_limits<double>::infinity();
-  for (int i = 0; i < 3; ++i) {
-    const double si = std::abs(q[i]) - half_[i];
-    if (si > best) {
-      best = si;
-      axis = i;
-    }
-  }
-  const double sign = q[axis] >= 0.0 ? 1.0 : -1.0;
-  Eigen::Vector3d w = q;
-  w[axis] = sign * half_[axis];
-  r.distance = best;
-  r.witness = center_ + turn(w);
-  r.gradient = rotation_.col(axis) * sign;
+  r.distance = distance(p, r.gradient, &r.witness);
   return r;
 }
 

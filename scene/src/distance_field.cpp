@@ -190,6 +190,13 @@ Body makeBody(const Obstacle& o, int index) {
   return b;
 }
 
+void checkIndex(int obstacle, std::size_t count) {
+  if (obstacle < 0 || obstacle >= static_cast<int>(count)) {
+    throw std::out_of_range("distance query: obstacle index " + std::to_string(obstacle) + " out of range [0, " +
+                            std::to_string(count) + ")");
+  }
+}
+
 DistanceResult toResult(const SurfaceDistance& pd, double radius, int index) {
   DistanceResult r;
   r.distance = pd.distance - radius;
@@ -287,10 +294,7 @@ DistanceResult DistanceField::query(const Eigen::Vector3d& center, double radius
 }
 
 DistanceResult DistanceField::queryOne(int obstacle, const Eigen::Vector3d& center, double radius) const {
-  if (obstacle < 0 || obstacle >= static_cast<int>(impl_->bodies.size())) {
-    throw std::out_of_range("distance query: obstacle index " + std::to_string(obstacle) +
-                            " out of range [0, " + std::to_string(impl_->bodies.size()) + ")");
-  }
+  checkIndex(obstacle, impl_->bodies.size());
   if (!center.allFinite() || !std::isfinite(radius) || radius < 0.0) {
     throw std::invalid_argument("distance query: centre must be finite and radius finite and >= 0");
   }
@@ -306,6 +310,11 @@ DistanceResult DistanceField::queryOne(int obstacle, const Eigen::Vector3d& cent
   at.gradient = r.gradient;
   hessian = impl_->bodies[obstacle].geometry.distanceHessian(center, at);
   return r;
+}
+
+const OrientedBox* DistanceField::box(int obstacle) const {
+  checkIndex(obstacle, impl_->bodies.size());
+  return impl_->bodies[obstacle].geometry.box();
 }
 
 const std::vector<Obstacle>& DistanceField::obstacles() const { return impl_->obstacles; }

@@ -17,6 +17,7 @@
 namespace vleader {
 
 class DistanceField;
+class OrientedBox;
 class SmoothMax;
 
 /// What one evaluation writes (samples, Jacobian factors, soft-min entries): opaque here,
@@ -153,6 +154,8 @@ class LeaderProblem : public NlpProblem {
   /// Row `row` (its first `cols` entries) = d(position[axis] of sample s) / dx, sample s in element e.
   void positionRow(const LeaderData& d, int s, int e, int axis, int cols, double* row) const;
   double penaltyPoint(double clearance, SmoothMax& smooth_max) const;
+  /// The robot's clearance at p to obstacle oi (queryOne's distance) and its gradient.
+  double clearance(int oi, const Eigen::Vector3d& p, Eigen::Vector3d& gradient) const;
   void queryLeaderSample(LeaderData& d, int s, bool deriv, SmoothMax& smooth_max) const;
   void queryFollowers(LeaderData& d, int s, bool deriv, SmoothMax& smooth_max) const;
   void obstacleRows(LeaderData& d, NlpEvaluation& out, bool deriv, size_t& jv) const;
@@ -187,6 +190,7 @@ class LeaderProblem : public NlpProblem {
   std::vector<int> row_entry_begin_;                ///< per obstacle row (+1): its soft-min entries
   std::vector<int> row_element_;                    ///< per obstacle row: its element
   std::vector<Eigen::Vector3d> box_min_, box_max_;  ///< per obstacle: its axis-aligned bounds
+  std::vector<const OrientedBox*> boxes_;           ///< per obstacle: the field's box, nullptr if none
 };
 
 /// Objective penalty of a clearance c (thesis 4.4): 0 beyond the detection distance D, rising

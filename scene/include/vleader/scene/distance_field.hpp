@@ -10,6 +10,8 @@
 
 namespace vleader {
 
+class OrientedBox;
+
 struct DistanceResult {
   double distance = 0.0;                             ///< signed: negative inside (penetration depth)
   Eigen::Vector3d witness = Eigen::Vector3d::Zero(); ///< nearest point on the nearest obstacle
@@ -44,6 +46,12 @@ class DistanceField {
   /// depends on the nearest feature (each solid's distanceHessian: a face 0, an edge or a vertex
   /// the curvature of the distance to it, inside the nearest face's 0).
   DistanceResult queryOne(int obstacle, const Eigen::Vector3d& center, double radius, Eigen::Matrix3d& hessian) const;
+
+  /// Obstacle `obstacle`'s solid when it is a box, else nullptr: queryOne's distance to a box is
+  /// box->distance(center, gradient) − radius, bit for bit, so a loop of millions of queries (the
+  /// leader problem's evaluation) may take it inline, without queryOne's checks and witness. The
+  /// box lives as long as the field.
+  const OrientedBox* box(int obstacle) const;
 
   const std::vector<Obstacle>& obstacles() const;
   bool empty() const;

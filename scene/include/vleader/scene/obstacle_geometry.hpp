@@ -29,6 +29,8 @@ class ObstacleGeometry {
 
   /// The hull of a convex obstacle; nullptr for the other shapes.
   const Polytope* polytope() const { return std::get_if<Polytope>(&solid_); }
+  /// The box of a box obstacle; nullptr for the other shapes.
+  const OrientedBox* box() const { return std::get_if<OrientedBox>(&solid_); }
 
  private:
   std::variant<Polytope, OrientedBox, Ball, UprightCylinder> solid_;
