@@ -31,9 +31,9 @@ std::vector<int> elementsOfSample(int s, int K, int E) {
   return {j};
 }
 
-}  // namespace
-
-double obstaclePenalty(double c, double D, double s, double* d) {
+// obstaclePenalty's body, inline in the evaluation's penalty points (~2700 per corridor
+// evaluation, where the call cost a quarter of a point's work besides its exponential).
+inline double penaltyOf(double c, double D, double s, double* d) {
   if (c >= D) {
     if (d) *d = 0.0;
     return 0.0;
@@ -46,6 +46,10 @@ double obstaclePenalty(double c, double D, double s, double* d) {
   if (d) *d = -3.0 * u * u / (D - s);
   return u * u * u;
 }
+
+}  // namespace
+
+double obstaclePenalty(double c, double D, double s, double* d) { return penaltyOf(c, D, s, d); }
 
 double LeaderProblem::maneuverIndicator(double a, double* d) {
   const double e2 = kManeuverEps * kManeuverEps, den = a * a + e2;
@@ -475,9 +479,9 @@ inline double LeaderProblem::clearance(int oi, const Eigen::Vector3d& p, Eigen::
 // One point of the obstacle term, the smooth maximum of the penalties (thesis 4.4,
 // smooth_terms.hpp): returns its e^{k p} dp/dc, accumulated per sample and divided by 1 + Σ at
 // the end (obstacleGradient).
-double LeaderProblem::penaltyPoint(double clearance, SmoothMax& smooth_max) const {
+inline double LeaderProblem::penaltyPoint(double clearance, SmoothMax& smooth_max) const {
   double dp = 0.0;
-  const double p = obstaclePenalty(clearance, setup_.settings.detection_distance, setup_.safety_distance, &dp);
+  const double p = penaltyOf(clearance, setup_.settings.detection_distance, setup_.safety_distance, &dp);
   return smooth_max.add(p, dp);
 }
 
@@ -527,10 +531,16 @@ void LeaderProblem::queryFollowers(LeaderData& d, int s, bool deriv, SmoothMax& 
   const int F = static_cast<int>(setup_.formation.offsets.size());
   const Eigen::Vector2d c = setup_.formation.migration.center_offset;
   const Pose& P = d.chain.poses[s];
-  double* ws = deriv ? &d.sample_weight[4 * s] : nullptr;
   const double A = d.chain.alpha_sum[s];  // Σ α of elements 0..element(s)
   const double th = P.yaw;
   const int j = elementOfSample(s);
+  // The sample's weights, summed here in the loop's order and stored once: through a pointer
+  // every store would make the loop reload what it might alias.
+  double ws[4] = {0.0, 0.0, 0.0, 0.0}, wa = 0.0;
+  if (deriv) {
+    std::copy_n(&d.sample_weight[4 * s], 4, ws);
+    wa = d.alpha_weight[j];
+  }
   const Eigen::Matrix2d R_rel = rot2(th - A);
   // Box distance b ≥ D + r > 0 implies clearance ≥ D; inside a box (b = 0) it implies nothing.
   const double reach = std::max(S.include_followers ? D : 0.0, rows_f ? fcap : 0.0) + setup_.robot_radius;
@@ -560,9 +570,12 @@ void LeaderProblem::queryFollowers(LeaderData& d, int s, bool deriv, SmoothMax& 
       if (!deriv || f == 0.0) continue;
       for (int a = 0; a < 3; ++a) ws[a] += f * grad[a];
       ws[3] += f * g2.dot(dth);
-      d.alpha_weight[j] += f * g2.dot(dA);  // D depends on every α up to element j
+      wa += f * g2.dot(dA);  // D depends on every α up to element j
     }
   }
+  if (!deriv) return;
+  std::copy_n(ws, 4, &d.sample_weight[4 * s]);
+  d.alpha_weight[j] = wa;
 }
 
 // Per (element, obstacle) (thesis 4.4's clearance constraint): the soft minimum over the

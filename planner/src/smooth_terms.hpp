@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace vleader {
 
@@ -61,7 +62,9 @@ template <typename Distance, typename Store>
 SoftMin softMin(double k, double cap, int n, Distance&& distance, Store&& store) {
   double dmin = cap;
   for (int i = 0; i < n; ++i) dmin = std::min(dmin, distance(i));
-  double sum = std::exp(-k * (cap - dmin));
+  // No cap (+∞) adds e^{−∞} = 0: one exponential less per obstacle row.
+  const double capped = -k * (cap - dmin);
+  double sum = capped == -std::numeric_limits<double>::infinity() ? 0.0 : std::exp(capped);
   for (int i = 0; i < n; ++i) {
     const double w = std::exp(-k * (distance(i) - dmin));
     store(i, w);
