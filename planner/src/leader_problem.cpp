@@ -47,6 +47,18 @@ inline double penaltyOf(double c, double D, double s, double* d) {
   return u * u * u;
 }
 
+// chain.jac_post's Jpost(j) (column-major 4 × (5j + 1)) row by row into rows (LeaderData::post_rows).
+void transposePost(const TrajectoryChain& chain, int E, std::vector<double>& rows) {
+  rows.resize(postOffset(E));
+  for (int j = 0; j < E; ++j) {
+    const int cols = kElementVars * j + 1;
+    const double* P = chain.postOf(j);
+    double* R = rows.data() + postOffset(j);
+    for (int k = 0; k < cols; ++k)
+      for (int r = 0; r < 4; ++r) R[r * cols + k] = P[4 * k + r];
+  }
+}
+
 }  // namespace
 
 double obstaclePenalty(double c, double D, double s, double* d) { return penaltyOf(c, D, s, d); }
@@ -69,8 +81,11 @@ LeaderProblem::LeaderProblem(LeaderProblemSetup setup, const std::vector<Control
   if (numElements() < 1) throw std::invalid_argument("LeaderProblem: no elements");
   const int E = numElements(), K = setup_.settings.samples_per_element;
   num_samples_ = E * K + 1;
-  for (int s = 0; s < num_samples_; ++s)
+  for (int s = 0; s < num_samples_; ++s) {
     sample_cols_.push_back(kElementVars * ((s == 0 ? 0 : (s - 1) / K) + 1));
+    // TrajectoryChain::fractionOf's value, kept so covector needs no integer division per call.
+    sample_fraction_.push_back(s == 0 ? 0.0 : static_cast<double>((s - 1) % K + 1) / K);
+  }
   std::vector<Pose> ref_poses;
   if (static_cast<int>(reference.size()) == E) {
     SamplingOptions so;
@@ -397,7 +412,7 @@ void LeaderProblem::covector(const LeaderData& d, int s, const double* lam, doub
   };
   for (int i = 0; i < 4; ++i) u[i] += dot(i);
   if (s == 0) return;  // the start after migration has no own columns
-  const double frac = d.chain.fractionOf(s);
+  const double frac = sample_fraction_[s];
   double* own = row + (sample_cols_[s] - kElementVars);
   own[kVt] += dot(4);
   own[kVn] += dot(5);
@@ -405,10 +420,14 @@ void LeaderProblem::covector(const LeaderData& d, int s, const double* lam, doub
   own[kDt] += dot(7) * frac;
 }
 
-// row[k] += u · Jpost(e)[:, k] over Jpost(e)'s 5e + 1 columns.
+// row[k] += u · Jpost(e)[:, k] over Jpost(e)'s 5e + 1 columns, Jpost(e) read row by row
+// (d.post_rows: contiguous, so vectorised; each column's sum in the same order as before).
 void LeaderProblem::applyPost(const LeaderData& d, int e, const double* u, double* row) const {
-  const double* P = d.chain.postOf(e);
-  for (int k = 0; k <= kElementVars * e; ++k, P += 4) row[k] += u[0] * P[0] + u[1] * P[1] + u[2] * P[2] + u[3] * P[3];
+  const int cols = kElementVars * e + 1;
+  const double* P0 = d.post_rows.data() + postOffset(e);
+  const double *P1 = P0 + cols, *P2 = P1 + cols, *P3 = P2 + cols;
+  const double u0 = u[0], u1 = u[1], u2 = u[2], u3 = u[3];
+  for (int k = 0; k < cols; ++k) row[k] += u0 * P0[k] + u1 * P1[k] + u2 * P2[k] + u3 * P3[k];
 }
 
 // Row value −(1/k) ln(e^{−k cap} + Σ_e e^{−k d_e}) ≤ min(cap, min d_e) (thesis 6.2's deformed
@@ -817,6 +836,7 @@ void LeaderProblem::evaluateImpl(const Eigen::VectorXd& x, bool deriv, NlpEvalua
   co.samples_per_element = setup_.settings.samples_per_element;
   co.jacobian = deriv;
   sampleChain(setup_.start, elements, setup_.formation.migration, co, d.chain);
+  if (deriv) transposePost(d.chain, E, d.post_rows);
   out.g.setZero(numConstraints());
   if (deriv) {
     out.grad.setZero(n);

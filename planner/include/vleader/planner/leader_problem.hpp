@@ -183,6 +183,7 @@ class LeaderProblem : public NlpProblem {
   std::vector<std::vector<int>> element_candidates_;  ///< per element, sorted: one constraint row each
   std::vector<std::pair<int, int>> structure_;
   std::vector<int> sample_cols_;  ///< number of leading columns each sample depends on
+  std::vector<double> sample_fraction_;  ///< per sample: its fraction k/K of its element (0 at the start)
   // Static maps for the evaluation's inner loop (no searches there). A "slot" is one (sample,
   // candidate) pair, numbered sample by sample in candidate order.
   std::vector<int> slot_begin_;                     ///< per sample (+1 at the end): its first slot
