@@ -38,6 +38,9 @@ struct LeaderData {
   /// Each Jpost(j) row by row at postOffset(j) (4 rows of 5j + 1): LeaderProblem::applyPost's
   /// pass then reads four contiguous rows, which the compiler vectorises.
   std::vector<double> post_rows;
+  /// Each sample's propagate Jacobian (TrajectoryChain::jp) row by row, 32 per sample (4 rows of
+  /// 8): LeaderProblem::covector's eight sums then vectorise.
+  std::vector<double> jp_rows;
   std::vector<double> u;              ///< 4 per element: Σ J4ᵀλ of its samples
   std::vector<double> row;            ///< n: one gradient being assembled
   std::vector<SoftMinEntry> entries;  ///< row r's at row_entry_begin_[r] .. + row_count[r]

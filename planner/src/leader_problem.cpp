@@ -47,16 +47,18 @@ inline double penaltyOf(double c, double D, double s, double* d) {
   return u * u * u;
 }
 
-// chain.jac_post's Jpost(j) (column-major 4 × (5j + 1)) row by row into rows (LeaderData::post_rows).
-void transposePost(const TrajectoryChain& chain, int E, std::vector<double>& rows) {
-  rows.resize(postOffset(E));
-  for (int j = 0; j < E; ++j) {
-    const int cols = kElementVars * j + 1;
-    const double* P = chain.postOf(j);
-    double* R = rows.data() + postOffset(j);
-    for (int k = 0; k < cols; ++k)
-      for (int r = 0; r < 4; ++r) R[r * cols + k] = P[4 * k + r];
-  }
+// A column-major 4 × cols block row by row (the layout applyPost and covector read).
+void toRows(const double* P, int cols, double* R) {
+  for (int k = 0; k < cols; ++k)
+    for (int r = 0; r < 4; ++r) R[r * cols + k] = P[4 * k + r];
+}
+
+// The chain's Jacobian factors row by row: LeaderData::post_rows and jp_rows.
+void factorRows(const TrajectoryChain& chain, int E, int S, LeaderData& d) {
+  d.post_rows.resize(postOffset(E));
+  for (int j = 0; j < E; ++j) toRows(chain.postOf(j), kElementVars * j + 1, d.post_rows.data() + postOffset(j));
+  d.jp_rows.resize(32 * static_cast<size_t>(S));
+  for (int s = 0; s < S; ++s) toRows(chain.jpOf(s), 8, d.jp_rows.data() + 32 * static_cast<size_t>(s));
 }
 
 }  // namespace
@@ -406,18 +408,20 @@ bool LeaderProblem::separableTerms(const Eigen::VectorXd& x, Eigen::VectorXd& gr
 // (the factored chain rule, trajectory_chain.hpp): adds J4(s)ᵀλ to e's 4-vector u and the own
 // columns to row.
 void LeaderProblem::covector(const LeaderData& d, int s, const double* lam, double* u, double* row) const {
-  const double* jp = d.chain.jpOf(s);  // column-major 4 × 8
-  auto dot = [&](int i) {
-    return jp[4 * i] * lam[0] + jp[4 * i + 1] * lam[1] + jp[4 * i + 2] * lam[2] + jp[4 * i + 3] * lam[3];
-  };
-  for (int i = 0; i < 4; ++i) u[i] += dot(i);
+  // J4(s) | own columns row by row (d.jp_rows, 4 × 8): the eight sums Jᵀλ vectorise, each in
+  // the order of a column's dot product.
+  const double* J = d.jp_rows.data() + 32 * static_cast<size_t>(s);
+  const double l0 = lam[0], l1 = lam[1], l2 = lam[2], l3 = lam[3];
+  double dot[8];
+  for (int i = 0; i < 8; ++i) dot[i] = J[i] * l0 + J[8 + i] * l1 + J[16 + i] * l2 + J[24 + i] * l3;
+  for (int i = 0; i < 4; ++i) u[i] += dot[i];
   if (s == 0) return;  // the start after migration has no own columns
   const double frac = sample_fraction_[s];
   double* own = row + (sample_cols_[s] - kElementVars);
-  own[kVt] += dot(4);
-  own[kVn] += dot(5);
-  own[kOmega] += dot(6);
-  own[kDt] += dot(7) * frac;
+  own[kVt] += dot[4];
+  own[kVn] += dot[5];
+  own[kOmega] += dot[6];
+  own[kDt] += dot[7] * frac;
 }
 
 // row[k] += u · Jpost(e)[:, k] over Jpost(e)'s 5e + 1 columns, Jpost(e) read row by row
@@ -836,7 +840,7 @@ void LeaderProblem::evaluateImpl(const Eigen::VectorXd& x, bool deriv, NlpEvalua
   co.samples_per_element = setup_.settings.samples_per_element;
   co.jacobian = deriv;
   sampleChain(setup_.start, elements, setup_.formation.migration, co, d.chain);
-  if (deriv) transposePost(d.chain, E, d.post_rows);
+  if (deriv) factorRows(d.chain, E, num_samples_, d);
   out.g.setZero(numConstraints());
   if (deriv) {
     out.grad.setZero(n);
