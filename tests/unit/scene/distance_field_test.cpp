@@ -17,6 +17,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "vleader/scene/box.hpp"
 #include "vleader/scene/convex_hull.hpp"
 #include "vleader/scene/polytope.hpp"
 #include "vleader/scene/distance_field.hpp"
@@ -374,6 +375,31 @@ TEST(DistanceField, ConcurrentQueriesAgreeWithSerial) {
     });
   for (auto& th : threads) th.join();
   for (const auto& run : parallel) EXPECT_EQ(run, serial);  // same code, same inputs: bit-identical
+}
+
+// DistanceField::box's promise, which keeps the leader problem's results bit-identical: the inline
+// box distance minus the radius is queryOne's distance, and its gradient queryOne's, to the last bit
+// (outside, on and inside yawed boxes); the other shapes have no box.
+TEST(DistanceField, BoxIsQueryOneBitForBit) {
+  const DistanceField f({makeBox("yawed", {1.5, -2.0, 1.0}, {3.0, 0.2, 2.0}, 0.7),
+                         makeBox("aligned", {-4.0, 3.0, 1.5}, {0.2, 6.0, 3.0}), makeSphere("s", {0, 0, 5}, 1)});
+  ASSERT_NE(f.box(0), nullptr);
+  ASSERT_NE(f.box(1), nullptr);
+  EXPECT_EQ(f.box(2), nullptr);
+  EXPECT_THROW(f.box(3), std::out_of_range);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-6.0, 6.0);
+  for (int i = 0; i < 2000; ++i) {
+    const int oi = i % 2;
+    const Eigen::Vector3d c = f.obstacles()[oi].center;
+    // Half the points near the box (inside it too), half anywhere.
+    const Eigen::Vector3d p = i % 4 < 2 ? Eigen::Vector3d(c + 0.3 * Eigen::Vector3d(u(rng), u(rng), u(rng)))
+                                        : Eigen::Vector3d(u(rng), u(rng), u(rng));
+    const DistanceResult r = f.queryOne(oi, p, 0.15);
+    Eigen::Vector3d g;
+    EXPECT_EQ(f.box(oi)->distance(p, g) - 0.15, r.distance) << p.transpose();
+    EXPECT_EQ(g, r.gradient) << p.transpose();
+  }
 }
 
 TEST(DistanceField, MovedFieldStillAnswers) {
