@@ -147,9 +147,16 @@ void checkScenario(const std::string& file, unsigned seed, Expect expect, double
   const LeaderProblem p(sp.setup, sp.initial, margin);
   const Eigen::VectorXd x = generalPoint(p, packElements(sp.initial), seed);
   EXPECT_GT(p.terms(x).obstacle, 0.0) << file << ": the obstacle term must be active";
-  if (expect.obstacle_rows) EXPECT_GT(p.numObstacleConstraints(), 0) << file;
-  if (expect.formation_rows) EXPECT_GT(p.numFormationConstraints(), 0) << file;
-  if (expect.volume_rows) EXPECT_GT(p.numVolumeConstraints(), 0) << file;
+  // Braced: a gtest assertion is an if-else of its own.
+  if (expect.obstacle_rows) {
+    EXPECT_GT(p.numObstacleConstraints(), 0) << file;
+  }
+  if (expect.formation_rows) {
+    EXPECT_GT(p.numFormationConstraints(), 0) << file;
+  }
+  if (expect.volume_rows) {
+    EXPECT_GT(p.numVolumeConstraints(), 0) << file;
+  }
   if (expect.maneuvers) {
     int maneuvers = 0;
     for (int j = 0; j < p.numElements(); ++j) maneuvers += std::abs(x[kElementVars * j + kAlpha]) > 0.05;
