@@ -100,7 +100,7 @@ class ActiveSetSqp {
   void evaluate(Iterate& it, bool derivatives);
   void restart();
   bool moveStartInside();
-  Eigen::MatrixXd model() const;
+  void model(Eigen::MatrixXd& H) const;
   void raiseDiagonal();
   bool solveSubproblem(DenseQpResult& r, double& sigma);
   KktResidual kkt(const DenseQpResult& r) const;
@@ -129,6 +129,9 @@ class ActiveSetSqp {
   int n_ = 0, m_ = 0, evaluations_ = 0;
   Eigen::VectorXd xl_, xu_, gl_, gu_;
   std::vector<int> free_, column_;
+  // Per entry of the problem's Jacobian structure: its index in the free columns' m × nf matrix
+  // (column-major), −1 for a fixed variable's column.
+  std::vector<Eigen::Index> jac_offset_;
   std::vector<char> kept_;  // feasible-iterate mode: rows met once, kept met
   // Damped-BFGS model of the Lagrangian's Hessian over the free variables, less the separable
   // terms' curvature (model() adds it back at the current iterate).
@@ -169,18 +172,17 @@ void ActiveSetSqp::evaluate(Iterate& it, bool derivatives) {
   for (int k = 0; k < nf; ++k) it.gf[k] = it.e.grad[free_[k]];
   // Entries outside the structure are zero in every evaluation: a buffer of the right size (the
   // iterates swap theirs) needs only its structure's entries cleared, not all m × n (~180 kB on the
-  // corridor, a tenth of an evaluation's time).
-  const auto& structure = p_.jacobianStructure();
+  // corridor, a tenth of an evaluation's time). Each entry's place in J is jac_offset_'s.
   if (it.J.rows() == m_ && it.J.cols() == nf) {
-    for (const auto& [row, col] : structure)
-      if (column_[col] >= 0) it.J(row, column_[col]) = 0.0;
+    double* J = it.J.data();
+    for (const Eigen::Index o : jac_offset_)
+      if (o >= 0) J[o] = 0.0;
   } else {
     it.J.setZero(m_, nf);
   }
-  for (size_t k = 0; k < structure.size(); ++k) {
-    const int c = column_[structure[k].second];
-    if (c >= 0) it.J(structure[k].first, c) += it.e.jac_values[k];
-  }
+  double* J = it.J.data();
+  for (size_t k = 0; k < jac_offset_.size(); ++k)
+    if (jac_offset_[k] >= 0) J[jac_offset_[k]] += it.e.jac_values[k];
   it.sg.setZero(nf);
   it.sh.setZero(nf);
   Eigen::VectorXd g, h;
@@ -227,10 +229,9 @@ void ActiveSetSqp::restart() {
 // iterations; structured, 113 (docs/performance.md). A warm start keeps the handed-in matrix
 // whole (it was learnt with the terms in), its diagonal raised to their curvature
 // (raiseDiagonal()), so a receding horizon's maneuvers keep the stiffness they were planned with.
-Eigen::MatrixXd ActiveSetSqp::model() const {
-  Eigen::MatrixXd H = B_;
+void ActiveSetSqp::model(Eigen::MatrixXd& H) const {
+  H = B_;  // into H's storage (the QP's matrix: no allocation an iteration)
   if (structured_) H.diagonal() += sep_curv_;
-  return H;
 }
 
 // Each diagonal entry the larger of B's and the separable terms' curvature: a positive
@@ -253,6 +254,9 @@ void ActiveSetSqp::setUp(const Eigen::VectorXd& x0) {
       free_.push_back(i);
     }
   const int nf = static_cast<int>(free_.size());
+  jac_offset_.clear();
+  for (const auto& [row, col] : p_.jacobianStructure())
+    jac_offset_.push_back(column_[col] >= 0 ? row + static_cast<Eigen::Index>(m_) * column_[col] : -1);
   best_.tolerance = std::max(o_.constraint_tolerance, 1e-6);
   Eigen::VectorXd g, h;
   separable_ = p_.separableTerms(x0, g, h);
@@ -313,7 +317,7 @@ bool ActiveSetSqp::moveStartInside() {
 // multipliers, which follow the price (a feedback that blew the merit up to 1e30 on the office map).
 bool ActiveSetSqp::solveSubproblem(DenseQpResult& r, double& sigma) {
   const int nf = static_cast<int>(free_.size());
-  qp_.H = model();
+  model(qp_.H);
   qp_.g = cur_.gf;
   // The QP borrows the Jacobian for its solve instead of copying it (m × n: 216 × 85 doubles,
   // ~150 kB, on the corridor).
@@ -548,8 +552,15 @@ void ActiveSetSqp::updateHessian(const Eigen::VectorXd& step, const Eigen::Vecto
     sy = step.dot(yv);
   }
   if (sBs > 0.0 && sy > 0.0) {
-    B_.noalias() += yv * yv.transpose() / sy;
-    B_.noalias() -= Bs * Bs.transpose() / sBs;
+    // B + yyᵀ/sᵀy − (Bs)(Bs)ᵀ/sᵀBs in one pass over B, each entry's arithmetic that of the two
+    // outer products' (a product, then the quotient, then the sum): Eigen evaluated each quotient
+    // of an outer product into a temporary matrix first, three passes over n² entries.
+    const int nf = static_cast<int>(step.size());
+    for (int j = 0; j < nf; ++j) {
+      const double yj = yv[j], bj = Bs[j];
+      double* col = B_.col(j).data();
+      for (int i = 0; i < nf; ++i) col[i] = (col[i] + yv[i] * yj / sy) - Bs[i] * bj / sBs;
+    }
   }
 }
 
@@ -619,7 +630,8 @@ bool ActiveSetSqp::plateau(bool merit_small) {
 
 SolveSummary ActiveSetSqp::finish(SolveStatus status, const char* stopped_by, int iterations) {
   if (hessian_) {
-    const Eigen::MatrixXd H = model();
+    Eigen::MatrixXd H;
+    model(H);
     hessian_->setIdentity(n_, n_);
     for (size_t a = 0; a < free_.size(); ++a)
       for (size_t b = 0; b < free_.size(); ++b) (*hessian_)(free_[a], free_[b]) = H(a, b);
