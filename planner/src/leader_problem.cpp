@@ -86,7 +86,7 @@ LeaderProblem::LeaderProblem(LeaderProblemSetup setup, const std::vector<Control
   for (int s = 0; s < num_samples_; ++s) {
     sample_cols_.push_back(kElementVars * ((s == 0 ? 0 : (s - 1) / K) + 1));
     // TrajectoryChain::fractionOf's value, kept so covector needs no integer division per call.
-    sample_fraction_.push_back(s == 0 ? 0.0 : static_cast<double>((s - 1) % K + 1) / K);
+    sample_fraction_.push_back(sampleFraction(s - 1, K));
   }
   std::vector<Pose> ref_poses;
   if (static_cast<int>(reference.size()) == E) {

@@ -35,6 +35,12 @@ inline Eigen::Matrix2d drot2(double a) {
 }
 
 /// Start of element j's Jpost (4 × (5j + 1), column-major) in TrajectoryChain::jac_post.
+/// The k-th sample after the start (k < 0: the start) as a fraction of its element's duration:
+/// (k mod K + 1) / K, 0 for the start.
+inline double sampleFraction(int k, int samples_per_element) {
+  return k < 0 ? 0.0 : static_cast<double>(k % samples_per_element + 1) / samples_per_element;
+}
+
 inline size_t postOffset(int j) { return 4 * (static_cast<size_t>(kElementVars) * j * (j - 1) / 2 + j); }
 
 struct ChainOptions {
@@ -61,10 +67,7 @@ struct TrajectoryChain {
     const int k = include_start ? s - 1 : s;
     return k < 0 ? 0 : k / samples_per_element;
   }
-  double fractionOf(int s) const {
-    const int k = include_start ? s - 1 : s;
-    return k < 0 ? 0.0 : static_cast<double>(k % samples_per_element + 1) / samples_per_element;
-  }
+  double fractionOf(int s) const { return sampleFraction(include_start ? s - 1 : s, samples_per_element); }
   const double* jpOf(int s) const { return jp.data() + 32 * static_cast<size_t>(s); }
   const double* postOf(int j) const { return jac_post.data() + postOffset(j); }
 };
